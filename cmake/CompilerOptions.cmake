@@ -1,0 +1,22 @@
+# One place for the language standard, warnings and sanitizer switches of every target.
+option(PGT_USE_ASAN "Build with AddressSanitizer" OFF)
+option(PGT_USE_UBSAN "Build with UndefinedBehaviorSanitizer" OFF)
+option(PGT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+function(pgt_set_compiler_options target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+  if(PGT_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(PGT_USE_ASAN)
+    target_compile_options(${target} PUBLIC -fsanitize=address -fno-omit-frame-pointer)
+    target_link_options(${target} PUBLIC -fsanitize=address)
+  endif()
+  if(PGT_USE_UBSAN)
+    target_compile_options(${target} PUBLIC -fsanitize=undefined -fno-sanitize-recover=undefined)
+    target_link_options(${target} PUBLIC -fsanitize=undefined)
+  endif()
+endfunction()

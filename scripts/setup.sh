@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package the bench needs. Idempotent and non-interactive:
+# packages already present are left alone, so a second run costs one dpkg query.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev                       # tracker/grid, tracker/reconstruction
+  googletest libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
+  libyaml-cpp-dev                     # scenario.yaml
+  sumo sumo-tools                     # libsumo, netconvert, SUMO_HOME data
+  libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)
+  libopencv-dev                       # tracker/stereo (SGBM), images; the only package with OpenCVConfig.cmake
+  gnuplot-nox ffmpeg                  # report plots and the panel video
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+[[ $(id -u) -eq 0 ]] || SUDO="sudo"
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"

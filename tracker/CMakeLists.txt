@@ -1,0 +1,8 @@
+add_subdirectory(grid)
+if(NOT PGT_GRID_ONLY)
+  foreach(stage IN ITEMS stereo reconstruction)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+      add_subdirectory(${stage})
+    endif()
+  endforeach()
+endif()
