@@ -1,0 +1,7 @@
+add_executable(grid_tests
+  cell_estimates_test.cpp
+)
+target_link_libraries(grid_tests PRIVATE tracker_grid GTest::gtest_main)
+target_compile_definitions(grid_tests PRIVATE ${PGT_TEST_DEFINITIONS})
+pgt_set_compiler_options(grid_tests)
+gtest_discover_tests(grid_tests)

@@ -1,0 +1,7 @@
+# The particle grid tracker (paper sections III-VII). Eigen only: no OpenCV, SUMO or GL here.
+add_library(tracker_grid STATIC
+  cell_estimates.cpp
+)
+target_include_directories(tracker_grid PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tracker_grid PUBLIC Eigen3::Eigen)
+pgt_set_compiler_options(tracker_grid)
