@@ -1,6 +1,10 @@
 # The particle grid tracker (paper sections III-VII). Eigen only: no OpenCV, SUMO or GL here.
 add_library(tracker_grid STATIC
   cell_estimates.cpp
+  measurement_model.cpp
+  particle_grid.cpp
+  random.cpp
+  tracker_config.cpp
 )
 target_include_directories(tracker_grid PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tracker_grid PUBLIC Eigen3::Eigen)

@@ -1,0 +1,57 @@
+#pragma once
+// The forward sensor model (paper section VI, eq. 15-19) and the journal version's visibility
+// and distance cues: from the raw obstacle grid to the per-cell weights of the occupied and the
+// free hypotheses (eq. 9-10).
+#include <cstdint>
+#include <vector>
+
+#include "tracker/grid/measurement.h"
+#include "tracker/grid/tracker_config.h"
+
+namespace pgt::grid {
+
+// Eq. 15: depth uncertainty of a rectified stereo pair, metres.
+inline double stereo_sigma_z(double z_m, double baseline_m, double focal_px, double disparity_sigma_px) {
+  return z_m * z_m * disparity_sigma_px / (baseline_m * focal_px);
+}
+// Eq. 16: lateral uncertainty, metres (|x| so that it is a spread on both sides of the axis).
+inline double stereo_sigma_x(double x_m, double z_m, double sigma_z_m) {
+  return z_m > 0.0 ? std::abs(x_m) * sigma_z_m / z_m : 0.0;
+}
+
+struct MeasurementWeights {
+  std::vector<float> p_occupied;      // eq. 18: density of raw obstacle cells around the cell
+  std::vector<float> p_distance;      // journal: Gaussian of the distance to the nearest obstacle cell
+  std::vector<float> w_occupied;      // eq. 9, after both cues, clamping and visibility
+  std::vector<float> w_free;          // eq. 10
+  std::vector<std::uint8_t> observable;  // 0: out of view or obstructed (w = 0.5 / 0.5)
+};
+
+class MeasurementModel {
+ public:
+  explicit MeasurementModel(const TrackerConfig& config);
+
+  // Eq. 17: the cell's uncertainty in cells, and the integer half-sizes of its eq. 18 window.
+  float sigma_row(int cell) const { return sigma_row_[static_cast<std::size_t>(cell)]; }
+  float sigma_col(int cell) const { return sigma_col_[static_cast<std::size_t>(cell)]; }
+  int half_rows(int cell) const { return half_rows_[static_cast<std::size_t>(cell)]; }
+  int half_cols(int cell) const { return half_cols_[static_cast<std::size_t>(cell)]; }
+
+  // Fills out (resized as needed) for every cell of the measurement's grid, which must have the
+  // configured geometry. Constant time per cell (an integral image for eq. 18, a two-pass
+  // nearest-cell transform for the distance cue, one polar scan for occlusion).
+  void compute(const MeasurementGrid& measurement, MeasurementWeights& out);
+
+ private:
+  TrackerConfig config_;
+  std::vector<float> sigma_row_, sigma_col_, range_m_, occlusion_margin_m_;
+  std::vector<std::int16_t> half_rows_, half_cols_;
+  std::vector<std::int32_t> bin_, bin_lo_, bin_hi_;
+  int bin_count_ = 0;
+  // Per-frame scratch, kept to avoid allocations.
+  std::vector<std::int32_t> integral_;
+  std::vector<std::int16_t> nearest_row_, nearest_col_;
+  std::vector<float> first_hit_m_;
+};
+
+}  // namespace pgt::grid

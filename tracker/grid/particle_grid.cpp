@@ -1,0 +1,233 @@
+#include "tracker/grid/particle_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace pgt::grid {
+namespace {
+
+// Moves a uniformly chosen subset of k of the n particles to the front (partial Fisher-Yates).
+void choose_random_subset(Particle* particles, int n, int k, Rng& rng) {
+  for (int i = 0; i < k; ++i) {
+    const int j = i + static_cast<int>(rng.below(static_cast<std::uint32_t>(n - i)));
+    std::swap(particles[i], particles[j]);
+  }
+}
+
+void check_odometry(const Odometry& odo) {
+  if (!std::isfinite(odo.speed_mps)) throw std::invalid_argument("odometry.speed_mps is not finite");
+  if (!std::isfinite(odo.yaw_rate_rps)) throw std::invalid_argument("odometry.yaw_rate_rps is not finite");
+  if (!std::isfinite(odo.dt_s) || odo.dt_s <= 0.0)
+    throw std::invalid_argument("odometry.dt_s must be a positive number, got " + std::to_string(odo.dt_s));
+}
+
+}  // namespace
+
+int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
+                  Rng& rng, Particle* out) {
+  const double p_oc = posterior_occupied(n_oc, particles_per_cell, w_occupied, w_free);  // eq. 13
+  const double n_rc = p_oc * particles_per_cell;                                        // N_RC = P_OC N_C
+  const double f_c = n_rc / n_oc;
+  int written = 0;
+  if (f_c > 1.0) {  // duplication: Int(f_C) certain copies (the particle itself among them) ...
+    const int f_n = static_cast<int>(f_c);
+    const float f_f = static_cast<float>(f_c - f_n);  // ... and one more with probability Frac(f_C)
+    for (int i = 0; i < n_oc; ++i) {
+      const int copies = f_n + (rng.uniform01() < f_f ? 1 : 0);
+      for (int k = 0; k < copies; ++k) out[written++] = particles[i];
+    }
+  } else if (f_c < 1.0) {  // removal with probability 1 - f_C
+    const float keep = static_cast<float>(f_c);
+    for (int i = 0; i < n_oc; ++i) {
+      if (rng.uniform01() < keep) out[written++] = particles[i];
+    }
+  } else {
+    std::copy(particles, particles + n_oc, out);
+    written = n_oc;
+  }
+  return written;
+}
+
+ParticleGrid::ParticleGrid(const TrackerConfig& config)
+    : config_(config), model_(config), rng_(config.seed) {
+  estimates_.resize(config.grid);
+  cell_start_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
+}
+
+void ParticleGrid::set_particles(std::vector<Particle> particles) { particles_ = std::move(particles); }
+
+const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, const Odometry& odometry) {
+  check_odometry(odometry);
+  stats_ = {};
+  model_.compute(measurement, weights_);  // eq. 15-19 and the journal's cues; checks the grid size
+  predict(odometry);                      // eq. 3-8, removal outside the grid
+  sort_by_cell();
+  resample_initialise_estimate(measurement);  // eq. 9-14, Resample, section VII, eq. 1-2
+  return estimates_;
+}
+
+void ParticleGrid::predict(const Odometry& odometry) {
+  const RigidMotion2 motion = ego_motion(odometry);
+  const float dt = static_cast<float>(odometry.dt_s);
+  const float sigma_position = static_cast<float>(config_.position_diffusion_m_per_sqrt_s * std::sqrt(odometry.dt_s));
+  const float sigma_velocity = static_cast<float>(config_.velocity_diffusion_mps_per_sqrt_s * std::sqrt(odometry.dt_s));
+  const float c = static_cast<float>(motion.cos_psi), s = static_cast<float>(motion.sin_psi);
+  const float tx = static_cast<float>(motion.tx_m), tz = static_cast<float>(motion.tz_m);
+  const GridGeometry& g = config_.grid;
+  const float x_min = static_cast<float>(g.x_min_m), z_min = static_cast<float>(g.z_min_m);
+  const float inv_cell = static_cast<float>(1.0 / g.cell_size_m);
+  std::fill(cell_start_.begin(), cell_start_.end(), 0u);
+  std::size_t kept = 0;
+  for (Particle& p : particles_) {
+    // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
+    const float dx = p.x_m - tx, dz = p.z_m - tz;
+    const float x_n = c * dx + s * dz, z_n = -s * dx + c * dz;
+    const float vx = c * p.vx_mps + s * p.vz_mps, vz = -s * p.vx_mps + c * p.vz_mps;
+    // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q.
+    const auto noise = rng_.normal4();
+    p.x_m = x_n + vx * dt + sigma_position * noise[0];
+    p.z_m = z_n + vz * dt + sigma_position * noise[1];
+    p.vx_mps = vx + sigma_velocity * noise[2];
+    p.vz_mps = vz + sigma_velocity * noise[3];
+    const float col_f = (p.x_m - x_min) * inv_cell, row_f = (p.z_m - z_min) * inv_cell;
+    if (col_f >= 0.0f && row_f >= 0.0f && col_f < static_cast<float>(g.cols) && row_f < static_cast<float>(g.rows)) {
+      p.cell = static_cast<int>(row_f) * g.cols + static_cast<int>(col_f);
+      ++cell_start_[static_cast<std::size_t>(p.cell) + 1];
+      ++kept;
+    } else {
+      p.cell = -1;  // administrative removal: outside the grid
+    }
+  }
+  stats_.predicted = kept;
+  stats_.left_grid = particles_.size() - kept;
+}
+
+void ParticleGrid::sort_by_cell() {
+  // Counting sort by cell: cell_start_[c + 1] holds the count of cell c, turned into offsets.
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  scratch_.resize(stats_.predicted);
+  std::vector<std::uint32_t>& next = cell_cursor_;
+  next.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (const Particle& p : particles_) {
+    if (p.cell >= 0) scratch_[next[static_cast<std::size_t>(p.cell)]++] = p;
+  }
+}
+
+void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measurement) {
+  const int n_c = config_.particles_per_cell;
+  const GridGeometry& g = config_.grid;
+  const int cells = g.cell_count();
+  const float cell_size = static_cast<float>(g.cell_size_m);
+  std::size_t n_out = 0;
+  if (particles_.size() < scratch_.size() + 2 * static_cast<std::size_t>(n_c))
+    particles_.resize(scratch_.size() + 2 * static_cast<std::size_t>(n_c));
+  for (int cell = 0; cell < cells; ++cell) {
+    const auto ci = static_cast<std::size_t>(cell);
+    const std::uint32_t start = cell_start_[ci];
+    int count = static_cast<int>(cell_start_[ci + 1] - start);
+    const std::size_t begin_out = n_out;
+    if (particles_.size() < n_out + 2 * static_cast<std::size_t>(n_c)) particles_.resize(2 * particles_.size() + 2 * static_cast<std::size_t>(n_c));
+    if (count > 0) {
+      Particle* in = scratch_.data() + start;
+      if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
+        choose_random_subset(in, count, n_c, rng_);
+        stats_.over_capacity += static_cast<std::size_t>(count - n_c);
+        count = n_c;
+      }
+      Particle* out = particles_.data() + n_out;
+      int written = resample_cell(in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, rng_, out);
+      if (written > n_c) {  // chance duplications overshot N_C
+        choose_random_subset(out, written, n_c, rng_);
+        stats_.over_capacity += static_cast<std::size_t>(written - n_c);
+        written = n_c;
+      }
+      for (int k = 0; k < written; ++k) {
+        if (out[k].age < std::numeric_limits<std::uint32_t>::max()) ++out[k].age;
+        out[k].cell = cell;
+      }
+      n_out += static_cast<std::size_t>(written);
+      stats_.resampled += static_cast<std::size_t>(written);
+    }
+    // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
+    // and no particles gets a few, at random positions in the cell and random velocities.
+    if (n_out == begin_out && measurement.occupied[ci] && weights_.p_occupied[ci] >= config_.init_min_p_occupied &&
+        (!config_.use_visibility || weights_.observable[ci])) {
+      const int row = cell / g.cols, col = cell % g.cols;
+      const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
+      const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
+      for (int k = 0; k < config_.init_particles_per_cell; ++k) {
+        Particle& p = particles_[n_out++];
+        p.x_m = x0 + cell_size * rng_.uniform01();
+        p.z_m = z0 + cell_size * rng_.uniform01();
+        p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
+        p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
+        p.age = 0;
+        p.cell = cell;
+      }
+      stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
+    }
+    estimate_cell(cell, particles_.data() + begin_out, static_cast<int>(n_out - begin_out));
+  }
+  particles_.resize(n_out);
+  stats_.total = n_out;
+}
+
+void ParticleGrid::estimate_cell(int cell, const Particle* begin, int count) {
+  const auto i = static_cast<std::size_t>(cell);
+  CellEstimates& e = estimates_;
+  e.occupancy[i] = std::min(1.0f, static_cast<float>(count) / static_cast<float>(config_.particles_per_cell));  // eq. 1
+  e.particles[i] = static_cast<std::uint16_t>(count);
+  // Eq. 2, with the journal's refinement: only particles that survived a few cycles vote.
+  const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
+  double sum_x = 0, sum_z = 0;
+  int n = 0;
+  for (int k = 0; k < count; ++k) {
+    if (begin[k].age < min_age) continue;
+    sum_x += begin[k].vx_mps;
+    sum_z += begin[k].vz_mps;
+    ++n;
+  }
+  if (n < config_.min_particles_for_velocity) {
+    e.vx[i] = e.vz[i] = e.var_vx[i] = e.var_vz[i] = e.cov_vxvz[i] = 0.0f;
+    e.has_velocity[i] = 0;
+    e.dynamic[i] = 0;
+    e.label[i] = e.occupancy[i] >= config_.occupied_threshold ? SpeedLabel::kStatic : SpeedLabel::kFree;
+    return;
+  }
+  const double mean_x = sum_x / n, mean_z = sum_z / n;
+  double sxx = 0, szz = 0, sxz = 0;
+  for (int k = 0; k < count; ++k) {
+    if (begin[k].age < min_age) continue;
+    const double dx = begin[k].vx_mps - mean_x, dz = begin[k].vz_mps - mean_z;
+    sxx += dx * dx;
+    szz += dz * dz;
+    sxz += dx * dz;
+  }
+  e.vx[i] = static_cast<float>(mean_x);
+  e.vz[i] = static_cast<float>(mean_z);
+  e.var_vx[i] = static_cast<float>(sxx / n);
+  e.var_vz[i] = static_cast<float>(szz / n);
+  e.cov_vxvz[i] = static_cast<float>(sxz / n);
+  e.has_velocity[i] = 1;
+  // Static when both components are below k standard deviations of the cell's particles.
+  const double k_sigma = config_.dynamic_sigma_factor;
+  const bool significant = std::abs(mean_x) >= k_sigma * std::sqrt(sxx / n) || std::abs(mean_z) >= k_sigma * std::sqrt(szz / n);
+  const bool fast_enough = std::hypot(mean_x, mean_z) >= config_.min_dynamic_speed_mps;
+  const bool occupied = e.occupancy[i] >= config_.occupied_threshold;
+  e.dynamic[i] = occupied && significant && fast_enough ? 1 : 0;
+  if (!occupied) {
+    e.label[i] = SpeedLabel::kFree;
+  } else if (!e.dynamic[i]) {
+    e.label[i] = SpeedLabel::kStatic;
+  } else if (std::abs(mean_x) > std::abs(mean_z)) {
+    e.label[i] = SpeedLabel::kLateral;
+  } else {
+    e.label[i] = mean_z < 0.0 ? SpeedLabel::kIncoming : SpeedLabel::kOutgoing;
+  }
+}
+
+}  // namespace pgt::grid

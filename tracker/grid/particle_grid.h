@@ -1,0 +1,77 @@
+#pragma once
+// The particle grid tracker: one cycle per frame of the paper's Fig. 1, prediction (eq. 3-8),
+// measurement-based weighting (eq. 9-14), resampling (algorithm Resample), continuous
+// initialisation (section VII), administrative removal and the cell estimates (eq. 1-2).
+#include <cstddef>
+#include <vector>
+
+#include "tracker/grid/cell_estimates.h"
+#include "tracker/grid/ego_motion.h"
+#include "tracker/grid/measurement.h"
+#include "tracker/grid/measurement_model.h"
+#include "tracker/grid/particles.h"
+#include "tracker/grid/random.h"
+#include "tracker/grid/tracker_config.h"
+
+namespace pgt::grid {
+
+// Resampling of one cell (eq. 11-14 and the algorithm Resample): each of the n_oc particles is
+// duplicated Int(f_C) times plus once with probability Frac(f_C) when f_C > 1, or kept with
+// probability f_C when f_C < 1, where f_C = P_OC N_C / N_OC. Writes the survivors and copies to
+// out (capacity 2 * N_C; copies inherit the age) and returns how many; more than N_C is not
+// capped here. n_oc must be in [1, N_C].
+int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free,
+                  int particles_per_cell, Rng& rng, Particle* out);
+
+// Eq. 13.
+inline double posterior_occupied(int n_oc, int particles_per_cell, double w_occupied, double w_free) {
+  const double occ = w_occupied * n_oc, free = w_free * (particles_per_cell - n_oc);
+  return occ + free > 0.0 ? occ / (occ + free) : static_cast<double>(n_oc) / particles_per_cell;
+}
+
+struct CycleStats {
+  std::size_t predicted = 0;        // particles after prediction, inside the grid
+  std::size_t left_grid = 0;        // removed by prediction (outside the grid)
+  std::size_t over_capacity = 0;    // administrative removal: cells over N_C
+  std::size_t resampled = 0;        // after resampling
+  std::size_t initialised = 0;      // created by continuous initialisation
+  std::size_t total = 0;            // at the end of the cycle
+};
+
+class ParticleGrid {
+ public:
+  explicit ParticleGrid(const TrackerConfig& config);  // throws std::invalid_argument naming the field
+
+  // One tracking cycle for a new frame: ego-motion since the previous frame, then its measurement.
+  // Throws std::invalid_argument on non-finite odometry, dt <= 0 or a grid of the wrong size.
+  const CellEstimates& step(const MeasurementGrid& measurement, const Odometry& odometry);
+
+  const TrackerConfig& config() const { return config_; }
+  const CellEstimates& estimates() const { return estimates_; }
+  const MeasurementWeights& weights() const { return weights_; }
+  const std::vector<Particle>& particles() const { return particles_; }
+  const CycleStats& stats() const { return stats_; }
+  const MeasurementModel& measurement_model() const { return model_; }
+
+  // For tests and replays: replace the population (cells are recomputed on the next step).
+  void set_particles(std::vector<Particle> particles);
+
+ private:
+  void predict(const Odometry& odometry);
+  void sort_by_cell();
+  void resample_initialise_estimate(const MeasurementGrid& measurement);
+  void estimate_cell(int cell, const Particle* begin, int count);
+
+  TrackerConfig config_;
+  MeasurementModel model_;
+  Rng rng_;
+  std::vector<Particle> particles_;   // sorted by cell at the end of each cycle
+  std::vector<Particle> scratch_;
+  std::vector<std::uint32_t> cell_start_;   // first particle of each cell in scratch_
+  std::vector<std::uint32_t> cell_cursor_;
+  MeasurementWeights weights_;
+  CellEstimates estimates_;
+  CycleStats stats_;
+};
+
+}  // namespace pgt::grid

@@ -1,0 +1,68 @@
+#pragma once
+// One configuration for the particle grid tracker, a default on every field (the paper's and
+// the journal version's values), a validity check naming the field, and dotted-key access for
+// the scenario file and `--set tracker.<field>=value`.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tracker/grid/grid_geometry.h"
+
+namespace pgt::grid {
+
+struct TrackerConfig {
+  GridGeometry grid;                 // paper section III: 400 x 128 cells of 0.1 m
+  int particles_per_cell = 50;       // N_C, eq. 1 and 12
+
+  // Process noise Q of eq. 8 as random-walk densities: the per-frame sigma is density * sqrt(dt).
+  // At 10 frames/s they equal the journal version's per-frame 0.1 m and 1 m/s.
+  double position_diffusion_m_per_sqrt_s = 0.316;
+  double velocity_diffusion_mps_per_sqrt_s = 3.16;
+
+  // Stereo uncertainty of the measurement model (eq. 15-17).
+  double baseline_m = 0.30;
+  double focal_px = 600.0;
+  double disparity_sigma_px = 0.25;
+  double camera_x_m = 0.0;           // lateral position of the left camera in the grid frame
+  int min_window_half_rows = 0;      // lower bounds on the eq. 18 window half-sizes, in cells
+  int min_window_half_cols = 0;
+  double likelihood_floor = 0.01;    // w_occ and w_free are clamped to [floor, 1 - floor]
+
+  // The journal version's additions, each switchable (model=seed turns all three off).
+  bool use_visibility = true;        // unobservable or obstructed cells: w_occ = w_free = 0.5
+  double occlusion_bin_deg = 0.25;   // angular resolution of the polar occlusion scan
+  double occlusion_margin_m = 0.3;   // a cell is obstructed this far behind the first hit ...
+  double occlusion_margin_sigmas = 2.0;  // ... plus this many sigma_z at its range
+  bool use_distance_cue = true;      // second cue: distance to the nearest raw-occupied cell
+  bool use_particle_age = true;      // only particles older than two cycles give the cell speed
+  int min_particle_age = 3;          // cycles survived
+
+  // Continuous initialisation (section VII).
+  int init_particles_per_cell = 5;
+  double init_min_p_occupied = 0.3;  // p(m|occ) needed to seed an empty measured cell
+  double init_vx_min_mps = -10.0, init_vx_max_mps = 10.0;
+  double init_vz_min_mps = -20.0, init_vz_max_mps = 20.0;
+
+  // Cell estimates.
+  double occupied_threshold = 0.5;       // occupancy (eq. 1) above which a cell gets a speed label
+  double dynamic_sigma_factor = 2.0;     // static when |v| < factor * std on both axes
+  double min_dynamic_speed_mps = 0.0;    // and, optionally, when the mean speed is below this
+  int min_particles_for_velocity = 2;    // particles needed for a cell speed
+
+  std::uint64_t seed = 1;
+};
+
+// nullopt when valid, else "tracker.<field>: <why>".
+std::optional<std::string> validate(const TrackerConfig& config);
+
+// Sets one field from its dotted name without the "tracker." prefix ("particles_per_cell",
+// "grid.rows", "model" = seed|journal). Returns an error message for unknown keys or bad values.
+std::optional<std::string> set_parameter(TrackerConfig& config, const std::string& key,
+                                         const std::string& value);
+
+// Every settable key with its current value, for reports and sweeps.
+std::vector<std::pair<std::string, std::string>> list_parameters(const TrackerConfig& config);
+
+}  // namespace pgt::grid
