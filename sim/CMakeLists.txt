@@ -1,0 +1,11 @@
+# The SUMO adapter: the only target that includes libsumo. Its public headers are plain data.
+find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
+
+add_library(sim STATIC
+  geometry.cpp
+  odometry.cpp
+  simulation.cpp
+)
+target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim PUBLIC Eigen3::Eigen PRIVATE SUMO::libsumocpp)
+pgt_set_compiler_options(sim)

@@ -1,0 +1,31 @@
+#pragma once
+// Synthetic odometry: true rig speed and yaw rate plus constant bias and Gaussian noise,
+// drawn from a generator seeded once, so a seeded run is repeatable.
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "sim/sim_types.h"
+
+namespace pgt::sim {
+
+struct OdometryNoise {
+  double speed_noise_mps = 0;      // std of the additive Gaussian noise
+  double yaw_rate_noise_rps = 0;
+  double speed_bias_mps = 0;       // constant offset
+  double yaw_rate_bias_rps = 0;
+  // Empty when valid, else what is wrong (negative std, non-finite value).
+  std::string validate() const;
+};
+
+class OdometryModel {
+ public:
+  OdometryModel(const OdometryNoise& noise, std::uint64_t seed);
+  Odometry measure(double true_speed_mps, double true_yaw_rate_rps);
+ private:
+  OdometryNoise noise_;
+  std::mt19937_64 generator_;
+  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+};
+
+}  // namespace pgt::sim

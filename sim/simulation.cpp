@@ -1,0 +1,395 @@
+#include "sim/simulation.h"
+
+// The only translation unit (with its helpers below) that talks to libsumo.
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "sim/geometry.h"
+
+namespace pgt::sim {
+namespace {
+
+// libsumo is a process-wide singleton; this flag makes a second live Simulation an error
+// instead of silently sharing (and corrupting) the first one's SUMO state.
+std::atomic<bool> g_simulation_active{false};
+std::atomic<int> g_run_counter{0};
+
+// Options that make SUMO print and stop instead of simulating.
+const std::set<std::string> kForbiddenOptions = {"-?", "--help", "-V", "--version", "-C", "--save-configuration",
+                                                 "--save-template", "--save-schema", "--print-options"};
+
+std::string read_file_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  // One line: SUMO's log has one "Error: ..." line per message.
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::vector<Eigen::Vector2d> to_points(const libsumo::TraCIPositionVector& shape) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(shape.value.size());
+  for (const auto& p : shape.value) points.emplace_back(p.x, p.y);
+  return points;
+}
+
+// SUMO restores nothing of std::cout's state (it leaves fixed, 2 decimals after load).
+class StreamStateGuard {
+ public:
+  StreamStateGuard() : flags_(std::cout.flags()), precision_(std::cout.precision()) {}
+  ~StreamStateGuard() {
+    std::cout.flags(flags_);
+    std::cout.precision(precision_);
+  }
+ private:
+  std::ios::fmtflags flags_;
+  std::streamsize precision_;
+};
+
+}  // namespace
+
+double SpeedProfile::at(double time_s) const {
+  if (knots.empty()) return 0;
+  if (time_s <= knots.front().first) return knots.front().second;
+  for (size_t i = 1; i < knots.size(); ++i) {
+    if (time_s <= knots[i].first) {
+      const auto& [t0, v0] = knots[i - 1];
+      const auto& [t1, v1] = knots[i];
+      return v0 + (v1 - v0) * (time_s - t0) / (t1 - t0);
+    }
+  }
+  return knots.back().second;
+}
+
+std::string SimulationConfig::validate() const {
+  if (sumocfg.empty()) return "no SUMO configuration given";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(sumocfg, ec)) return "SUMO configuration not found: " + sumocfg.string();
+  if (!(dt_s > 0) || !std::isfinite(dt_s)) return "dt must be > 0";
+  if (!(baseline_m >= 0) || !std::isfinite(baseline_m)) return "baseline must be >= 0";
+  if (!(range_of_interest_m > 0)) return "range of interest must be > 0";
+  if (!(max_wait_for_ego_s >= 0)) return "max_wait_for_ego_s must be >= 0";
+  if (auto odometry_error = odometry.validate(); !odometry_error.empty()) return odometry_error;
+  std::set<std::string> ids;
+  for (const auto& o : static_obstacles) {
+    if (o.id.empty()) return "static obstacle without id";
+    if (!ids.insert(o.id).second) return "duplicate static obstacle id '" + o.id + "'";
+    if (!(o.length_m > 0 && o.width_m > 0 && o.height_m > 0))
+      return "static obstacle '" + o.id + "': length, width and height must be > 0";
+  }
+  for (const auto& [id, profile] : speed_profiles) {
+    if (profile.knots.empty()) return "speed profile of '" + id + "' has no points";
+    for (size_t i = 0; i < profile.knots.size(); ++i) {
+      if (!(profile.knots[i].second >= 0)) return "speed profile of '" + id + "': speeds must be >= 0";
+      if (i > 0 && !(profile.knots[i].first > profile.knots[i - 1].first))
+        return "speed profile of '" + id + "': times must increase";
+    }
+  }
+  for (const auto& option : extra_sumo_options) {
+    if (kForbiddenOptions.count(option)) return "SUMO option '" + option + "' is not allowed here";
+  }
+  return {};
+}
+
+struct Simulation::State {
+  SimulationConfig config;
+  std::filesystem::path error_log;
+  std::string ego;
+  RoadGeometry road;
+  OdometryModel odometry;
+  bool first = true;
+  int frame_index = 0;
+  std::map<std::string, int> keys;  // "v:", "p:", "s:" + id -> key
+  int next_key = 1;
+  std::map<std::string, std::vector<Eigen::Vector2d>> lane_shapes;
+  std::set<std::string> speed_mode_set;
+  bool have_previous_heading = false;
+  double previous_heading = 0;
+
+  explicit State(const SimulationConfig& c) : config(c), odometry(c.odometry, c.seed) {}
+
+  // Wraps a libsumo failure into one SimulationError line with SUMO's own error text.
+  [[noreturn]] void fail(const std::string& what, const std::exception* cause) const {
+    std::string message = what;
+    if (cause) message += ": " + std::string(cause->what());
+    std::error_code ec;
+    if (std::filesystem::exists(error_log, ec)) {
+      const std::string log = read_file_text(error_log);
+      if (!log.empty()) message += " (" + log + ")";
+    }
+    throw SimulationError(message);
+  }
+
+  int key_for(const std::string& namespaced_id) {
+    auto [it, inserted] = keys.emplace(namespaced_id, next_key);
+    if (inserted) ++next_key;
+    return it->second;
+  }
+
+  const std::vector<Eigen::Vector2d>& lane_shape(const std::string& lane) {
+    auto it = lane_shapes.find(lane);
+    if (it == lane_shapes.end()) it = lane_shapes.emplace(lane, to_points(libsumo::Lane::getShape(lane))).first;
+    return it->second;
+  }
+
+  void read_road() {
+    for (const std::string& lane : libsumo::Lane::getIDList()) {
+      RoadGeometry::Lane out;
+      out.id = lane;
+      out.centreline = lane_shape(lane);
+      out.width_m = libsumo::Lane::getWidth(lane);
+      const auto allowed = libsumo::Lane::getAllowed(lane);
+      out.is_sidewalk = allowed.size() == 1 && allowed.front() == "pedestrian";
+      for (const auto& p : out.centreline) road.bounds.extend(p);
+      road.lanes.push_back(std::move(out));
+    }
+    for (const std::string& junction : libsumo::Junction::getIDList()) {
+      auto polygon = to_points(libsumo::Junction::getShape(junction));
+      if (polygon.size() < 3) continue;
+      for (const auto& p : polygon) road.bounds.extend(p);
+      road.junctions.push_back(std::move(polygon));
+    }
+  }
+
+  bool ego_present() const {
+    const auto ids = libsumo::Vehicle::getIDList();
+    return std::find(ids.begin(), ids.end(), ego) != ids.end();
+  }
+
+  void apply_speed_profiles() {
+    if (config.speed_profiles.empty()) return;
+    const double next_time = libsumo::Simulation::getTime() + config.dt_s;
+    for (const std::string& id : libsumo::Vehicle::getIDList()) {
+      auto it = config.speed_profiles.find(id);
+      if (it == config.speed_profiles.end()) continue;
+      if (speed_mode_set.insert(id).second) libsumo::Vehicle::setSpeedMode(id, 0);  // no safety checks, exact speed
+      libsumo::Vehicle::setSpeed(id, it->second.at(next_time));
+    }
+  }
+
+  void step() {
+    apply_speed_profiles();
+    libsumo::Simulation::step();
+  }
+
+  // Ego heading and yaw rate: from the fine lane shape (see path_geometry_at), falling back
+  // to differencing SUMO's angle only where the lane geometry does not describe the motion.
+  EgoState read_ego() {
+    EgoState e;
+    e.id = ego;
+    const auto position = libsumo::Vehicle::getPosition(ego);
+    const double sumo_heading = heading_from_sumo_angle(libsumo::Vehicle::getAngle(ego));
+    const double speed = libsumo::Vehicle::getSpeed(ego);
+    const Eigen::Vector2d front(position.x, position.y);
+    double heading = sumo_heading;
+    double yaw_rate = 0;
+    bool from_lane = false;
+    const std::string lane = libsumo::Vehicle::getLaneID(ego);
+    if (!lane.empty()) {
+      if (auto geometry = path_geometry_at(lane_shape(lane), front)) {
+        const double deviation = std::remainder(geometry->heading_rad - sumo_heading, 2 * M_PI);
+        if (std::abs(deviation) < 10.0 * M_PI / 180.0) {  // else: lane change, moveToXY, ... not on the lane's path
+          heading = geometry->heading_rad;
+          yaw_rate = speed * geometry->curvature_per_m;
+          from_lane = true;
+        }
+      }
+    }
+    if (!from_lane && have_previous_heading) {
+      yaw_rate = std::remainder(heading - previous_heading, 2 * M_PI) / config.dt_s;
+    }
+    previous_heading = heading;
+    have_previous_heading = true;
+    e.front = {front.x(), front.y(), heading};
+    e.rig = rig_pose_from_front(e.front, config.baseline_m);
+    e.yaw_rate_rps = yaw_rate;
+    e.speed_mps = offset_point_speed(speed, yaw_rate, 0.5 * config.baseline_m);
+    e.length_m = libsumo::Vehicle::getLength(ego);
+    e.width_m = libsumo::Vehicle::getWidth(ego);
+    e.height_m = libsumo::Vehicle::getHeight(ego);
+    return e;
+  }
+
+  void add_actor(std::vector<Actor>& actors, const EgoTransform& to_ego, const Eigen::Vector2d& rig_origin,
+                 Actor a) {
+    a.velocity_world = a.speed_mps * direction(a.heading_world_rad);
+    if ((a.centre_world - rig_origin).norm() > config.range_of_interest_m) return;
+    a.centre_ego = to_ego.point_to_ego(a.centre_world);
+    a.heading_ego_rad = to_ego.heading_to_ego(a.heading_world_rad);
+    a.velocity_ego = to_ego.vector_to_ego(a.velocity_world);
+    actors.push_back(std::move(a));
+  }
+
+  Frame read_frame() {
+    Frame f;
+    f.index = frame_index;
+    f.time_s = libsumo::Simulation::getTime();
+    f.ego = read_ego();
+    f.odometry = odometry.measure(f.ego.speed_mps, f.ego.yaw_rate_rps);
+    const EgoTransform to_ego(f.ego.rig);
+    const Eigen::Vector2d rig_origin(f.ego.rig.x, f.ego.rig.y);
+
+    for (const auto& o : config.static_obstacles) {
+      Actor a;
+      a.id = o.id;
+      a.key = key_for("s:" + o.id);
+      a.type = ActorType::kStaticObstacle;
+      a.subtype = o.type;
+      a.centre_world = {o.x, o.y};
+      a.heading_world_rad = o.heading_rad;
+      a.length_m = o.length_m;
+      a.width_m = o.width_m;
+      a.height_m = o.height_m;
+      add_actor(f.actors, to_ego, rig_origin, a);
+    }
+    for (const std::string& id : libsumo::Vehicle::getIDList()) {
+      const int key = key_for("v:" + id);  // keyed at first sight, in or out of range: stable keys
+      if (id == ego) continue;
+      Actor a;
+      a.id = id;
+      a.key = key;
+      // getStopState bits (TraCI): 1 = stopped, 2 = parking.
+      const int stop_state = libsumo::Vehicle::getStopState(id);
+      a.type = (stop_state & 1) && (stop_state & 2) ? ActorType::kParkedVehicle : ActorType::kVehicle;
+      a.subtype = libsumo::Vehicle::getTypeID(id);
+      const auto p = libsumo::Vehicle::getPosition(id);
+      a.heading_world_rad = heading_from_sumo_angle(libsumo::Vehicle::getAngle(id));
+      a.length_m = libsumo::Vehicle::getLength(id);
+      a.width_m = libsumo::Vehicle::getWidth(id);
+      a.height_m = libsumo::Vehicle::getHeight(id);
+      a.speed_mps = a.type == ActorType::kParkedVehicle ? 0.0 : libsumo::Vehicle::getSpeed(id);
+      a.centre_world = box_centre_from_front({p.x, p.y}, a.heading_world_rad, a.length_m);
+      add_actor(f.actors, to_ego, rig_origin, a);
+    }
+    for (const std::string& id : libsumo::Person::getIDList()) {
+      const int key = key_for("p:" + id);
+      if (!libsumo::Person::getVehicle(id).empty()) continue;  // riding: inside its vehicle's box
+      Actor a;
+      a.id = id;
+      a.key = key;
+      a.type = ActorType::kPedestrian;
+      a.subtype = libsumo::Person::getTypeID(id);
+      const auto p = libsumo::Person::getPosition(id);
+      a.heading_world_rad = heading_from_sumo_angle(libsumo::Person::getAngle(id));
+      a.length_m = libsumo::Person::getLength(id);
+      a.width_m = libsumo::Person::getWidth(id);
+      a.height_m = libsumo::Person::getHeight(id);
+      a.speed_mps = libsumo::Person::getSpeed(id);
+      // Persons, like vehicles, are referenced at their front (SUMO draws them backwards from it).
+      a.centre_world = box_centre_from_front({p.x, p.y}, a.heading_world_rad, a.length_m);
+      add_actor(f.actors, to_ego, rig_origin, a);
+    }
+    std::sort(f.actors.begin(), f.actors.end(), [](const Actor& l, const Actor& r) { return l.key < r.key; });
+    return f;
+  }
+
+  void wait_for_ego() {
+    const double deadline = libsumo::Simulation::getTime() + config.max_wait_for_ego_s;
+    while (true) {
+      step();
+      if (ego.empty()) {
+        const auto departed = libsumo::Simulation::getDepartedIDList();
+        if (!departed.empty()) ego = departed.front();
+      }
+      if (!ego.empty() && ego_present()) return;
+      if (libsumo::Simulation::getMinExpectedNumber() == 0 || libsumo::Simulation::getTime() > deadline) {
+        throw SimulationError(config.sumocfg.string() + ": " +
+                              (ego.empty() ? std::string("no vehicle departs")
+                                           : "ego vehicle '" + ego + "' never appears in the simulation") +
+                              " (waited until t=" + std::to_string(libsumo::Simulation::getTime()) + " s)");
+      }
+    }
+  }
+};
+
+Simulation::Simulation(const SimulationConfig& config) {
+  if (auto error = config.validate(); !error.empty()) throw SimulationError(error);
+  if (g_simulation_active.exchange(true)) {
+    throw SimulationError("another Simulation is still open (libsumo runs one simulation per process)");
+  }
+  try {
+    state_ = std::make_unique<State>(config);
+    state_->ego = config.ego_id;
+    state_->error_log = std::filesystem::temp_directory_path() /
+                        ("pgt_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(g_run_counter++) + ".log");
+    std::filesystem::remove(state_->error_log);
+    std::vector<std::string> args = {"-c", config.sumocfg.string(),
+                                     "--step-length", std::to_string(config.dt_s),
+                                     "--seed", std::to_string(config.seed),
+                                     "--error-log", state_->error_log.string(),
+                                     "--no-step-log", "true", "--no-warnings", "true",
+                                     "--duration-log.disable", "true"};
+    args.insert(args.end(), config.extra_sumo_options.begin(), config.extra_sumo_options.end());
+    try {
+      StreamStateGuard guard;
+      libsumo::Simulation::load(args);
+    } catch (const std::exception& e) {
+      state_->fail(config.sumocfg.string() + ": SUMO failed to load", &e);
+    }
+    try {
+      state_->read_road();
+      state_->wait_for_ego();
+    } catch (const SimulationError&) {
+      throw;
+    } catch (const std::exception& e) {
+      state_->fail(config.sumocfg.string() + ": SUMO error while starting", &e);
+    }
+  } catch (...) {
+    try {
+      if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+    } catch (...) {
+    }
+    if (state_) std::filesystem::remove(state_->error_log);
+    g_simulation_active = false;
+    throw;
+  }
+}
+
+Simulation::~Simulation() {
+  try {
+    if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+  } catch (...) {
+    // Closing a simulation that SUMO already ended: nothing left to release.
+  }
+  std::error_code ec;
+  std::filesystem::remove(state_->error_log, ec);
+  g_simulation_active = false;
+}
+
+Frame Simulation::next() {
+  State& s = *state_;
+  try {
+    if (!s.first) {
+      s.step();
+      ++s.frame_index;
+      if (!s.ego_present()) {
+        throw SimulationError("ego vehicle '" + s.ego + "' left the simulation at t=" +
+                              std::to_string(libsumo::Simulation::getTime()) + " s (frame " +
+                              std::to_string(s.frame_index) + ") in " + s.config.sumocfg.string());
+      }
+    }
+    s.first = false;
+    return s.read_frame();
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const std::exception& e) {
+    s.fail(s.config.sumocfg.string() + ": SUMO error at frame " + std::to_string(s.frame_index), &e);
+  }
+}
+
+const RoadGeometry& Simulation::road() const { return state_->road; }
+const std::string& Simulation::ego_id() const { return state_->ego; }
+const SimulationConfig& Simulation::config() const { return state_->config; }
+
+}  // namespace pgt::sim

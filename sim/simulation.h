@@ -1,0 +1,81 @@
+#pragma once
+// The SUMO world, in-process through libsumo. This header is libsumo-free: the adapter's
+// state lives in simulation.cpp and frames come out as plain data (sim/sim_types.h).
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/odometry.h"
+#include "sim/sim_types.h"
+
+namespace pgt::sim {
+
+// Every failure of the simulation stage: bad configuration, SUMO load/step errors (with
+// SUMO's own error log text), unknown ids, an ego that leaves. The message names the
+// file or the id.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StaticObstacle {
+  std::string id;
+  std::string type = "pole";       // pole | sign | box (kept as the actor's subtype)
+  double x = 0, y = 0;             // box centre, world m
+  double heading_rad = 0;          // CCW from east
+  double length_m = 0.3, width_m = 0.3, height_m = 2.5;
+};
+
+// Piecewise-linear speed over simulation time: (time_s, speed_mps) knots, times increasing.
+// Before the first knot the first speed holds, after the last the last one.
+struct SpeedProfile {
+  std::vector<std::pair<double, double>> knots;
+  double at(double time_s) const;
+};
+
+struct SimulationConfig {
+  std::filesystem::path sumocfg;   // the .sumocfg file
+  std::string ego_id;              // empty: the first vehicle to depart becomes the ego
+  std::uint64_t seed = 1;          // SUMO --seed and the odometry noise generator
+  double dt_s = 0.05;              // SUMO step length
+  OdometryNoise odometry;
+  double baseline_m = 0.30;        // stereo baseline: the rig origin is baseline/2 left of the front bumper
+  std::vector<StaticObstacle> static_obstacles;
+  double range_of_interest_m = 80; // actors whose box centre is within this distance of the rig
+  // Scripted exact speeds (setSpeedMode(0) + setSpeed) by vehicle id, applied from departure.
+  std::map<std::string, SpeedProfile> speed_profiles;
+  double max_wait_for_ego_s = 3600;  // simulated time to wait for the ego to depart
+  std::vector<std::string> extra_sumo_options;
+  // Empty when valid, else the first problem found.
+  std::string validate() const;
+};
+
+// One SUMO run. libsumo is a process-wide singleton: only one Simulation may exist at a
+// time (a second constructor throws SimulationError); the destructor closes SUMO so the
+// next one can start.
+class Simulation {
+ public:
+  explicit Simulation(const SimulationConfig& config);  // loads SUMO and steps until the ego exists
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // The current frame (frame 0 after construction), then advances one step per call.
+  // Throws SimulationError when the ego has left the simulation.
+  Frame next();
+
+  const RoadGeometry& road() const;
+  const std::string& ego_id() const;
+  const SimulationConfig& config() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace pgt::sim
