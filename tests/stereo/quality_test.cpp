@@ -1,0 +1,63 @@
+#include "tracker/stereo/quality.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace pgt::stereo {
+namespace {
+
+grid::MeasurementGrid empty_grid() {
+  grid::MeasurementGrid g;
+  g.in_view.assign(g.occupied.size(), 1);
+  return g;
+}
+
+void set(grid::MeasurementGrid& g, double x, double z) { g.occupied[*g.geometry.cell_of(x, z)] = 1; }
+
+TEST(MeasurementQuality, CountsMatchesWithinTheStereoTolerance) {
+  const StereoCamera camera;
+  grid::MeasurementGrid reference = empty_grid(), measured = empty_grid();
+  // 5 m: σ_z = 25 · 0.25 / 180 = 0.035 m → ±1 cell. 15 m: σ_z = 0.31 m → ±3 rows.
+  set(reference, 0.05, 5.05);
+  set(measured, 0.15, 5.15);   // diagonal neighbour: matched
+  set(measured, 0.05, 5.35);   // 3 rows away at 5 m: a false positive
+  set(reference, 1.05, 15.05);
+  set(measured, 1.05, 15.35);  // 3 rows away at 15 m: within σ
+  set(reference, -2.05, 25.05);  // 25 m: missed
+  set(measured, -3.05, 25.05);   // 10 columns away: false
+  const auto q = measurement_quality(measured, reference, camera);
+  ASSERT_EQ(q.bands.size(), 3u);
+  EXPECT_EQ(q.bands[0].measured_cells, 2);
+  EXPECT_EQ(q.bands[0].measured_matched, 1);
+  EXPECT_DOUBLE_EQ(q.bands[0].precision, 0.5);
+  EXPECT_DOUBLE_EQ(q.bands[0].recall, 1.0);
+  EXPECT_DOUBLE_EQ(q.bands[1].precision, 1.0);
+  EXPECT_DOUBLE_EQ(q.bands[1].recall, 1.0);
+  EXPECT_DOUBLE_EQ(q.bands[2].precision, 0.0);
+  EXPECT_DOUBLE_EQ(q.bands[2].recall, 0.0);
+  const auto metrics = quality_metrics(q);
+  EXPECT_EQ(metrics[0].first, "precision_0_10m");
+  EXPECT_EQ(metrics[5].first, "recall_10_20m");
+}
+
+TEST(MeasurementQuality, IgnoresCellsOutOfViewAndReportsUndefinedAsNaN) {
+  const StereoCamera camera;
+  grid::MeasurementGrid reference = empty_grid(), measured = empty_grid();
+  set(measured, 0.05, 5.05);
+  measured.in_view[*measured.geometry.cell_of(0.05, 5.05)] = 0;
+  const auto q = measurement_quality(measured, reference, camera);
+  EXPECT_EQ(q.bands[0].measured_cells, 0);
+  EXPECT_TRUE(std::isnan(q.bands[0].precision));
+  EXPECT_TRUE(std::isnan(q.bands[0].recall));
+}
+
+TEST(MeasurementQuality, RejectsDifferentGeometries) {
+  grid::GridGeometry other;
+  other.rows = 200;
+  EXPECT_THROW(measurement_quality(grid::MeasurementGrid{}, grid::MeasurementGrid{other}, StereoCamera{}),
+               StereoError);
+}
+
+}  // namespace
+}  // namespace pgt::stereo

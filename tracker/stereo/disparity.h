@@ -1,0 +1,41 @@
+#pragma once
+// Dense disparity by semi-global matching (cv::StereoSGBM), the first step of the front end.
+#include <opencv2/core.hpp>
+
+#include "tracker/stereo/stereo_config.h"
+
+namespace cv {
+class StereoSGBM;
+}
+
+namespace pgt::stereo {
+
+// Throws StereoError unless left and right are non-empty CV_8UC1 images of the camera's size.
+void check_stereo_pair(const cv::Mat& left, const cv::Mat& right, const StereoCamera& camera);
+
+// Left-image columns [first, last] where SGBM can produce a disparity at all: the leftmost
+// min_disparity + num_disparities − 1 columns have no partner in the right image, and half a
+// matching block is lost at either border.
+struct ValidColumns {
+  int first = 0;
+  int last = 0;
+};
+ValidColumns valid_disparity_columns(const StereoCamera& camera, const StereoConfig& config);
+
+// Owns one matcher so that its working buffers are reused frame after frame.
+class DisparityMatcher {
+ public:
+  DisparityMatcher(const StereoCamera& camera, const StereoConfig& config);
+  // CV_16SC1 disparity of the left image with 4 fractional bits (disparity px = value / 16);
+  // values below min_disparity·16 mark pixels without a match.
+  cv::Mat compute(const cv::Mat& left, const cv::Mat& right);
+
+ private:
+  StereoCamera camera_;
+  cv::Ptr<cv::StereoSGBM> sgbm_;
+};
+
+// Sub-pixel scale of the CV_16S disparity (4 fractional bits).
+constexpr float kDisparityScale = 16.0f;
+
+}  // namespace pgt::stereo

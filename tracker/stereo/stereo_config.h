@@ -1,0 +1,112 @@
+#pragma once
+// Configuration of the stereo front end (paper section VI and its reference [16]): the camera
+// rig, the SGBM matcher, the road fit and the elevation-map thresholds. Plain data with a
+// default on every field; validated on entry; set by dotted key from `--set` and the scenario.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pgt::stereo {
+
+// Every error of tracker/stereo: bad configuration, bad images, bad keys. The message names
+// the field, key or image that is wrong.
+class StereoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A rectified stereo pair with parallel optical axes. Ego frame: x right, y up, z forward,
+// origin on the road below the left camera. Camera frame: x right, y down, z optical axis.
+// Pixel coordinates are pixel indices: pixel (u, v) has its centre at (u, v).
+struct StereoCamera {
+  int width = 640;                  // pixels
+  int height = 480;                 // pixels
+  double focal_px = 600.0;          // focal length f in pixels (square pixels)
+  std::optional<double> cx;         // principal point column, pixels; unset: (width - 1) / 2
+  std::optional<double> cy;         // principal point row, pixels; unset: (height - 1) / 2
+  double baseline_m = 0.30;         // b: right camera this far to the right of the left one
+  double height_m = 1.3;            // left camera centre above the road
+  double pitch_deg = 0.0;           // positive tilts the optical axes down toward the road
+  double max_range_m = 40.0;        // depth beyond which points are dropped and cells unseen
+
+  double principal_u() const { return cx ? *cx : 0.5 * (width - 1); }
+  double principal_v() const { return cy ? *cy : 0.5 * (height - 1); }
+  // Disparity of a point at depth z (along the optical axis): d = b f / z, pixels.
+  double disparity_at_depth(double depth_m) const { return baseline_m * focal_px / depth_m; }
+};
+
+enum class Sensor {
+  kStereo,  // SGBM disparity from the left/right images
+  kIdeal,   // the rendered depth image, optionally with Gaussian disparity noise
+};
+
+enum class SgbmMode { kSgbm, kHh, kSgbm3Way, kHh4 };  // cv::StereoSGBM::MODE_*
+
+struct StereoConfig {
+  Sensor sensor = Sensor::kStereo;
+
+  // --- Disparity: cv::StereoSGBM (semi-global matching, the paper's [19] on the CPU).
+  SgbmMode sgbm_mode = SgbmMode::kSgbm3Way;
+  int min_disparity_px = 0;
+  int num_disparities = 64;         // search range, a positive multiple of 16
+  int block_size_px = 5;            // odd matching window side
+  int p1_penalty = 0;               // SGM penalty for |Δd| = 1; 0: 8 · block_size²
+  int p2_penalty = 0;               // SGM penalty for |Δd| > 1; 0: 32 · block_size²
+  int disp12_max_diff_px = 1;       // left-right check tolerance; negative disables it
+  int pre_filter_cap = 63;          // clip of the x-derivative prefilter
+  int uniqueness_ratio_pct = 10;    // best cost must win by this margin
+  int speckle_window_px = 100;      // largest speckle (pixels) removed; 0 disables the filter
+  int speckle_range_px = 2;         // disparity variation inside one speckle, whole pixels
+
+  // --- Ideal sensor: rendered depth → disparity, plus Gaussian noise of this σ_d (pixels).
+  double ideal_sigma_d_px = 0.0;
+
+  // --- Road surface: RANSAC plane on near points plus least-squares refinement.
+  double road_min_z_m = 4.0;              // near region used for the fit (ground visible
+  double road_max_z_m = 20.0;             //   from ~3.3 m at 1.3 m height, 480 rows)
+  double road_max_abs_x_m = 6.0;
+  double road_prior_band_m = 1.0;         // only points within ±this of y = 0 may be road
+  double road_inlier_threshold_m = 0.08;  // point-to-plane distance of an inlier
+  int road_ransac_iterations = 100;
+  int road_ransac_sample_points = 2000;   // candidates subsampled for hypothesis scoring
+  int road_ransac_seed = 1;               // fixed: the fit of a frame is repeatable
+  double road_max_tilt_deg = 10.0;        // hypotheses whose normal leaves vertical by more are rejected
+  int road_min_inliers = 300;             // fewer: keep the nominal road y = 0 (RoadPlane::fitted false)
+
+  // --- Elevation map and raw obstacle cells ([16]).
+  double min_obstacle_height_m = 0.25;    // points this far above the fitted road or more ...
+  double max_obstacle_height_m = 3.0;     // ... and at most this high are obstacle points
+  int min_points_per_cell = 3;            // absolute floor of obstacle points in a cell
+  // A cell is an obstacle when its obstacle-point count reaches min_density_ratio times the
+  // count expected from a vertical surface density_reference_height_m tall filling the cell's
+  // width at the cell's range (see expected_vertical_surface_count in elevation_map.h).
+  double min_density_ratio = 0.15;
+  double density_reference_height_m = 0.5;
+  double density_sigma_d_px = 0.25;       // σ_d of eq. 15 spreading a surface over rows
+
+};
+
+// nullopt when valid, else a message naming the first offending field.
+std::optional<std::string> validation_error(const StereoConfig& config);
+std::optional<std::string> validation_error(const StereoCamera& camera);
+// Throw StereoError with validation_error's message.
+void validate(const StereoConfig& config);
+void validate(const StereoCamera& camera);
+
+// Apply one `key=value` setting. Keys: `stereo.<field>` for every StereoConfig field, and
+// `sensor` (the scenario's top-level key and `--set sensor=ideal|stereo`) as an alias of
+// `stereo.sensor`. Enum values: sensor stereo|ideal; sgbm_mode sgbm|hh|3way|hh4. Throws
+// StereoError on an unknown key, an unparsable value or a value that fails validation; the
+// config is unchanged then.
+void apply_setting(StereoConfig& config, const std::string& key, const std::string& value);
+// Same for `camera.<field>` (width, height, focal_px, cx, cy, baseline_m, height_m, pitch_deg,
+// max_range_m).
+void apply_setting(StereoCamera& camera, const std::string& key, const std::string& value);
+// Every key apply_setting(StereoConfig&, ...) accepts, for help texts and sweeps.
+std::vector<std::string> setting_keys();
+
+std::string to_string(Sensor sensor);
+std::string to_string(SgbmMode mode);
+
+}  // namespace pgt::stereo
