@@ -1,0 +1,118 @@
+#pragma once
+
+// Renders what a rectified stereo pair on the ego sees, plus the exact truth behind every
+// left pixel (linear depth and actor id). No GL headers here: see gl_context.h.
+//
+// Frames and conventions
+// - World: x east, y north, z up (metres); headings in radians counter-clockwise from east.
+// - Ego frame (the tracker's): x right, z forward, origin on the road below the LEFT camera.
+//   RigPose places that origin in the world and gives the heading of its forward axis.
+// - Left camera centre: origin + height_m up. Right camera: baseline_m further along the
+//   ego's x (right) axis. Both optical axes are parallel; pitch_deg > 0 tilts them down.
+// - Pixel-centre coordinates: pixel (column i, row j) has its centre at (u, v) = (i, j),
+//   so the image spans u in [-0.5, width - 0.5]. A camera-frame point (X right, Y down,
+//   Z along the optical axis) projects to u = cx + focal_px X / Z, v = cy + focal_px Y / Z.
+//   The default principal point is the image centre, cx = (width - 1) / 2, cy = (height - 1) / 2.
+// - Depth is Z along the left optical axis, so SGBM disparity = baseline_m focal_px / depth.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "render/gl_context.h"
+#include "render/render_error.h"
+
+namespace pgt::render {
+
+struct CameraRig {
+  int width = 640;          // pixels
+  int height = 480;         // pixels
+  double focal_px = 600;    // focal length, pixels (same for both axes and both eyes)
+  double baseline_m = 0.30; // left-to-right camera distance, metres
+  double height_m = 1.3;    // left camera centre above the road, metres
+  double pitch_deg = 0.0;   // > 0 tilts both optical axes down toward the road, degrees
+  double cx = -1;           // principal point, pixel-centre coordinates; < 0: (width - 1) / 2
+  double cy = -1;           // < 0: (height - 1) / 2
+  double far_m = 200;       // depth beyond which nothing is drawn (reads as sky), metres
+  double near_m = 0.05;     // depth below which geometry is clipped, metres
+
+  double principal_u() const { return cx >= 0 ? cx : 0.5 * (width - 1); }
+  double principal_v() const { return cy >= 0 ? cy : 0.5 * (height - 1); }
+  // Empty when usable, else a message naming the offending field.
+  std::string validate() const;
+};
+
+struct RigPose {
+  double x = 0;            // world position of the ego origin (road below the left camera), m
+  double y = 0;
+  double heading_rad = 0;  // forward axis, CCW from east
+};
+
+enum class ActorShape { kVehicle, kPedestrian, kPole, kBox };
+
+// An actor's oriented bounding box standing on the road (z = 0). The rendered shape fits
+// inside the box: vehicles get wheels, body and cabin; pedestrians legs, torso and head;
+// poles an octagonal prism; boxes the box itself.
+struct ActorBox {
+  std::uint32_t id = 0;     // > 0, written into the id image
+  ActorShape shape = ActorShape::kBox;
+  double x = 0, y = 0;      // world position of the box centre (on the ground), m
+  double heading_rad = 0;   // direction of the length axis, CCW from east
+  double length_m = 1, width_m = 1, height_m = 1;
+};
+
+struct RoadLane {
+  std::vector<Eigen::Vector2d> centreline;  // world x/y, metres (SUMO lane shape)
+  double width_m = 3.2;
+  bool is_sidewalk = false;  // drawn raised (kerb) with its own texture, no markings
+};
+
+struct World {
+  std::vector<RoadLane> lanes;
+  std::vector<std::vector<Eigen::Vector2d>> junctions;  // polygons (SUMO junction shapes)
+  // Ground is drawn over these bounds grown by ground_margin_m. When empty, the bounding
+  // box of all lane and junction points is used; with no road at all there is no ground.
+  Eigen::AlignedBox2d bounds;
+  double ground_margin_m = 100;
+};
+
+struct StereoFrame {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> left, right;  // grey, row-major, top row first (OpenCV order)
+  std::vector<float> depth;               // left camera Z, metres; +inf where sky
+  std::vector<std::uint32_t> ids;         // left camera actor id; 0 = road, ground, sky
+};
+
+// Owns one GL context and the static road geometry; renders one frame per call.
+// Not thread-safe; use a renderer from one thread at a time. Output is deterministic:
+// the same rig, world, pose and actors give identical bytes.
+class StereoRenderer {
+ public:
+  // Throws std::invalid_argument for an invalid rig, RenderError when no GL context can be
+  // made or the GL setup fails.
+  StereoRenderer(const CameraRig& rig, const World& world);
+  // Same, on a given context (tests, or another platform's context).
+  StereoRenderer(const CameraRig& rig, const World& world, std::unique_ptr<GlContext> context);
+  ~StereoRenderer();
+  StereoRenderer(StereoRenderer&&) noexcept;
+  StereoRenderer& operator=(StereoRenderer&&) noexcept;
+  StereoRenderer(const StereoRenderer&) = delete;
+  StereoRenderer& operator=(const StereoRenderer&) = delete;
+
+  // Throws std::invalid_argument for an actor with id 0, RenderError on a GL failure.
+  StereoFrame render(const RigPose& pose, const std::vector<ActorBox>& actors);
+
+  const CameraRig& rig() const;
+  // The context's one-line description, e.g. "OSMesa, OpenGL 4.5 core (llvmpipe ...)".
+  std::string context_description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pgt::render
