@@ -15,10 +15,11 @@ foreach(scenario IN LISTS PGT_SCENARIOS)
   add_custom_command(
     OUTPUT ${net}
     # Keep the coordinates as written (no offset normalisation): scenario.yaml places static
-    # obstacles in these world coordinates.
+    # obstacles in these world coordinates. Six decimals (netconvert's default is 2): the sim
+    # takes curvature from the lane-shape vertices, and 5 mm rounding is 5% on a 5 m chord's sagitta.
     COMMAND ${CMAKE_COMMAND} -E env SUMO_HOME=/usr/share/sumo
             ${PGT_NETCONVERT} --node-files ${dir}/${scenario}.nod.xml --edge-files ${dir}/${scenario}.edg.xml
-            --output-file ${tmp} --offset.disable-normalization true --no-turnarounds true
+            --output-file ${tmp} --precision 6 --offset.disable-normalization true --no-turnarounds true
             --no-warnings true --verbose false
     COMMAND ${CMAKE_COMMAND} -E rename ${tmp} ${net}
     DEPENDS ${dir}/${scenario}.nod.xml ${dir}/${scenario}.edg.xml

@@ -47,6 +47,6 @@ struct PathGeometry {
 // way SUMO's own per-segment angle does. Fewer than three vertices in the window, or
 // collinear ones: straight, with the segment's direction. nullopt for a degenerate shape.
 std::optional<PathGeometry> path_geometry_at(const std::vector<Eigen::Vector2d>& shape,
-                                             const Eigen::Vector2d& point, double window_m = 2.5);
+                                             const Eigen::Vector2d& point, double window_m = 5.0);
 
 }  // namespace pgt::sim

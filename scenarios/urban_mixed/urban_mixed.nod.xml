@@ -4,8 +4,8 @@
 <nodes>
   <node id="street_s" x="0" y="-60" type="priority"/>
   <node id="street_n" x="0" y="150" type="priority"/>
-  <node id="sidewalk_s" x="6.5" y="0" type="priority"/>
-  <node id="sidewalk_n" x="6.5" y="80" type="priority"/>
+  <node id="sidewalk_s" x="9.6" y="0" type="priority"/>
+  <node id="sidewalk_n" x="9.6" y="80" type="priority"/>
   <node id="crossing_w" x="-9" y="40" type="priority"/>
   <node id="crossing_e" x="10" y="40" type="priority"/>
 </nodes>

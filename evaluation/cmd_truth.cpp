@@ -1,0 +1,152 @@
+// pgt truth: runs only the simulation stage and writes its ground truth, so a user can
+// check a new scenario before running the tracker on it.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "evaluation/commands.h"
+#include "evaluation/scenario.h"
+#include "sim/simulation.h"
+
+namespace pgt::eval {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: pgt truth (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--frames N] [--seed S]\n"
+    "                 [--set KEY=VALUE]... --out DIR\n"
+    "Writes DIR/truth.csv (one row per frame and actor near the ego, ego frame: x right, z forward,\n"
+    "origin below the left camera; heading_deg = atan2(dir_z, dir_x) in [0, 360)) and\n"
+    "DIR/odometry.csv (true and noisy ego speed and yaw rate).\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string scenario_dir, sumocfg, ego, out;
+  bool ego_given = false;
+  std::optional<int> frames, seed;
+  std::vector<std::pair<std::string, std::string>> sets;
+};
+
+int parse_count(const std::string& flag, const std::string& text, int minimum) {
+  size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || value < minimum)
+    throw UsageError(flag + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+  return value;
+}
+
+Options parse(const std::vector<std::string>& args) {
+  Options o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--sumocfg") o.sumocfg = value();
+    else if (a == "--ego") o.ego = value(), o.ego_given = true;
+    else if (a == "--out") o.out = value();
+    else if (a == "--frames") o.frames = parse_count(a, value(), 1);
+    else if (a == "--seed") o.seed = parse_count(a, value(), 0);
+    else if (a == "--set") {
+      const std::string& kv = value();
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw UsageError("--set expects KEY=VALUE, got '" + kv + "'");
+      o.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+    else if (o.scenario_dir.empty()) o.scenario_dir = a;
+    else throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (o.scenario_dir.empty() == o.sumocfg.empty()) throw UsageError("give either SCENARIO_DIR or --sumocfg FILE");
+  if (o.ego_given && o.sumocfg.empty()) throw UsageError("--ego goes with --sumocfg (a scenario names its ego)");
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  return o;
+}
+
+double degrees_0_360(double radians) {
+  double d = std::fmod(radians * 180.0 / M_PI, 360.0);
+  if (d < 0) d += 360.0;
+  return d;
+}
+
+// Writes text to DIR/name through a temporary file and a rename, so a reader never sees
+// half a file; returns the temporary path for cleanup on failure.
+void write_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw std::runtime_error(path.string() + ": cannot write");
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+int truth_command(const std::vector<std::string>& args) {
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
+  try {
+    const Options o = parse(args);
+    Scenario scenario = o.sumocfg.empty() ? load_scenario(o.scenario_dir) : scenario_from_sumocfg(o.sumocfg, o.ego);
+    for (const auto& [key, value] : o.sets) apply_override(scenario, key, value);
+    if (o.frames) scenario.frames = *o.frames;
+    if (o.seed) scenario.sumo_seed = *o.seed;
+
+    // Simulate everything first: an error on any frame leaves no output behind.
+    std::ostringstream truth, odometry;
+    truth.setf(std::ios::fixed);
+    truth.precision(6);
+    odometry.setf(std::ios::fixed);
+    odometry.precision(6);
+    truth << "frame,time,id,type,x,z,heading_deg,speed_mps,vx,vz,length,width,height,key,subtype,world_x,world_y\n";
+    odometry << "frame,time,true_speed_mps,true_yaw_rate_rps,odometry_speed_mps,odometry_yaw_rate_rps,"
+                "ego_x,ego_y,ego_heading_deg\n";
+    {
+      sim::Simulation simulation(simulation_config(scenario));
+      for (int i = 0; i < scenario.frames; ++i) {
+        const sim::Frame f = simulation.next();
+        odometry << f.index << ',' << f.time_s << ',' << f.ego.speed_mps << ',' << f.ego.yaw_rate_rps << ','
+                 << f.odometry.speed_mps << ',' << f.odometry.yaw_rate_rps << ',' << f.ego.rig.x << ','
+                 << f.ego.rig.y << ',' << degrees_0_360(f.ego.rig.heading_rad) << '\n';
+        for (const auto& a : f.actors) {
+          truth << f.index << ',' << f.time_s << ',' << a.id << ',' << sim::to_string(a.type) << ','
+                << a.centre_ego.x() << ',' << a.centre_ego.y() << ',' << degrees_0_360(a.heading_ego_rad) << ','
+                << a.speed_mps << ',' << a.velocity_ego.x() << ',' << a.velocity_ego.y() << ',' << a.length_m << ','
+                << a.width_m << ',' << a.height_m << ',' << a.key << ',' << a.subtype << ',' << a.centre_world.x()
+                << ',' << a.centre_world.y() << '\n';
+        }
+      }
+    }
+    const std::filesystem::path out(o.out);
+    std::filesystem::create_directories(out);
+    write_atomically(out / "truth.csv", truth.str());
+    write_atomically(out / "odometry.csv", odometry.str());
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "pgt truth: error: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pgt truth: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace pgt::eval

@@ -1,0 +1,13 @@
+#pragma once
+// Subcommands of the pgt executable. Each takes the arguments after its name and returns
+// the process exit code (0 ok, 1 a check failed, 2 bad input or a fault). Adding one: declare
+// it here and add one line to the table in main.cpp.
+#include <string>
+#include <vector>
+
+namespace pgt::eval {
+
+// pgt truth (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--frames N] [--seed S] [--set K=V]... --out DIR
+int truth_command(const std::vector<std::string>& args);
+
+}  // namespace pgt::eval

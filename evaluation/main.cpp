@@ -1,0 +1,44 @@
+// pgt: the bench's driver. Dispatches to the subcommands in evaluation/commands.h.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "evaluation/commands.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>&);
+  const char* summary;
+};
+
+// One line per subcommand.
+const Command kCommands[] = {
+    {"truth", pgt::eval::truth_command, "write a scenario's ground truth and odometry (truth.csv, odometry.csv)"},
+};
+
+void usage(std::ostream& out) {
+  out << "usage: pgt COMMAND [ARGS...]   (pgt COMMAND --help for its arguments)\n\ncommands:\n";
+  for (const auto& c : kCommands) out << "  " << c.name << "\t" << c.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    usage(std::cout);
+    return 0;
+  }
+  for (const auto& c : kCommands) {
+    if (name == c.name) return c.run(std::vector<std::string>(argv + 2, argv + argc));
+  }
+  std::cerr << "pgt: error: unknown command '" << name << "'\n";
+  usage(std::cerr);
+  return 2;
+}
