@@ -10,11 +10,6 @@
   <vType id="walker_slow" vClass="pedestrian" length="0.25" width="0.5" height="1.65" maxSpeed="1.1" speedDev="0"/>
   <route id="north_route" edges="north"/>
   <route id="south_route" edges="south"/>
-  <vehicle id="ego" type="car" route="north_route" depart="0.05" departPos="60" departSpeed="3"/>
-  <vehicle id="out_1" type="car" route="north_route" depart="0.05" departPos="75" departSpeed="8"/>
-  <vehicle id="out_2" type="car" route="north_route" depart="0.05" departPos="90" departSpeed="8"/>
-  <vehicle id="in_1" type="car" route="south_route" depart="0.05" departPos="90" departSpeed="10"/>
-  <vehicle id="in_2" type="car" route="south_route" depart="0.05" departPos="30" departSpeed="10"/>
   <vehicle id="parked" type="car" route="north_route" depart="0" departPos="stop" insertionChecks="none">
     <stop parkingArea="parking" duration="100000" parking="true"/>
   </vehicle>
@@ -30,4 +25,10 @@
   <person id="standing_2" type="walker_slow" depart="0" departPos="38.5">
     <stop lane="sidewalk_0" endPos="38.5" duration="100000"/>
   </person>
+  <!-- SUMO needs departures sorted by time: these come after the t = 0 ones above. -->
+  <vehicle id="ego" type="car" route="north_route" depart="0.05" departPos="60" departSpeed="3"/>
+  <vehicle id="out_1" type="car" route="north_route" depart="0.05" departPos="75" departSpeed="8"/>
+  <vehicle id="out_2" type="car" route="north_route" depart="0.05" departPos="90" departSpeed="8"/>
+  <vehicle id="in_1" type="car" route="south_route" depart="0.05" departPos="90" departSpeed="10"/>
+  <vehicle id="in_2" type="car" route="south_route" depart="0.05" departPos="30" departSpeed="10"/>
 </routes>
