@@ -64,39 +64,54 @@ OrientedRectangle enclosing_rectangle(const std::vector<Eigen::Vector2f>& points
   return r;
 }
 
-OrientedRectangle minimum_area_rectangle(const std::vector<Eigen::Vector2f>& hull) {
-  if (hull.empty()) return {};
-  if (hull.size() == 1) {
-    OrientedRectangle r;
-    r.centre_xz = hull[0];
-    r.corners_xz = {hull[0], hull[0], hull[0], hull[0]};
-    return r;
-  }
-  OrientedRectangle best;
-  float best_area = std::numeric_limits<float>::max();
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2f edge = hull[(i + 1) % hull.size()] - hull[i];
-    const float len = edge.norm();
-    if (len <= 0.0f) continue;
-    const OrientedRectangle r = rectangle_along(hull, edge / len);
-    const float area = r.length_m * r.width_m;
-    // Ties (a segment: zero area for its own direction) prefer the longer length axis.
-    if (area < best_area - 1e-9f || (area <= best_area + 1e-9f && r.length_m > best.length_m)) {
-      best_area = area;
-      best = r;
+OrientedRectangle visible_sides_rectangle(const std::vector<Eigen::Vector2f>& points_xz, float coarse_step_deg,
+                                          float fine_step_deg, int max_points) {
+  if (points_xz.empty()) return {};
+  // An even subsample bounds the cost: the faces are dense, a few hundred points trace them.
+  std::vector<Eigen::Vector2f> pts;
+  const std::size_t stride = std::max<std::size_t>(1, points_xz.size() / static_cast<std::size_t>(std::max(1, max_points)));
+  pts.reserve(points_xz.size() / stride + 1);
+  for (std::size_t i = 0; i < points_xz.size(); i += stride) pts.push_back(points_xz[i]);
+
+  // Closeness to the envelope's sides for axis angle theta (degrees, period 90°).
+  const auto cost = [&pts](float theta_deg) {
+    const float a = theta_deg / kDegPerRad;
+    const Eigen::Vector2f u(std::cos(a), std::sin(a));
+    const Eigen::Vector2f w(-u.y(), u.x());
+    float u_min = std::numeric_limits<float>::max(), u_max = -u_min, w_min = u_min, w_max = -u_min;
+    for (const Eigen::Vector2f& p : pts) {
+      const float pu = p.dot(u), pw = p.dot(w);
+      u_min = std::min(u_min, pu);
+      u_max = std::max(u_max, pu);
+      w_min = std::min(w_min, pw);
+      w_max = std::max(w_max, pw);
     }
+    float sum = 0.0f;
+    for (const Eigen::Vector2f& p : pts) {
+      const float pu = p.dot(u), pw = p.dot(w);
+      sum += std::min(std::min(u_max - pu, pu - u_min), std::min(w_max - pw, pw - w_min));
+    }
+    return sum;
+  };
+  float best = 0.0f;
+  float best_cost = std::numeric_limits<float>::max();
+  for (float t = 0.0f; t < 90.0f; t += coarse_step_deg) {
+    const float c = cost(t);
+    if (c < best_cost) best_cost = c, best = t;
   }
+  const float centre = best;
+  for (float t = centre - coarse_step_deg; t <= centre + coarse_step_deg; t += fine_step_deg) {
+    const float c = cost(t);
+    if (c < best_cost) best_cost = c, best = t;
+  }
+  const float a = best / kDegPerRad;
+  OrientedRectangle r = rectangle_along(points_xz, Eigen::Vector2f(std::cos(a), std::sin(a)));
   // Length axis = the longer side; then fold the direction into [0, 180).
-  if (best.width_m > best.length_m) {
-    const float a = (best.orientation_deg + 90.0f) / kDegPerRad;
-    best = rectangle_along(hull, Eigen::Vector2f(std::cos(a), std::sin(a)));
-  }
-  if (best.orientation_deg >= 180.0f) {
-    const float a = (best.orientation_deg - 180.0f) / kDegPerRad;
-    best = rectangle_along(hull, Eigen::Vector2f(std::cos(a), std::sin(a)));
-  }
-  if (best.orientation_deg >= 180.0f) best.orientation_deg -= 180.0f;  // float round-off at 180
-  return best;
+  float orientation = r.width_m > r.length_m ? r.orientation_deg + 90.0f : r.orientation_deg;
+  orientation = std::fmod(orientation, 180.0f);
+  if (orientation < 0.0f) orientation += 180.0f;
+  r = enclosing_rectangle(points_xz, orientation);
+  return r;
 }
 
 }  // namespace pgt::recon

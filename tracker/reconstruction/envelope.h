@@ -1,9 +1,12 @@
 #pragma once
-// Geometry-based orientation (section VIII.B, the method prior to motion): the bird's-eye
-// envelope of an obstacle's points. We take the minimum-area enclosing rectangle of the
-// convex hull (rotating calipers: the optimum has a side collinear with a hull edge); with
-// stereo, the hull is the visible L (or single face) of the object, whose sides the
-// rectangle follows. The result has the 180° ambiguity of any shape-based orientation.
+// Geometry-based orientation (section VIII.B, the method prior to motion): the envelope of
+// the obstacle's bird's-eye points and its visible sides. Stereo sees one face or an L of two
+// faces, never the whole outline, so the minimum-area rectangle is ill-posed (an L's hull is
+// a right triangle: the rectangles along its legs and along its hypotenuse have the same
+// area). Instead the rectangle's axes are chosen so the points lie closest to its sides
+// (L-shape fitting by the closeness criterion): each point counts its distance to the
+// nearest side of the axis-aligned envelope; the axis angle minimising the sum wins. The
+// result has the 180° ambiguity of any shape-based orientation.
 #include <array>
 #include <vector>
 
@@ -25,8 +28,12 @@ std::vector<Eigen::Vector2f> convex_hull(std::vector<Eigen::Vector2f> points_xz)
 // The rectangle with its length axis along orientation_deg that encloses the points.
 OrientedRectangle enclosing_rectangle(const std::vector<Eigen::Vector2f>& points_xz, float orientation_deg);
 
-// Minimum-area rectangle of a convex hull; its orientation is that of the longer side,
-// reported in [0, 180). A single point or a segment gives a zero-width rectangle.
-OrientedRectangle minimum_area_rectangle(const std::vector<Eigen::Vector2f>& hull_xz);
+// Visible-sides rectangle of bird's-eye points: axis angle searched over [0°, 90°) in
+// coarse_step_deg, then refined in fine_step_deg around the best; at most max_points points
+// (an even stride through them) enter the search. The orientation is that of the longer
+// side, in [0, 180). Fewer than two distinct points give a zero-size rectangle.
+OrientedRectangle visible_sides_rectangle(const std::vector<Eigen::Vector2f>& points_xz,
+                                          float coarse_step_deg = 5.0f, float fine_step_deg = 0.5f,
+                                          int max_points = 256);
 
 }  // namespace pgt::recon

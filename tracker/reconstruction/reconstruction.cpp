@@ -67,8 +67,8 @@ Cuboid build_cuboid(const Group& group, const std::vector<AugmentedPoint>& point
   c.motion_orientation_deg = motion.valid ? motion.peak.orientation_deg : 0.0f;
 
   // The envelope is always computed, so the two estimates can be compared (Fig. 16).
+  const OrientedRectangle envelope = visible_sides_rectangle(xz);
   const std::vector<Eigen::Vector2f> hull = convex_hull(std::move(xz));
-  const OrientedRectangle envelope = minimum_area_rectangle(hull);
   c.geometry_orientation_deg = envelope.orientation_deg;
 
   OrientedRectangle box = envelope;

@@ -50,7 +50,9 @@ struct ReconstructionConfig {
   // --- Objects and their orientation (section VIII.B).
   int min_object_points = 10;              // smaller groups are dropped as clutter
   int min_motion_peak_points = 5;          // eq. 21 needs this many votes in the largest peak
-  float min_motion_peak_fraction = 0.5f;   // ... and this share of all motion votes (a clear peak)
+  // ... and this share of all motion votes: above 0.5, so two equal opposed peaks (two
+  // merged pedestrians passing) give no orientation rather than an arbitrary one.
+  float min_motion_peak_fraction = 0.6f;
   float min_moving_point_fraction = 0.3f;  // ... and this share of the points in the bounds move
 };
 

@@ -1,0 +1,20 @@
+add_executable(reconstruction_tests
+  augmented_point_test.cpp
+  envelope_test.cpp
+  labelling_test.cpp
+  orientation_histogram_test.cpp
+  polar_grid_test.cpp
+  reconstruction_config_test.cpp
+  reconstruction_test.cpp
+)
+target_link_libraries(reconstruction_tests PRIVATE tracker_reconstruction GTest::gtest_main)
+target_compile_definitions(reconstruction_tests PRIVATE ${PGT_TEST_DEFINITIONS})
+pgt_set_compiler_options(reconstruction_tests)
+gtest_discover_tests(reconstruction_tests)
+
+# Not run by ctest: `build/tests/reconstruction/reconstruction_benchmarks`.
+add_executable(reconstruction_benchmarks
+  reconstruction_benchmark.cpp
+)
+target_link_libraries(reconstruction_benchmarks PRIVATE tracker_reconstruction benchmark::benchmark)
+pgt_set_compiler_options(reconstruction_benchmarks)

@@ -1,0 +1,58 @@
+#include "tracker/reconstruction/reconstruction_config.h"
+
+#include <gtest/gtest.h>
+
+namespace pgt::recon {
+namespace {
+
+TEST(ReconstructionConfig, DefaultsAreValid) { EXPECT_FALSE(validate(ReconstructionConfig{}).has_value()); }
+
+TEST(ReconstructionConfig, AppliesFloatIntAndBoolKeys) {
+  ReconstructionConfig c;
+  EXPECT_FALSE(apply_setting(c, "reconstruction.static_speed_mps", "0.8"));
+  EXPECT_FLOAT_EQ(c.static_speed_mps, 0.8f);
+  EXPECT_FALSE(apply_setting(c, "reconstruction.neighbour_reach_cells", "1"));
+  EXPECT_EQ(c.neighbour_reach_cells, 1);
+  EXPECT_FALSE(apply_setting(c, "reconstruction.use_motion", "false"));
+  EXPECT_FALSE(c.use_motion);
+  EXPECT_FALSE(apply_setting(c, "reconstruction.join_static_with_moving", "1"));
+  EXPECT_TRUE(c.join_static_with_moving);
+}
+
+TEST(ReconstructionConfig, RejectsUnknownKeysAndBadValuesNamingTheKey) {
+  ReconstructionConfig c;
+  const ReconstructionConfig before = c;
+  const auto unknown = apply_setting(c, "reconstruction.no_such_field", "1");
+  ASSERT_TRUE(unknown.has_value());
+  EXPECT_NE(unknown->find("no_such_field"), std::string::npos);
+  const auto other_prefix = apply_setting(c, "tracker.static_speed_mps", "1");
+  ASSERT_TRUE(other_prefix.has_value());
+  const auto not_number = apply_setting(c, "reconstruction.static_speed_mps", "fast");
+  ASSERT_TRUE(not_number.has_value());
+  EXPECT_NE(not_number->find("static_speed_mps"), std::string::npos);
+  EXPECT_TRUE(apply_setting(c, "reconstruction.min_points_per_cell", "2.5").has_value());
+  EXPECT_TRUE(apply_setting(c, "reconstruction.use_motion", "maybe").has_value());
+  EXPECT_TRUE(apply_setting(c, "reconstruction.static_speed_mps", "0.5x").has_value());
+  // Parsable but out of range: validate's message names the field, config unchanged.
+  const auto negative = apply_setting(c, "reconstruction.static_speed_mps", "-1");
+  ASSERT_TRUE(negative.has_value());
+  EXPECT_NE(negative->find("static_speed_mps"), std::string::npos);
+  EXPECT_FLOAT_EQ(c.static_speed_mps, before.static_speed_mps);
+  EXPECT_TRUE(apply_setting(c, "reconstruction.histogram_bin_deg", "7").has_value());
+  EXPECT_FLOAT_EQ(c.histogram_bin_deg, 5.0f);
+}
+
+TEST(ReconstructionConfig, ValidateNamesTheField) {
+  ReconstructionConfig c;
+  c.max_height_m = 0.1f;  // below min_height_m
+  const auto error = validate(c);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(error->find("max_height_m"), std::string::npos);
+  c = ReconstructionConfig{};
+  c.polar_max_range_m = 0.5f;
+  ASSERT_TRUE(validate(c).has_value());
+  EXPECT_NE(validate(c)->find("polar_max_range_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pgt::recon
