@@ -10,6 +10,7 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "sim/geometry.h"
@@ -55,6 +56,40 @@ class StreamStateGuard {
  private:
   std::ios::fmtflags flags_;
   std::streamsize precision_;
+};
+
+// SUMO prints its load errors ("Error: File 'x' is not accessible") on stderr and keeps only
+// "Process Error" in the exception; its --error-log file is not flushed until the next load.
+// While loading, stderr goes to a file whose text then becomes part of our error message,
+// so library code prints nothing and the message says what SUMO said.
+class StderrCapture {
+ public:
+  explicit StderrCapture(std::filesystem::path file) : file_(std::move(file)) {
+    std::cerr.flush();
+    std::fflush(stderr);
+    const int fd = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (fd < 0) return;
+    saved_ = ::dup(STDERR_FILENO);
+    if (saved_ >= 0) ::dup2(fd, STDERR_FILENO);
+    ::close(fd);
+  }
+  ~StderrCapture() { restore(); }
+  // Restores stderr and returns what was written meanwhile, on one line.
+  std::string restore() {
+    if (saved_ < 0) return {};
+    std::cerr.flush();
+    std::fflush(stderr);
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+    saved_ = -1;
+    std::string text = read_file_text(file_);
+    std::error_code ec;
+    std::filesystem::remove(file_, ec);
+    return text;
+  }
+ private:
+  std::filesystem::path file_;
+  int saved_ = -1;
 };
 
 }  // namespace
@@ -331,12 +366,19 @@ Simulation::Simulation(const SimulationConfig& config) {
                                      "--no-step-log", "true", "--no-warnings", "true",
                                      "--duration-log.disable", "true"};
     args.insert(args.end(), config.extra_sumo_options.begin(), config.extra_sumo_options.end());
-    try {
-      StreamStateGuard guard;
-      libsumo::Simulation::load(args);
-    } catch (const std::exception& e) {
-      state_->fail(config.sumocfg.string() + ": SUMO failed to load", &e);
+    std::string load_error;
+    {
+      StderrCapture capture(state_->error_log.string() + ".stderr");
+      try {
+        StreamStateGuard guard;
+        libsumo::Simulation::load(args);
+      } catch (const std::exception& e) {
+        load_error = e.what();
+      }
+      const std::string printed = capture.restore();
+      if (!load_error.empty() && !printed.empty()) load_error += " (" + printed + ")";
     }
+    if (!load_error.empty()) throw SimulationError(config.sumocfg.string() + ": SUMO failed to load: " + load_error);
     try {
       state_->read_road();
       state_->wait_for_ego();

@@ -4,6 +4,6 @@
 <routes>
   <vType id="car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="20" sigma="0" speedDev="0"/>
   <route id="r" edges="road"/>
-  <vehicle id="ego" type="car" route="r" depart="0" departPos="20" departSpeed="5.56"/>
-  <vehicle id="leader" type="car" route="r" depart="0" departPos="36.5" departSpeed="5.56"/>
+  <vehicle id="ego" type="car" route="r" depart="0" departPos="20" departSpeed="5.5556"/>
+  <vehicle id="leader" type="car" route="r" depart="0" departPos="36.5" departSpeed="5.5556"/>
 </routes>

@@ -2,6 +2,8 @@
      below y = 31. Outgoing out_1/out_2 (8 m/s) clear y = 40 by t = 4.4 s; incoming in_1 (10 m/s,
      front at y = 60) passes y = 40 at t = 2 s, in_2 (front at y = 120) at t = 8 s. The walkers
      cross the south-bound lane during t = 3.2..7.3 s and the north-bound one during 5.8..10.2 s.
+     Walk lengths are whole multiples of speed * dt: SUMO's nonInteracting model rounds a walk's
+     duration up to whole steps, which would otherwise make them slower than their maxSpeed.
      Two persons stand beside the crossing (sidewalk positions 41.5 and 38.5: y = 38.5 and 41.5);
      one car is parked at the roadside (no insertion checks; it departs one step before the others, so it is parked from frame 0). -->
 <routes>
@@ -14,10 +16,10 @@
     <stop parkingArea="parking" duration="100000" parking="true"/>
   </vehicle>
   <person id="walker_1" type="walker_fast" depart="0" departPos="2">
-    <walk edges="crossing" arrivalPos="19"/>
+    <walk edges="crossing" arrivalPos="18.98"/>
   </person>
   <person id="walker_2" type="walker_slow" depart="0" departPos="1">
-    <walk edges="crossing" arrivalPos="19"/>
+    <walk edges="crossing" arrivalPos="18.985"/>
   </person>
   <person id="standing_1" type="walker_fast" depart="0" departPos="41.5">
     <stop lane="sidewalk_0" endPos="41.5" duration="100000"/>
