@@ -3,29 +3,33 @@
 namespace pgt::render::shaders {
 namespace {
 
-// Shared noise code. pcg3d is Jarzynski & Olano's hash ("Hash functions for GPU rendering",
-// JCGT 2020): integer-only, so every eye, run and machine gets the same lattice values.
+// Shared noise code. The lattice hash mixes the cell with two odd multipliers and the seed,
+// then applies the PCG output permutation (Jarzynski & Olano, "Hash functions for GPU
+// rendering", JCGT 2020): integer-only, so every eye, run and machine gets the same values.
 #define PGT_NOISE_GLSL                                                                        \
-  "uint pcg3d(uvec3 v) {\n"                                                                   \
-  "  v = v * 1664525u + 1013904223u;\n"                                                       \
-  "  v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;\n"                                 \
-  "  v ^= v >> 16u;\n"                                                                        \
-  "  v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;\n"                                 \
-  "  return v.x;\n"                                                                           \
-  "}\n"                                                                                       \
-  "float lattice(ivec2 c, uint seed) {\n"                                                     \
-  "  return float(pcg3d(uvec3(uvec2(c), seed)) >> 8u) * (1.0 / 16777216.0);\n"                \
-  "}\n"                                                                                       \
-  "// Value noise with lattice spacing 1: quintic fade keeps it C2, so its spectrum falls\n"  \
-  "// off quickly above the lattice frequency.\n"                                             \
-  "float value_noise(vec2 p, uint seed) {\n"                                                  \
-  "  vec2 i = floor(p);\n"                                                                    \
-  "  vec2 f = p - i;\n"                                                                       \
-  "  ivec2 c = ivec2(i);\n"                                                                   \
-  "  vec2 s = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);\n"                                   \
-  "  float a = lattice(c, seed), b = lattice(c + ivec2(1, 0), seed);\n"                       \
-  "  float d = lattice(c + ivec2(0, 1), seed), e = lattice(c + ivec2(1, 1), seed);\n"         \
-  "  return mix(mix(a, b, s.x), mix(d, e, s.x), s.y);\n"                                      \
+  "uint hash(ivec2 c, uint seed) {\n"                                                      \
+  "  uint v = (uint(c.x) * 0x8da6b343u) ^ (uint(c.y) * 0xd8163841u) ^ seed;\n"            \
+  "  uint state = v * 747796405u + 2891336453u;\n"                                         \
+  "  uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;\n"               \
+  "  return (word >> 22u) ^ word;\n"                                                       \
+  "}\n"                                                                                    \
+  "// Gradient (Perlin) noise with lattice spacing 1: zero at lattice points, so no flat\n"  \
+  "// plateaus (value noise has them), and most energy between half and the full lattice\n"  \
+  "// frequency. Gradients are hashed vectors in [-1,1]^2; result roughly in [-0.7, 0.7].\n"  \
+  "float corner(ivec2 c, vec2 f, uint seed) {\n"                                           \
+  "  uint h = hash(c, seed);\n"                                                             \
+  "  vec2 g = vec2(float(h & 0xffffu), float(h >> 16u)) * (2.0 / 65535.0) - 1.0;\n"        \
+  "  return dot(g, f);\n"                                                                  \
+  "}\n"                                                                                    \
+  "float gradient_noise(vec2 p, uint seed) {\n"                                            \
+  "  vec2 i = floor(p);\n"                                                                 \
+  "  vec2 f = p - i;\n"                                                                    \
+  "  ivec2 c = ivec2(i);\n"                                                                \
+  "  vec2 s = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);\n"                                \
+  "  float a = corner(c, f, seed), b = corner(c + ivec2(1, 0), f - vec2(1, 0), seed);\n"   \
+  "  float d = corner(c + ivec2(0, 1), f - vec2(0, 1), seed);\n"                           \
+  "  float e = corner(c + ivec2(1, 1), f - vec2(1, 1), seed);\n"                           \
+  "  return mix(mix(a, b, s.x), mix(d, e, s.x), s.y);\n"                                   \
   "}\n"
 
 }  // namespace
@@ -72,25 +76,25 @@ const vec2 kRotation[12] = vec2[12](
 
 void main() {
   // Band limit: with f metres per pixel (the larger screen-axis footprint), octave k has
-  // t = log2(nu_k f) cycles per pixel (log2). Octaves fade in over t in [-6,-5], stay over
-  // [-5,-2] and fade out over [-2,-1], i.e. nothing above 0.5 cycles/pixel and full weight
-  // only up to 0.25; the weights of the (at most five) live octaves always sum to 4.
+  // t = log2(nu_k f) cycles per pixel (log2). Octaves fade in over t in [-5,-4], stay over
+  // [-4,-2] and fade out over [-2,-1], i.e. nothing above 0.5 cycles/pixel and full weight
+  // only up to 0.25; the weights of the (at most four) live octaves always sum to 3.
   float footprint = max(length(dFdx(v_texcoord)), length(dFdy(v_texcoord)));
   float t0 = log2(kNu0 * max(footprint, 1e-7));
-  int k_lo = max(0, int(ceil(-6.0 - t0)));
+  int k_lo = max(0, int(ceil(-5.0 - t0)));
   int k_hi = min(kOctaves - 1, int(floor(-1.0 - t0)));
   float sum = 0.0;
   float norm = 0.0;
   for (int k = k_lo; k <= k_hi; ++k) {
     float t = t0 + float(k);
-    float w = clamp(t + 6.0, 0.0, 1.0) * clamp(-1.0 - t, 0.0, 1.0);
+    float w = clamp(t + 5.0, 0.0, 1.0) * clamp(-1.0 - t, 0.0, 1.0);
     vec2 r = kRotation[k];
     vec2 p = (kNu0 * exp2(float(k))) *
              vec2(r.x * v_texcoord.x - r.y * v_texcoord.y, r.y * v_texcoord.x + r.x * v_texcoord.y);
-    sum += w * (value_noise(p, v_seed + uint(k) * 0x9E3779B9u) - 0.5);
+    sum += w * gradient_noise(p, v_seed + uint(k) * 0x9E3779B9u);
     norm += w * w;
   }
-  // Unit-variance-ish mix (each octave has about 0.2 std), so contrast does not depend on
+  // Constant-variance mix (each octave has about 0.2 std), so contrast does not depend on
   // how many octaves are live at this distance.
   float n = norm > 0.0 ? sum * inversesqrt(norm) : 0.0;
   float grey = v_albedo * (1.0 + 2.5 * v_contrast * n);
@@ -120,11 +124,11 @@ void main() {
   float elevation = asin(clamp(d.z, -1.0, 1.0));
   float azimuth = atan(d.y, d.x);
   // Direction-only texture: both eyes see the same sky at the same pixel (disparity 0, as
-  // for depth +inf). Coordinates about one unit per pixel; octaves at 1/64..1/8 cycles/pixel.
+  // for depth +inf). Coordinates about one unit per pixel; octaves at 1/64..1/16 cycles/pixel.
   vec2 q = vec2(azimuth, elevation) * u_focal;
   float sum = 0.0;
-  for (int k = 0; k < 4; ++k) sum += value_noise(q * (exp2(float(k)) / 64.0), 0x5eedu + uint(k)) - 0.5;
-  float grey = 0.62 + 0.25 * clamp(3.0 * elevation, 0.0, 1.0) + 0.15 * sum;
+  for (int k = 0; k < 3; ++k) sum += gradient_noise(q * (exp2(float(k)) / 64.0), 0x5eedu + uint(k));
+  float grey = 0.6 + 0.2 * clamp(3.0 * elevation, 0.0, 1.0) + 0.2 * sum;
   o_grey = vec4(clamp(grey, 0.0, 1.0), 0.0, 0.0, 1.0);
   o_id = 0u;
 }

@@ -344,7 +344,7 @@ struct StereoRenderer::Impl {
     gl.BindVertexArray(0);
   }
 
-  StereoFrame render(const RigPose& pose, const std::vector<ActorBox>& actors) {
+  void render(const RigPose& pose, const std::vector<ActorBox>& actors, StereoFrame& frame) {
     actor_vertices.clear();
     for (const ActorBox& actor : actors) mesh::append_actor(actor_vertices, actor, origin);
     context->make_current();
@@ -356,7 +356,6 @@ struct StereoRenderer::Impl {
     draw_eye(eye_of(rig, pose, origin, false), 0, actor_count);
     draw_eye(eye_of(rig, pose, origin, true), 1, actor_count);
 
-    StereoFrame frame;
     frame.width = rig.width;
     frame.height = rig.height;
     const std::size_t n = static_cast<std::size_t>(rig.width) * static_cast<std::size_t>(rig.height);
@@ -381,7 +380,6 @@ struct StereoRenderer::Impl {
       d = d > 0.0f ? static_cast<float>(nf / (static_cast<double>(d) * span + rig.near_m))
                    : std::numeric_limits<float>::infinity();
     }
-    return frame;
   }
 };
 
@@ -406,7 +404,13 @@ StereoRenderer::StereoRenderer(StereoRenderer&&) noexcept = default;
 StereoRenderer& StereoRenderer::operator=(StereoRenderer&&) noexcept = default;
 
 StereoFrame StereoRenderer::render(const RigPose& pose, const std::vector<ActorBox>& actors) {
-  return impl_->render(pose, actors);
+  StereoFrame frame;
+  impl_->render(pose, actors, frame);
+  return frame;
+}
+
+void StereoRenderer::render_into(const RigPose& pose, const std::vector<ActorBox>& actors, StereoFrame& frame) {
+  impl_->render(pose, actors, frame);
 }
 
 const CameraRig& StereoRenderer::rig() const { return impl_->rig; }

@@ -105,6 +105,10 @@ class StereoRenderer {
 
   // Throws std::invalid_argument for an actor with id 0, RenderError on a GL failure.
   StereoFrame render(const RigPose& pose, const std::vector<ActorBox>& actors);
+  // Same, reusing `frame`'s buffers (no per-frame allocation of the ~3 MB of images: fresh
+  // pages cost page faults that are a large share of a 640x480 frame). On an exception the
+  // frame's contents are unspecified.
+  void render_into(const RigPose& pose, const std::vector<ActorBox>& actors, StereoFrame& frame);
 
   const CameraRig& rig() const;
   // The context's one-line description, e.g. "OSMesa, OpenGL 4.5 core (llvmpipe ...)".

@@ -15,15 +15,27 @@ void BM_RenderStereoFrame(benchmark::State& state) {
   StereoRenderer renderer(rig, test::town_street());
   const std::vector<ActorBox> actors = test::town_traffic();
   double x = 0;
+  StereoFrame frame;
   for (auto _ : state) {
     // The ego moves 0.5 m per frame so nothing is cached between frames.
-    StereoFrame frame = renderer.render(RigPose{x, -1.6, 0.0}, actors);
+    renderer.render_into(RigPose{x, -1.6, 0.0}, actors, frame);
     benchmark::DoNotOptimize(frame.depth.data());
     x = x < 5.0 ? x + 0.5 : 0.0;
   }
   state.SetLabel(renderer.context_description());
 }
 BENCHMARK(BM_RenderStereoFrame)->Args({640, 480})->Args({1280, 960})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The by-value API: a fresh StereoFrame (and its pages) every frame.
+void BM_RenderStereoFrameByValue(benchmark::State& state) {
+  StereoRenderer renderer(CameraRig{}, test::town_street());
+  const std::vector<ActorBox> actors = test::town_traffic();
+  for (auto _ : state) {
+    StereoFrame frame = renderer.render(RigPose{0, -1.6, 0.0}, actors);
+    benchmark::DoNotOptimize(frame.depth.data());
+  }
+}
+BENCHMARK(BM_RenderStereoFrameByValue)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RenderEmptyRoad(benchmark::State& state) {
   StereoRenderer renderer(CameraRig{}, test::straight_lane(12.0));
