@@ -19,15 +19,8 @@ std::vector<Eigen::Vector2f> rectangle_outline(Eigen::Vector2f centre, float hea
     pts.push_back(centre + 0.5f * length * u + s * width * w);
     pts.push_back(centre - 0.5f * length * u + s * width * w);
   }
-  pts.push_back(centre);  // an interior point the hull must drop
+  pts.push_back(centre);  // an interior point, far from every side
   return pts;
-}
-
-TEST(ConvexHull, KeepsOnlyTheCorners) {
-  const auto hull = convex_hull(rectangle_outline({0, 0}, 0.0f, 2.0f, 1.0f));  // axis-aligned: exact
-  EXPECT_EQ(hull.size(), 4u);
-  EXPECT_TRUE(convex_hull({}).empty());
-  EXPECT_EQ(convex_hull({{1, 1}, {1, 1}}).size(), 1u);
 }
 
 TEST(VisibleSidesRectangle, RecoversARotatedBox) {

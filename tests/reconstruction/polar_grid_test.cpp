@@ -1,6 +1,7 @@
 #include "tracker/reconstruction/polar_grid.h"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +48,37 @@ TEST(PolarGridGeometry, PointLiesInsideItsCell) {
   EXPECT_FALSE(g.cell_of(0.0f, 0.5f).has_value());   // nearer than the minimum range
   EXPECT_FALSE(g.cell_of(0.0f, 61.0f).has_value());  // beyond the maximum
   EXPECT_FALSE(g.cell_of(-5.0f, 1.0f).has_value());  // outside the field of view
+}
+
+TEST(PolarBinner, MatchesTheClosedFormCellOf) {
+  // The fast binning (tan table, one log) against atan2 + log: they may differ only for
+  // points within float round-off of a cell edge.
+  for (const float step : {1.0f, 0.7f, 2.5f}) {
+    ReconstructionConfig config;
+    config.polar_angle_step_deg = step;
+    config.polar_half_fov_deg = 50.0f;
+    const PolarGridGeometry g = PolarGridGeometry::from_config(config);
+    const PolarBinner binner(g);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> x(-40.0f, 40.0f), z(-2.0f, 70.0f);
+    int disagreements = 0;
+    for (int i = 0; i < 100000; ++i) {
+      const float px = x(rng), pz = z(rng);
+      float range = 0.0f;
+      const int fast = binner.cell_of(px, pz, range);
+      const auto slow = g.cell_of(px, pz);
+      EXPECT_NEAR(range, std::hypot(px, pz), 1e-4f);
+      if (fast == (slow ? *slow : -1)) continue;
+      ++disagreements;
+      const float az = std::atan2(px, pz) * 57.2957795f;
+      const float sector_pos = (az + g.half_fov_deg) / g.angle_step_deg;
+      const float ring_pos = std::log(range / g.min_range_m) / std::log1p(g.range_cell_fraction);
+      const float to_edge = std::min(std::fabs(sector_pos - std::round(sector_pos)),
+                                     std::fabs(ring_pos - std::round(ring_pos)));
+      EXPECT_LT(to_edge, 1e-3f) << px << ", " << pz;
+    }
+    EXPECT_LT(disagreements, 20);
+  }
 }
 
 TEST(PolarGrid, CellMotionComesFromTheHistogramPeakOfItsPoints) {

@@ -2,6 +2,7 @@
 // Analytical stereo-like scenes for the reconstruction tests and benchmark: boxes sampled on
 // the vertical faces the camera at the origin can see (what dense stereo returns), and
 // tracking-grid cells painted with the velocity of the object whose points fall in them.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -92,23 +93,39 @@ inline void append(std::vector<Eigen::Vector3f>& to, const std::vector<Eigen::Ve
   to.insert(to.end(), from.begin(), from.end());
 }
 
-// A typical urban frame at stereo density (640x480, focal 600 px): road points, three
-// vehicles ahead, two parked vehicles, one crossing at 135°, four pedestrians, building
-// fronts beyond the tracking grid. Returns the points and fills `cells`.
+// Distance along the ray origin + t * dir (ego frame) to the first hit of a vertical box
+// standing on the road, or a negative number when the ray misses it.
+inline float ray_box(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, const Box& box) {
+  const float a = box.heading_deg * kPi / 180.0f;
+  const Eigen::Vector2f u(std::cos(a), std::sin(a)), w(-u.y(), u.x());
+  const Eigen::Vector2f o(origin.x() - box.centre_xz.x(), origin.z() - box.centre_xz.y());
+  const Eigen::Vector2f d(dir.x(), dir.z());
+  const float lo[3] = {-0.5f * box.length_m, -0.5f * box.width_m, 0.0f};
+  const float hi[3] = {0.5f * box.length_m, 0.5f * box.width_m, box.height_m};
+  const float oo[3] = {o.dot(u), o.dot(w), origin.y()};
+  const float dd[3] = {d.dot(u), d.dot(w), dir.y()};
+  float t_near = 0.0f, t_far = 1e9f;
+  for (int k = 0; k < 3; ++k) {
+    if (std::fabs(dd[k]) < 1e-9f) {
+      if (oo[k] < lo[k] || oo[k] > hi[k]) return -1.0f;
+      continue;
+    }
+    float t0 = (lo[k] - oo[k]) / dd[k], t1 = (hi[k] - oo[k]) / dd[k];
+    if (t0 > t1) std::swap(t0, t1);
+    t_near = std::max(t_near, t0);
+    t_far = std::min(t_far, t1);
+    if (t_near > t_far) return -1.0f;
+  }
+  return t_near > 0.0f ? t_near : -1.0f;
+}
+
+// A typical urban frame as a 640x480 stereo camera (focal 600 px, 1.3 m above the road,
+// no pitch) sees it: one point per pixel on the nearest surface (occlusion included),
+// range noise of 0.5% of the distance. Road up to 40 m, three vehicles ahead, two parked
+// vehicles, one crossing at 135°, four pedestrians (one not yet tracked), building fronts
+// beyond the tracking grid. Returns the points and fills `cells` with the actors' motion.
 inline std::vector<Eigen::Vector3f> urban_frame(grid::CellEstimates& cells, std::mt19937& rng) {
   cells = empty_cells();
-  std::vector<Eigen::Vector3f> points;
-  constexpr float kFocalPx = 600.0f;
-  // Road: one point per pixel below the horizon of a camera 1.3 m high (y ~ 0).
-  std::normal_distribution<float> road_noise(0.0f, 0.03f);
-  for (int v = 241; v < 480; ++v) {
-    const float z = 1.3f * kFocalPx / static_cast<float>(v - 240);
-    if (z > 40.0f) continue;
-    for (int u = 0; u < 640; u += 2) {  // half the columns: SGBM leaves the rest invalid
-      const float x = (static_cast<float>(u) - 320.0f) * z / kFocalPx;
-      points.emplace_back(x, road_noise(rng), z);
-    }
-  }
   struct Actor { Box box; float vx, vz; bool known; };
   const Actor actors[] = {
       {{{0.0f, 12.0f}, 90.0f, 4.5f, 1.8f, 1.5f}, 0.0f, 8.0f, true},     // leader, outgoing
@@ -116,21 +133,41 @@ inline std::vector<Eigen::Vector3f> urban_frame(grid::CellEstimates& cells, std:
       {{{3.2f, 25.0f}, 90.0f, 4.5f, 1.8f, 1.6f}, 0.0f, 6.0f, true},     // outgoing, next lane
       {{{-5.5f, 8.0f}, 90.0f, 4.2f, 1.8f, 1.5f}, 0.0f, 0.0f, true},     // parked
       {{{5.5f, 14.0f}, 90.0f, 4.2f, 1.8f, 1.5f}, 0.0f, 0.0f, true},     // parked
-      {{{1.5f, 30.0f}, 135.0f, 4.5f, 1.8f, 1.5f}, -5.0f, 5.0f, true},   // crossing at 135°
+      {{{1.5f, 32.0f}, 135.0f, 4.5f, 1.8f, 1.5f}, -5.0f, 5.0f, true},   // crossing at 135°
       {{{-2.0f, 6.0f}, 0.0f, 0.5f, 0.4f, 1.75f}, 1.4f, 0.0f, true},     // pedestrians
-      {{{-1.4f, 6.2f}, 0.0f, 0.5f, 0.4f, 1.7f}, -1.3f, 0.0f, true},
+      {{{-1.3f, 6.2f}, 0.0f, 0.5f, 0.4f, 1.7f}, -1.3f, 0.0f, true},
       {{{4.0f, 9.0f}, 90.0f, 0.5f, 0.4f, 1.8f}, 0.0f, 0.0f, true},
       {{{-4.5f, 16.0f}, 90.0f, 0.5f, 0.4f, 1.7f}, 0.0f, 1.2f, false},   // no velocity yet
+      {{{-8.5f, 25.0f}, 90.0f, 40.0f, 1.0f, 8.0f}, 0.0f, 0.0f, false},  // building fronts
+      {{{8.5f, 25.0f}, 90.0f, 40.0f, 1.0f, 8.0f}, 0.0f, 0.0f, false},
   };
-  for (const Actor& a : actors) {
-    const auto pts = visible_face_points(a.box, 0.0f, 0.03f, rng, kFocalPx);
-    paint_velocity(cells, pts, a.vx, a.vz, a.known, 3.0f, 0.3f, &rng);
-    append(points, pts);
+  constexpr int kActors = sizeof(actors) / sizeof(actors[0]);
+  constexpr float kFocalPx = 600.0f;
+  const Eigen::Vector3f camera(0.0f, 1.3f, 0.0f);
+  std::normal_distribution<float> range_noise(0.0f, 1.0f);
+  std::vector<Eigen::Vector3f> points;
+  std::vector<std::vector<Eigen::Vector3f>> actor_points(kActors);
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u) {
+      const Eigen::Vector3f dir((static_cast<float>(u) - 320.0f) / kFocalPx,
+                                -(static_cast<float>(v) - 240.0f) / kFocalPx, 1.0f);
+      float t_best = dir.y() < 0.0f ? -camera.y() / dir.y() : 1e9f;  // the road plane
+      if (t_best * dir.z() > 40.0f) t_best = 1e9f;                  // no texture beyond 40 m
+      int hit = -1;
+      for (int k = 0; k < kActors; ++k) {
+        const float t = ray_box(camera, dir, actors[k].box);
+        if (t > 0.0f && t < t_best) t_best = t, hit = k;
+      }
+      if (t_best >= 1e9f) continue;
+      const float t = t_best * (1.0f + 0.005f * range_noise(rng));  // stereo error along the ray
+      const Eigen::Vector3f p = camera + t * dir;
+      points.push_back(p);
+      if (hit >= 0) actor_points[static_cast<std::size_t>(hit)].push_back(p);
+    }
   }
-  // Building fronts at |x| = 8 m, outside the tracking grid (no motion information).
-  for (const float x : {-8.0f, 8.0f}) {
-    const Box wall{{x, 25.0f}, 90.0f, 30.0f, 0.2f, 4.0f};
-    append(points, visible_face_points(wall, 0.0f, 0.03f, rng, kFocalPx));
+  for (int k = 0; k < kActors; ++k) {
+    const Actor& a = actors[k];
+    if (a.known) paint_velocity(cells, actor_points[static_cast<std::size_t>(k)], a.vx, a.vz, true, 3.0f, 0.3f, &rng);
   }
   return points;
 }

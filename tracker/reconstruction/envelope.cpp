@@ -9,10 +9,6 @@ namespace {
 
 constexpr float kDegPerRad = 57.29577951308232f;
 
-float cross(const Eigen::Vector2f& o, const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
 // Rectangle with axes u (length) and w = u rotated +90°, from the points' extents.
 OrientedRectangle rectangle_along(const std::vector<Eigen::Vector2f>& pts, const Eigen::Vector2f& u) {
   const Eigen::Vector2f w(-u.y(), u.x());
@@ -36,26 +32,6 @@ OrientedRectangle rectangle_along(const std::vector<Eigen::Vector2f>& pts, const
 }
 
 }  // namespace
-
-std::vector<Eigen::Vector2f> convex_hull(std::vector<Eigen::Vector2f> p) {
-  std::sort(p.begin(), p.end(), [](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Eigen::Vector2f> hull(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {  // lower chain
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0f) --k;
-    hull[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {  // upper chain
-    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0f) --k;
-    hull[k++] = p[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
 
 OrientedRectangle enclosing_rectangle(const std::vector<Eigen::Vector2f>& points_xz, float orientation_deg) {
   const float a = orientation_deg / kDegPerRad;

@@ -22,9 +22,6 @@ struct OrientedRectangle {
   std::array<Eigen::Vector2f, 4> corners_xz{};  // counter-clockwise in (x, z)
 };
 
-// Convex hull (x, z) by Andrew's monotone chain, counter-clockwise, no collinear points.
-std::vector<Eigen::Vector2f> convex_hull(std::vector<Eigen::Vector2f> points_xz);
-
 // The rectangle with its length axis along orientation_deg that encloses the points.
 OrientedRectangle enclosing_rectangle(const std::vector<Eigen::Vector2f>& points_xz, float orientation_deg);
 

@@ -1,6 +1,8 @@
 #include "tracker/reconstruction/polar_grid.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tracker/reconstruction/orientation_histogram.h"
 
@@ -58,19 +60,63 @@ std::array<Eigen::Vector2f, 4> PolarGridGeometry::cell_corners_xz(int cell) cons
   return {at(r0, a0), at(r0, a1), at(r1, a1), at(r1, a0)};
 }
 
+PolarBinner::PolarBinner(const PolarGridGeometry& g)
+    : sectors_(g.sector_count()),
+      rings_(g.ring_count()),
+      min_range_m_(g.min_range_m),
+      max_range_m_(g.max_range_m),
+      log_min_range_(std::log(g.min_range_m)),
+      inv_log_ratio_(1.0f / std::log1p(g.range_cell_fraction)) {
+  tan_edges_.resize(static_cast<std::size_t>(sectors_) + 1);
+  for (int s = 0; s <= sectors_; ++s)
+    tan_edges_[static_cast<std::size_t>(s)] =
+        std::tan((-g.half_fov_deg + static_cast<float>(s) * g.angle_step_deg) * kRadPerDeg);
+  tan_edges_[0] = std::tan(-g.half_fov_deg * kRadPerDeg);
+  tan_edges_.back() = std::tan(g.half_fov_deg * kRadPerDeg);  // the field of view ends here
+  // Table step below half the narrowest sector (in tan, the one at 0°): each step holds at
+  // most one sector edge, so one comparison corrects the table's answer.
+  float narrowest = std::numeric_limits<float>::max();
+  for (int s = 0; s < sectors_; ++s)
+    narrowest = std::min(narrowest, tan_edges_[static_cast<std::size_t>(s) + 1] - tan_edges_[static_cast<std::size_t>(s)]);
+  const float step = 0.5f * narrowest;
+  tan_min_ = tan_edges_[0];
+  inv_tan_step_ = 1.0f / step;
+  const auto steps = static_cast<std::size_t>(std::ceil((tan_edges_.back() - tan_min_) * inv_tan_step_)) + 1;
+  sector_table_.resize(steps);
+  int s = 0;
+  for (std::size_t i = 0; i < steps; ++i) {
+    const float t = tan_min_ + static_cast<float>(i) * step;
+    while (s + 1 < sectors_ && tan_edges_[static_cast<std::size_t>(s) + 1] <= t) ++s;
+    sector_table_[i] = s;
+  }
+}
+
+int PolarBinner::cell_of(float x_m, float z_m, float& range_m) const {
+  range_m = std::sqrt(x_m * x_m + z_m * z_m);
+  if (!(range_m >= min_range_m_ && range_m < max_range_m_) || !(z_m > 0.0f)) return -1;
+  const float t = x_m / z_m;  // tan(azimuth), monotonic over the field of view (< 90°)
+  if (!(t >= tan_edges_.front() && t < tan_edges_.back())) return -1;
+  const auto i = std::min(sector_table_.size() - 1, static_cast<std::size_t>((t - tan_min_) * inv_tan_step_));
+  int sector = sector_table_[i];
+  if (sector + 1 < sectors_ && t >= tan_edges_[static_cast<std::size_t>(sector) + 1]) ++sector;
+  const int ring = std::min(rings_ - 1, static_cast<int>((std::log(range_m) - log_min_range_) * inv_log_ratio_));
+  return sector * rings_ + std::max(0, ring);
+}
+
 PolarGrid build_polar_grid(const std::vector<AugmentedPoint>& points, const ReconstructionConfig& config) {
   PolarGrid grid;
   grid.geometry = PolarGridGeometry::from_config(config);
   const int cell_count = grid.geometry.cell_count();
 
   // Counting sort of the points by cell: contiguous per-cell point lists in O(N + cells).
+  const PolarBinner binner(grid.geometry);
   std::vector<int> point_cell(points.size(), -1);
+  std::vector<float> point_range(points.size(), 0.0f);
   std::vector<int> count(static_cast<std::size_t>(cell_count) + 1, 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (const auto c = grid.geometry.cell_of(points[i].position.x(), points[i].position.z())) {
-      point_cell[i] = *c;
-      ++count[static_cast<std::size_t>(*c) + 1];
-    }
+    const int c = binner.cell_of(points[i].position.x(), points[i].position.z(), point_range[i]);
+    point_cell[i] = c;
+    if (c >= 0) ++count[static_cast<std::size_t>(c) + 1];
   }
   for (int c = 0; c < cell_count; ++c) count[static_cast<std::size_t>(c) + 1] += count[static_cast<std::size_t>(c)];
   const int binned = count[static_cast<std::size_t>(cell_count)];
@@ -96,8 +142,9 @@ PolarGrid build_polar_grid(const std::vector<AugmentedPoint>& points, const Reco
     histogram.clear();
     float range_sum = 0.0f;
     for (int k = begin; k < begin + n; ++k) {
-      const AugmentedPoint& p = points[static_cast<std::size_t>(grid.point_order[static_cast<std::size_t>(k)])];
-      range_sum += std::hypot(p.position.x(), p.position.z());
+      const auto index = static_cast<std::size_t>(grid.point_order[static_cast<std::size_t>(k)]);
+      const AugmentedPoint& p = points[index];
+      range_sum += point_range[index];
       if (p.motion == MotionState::kMoving) {
         ++cell.moving_points;
         histogram.add(p.orientation_deg, p.speed_mps);  // Fig. 6c: one vote per point

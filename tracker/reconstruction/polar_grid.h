@@ -33,6 +33,23 @@ struct PolarGridGeometry {
   std::array<Eigen::Vector2f, 4> cell_corners_xz(int cell) const;
 };
 
+// Fast binning into the cells of PolarGridGeometry::cell_of (which it must match; the tests
+// compare them): one square root, one logarithm and a table look-up on x/z per point
+// instead of atan2, with the constants computed once.
+class PolarBinner {
+ public:
+  explicit PolarBinner(const PolarGridGeometry& geometry);
+  // Cell index, or -1 outside the grid; range_m receives the bird's-eye range.
+  int cell_of(float x_m, float z_m, float& range_m) const;
+
+ private:
+  int sectors_, rings_;
+  float min_range_m_, max_range_m_, log_min_range_, inv_log_ratio_;
+  float tan_min_, inv_tan_step_;   // the table covers tan(azimuth) from tan_min_ in equal steps
+  std::vector<float> tan_edges_;   // tan of each sector's left edge, sectors_ + 1 entries
+  std::vector<int> sector_table_;  // sector containing the start of each table step
+};
+
 enum class CellMotion : std::uint8_t { kUnknown = 0, kStatic, kMoving };
 
 // One occupied polar cell with its points and motion descriptor (Fig. 6b).

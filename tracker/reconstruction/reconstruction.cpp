@@ -68,12 +68,11 @@ Cuboid build_cuboid(const Group& group, const std::vector<AugmentedPoint>& point
 
   // The envelope is always computed, so the two estimates can be compared (Fig. 16).
   const OrientedRectangle envelope = visible_sides_rectangle(xz);
-  const std::vector<Eigen::Vector2f> hull = convex_hull(std::move(xz));
   c.geometry_orientation_deg = envelope.orientation_deg;
 
   OrientedRectangle box = envelope;
   if (motion.valid) {
-    box = enclosing_rectangle(hull, motion.peak.orientation_deg);
+    box = enclosing_rectangle(xz, motion.peak.orientation_deg);
     c.source = OrientationSource::kMotion;
     c.orientation_deg = motion.peak.orientation_deg;
     c.speed_mps = motion.peak.mean_speed_mps;
