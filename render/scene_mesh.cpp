@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace pgt::render::mesh {
 namespace {
@@ -107,15 +108,21 @@ Polyline sub_polyline(const Polyline& line, double s0, double s1) {
   return out;
 }
 
-double distance_to_polyline(const Vector2d& p, const Polyline& line) {
+// Distance from p to the polyline and the direction of the nearest segment.
+std::pair<double, Vector2d> nearest_on_polyline(const Vector2d& p, const Polyline& line) {
   double best = std::numeric_limits<double>::infinity();
+  Vector2d direction = Vector2d::Zero();
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     const Vector2d d = line[i + 1] - line[i];
     const double len2 = d.squaredNorm();
     const double t = len2 > 0 ? std::clamp((p - line[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (line[i] + t * d)).norm());
+    const double distance = (p - (line[i] + t * d)).norm();
+    if (distance < best) {
+      best = distance;
+      direction = d;
+    }
   }
-  return best;
+  return {best, direction};
 }
 
 Polyline dedupe(const Polyline& line) {
@@ -135,9 +142,10 @@ void add_marking(std::vector<Vertex>& out, const Polyline& line, double s0, doub
 }
 
 // Edge lines (solid) and lane separators (dashed) of every driving lane. An edge is a
-// separator where the road continues beyond it, i.e. a point 0.3 m outside the edge lies on
-// another driving lane; a separator is drawn by the lane whose LEFT edge it is, so that the
-// dashes of two lanes sharing it are not drawn twice.
+// separator where the road continues beyond it in the same direction, i.e. a point 0.3 m
+// outside the edge lies on another driving lane heading the same way; a separator is drawn
+// by the lane whose LEFT edge it is, so that its dashes are not drawn twice. Edges to
+// oncoming lanes stay solid (centre lines; both lanes draw the same line, same material).
 void add_markings(std::vector<Vertex>& out, const World& world) {
   struct Lane {
     Polyline centre;
@@ -167,12 +175,14 @@ void add_markings(std::vector<Vertex>& out, const World& world) {
         const double len = d.norm();
         const Vector2d mid = 0.5 * (edge[k] + edge[k + 1]);
         const Vector2d probe = len > 0 ? Vector2d(mid + side * kProbe * left_normal(d / len)) : mid;
-        bool on_other = false;
-        for (std::size_t j = 0; j < road.size() && !on_other; ++j) {
+        bool same_direction_beyond = false;
+        for (std::size_t j = 0; j < road.size() && !same_direction_beyond; ++j) {
           if (j == i || !road[j].box.contains(probe)) continue;
-          on_other = distance_to_polyline(probe, road[j].centre) < road[j].half_width;
+          const auto [distance, direction] = nearest_on_polyline(probe, road[j].centre);
+          // Beyond an edge to oncoming traffic the line stays solid (a centre line).
+          same_direction_beyond = distance < road[j].half_width && direction.dot(d) > 0;
         }
-        shared.push_back(on_other);
+        shared.push_back(same_direction_beyond);
         start.push_back(arc);
         arc += len;
       }

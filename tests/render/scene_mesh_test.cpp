@@ -42,7 +42,7 @@ TEST(OffsetPolyline, RightAngleCornerIsMitred) {
 
 // Markings of two adjacent lanes 90 m long: solid edge lines on the outer edges (0.15 m wide),
 // one dashed separator between them (0.12 m wide, 3 m of every 9 m), drawn once.
-TEST(BuildStaticScene, AdjacentLanesGetSolidEdgesAndOneDashedSeparator) {
+TEST(BuildStaticScene, SolidEdgesDashedSeparatorsAndSolidCentreLines) {
   World world;
   for (const double y : {-1.6, 1.6}) {
     RoadLane lane;
@@ -62,6 +62,19 @@ TEST(BuildStaticScene, AdjacentLanesGetSolidEdgesAndOneDashedSeparator) {
   }
   EXPECT_NEAR(outer_area, 2 * 90 * kEdgeLineWidth, 1e-3);
   EXPECT_NEAR(separator_area, 10 * kDashLength * kSeparatorWidth, 1e-3);
+
+  // The same two lanes in opposite directions: the shared edge is a solid centre line, drawn
+  // by both lanes (coincident), and there are no dashes.
+  std::reverse(world.lanes[1].centreline.begin(), world.lanes[1].centreline.end());
+  double centre_area = 0;
+  const std::vector<Vertex> opposing = build_static_scene(world, Eigen::Vector2d::Zero());
+  for (std::size_t i = 0; i + 2 < opposing.size(); i += 3) {
+    if (std::abs(opposing[i].position[2] - kMarkingZ) > 1e-6) continue;
+    Eigen::Vector2d p[3];
+    for (int k = 0; k < 3; ++k) p[k] = Eigen::Vector2d(opposing[i + k].position[0], opposing[i + k].position[1]);
+    if (std::abs((p[0].y() + p[1].y() + p[2].y()) / 3) < 0.5) centre_area += std::abs(triangle_area(p[0], p[1], p[2]));
+  }
+  EXPECT_NEAR(centre_area, 2 * 90 * kEdgeLineWidth, 1e-3);
 }
 
 TEST(AppendActor, EveryShapeFitsItsBoxAndCarriesItsId) {
