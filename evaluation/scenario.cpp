@@ -276,8 +276,11 @@ class Reader {
 
 Scenario load_scenario(const std::filesystem::path& dir_or_yaml) {
   std::error_code ec;
-  const bool is_dir = std::filesystem::is_directory(dir_or_yaml, ec);
-  const std::filesystem::path file = is_dir ? dir_or_yaml / "scenario.yaml" : dir_or_yaml;
+  // Anything that is not a .yaml/.yml file is taken as a scenario directory, so a mistyped
+  // directory is reported as its missing scenario.yaml.
+  const auto ext = dir_or_yaml.extension();
+  const bool is_yaml = (ext == ".yaml" || ext == ".yml") && !std::filesystem::is_directory(dir_or_yaml, ec);
+  const std::filesystem::path file = is_yaml ? dir_or_yaml : dir_or_yaml / "scenario.yaml";
   if (!std::filesystem::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": no such file");
   YAML::Node root;
   try {

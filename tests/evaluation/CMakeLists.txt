@@ -1,0 +1,9 @@
+add_executable(evaluation_tests
+  scenario_test.cpp
+  truth_command_test.cpp
+)
+target_link_libraries(evaluation_tests PRIVATE evaluation GTest::gtest_main)
+target_compile_definitions(evaluation_tests PRIVATE ${PGT_TEST_DEFINITIONS})
+pgt_set_compiler_options(evaluation_tests)
+add_dependencies(evaluation_tests scenario_nets)
+gtest_discover_tests(evaluation_tests)
