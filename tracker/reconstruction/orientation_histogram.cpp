@@ -47,13 +47,16 @@ HistogramPeak extract_peak(std::vector<float>& h, std::vector<float>& s, float b
 
 OrientationHistogram::OrientationHistogram(float bin_deg)
     : bin_deg_(bin_deg),
+      inv_bin_deg_(1.0f / bin_deg),
       votes_(static_cast<std::size_t>(std::lround(360.0f / bin_deg)), 0.0f),
       speed_sum_(votes_.size(), 0.0f) {}
 
 void OrientationHistogram::add(float orientation_deg, float speed_mps, float weight) {
   const int n = bin_count();
-  const float t = wrap_360(orientation_deg) / bin_deg_;  // position in bins, centres at integers
-  const int i0 = static_cast<int>(t);
+  // Orientations from augment_points are already in [0, 360): skip the fmod then.
+  const float deg = orientation_deg >= 0.0f && orientation_deg < 360.0f ? orientation_deg : wrap_360(orientation_deg);
+  const float t = deg * inv_bin_deg_;  // position in bins, centres at integers
+  const int i0 = std::min(static_cast<int>(t), n - 1);
   const float w1 = t - static_cast<float>(i0);
   const auto b0 = static_cast<std::size_t>(i0 % n);
   const auto b1 = static_cast<std::size_t>((i0 + 1) % n);

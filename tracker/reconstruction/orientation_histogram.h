@@ -36,6 +36,7 @@ class OrientationHistogram {
 
  private:
   float bin_deg_;
+  float inv_bin_deg_;
   std::vector<float> votes_;      // h[i]
   std::vector<float> speed_sum_;  // sum of weight * |d| per bin, for eq. 21
   float total_ = 0.0f;
