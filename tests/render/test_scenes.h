@@ -27,9 +27,9 @@ inline World town_street() {
   World world;
   auto lane = [&](double x0, double y0, double x1, double y1, double width, bool sidewalk = false) {
     RoadLane l;
-    // A slight bend in the middle so lanes are polylines, not just segments.
+    // Three points, as SUMO shapes have interior vertices (exercises the mitred offsets).
     const Eigen::Vector2d a(x0, y0), b(x1, y1);
-    l.centreline = {a, 0.5 * (a + b) + Eigen::Vector2d(0, 0.0), b};
+    l.centreline = {a, 0.5 * (a + b), b};
     l.width_m = width;
     l.is_sidewalk = sidewalk;
     world.lanes.push_back(l);
