@@ -191,16 +191,26 @@ TEST_F(ReconstructionScene, LabelsCoverEveryObjectPoint) {
 TEST_F(ReconstructionScene, UrbanFrameFindsItsActors) {
   points = test::urban_frame(cells, rng);
   const ReconstructionResult r = run();
-  // Ten actors; the two building fronts may split into several pieces.
-  EXPECT_GE(r.objects.size(), 10u);
-  const Cuboid* leader = nearest(r, {0.0f, 10.0f});
-  ASSERT_NE(leader, nullptr);
+  // Ten actors and two building fronts; occlusion may split some of them.
+  EXPECT_GE(r.objects.size(), 12u);
+  const Cuboid* leader = nearest(r, {0.0f, 16.0f});
   EXPECT_TRUE(leader->has_motion);
   EXPECT_LT(angle_difference_deg(leader->orientation_deg, 90.0f), 2.0f);
   EXPECT_NEAR(leader->speed_mps, 8.0f, 0.3f);
-  const Cuboid* parked = nearest(r, {-4.6f, 8.0f});
-  ASSERT_NE(parked, nullptr);
-  EXPECT_FALSE(parked->has_motion);
+  const Cuboid* crossing = nearest(r, {3.0f, 10.0f});
+  EXPECT_TRUE(crossing->has_motion);
+  EXPECT_LT(angle_difference_deg(crossing->orientation_deg, 135.0f), 2.0f);
+  const Cuboid* incoming = nearest(r, {-2.6f, 20.0f});
+  EXPECT_TRUE(incoming->has_motion);
+  EXPECT_LT(angle_difference_deg(incoming->orientation_deg, 270.0f), 2.0f);
+  const Cuboid* walker_right = nearest(r, {-2.0f, 5.8f});
+  const Cuboid* walker_left = nearest(r, {-1.3f, 6.0f});
+  ASSERT_NE(walker_right, walker_left);
+  EXPECT_LT(angle_difference_deg(walker_right->orientation_deg, 0.0f), 3.0f);
+  EXPECT_LT(angle_difference_deg(walker_left->orientation_deg, 180.0f), 3.0f);
+  const Cuboid* standing = nearest(r, {4.0f, 8.8f});
+  EXPECT_FALSE(standing->has_motion);
+  EXPECT_EQ(standing->source, OrientationSource::kGeometry);
 }
 
 }  // namespace

@@ -121,19 +121,19 @@ inline float ray_box(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, 
 
 // A typical urban frame as a 640x480 stereo camera (focal 600 px, 1.3 m above the road,
 // no pitch) sees it: one point per pixel on the nearest surface (occlusion included),
-// range noise of 0.5% of the distance. Road up to 40 m, three vehicles ahead, two parked
-// vehicles, one crossing at 135°, four pedestrians (one not yet tracked), building fronts
+// range noise of 0.5% of the distance. Road up to 40 m, three vehicles ahead (one partly
+// hidden by the leader), two parked vehicles, one crossing at 135°, four pedestrians (one not yet tracked), building fronts
 // beyond the tracking grid. Returns the points and fills `cells` with the actors' motion.
 inline std::vector<Eigen::Vector3f> urban_frame(grid::CellEstimates& cells, std::mt19937& rng) {
   cells = empty_cells();
   struct Actor { Box box; float vx, vz; bool known; };
   const Actor actors[] = {
-      {{{0.0f, 12.0f}, 90.0f, 4.5f, 1.8f, 1.5f}, 0.0f, 8.0f, true},     // leader, outgoing
+      {{{0.0f, 18.0f}, 90.0f, 4.5f, 1.8f, 1.5f}, 0.0f, 8.0f, true},     // leader, outgoing
       {{{-3.5f, 20.0f}, 90.0f, 4.5f, 1.8f, 1.5f}, 0.0f, -10.0f, true},  // incoming
-      {{{3.2f, 25.0f}, 90.0f, 4.5f, 1.8f, 1.6f}, 0.0f, 6.0f, true},     // outgoing, next lane
+      {{{-1.8f, 34.0f}, 90.0f, 4.5f, 1.8f, 1.6f}, 0.0f, 6.0f, true},    // outgoing, partly hidden
       {{{-5.5f, 8.0f}, 90.0f, 4.2f, 1.8f, 1.5f}, 0.0f, 0.0f, true},     // parked
       {{{5.5f, 14.0f}, 90.0f, 4.2f, 1.8f, 1.5f}, 0.0f, 0.0f, true},     // parked
-      {{{1.5f, 32.0f}, 135.0f, 4.5f, 1.8f, 1.5f}, -5.0f, 5.0f, true},   // crossing at 135°
+      {{{3.0f, 10.0f}, 135.0f, 4.5f, 1.8f, 1.5f}, -5.0f, 5.0f, true},   // crossing at 135°
       {{{-2.0f, 6.0f}, 0.0f, 0.5f, 0.4f, 1.75f}, 1.4f, 0.0f, true},     // pedestrians
       {{{-1.3f, 6.2f}, 0.0f, 0.5f, 0.4f, 1.7f}, -1.3f, 0.0f, true},
       {{{4.0f, 9.0f}, 90.0f, 0.5f, 0.4f, 1.8f}, 0.0f, 0.0f, true},
