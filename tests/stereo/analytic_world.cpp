@@ -39,11 +39,11 @@ double texture(const Eigen::Vector3d& p, double footprint_m, std::uint32_t seed)
   for (int k = 0; k < 7; ++k) {
     const double wavelength = 0.04 * std::pow(2.0, k);
     const double fade = std::clamp((wavelength / footprint_m - 3.0) / 3.0, 0.0, 1.0);
-    const double amplitude = std::sqrt(wavelength);
+    const double amplitude = 1.0;  // equal octaves: contrast at every scale SGBM matches
     if (fade > 0.0) sum += fade * amplitude * (value_noise(p / wavelength, seed + 101u * k) - 0.5);
     weight_sum += amplitude;
   }
-  return 128.0 + 5.0 * 110.0 * sum / weight_sum;
+  return 128.0 + 4.0 * 110.0 * sum / weight_sum;
 }
 
 struct Hit {
@@ -114,8 +114,10 @@ RenderedPair render(const World& world, const StereoCamera& camera) {
         double grey = 200.0;  // uniform sky: nothing for SGBM to match
         if (hit.object >= 0) {
           const Eigen::Vector3d p = origin + hit.t * dir;
-          const double incidence = std::max(0.15, std::abs(hit.normal.dot(dir.normalized())));
-          const double footprint = hit.t * dir.norm() / camera.focal_px / incidence;
+          // Isotropic texture, anisotropic footprint: a grazing surface (the far road) is
+          // foreshortened along the view only, so filter by the geometric mean of both axes.
+          const double incidence = std::max(0.05, std::abs(hit.normal.dot(dir.normalized())));
+          const double footprint = hit.t * dir.norm() / camera.focal_px / std::sqrt(incidence);
           grey = texture(p, footprint, world.texture_seed + 13u * static_cast<std::uint32_t>(hit.object));
           if (eye == 0) out.hit.at<cv::Vec3f>(v, u) = cv::Vec3f(float(p.x()), float(p.y()), float(p.z()));
         } else if (eye == 0) {

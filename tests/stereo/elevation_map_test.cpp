@@ -109,7 +109,7 @@ TEST(ElevationMap, HeightsAreAboveTheFittedRoad) {
   // true road, however wrong the nominal rig; the road beside it stays near 0.
   float box_top = -1.0f;
   for (int col = 60; col < 68; ++col) {
-    for (int row = 121; row < 140; ++row) box_top = std::max(box_top, map.max_height_m[row * g.cols + col]);
+    for (int row = 119; row < 140; ++row) box_top = std::max(box_top, map.max_height_m[row * g.cols + col]);
   }
   EXPECT_NEAR(box_top, 1.6f, 0.02f);
   EXPECT_NEAR(map.max_height_m[*g.cell_of(4.0, 8.0)], 0.0f, 0.02f);

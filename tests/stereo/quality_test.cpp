@@ -18,12 +18,15 @@ void set(grid::MeasurementGrid& g, double x, double z) { g.occupied[*g.geometry.
 TEST(MeasurementQuality, CountsMatchesWithinTheStereoTolerance) {
   const StereoCamera camera;
   grid::MeasurementGrid reference = empty_grid(), measured = empty_grid();
-  // 5 m: σ_z = 25 · 0.25 / 180 = 0.035 m → ±1 cell. 15 m: σ_z = 0.31 m → ±3 rows.
+  // Tolerance ±0.5 px of disparity: at 5 m σ_z = 25 · 0.5 / 180 m → ±1 cell; at 15 m
+  // 0.625 m → ±6 rows.
   set(reference, 0.05, 5.05);
   set(measured, 0.15, 5.15);   // diagonal neighbour: matched
   set(measured, 0.05, 5.35);   // 3 rows away at 5 m: a false positive
   set(reference, 1.05, 15.05);
-  set(measured, 1.05, 15.35);  // 3 rows away at 15 m: within σ
+  set(measured, 1.05, 15.65);  // 6 rows away at 15 m: within tolerance
+  set(reference, -1.05, 15.05);
+  set(measured, -1.05, 15.85);  // 8 rows away: neither matches the other
   set(reference, -2.05, 25.05);  // 25 m: missed
   set(measured, -3.05, 25.05);   // 10 columns away: false
   const auto q = measurement_quality(measured, reference, camera);
@@ -32,8 +35,8 @@ TEST(MeasurementQuality, CountsMatchesWithinTheStereoTolerance) {
   EXPECT_EQ(q.bands[0].measured_matched, 1);
   EXPECT_DOUBLE_EQ(q.bands[0].precision, 0.5);
   EXPECT_DOUBLE_EQ(q.bands[0].recall, 1.0);
-  EXPECT_DOUBLE_EQ(q.bands[1].precision, 1.0);
-  EXPECT_DOUBLE_EQ(q.bands[1].recall, 1.0);
+  EXPECT_DOUBLE_EQ(q.bands[1].precision, 0.5);
+  EXPECT_DOUBLE_EQ(q.bands[1].recall, 0.5);
   EXPECT_DOUBLE_EQ(q.bands[2].precision, 0.0);
   EXPECT_DOUBLE_EQ(q.bands[2].recall, 0.0);
   const auto metrics = quality_metrics(q);

@@ -89,6 +89,7 @@ TEST(StereoConfig, EveryListedKeyIsAccepted) {
     if (key == "sensor" || key == "stereo.sensor") value = "stereo";
     if (key == "stereo.sgbm_mode") value = "3way";
     if (key == "stereo.num_disparities") value = "64";
+    if (key == "stereo.p2_penalty") value = "1000";
     if (key == "stereo.block_size_px") value = "5";
     if (key == "stereo.road_max_z_m") value = "20";
     if (key == "stereo.max_obstacle_height_m") value = "3";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace pgt::stereo {
 namespace {
@@ -42,7 +43,20 @@ ValidColumns valid_disparity_columns(const StereoCamera& camera, const StereoCon
           camera.width - 1 - half_block};
 }
 
-DisparityMatcher::DisparityMatcher(const StereoCamera& camera, const StereoConfig& config) : camera_(camera) {
+cv::Mat texture_mask(const cv::Mat& left, double min_grey, int window_px) {
+  cv::Mat gradient, texture, mask;
+  // Sobel's 3x3 x-kernel weighs the central difference by 4 (1-2-1 smoothing × ±1 over 2 px):
+  // divide by 8 for grey levels per pixel.
+  cv::Sobel(left, gradient, CV_16S, 1, 0, 3);
+  gradient = cv::abs(gradient);
+  cv::boxFilter(gradient, texture, CV_32F, cv::Size(window_px, window_px), cv::Point(-1, -1), true,
+                cv::BORDER_REPLICATE);
+  cv::compare(texture, 8.0 * min_grey, mask, cv::CMP_GE);
+  return mask;
+}
+
+DisparityMatcher::DisparityMatcher(const StereoCamera& camera, const StereoConfig& config)
+    : camera_(camera), config_(config) {
   validate(camera);
   validate(config);
   const int area = config.block_size_px * config.block_size_px;  // grey images: one channel
@@ -57,6 +71,11 @@ cv::Mat DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right) {
   check_stereo_pair(left, right, camera_);
   cv::Mat disparity;
   sgbm_->compute(left, right, disparity);
+  if (config_.min_texture_grey > 0.0) {
+    const cv::Mat mask = texture_mask(left, config_.min_texture_grey, config_.texture_window_px);
+    const auto invalid = static_cast<std::int16_t>((config_.min_disparity_px - 1) * kDisparityScale);
+    disparity.setTo(cv::Scalar(invalid), mask == 0);
+  }
   return disparity;
 }
 

@@ -27,13 +27,19 @@ class DisparityMatcher {
  public:
   DisparityMatcher(const StereoCamera& camera, const StereoConfig& config);
   // CV_16SC1 disparity of the left image with 4 fractional bits (disparity px = value / 16);
-  // values below min_disparity·16 mark pixels without a match.
+  // values below min_disparity·16 mark pixels without a match (also where the left image
+  // lacks texture, see StereoConfig::min_texture_grey).
   cv::Mat compute(const cv::Mat& left, const cv::Mat& right);
 
  private:
   StereoCamera camera_;
+  StereoConfig config_;
   cv::Ptr<cv::StereoSGBM> sgbm_;
 };
+
+// CV_8UC1 mask, 255 where the mean |∂I/∂u| of `left` over a window_px square reaches
+// min_grey (the texture check of DisparityMatcher).
+cv::Mat texture_mask(const cv::Mat& left, double min_grey, int window_px);
 
 // Sub-pixel scale of the CV_16S disparity (4 fractional bits).
 constexpr float kDisparityScale = 16.0f;

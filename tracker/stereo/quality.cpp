@@ -67,6 +67,9 @@ MeasurementQuality measurement_quality(const grid::MeasurementGrid& measured, co
       (!reference.in_view.empty() && reference.in_view.size() != cells)) {
     throw StereoError("measurement quality: a grid's occupied/in_view size differs from its cell count");
   }
+  if (!(options.disparity_tolerance_px >= 0.0) || options.min_tolerance_cells < 0) {
+    throw StereoError("measurement quality: disparity_tolerance_px and min_tolerance_cells must be >= 0");
+  }
   for (const auto& band : options.bands) {
     if (!(band.z_max_m > band.z_min_m)) throw StereoError("measurement quality: a range band is empty");
   }
@@ -82,9 +85,9 @@ MeasurementQuality measurement_quality(const grid::MeasurementGrid& measured, co
       if (z >= b.band.z_min_m && z < b.band.z_max_m) band = &b;
     }
     if (!band) continue;
-    const double sigma_z = depth_sigma_m(camera, z, options.sigma_d_px);  // eq. 15
+    const double sigma_z = depth_sigma_m(camera, z, options.disparity_tolerance_px);  // eq. 15
     const int radius_rows = std::max(options.min_tolerance_cells,
-                                     static_cast<int>(std::lround(options.tolerance_sigmas * sigma_z / g.cell_size_m)));
+                                     static_cast<int>(std::lround(sigma_z / g.cell_size_m)));
     for (int col = 0; col < g.cols; ++col) {
       const auto i = static_cast<std::size_t>(row * g.cols + col);
       if (!in_view(measured, i) || !in_view(reference, i)) continue;
@@ -93,7 +96,7 @@ MeasurementQuality measurement_quality(const grid::MeasurementGrid& measured, co
       if (!m && !r) continue;
       const double sigma_x = std::abs(g.col_centre_x(col)) * sigma_z / z;  // eq. 16
       const int radius_cols = std::max(options.min_tolerance_cells,
-                                       static_cast<int>(std::lround(options.tolerance_sigmas * sigma_x / g.cell_size_m)));
+                                       static_cast<int>(std::lround(sigma_x / g.cell_size_m)));
       const int r0 = row - radius_rows, r1 = row + radius_rows, c0 = col - radius_cols, c1 = col + radius_cols;
       if (m) {
         ++band->measured_cells;

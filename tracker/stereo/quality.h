@@ -17,12 +17,14 @@ struct RangeBand {
 
 struct QualityOptions {
   std::vector<RangeBand> bands{{0.0, 10.0}, {10.0, 20.0}, {20.0, 40.0}};
-  // Stereo cannot place a surface more exactly than eqs. 15–17 allow, and the tracker's
-  // measurement model (eq. 18) reads the grid through a ±σ_grid window anyway; so a cell
-  // matches when the other grid has an obstacle cell within ±max(min_tolerance_cells,
-  // round(tolerance_sigmas · σ_grid)) rows (z) and columns (x) of it.
-  double sigma_d_px = 0.25;
-  double tolerance_sigmas = 1.0;
+  // A cell matches when the other grid has an obstacle cell within ±max(min_tolerance_cells,
+  // round(σ_grid)) rows (z) and columns (x) of it, σ_grid from eqs. 15–17 with σ_d =
+  // disparity_tolerance_px. Why half a pixel: SGBM's sub-pixel step locks to whole
+  // disparities (measured on the analytic walls: error ≈ round(d) − d, up to ±0.4 px,
+  // coherent over a whole fronto-parallel face), so a surface can land anywhere within the
+  // depth span of ±0.5 px; and the tracker's measurement model (eq. 18) reads the grid
+  // through such a window anyway.
+  double disparity_tolerance_px = 0.5;
   int min_tolerance_cells = 1;
 };
 

@@ -77,6 +77,8 @@ const std::vector<std::pair<std::string, Setter<StereoConfig>>>& config_fields()
       {"uniqueness_ratio_pct", number(&C::uniqueness_ratio_pct)},
       {"speckle_window_px", number(&C::speckle_window_px)},
       {"speckle_range_px", number(&C::speckle_range_px)},
+      {"min_texture_grey", number(&C::min_texture_grey)},
+      {"texture_window_px", number(&C::texture_window_px)},
       {"ideal_sigma_d_px", number(&C::ideal_sigma_d_px)},
       {"road_min_z_m", number(&C::road_min_z_m)},
       {"road_max_z_m", number(&C::road_max_z_m)},
@@ -158,6 +160,8 @@ std::optional<std::string> validation_error(const StereoConfig& c) {
   }
   if (c.speckle_window_px < 0) return fail("speckle_window_px", "must be >= 0");
   if (c.speckle_range_px < 0) return fail("speckle_range_px", "must be >= 0");
+  if (!(c.min_texture_grey >= 0.0)) return fail("min_texture_grey", "must be >= 0");
+  if (c.texture_window_px < 1 || c.texture_window_px % 2 == 0) return fail("texture_window_px", "must be odd and >= 1");
   if (!(c.ideal_sigma_d_px >= 0.0)) return fail("ideal_sigma_d_px", "must be >= 0");
   if (!(c.road_min_z_m >= 0.0)) return fail("road_min_z_m", "must be >= 0");
   if (!(c.road_max_z_m > c.road_min_z_m)) return fail("road_max_z_m", "must exceed road_min_z_m");

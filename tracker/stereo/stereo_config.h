@@ -58,6 +58,12 @@ struct StereoConfig {
   int uniqueness_ratio_pct = 10;    // best cost must win by this margin
   int speckle_window_px = 100;      // largest speckle (pixels) removed; 0 disables the filter
   int speckle_range_px = 2;         // disparity variation inside one speckle, whole pixels
+  // SGBM has no texture check (StereoBM's textureThreshold): in textureless regions such as a
+  // clear sky its path aggregation drags an object's disparity sideways, which stands as false
+  // obstacles at the object's range. Pixels whose mean |∂I/∂u| over a texture_window_px square
+  // is below min_texture_grey (grey levels per pixel) get no disparity. 0 disables the check.
+  double min_texture_grey = 0.25;
+  int texture_window_px = 9;        // odd
 
   // --- Ideal sensor: rendered depth → disparity, plus Gaussian noise of this σ_d (pixels).
   double ideal_sigma_d_px = 0.0;
