@@ -22,11 +22,18 @@ std::vector<AugmentedPoint> augment_points(const std::vector<Eigen::Vector3f>& p
                          (!config.require_dynamic_flag || cells.dynamic.size() == cell_count);
   const float static_speed_sq = config.static_speed_mps * config.static_speed_mps;
 
+  const auto in_height = [&config](const Eigen::Vector3f& p) {
+    return p.y() >= config.min_height_m && p.y() <= config.max_height_m;  // false for NaN too
+  };
+  // Most stereo points are road points: count first so the output is allocated once, at its
+  // size, not at the size of the input.
+  std::size_t kept = 0;
+  for (const Eigen::Vector3f& p : points_ego) kept += in_height(p) ? 1 : 0;
   std::vector<AugmentedPoint> out;
-  out.reserve(points_ego.size());
+  out.reserve(kept);
   for (std::size_t i = 0; i < points_ego.size(); ++i) {
     const Eigen::Vector3f& p = points_ego[i];
-    if (!(p.y() >= config.min_height_m && p.y() <= config.max_height_m)) continue;  // also drops NaN
+    if (!in_height(p)) continue;
     AugmentedPoint a;
     a.position = p;
     a.source_index = static_cast<int>(i);
