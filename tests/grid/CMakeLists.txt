@@ -1,5 +1,10 @@
 add_executable(grid_tests
   cell_estimates_test.cpp
+  ego_motion_test.cpp
+  measurement_model_test.cpp
+  particle_grid_test.cpp
+  resample_test.cpp
+  tracker_config_test.cpp
 )
 target_link_libraries(grid_tests PRIVATE tracker_grid GTest::gtest_main)
 target_compile_definitions(grid_tests PRIVATE ${PGT_TEST_DEFINITIONS})

@@ -10,9 +10,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Nearest raw-occupied cell by two raster passes over the 8-neighbourhood (8SSEDT): each cell
-// keeps the row/column of the nearest obstacle cell found so far, which gives the per-axis
-// distances the journal's cue needs. Cells with no obstacle anywhere keep row -1.
+}  // namespace
+
 void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
                                 std::vector<std::int16_t>& nc) {
   const int rows = m.geometry.rows, cols = m.geometry.cols;
@@ -55,8 +54,6 @@ void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16
     for (int c = 0; c < cols; ++c) relax(r, c, r, c - 1);
   }
 }
-
-}  // namespace
 
 MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config) {
   if (auto error = validate(config)) throw std::invalid_argument(*error);

@@ -19,6 +19,13 @@ inline double stereo_sigma_x(double x_m, double z_m, double sigma_z_m) {
   return z_m > 0.0 ? std::abs(x_m) * sigma_z_m / z_m : 0.0;
 }
 
+// Nearest raw-occupied cell of every cell, by two raster passes over the 8-neighbourhood
+// (8SSEDT): each cell keeps the row/column of the nearest obstacle cell found so far, which
+// gives the per-axis distances of the journal's distance cue. Cells with no obstacle anywhere
+// get row and column -1.
+void nearest_obstacle_transform(const MeasurementGrid& measurement, std::vector<std::int16_t>& nearest_row,
+                                std::vector<std::int16_t>& nearest_col);
+
 struct MeasurementWeights {
   std::vector<float> p_occupied;      // eq. 18: density of raw obstacle cells around the cell
   std::vector<float> p_distance;      // journal: Gaussian of the distance to the nearest obstacle cell

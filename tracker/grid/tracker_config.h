@@ -16,10 +16,12 @@ struct TrackerConfig {
   GridGeometry grid;                 // paper section III: 400 x 128 cells of 0.1 m
   int particles_per_cell = 50;       // N_C, eq. 1 and 12
 
-  // Process noise Q of eq. 8 as random-walk densities: the per-frame sigma is density * sqrt(dt).
-  // At 10 frames/s they equal the journal version's per-frame 0.1 m and 1 m/s.
-  double position_diffusion_m_per_sqrt_s = 0.316;
-  double velocity_diffusion_mps_per_sqrt_s = 3.16;
+  // Process noise Q of eq. 8 as random-walk densities: the per-frame sigma is density * sqrt(dt),
+  // so Q does not change meaning with the frame rate. The journal version's per-frame 0.1 m and
+  // 1 m/s at 10 frames/s are 0.316 and 3.16 here; on the analytical tests (tests/grid) they gave
+  // cell speeds twice as noisy as these defaults (static pole: mean 0.26 vs 0.11 m/s).
+  double position_diffusion_m_per_sqrt_s = 0.1;
+  double velocity_diffusion_mps_per_sqrt_s = 1.0;
 
   // Stereo uncertainty of the measurement model (eq. 15-17).
   double baseline_m = 0.30;
@@ -41,7 +43,8 @@ struct TrackerConfig {
 
   // Continuous initialisation (section VII).
   int init_particles_per_cell = 5;
-  double init_min_p_occupied = 0.3;  // p(m|occ) needed to seed an empty measured cell
+  double init_min_p_occupied = 0.05; // p(m|occ) needed to seed an empty measured cell (far
+                                     // windows are 25 rows deep: an ideal thin face gives ~0.05)
   double init_vx_min_mps = -10.0, init_vx_max_mps = 10.0;
   double init_vz_min_mps = -20.0, init_vz_max_mps = 20.0;
 

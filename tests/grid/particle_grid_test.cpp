@@ -1,0 +1,360 @@
+#include "tracker/grid/particle_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "synthetic_world.h"
+
+namespace pgt::grid {
+namespace {
+
+using testing::Box;
+
+constexpr double kDt = 0.05;
+
+// Occupancy-weighted mean velocity of the cells with a speed inside a window (metres).
+struct RegionSpeed {
+  double vx = 0, vz = 0, weight = 0;
+  int particles = 0;
+};
+RegionSpeed region_speed(const CellEstimates& e, double x0, double x1, double z0, double z1) {
+  RegionSpeed s;
+  const GridGeometry& g = e.geometry;
+  for (int row = 0; row < g.rows; ++row) {
+    for (int col = 0; col < g.cols; ++col) {
+      const double x = g.col_centre_x(col), z = g.row_centre_z(row);
+      if (x < x0 || x > x1 || z < z0 || z > z1) continue;
+      const auto i = static_cast<std::size_t>(row * g.cols + col);
+      s.particles += e.particles[i];
+      if (!e.has_velocity[i]) continue;
+      s.vx += e.occupancy[i] * e.vx[i];
+      s.vz += e.occupancy[i] * e.vz[i];
+      s.weight += e.occupancy[i];
+    }
+  }
+  if (s.weight > 0) {
+    s.vx /= s.weight;
+    s.vz /= s.weight;
+  }
+  return s;
+}
+
+// Occupancy-weighted mean velocity of the cells marked in a mask.
+RegionSpeed cells_speed(const CellEstimates& e, const std::vector<std::uint8_t>& mask) {
+  RegionSpeed s;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    s.particles += e.particles[i];
+    if (!e.has_velocity[i]) continue;
+    s.vx += e.occupancy[i] * e.vx[i];
+    s.vz += e.occupancy[i] * e.vz[i];
+    s.weight += e.occupancy[i];
+  }
+  if (s.weight > 0) {
+    s.vx /= s.weight;
+    s.vz /= s.weight;
+  }
+  return s;
+}
+
+// Mean position and mean speed of the particles inside a window.
+struct ParticleSummary {
+  int count = 0;
+  double x = 0, z = 0, vx = 0, vz = 0;
+};
+ParticleSummary summarise(const std::vector<Particle>& particles, double x0, double x1, double z0, double z1) {
+  ParticleSummary s;
+  for (const Particle& p : particles) {
+    if (p.x_m < x0 || p.x_m > x1 || p.z_m < z0 || p.z_m > z1) continue;
+    ++s.count;
+    s.x += p.x_m;
+    s.z += p.z_m;
+    s.vx += p.vx_mps;
+    s.vz += p.vz_mps;
+  }
+  if (s.count > 0) {
+    s.x /= s.count;
+    s.z /= s.count;
+    s.vx /= s.count;
+    s.vz /= s.count;
+  }
+  return s;
+}
+
+// A static pole (a 2 x 2-cell post) seen from an ego on a circle of radius R (R = inf: straight).
+void expect_static_point_stays(double radius, double speed) {
+  TrackerConfig config;
+  std::mt19937 rng(3);
+  ParticleGrid grid(config);
+  const double yaw_rate = std::isinf(radius) ? 0.0 : speed / radius;
+  // World frame = ego frame at t = 0. The ego's pose after time t, and the pole's ego coordinates.
+  // On the circle: 5 m outside the ego's path, 0.88 rad ahead around the centre, so that it crosses
+  // the whole grid (x from -5.9 to +5 m) during the run, as in the paper's Fig. 12.
+  const double wx = std::isinf(radius) ? 1.5 : -radius + (radius + 5.0) * std::cos(0.88);
+  const double wz = std::isinf(radius) ? 30.0 : (radius + 5.0) * std::sin(0.88);
+  auto pole_in_ego = [&](double t, double& x, double& z) {
+    if (std::isinf(radius)) {
+      x = wx;
+      z = wz - speed * t;
+      return;
+    }
+    const double phi = yaw_rate * t;
+    const double px = -radius + radius * std::cos(phi), pz = radius * std::sin(phi);
+    const double fx = -std::sin(phi), fz = std::cos(phi);
+    const double dx = wx - px, dz = wz - pz;
+    x = dx * fz - dz * fx;
+    z = dx * fx + dz * fz;
+  };
+  int frames_checked = 0;
+  for (int k = 0; k < 50; ++k) {
+    double x, z;
+    pole_in_ego(k * kDt, x, z);
+    ASSERT_TRUE(config.grid.contains(x, z)) << "frame " << k << " at " << x << "," << z;
+    const auto m = testing::ideal_measurement(config.grid, {{x, z, 0.3, 0.3}});
+    const CellEstimates& e = grid.step(m, {speed, yaw_rate, kDt});
+    if (k < 20) continue;  // convergence
+    // The occupied cells stay on the pole: their occupancy-weighted centre is within one cell.
+    double sx = 0, sz = 0, sw = 0;
+    for (int i = 0; i < config.grid.cell_count(); ++i) {
+      if (e.occupancy[static_cast<std::size_t>(i)] < 0.5f) continue;
+      sx += e.occupancy[static_cast<std::size_t>(i)] * config.grid.col_centre_x(i % config.grid.cols);
+      sz += e.occupancy[static_cast<std::size_t>(i)] * config.grid.row_centre_z(i / config.grid.cols);
+      sw += e.occupancy[static_cast<std::size_t>(i)];
+    }
+    ASSERT_GT(sw, 0.0) << "frame " << k;
+    EXPECT_NEAR(sx / sw, x, 0.1) << "frame " << k;
+    EXPECT_NEAR(sz / sw, z, 0.1) << "frame " << k;
+    const RegionSpeed s = region_speed(e, x - 0.2, x + 0.2, z - 0.2, z + 0.2);
+    ASSERT_GT(s.weight, 0.0) << "frame " << k;
+    EXPECT_LT(std::hypot(s.vx, s.vz), 0.3) << "frame " << k;
+    ++frames_checked;
+  }
+  EXPECT_EQ(frames_checked, 30);
+}
+
+TEST(ParticleGrid, StaticPointSeenDrivingStraightStaysStatic) {
+  expect_static_point_stays(std::numeric_limits<double>::infinity(), 10.0);
+}
+
+TEST(ParticleGrid, StaticPointSeenFromACircleStaysStatic) {
+  expect_static_point_stays(25.0, 30.0 / 3.6);  // radius 25 m at 30 km/h
+}
+
+// An object moving at a known velocity, seen through a stereo-like measurement (visible faces,
+// depth spread of eq. 15), from a stationary ego. Its speed is that of the cells truth gives it:
+// the visible faces without the spread. A face parallel to the motion cannot tell the speed
+// along it (the aperture problem), so the objects here show faces across their motion.
+struct MovingCase {
+  double x, z, vx, vz, size_x, size_z;
+};
+class MovingObject : public ::testing::TestWithParam<MovingCase> {};
+
+struct Convergence {
+  int lag = -1;                   // frames, DESIGN.md's definition with a 2 km/h band
+  double bias_x = 0, bias_z = 0;  // mean error after the lag, km/h
+  double mae = 0;                 // mean absolute error after the lag, km/h
+};
+
+Convergence track_moving_object(const MovingCase& c, std::uint64_t seed) {
+  TrackerConfig config;
+  config.seed = seed;
+  ParticleGrid grid(config);
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  double x = c.x, z = c.z;
+  std::vector<double> error_kmh, error_x, error_z;
+  for (int k = 0; k < 60; ++k, x += c.vx * kDt, z += c.vz * kDt) {
+    const Box object{x, z, c.size_x, c.size_z};
+    const auto m = testing::stereo_measurement(config.grid, {object}, {}, rng);
+    const CellEstimates& e = grid.step(m, {0.0, 0.0, kDt});
+    testing::StereoSpread exact;
+    exact.disparity_sigma_px = 0.0;
+    const auto truth = testing::stereo_measurement(config.grid, {object}, exact, rng);
+    const RegionSpeed s = cells_speed(e, truth.occupied);
+    error_x.push_back(3.6 * (s.vx - c.vx));
+    error_z.push_back(3.6 * (s.vz - c.vz));
+    error_kmh.push_back(s.weight > 0 ? std::hypot(error_x.back(), error_z.back()) : 1e9);
+  }
+  Convergence out;
+  for (int k = 0; k + 10 <= static_cast<int>(error_kmh.size()) && out.lag < 0; ++k) {
+    bool stays = true;
+    for (int j = k; j < k + 10; ++j) stays = stays && error_kmh[static_cast<std::size_t>(j)] < 2.0;
+    if (stays) out.lag = k;
+  }
+  if (out.lag < 0) return out;
+  const double n = static_cast<double>(error_kmh.size()) - out.lag;
+  for (std::size_t k = static_cast<std::size_t>(out.lag); k < error_kmh.size(); ++k) {
+    out.bias_x += error_x[k] / n;
+    out.bias_z += error_z[k] / n;
+    out.mae += error_kmh[k] / n;
+  }
+  return out;
+}
+
+struct ConvergenceBounds {
+  int lag_frames;
+  double mae_kmh, mean_error_kmh;
+};
+
+// Over five seeds: every run converges within the lag bound to a mean absolute error below the
+// MAE bound, and the estimate is unbiased: the error averaged over the runs is within the mean
+// error bound of the true velocity.
+void expect_convergence(const MovingCase& c, const ConvergenceBounds& bounds) {
+  double bias_x = 0, bias_z = 0;
+  const int runs = 5;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const Convergence r = track_moving_object(c, static_cast<std::uint64_t>(seed));
+    ASSERT_GE(r.lag, 0) << "seed " << seed << " never converged";
+    EXPECT_LE(r.lag, bounds.lag_frames) << "seed " << seed;
+    EXPECT_LT(r.mae, bounds.mae_kmh) << "seed " << seed;
+    bias_x += r.bias_x / runs;
+    bias_z += r.bias_z / runs;
+  }
+  EXPECT_LT(std::hypot(bias_x, bias_z), bounds.mean_error_kmh) << "mean error over the runs, km/h";
+}
+
+TEST_P(MovingObject, ConvergesToItsVelocity) { expect_convergence(GetParam(), {25, 1.2, 0.5}); }
+
+// An approaching object converges more slowly with the journal's visibility model: particles
+// slower than the object fall behind its visible face into the obstructed cells, where nothing
+// weighs them, and keep the estimate low for longer (seen at 18 m: lags up to 33 frames and a
+// mean error near 1 km/h). This bounds that behaviour so that a change to it shows.
+TEST(MovingObjectApproaching, ConvergesWithinTheJournalModelsLongerLag) {
+  expect_convergence({1.0, 18.0, 0.0, -4.0, 1.8, 4.2}, {40, 1.6, 1.0});
+}
+
+INSTANTIATE_TEST_SUITE_P(Objects, MovingObject,
+                         ::testing::Values(MovingCase{0.5, 8.0, -0.3, 6.0, 1.8, 4.2},     // a car driving away
+                                           MovingCase{-4.0, 12.0, 1.5, 0.0, 0.6, 0.6}));  // a pedestrian crossing
+
+// An object crossing behind a nearer static wall, hidden for about a second: with the visibility
+// model its particles and their velocity survive; without it the "free" measurement kills them.
+struct OcclusionOutcome {
+  ParticleSummary hidden;  // at the end of the full occlusion
+  int visible_particles_before = 0;
+};
+OcclusionOutcome run_occlusion(bool use_visibility) {
+  TrackerConfig config;
+  config.use_visibility = use_visibility;
+  ParticleGrid grid(config);
+  const double vx = 4.0, z = 20.0, width = 1.0, depth = 0.6;
+  const Box wall{0.0, 10.0, 2.4, 0.3};  // shadow at 20 m: x in [-2.4, 2.4]
+  OcclusionOutcome out;
+  double x = -5.6;
+  for (int k = 0; k < 90; ++k, x += vx * kDt) {
+    // Ideal measurement of the wall and of the object's cells that are not in the shadow.
+    auto m = testing::ideal_measurement(config.grid, {wall});
+    const auto object = testing::ideal_measurement(config.grid, {{x, z, width, depth}});
+    for (int i = 0; i < config.grid.cell_count(); ++i) {
+      const double cx = config.grid.col_centre_x(i % config.grid.cols), cz = config.grid.row_centre_z(i / config.grid.cols);
+      const bool shadowed = std::abs(cx / cz) < (wall.size_x_m / 2) / (wall.z_m - wall.size_z_m / 2);
+      if (object.occupied[static_cast<std::size_t>(i)] && !shadowed) m.occupied[static_cast<std::size_t>(i)] = 1;
+    }
+    grid.step(m, {0.0, 0.0, kDt});
+    const bool fully_hidden_next = std::abs(x + vx * kDt) + width / 2 < 2.4 * (z - depth / 2) / z;
+    if (x < -3.0) out.visible_particles_before = summarise(grid.particles(), x - 1, x + 1, z - 1, z + 1).count;
+    if (std::abs(x) + width / 2 < 2.4 * (z - depth / 2) / z && !fully_hidden_next) {
+      out.hidden = summarise(grid.particles(), x - 1.5, x + 1.5, z - 1.5, z + 1.5);
+      return out;
+    }
+  }
+  ADD_FAILURE() << "the object never left the shadow";
+  return out;
+}
+
+TEST(ParticleGrid, OccludedObjectKeepsParticlesAndVelocityWithVisibility) {
+  const OcclusionOutcome with = run_occlusion(true);
+  ASSERT_GT(with.visible_particles_before, 200);
+  EXPECT_GT(with.hidden.count, with.visible_particles_before / 3);
+  EXPECT_NEAR(with.hidden.vx, 4.0, 1.0);
+  EXPECT_NEAR(with.hidden.vz, 0.0, 1.0);
+  const OcclusionOutcome without = run_occlusion(false);
+  EXPECT_LT(without.hidden.count, without.visible_particles_before / 20);
+}
+
+TEST(ParticleGrid, SameSeedGivesTheSameParticlesBitForBit) {
+  auto run = [](std::uint64_t seed) {
+    TrackerConfig config;
+    config.seed = seed;
+    ParticleGrid grid(config);
+    std::mt19937 rng(9);
+    for (int k = 0; k < 15; ++k) {
+      const auto m = testing::stereo_measurement(config.grid, {{1.0, 12.0 + 0.3 * k, 1.8, 4.0}, {-3.0, 25.0, 0.6, 0.6}}, {}, rng);
+      grid.step(m, {5.0, 0.1, kDt});
+    }
+    return grid.particles();
+  };
+  const auto a = run(42), b = run(42), c = run(43);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Particle)), 0);
+  EXPECT_TRUE(a.size() != c.size() || std::memcmp(a.data(), c.data(), a.size() * sizeof(Particle)) != 0);
+}
+
+TEST(ParticleGrid, NoCellHoldsMoreThanItsCapacity) {
+  TrackerConfig config;
+  config.particles_per_cell = 10;
+  ParticleGrid grid(config);
+  std::mt19937 rng(2);
+  for (int k = 0; k < 20; ++k) {
+    const auto m = testing::stereo_measurement(config.grid, {{0.0, 15.0 - 0.4 * k, 2.0, 4.0}}, {}, rng);
+    const CellEstimates& e = grid.step(m, {8.0, 0.0, kDt});
+    for (auto n : e.particles) ASSERT_LE(n, 10);
+  }
+}
+
+TEST(ParticleGrid, SpeedLabelsFollowTheDirectionOfMotion) {
+  TrackerConfig config;
+  ParticleGrid grid(config);
+  std::mt19937 rng(8);
+  // Three objects: approaching, moving away, moving left; plus a static wall.
+  double z_in = 30.0, z_out = 8.0, x_lat = 4.0;
+  int frames = 0;
+  for (; frames < 40; ++frames, z_in -= 8.0 * kDt, z_out += 8.0 * kDt, x_lat -= 3.0 * kDt) {
+    const auto m = testing::stereo_measurement(
+        config.grid, {{-3.5, z_in, 1.8, 4.0}, {3.0, z_out, 1.8, 4.0}, {x_lat, 20.0, 0.6, 0.6}, {0.0, 35.0, 4.0, 0.3}}, {}, rng);
+    grid.step(m, {0.0, 0.0, kDt});
+  }
+  const CellEstimates& e = grid.estimates();
+  auto dominant = [&](double x0, double x1, double z0, double z1) {
+    int counts[5] = {0, 0, 0, 0, 0};
+    for (int i = 0; i < config.grid.cell_count(); ++i) {
+      const double x = config.grid.col_centre_x(i % config.grid.cols), z = config.grid.row_centre_z(i / config.grid.cols);
+      if (x >= x0 && x <= x1 && z >= z0 && z <= z1) ++counts[static_cast<int>(e.label[static_cast<std::size_t>(i)])];
+    }
+    int best = 1;
+    for (int l = 2; l < 5; ++l)
+      if (counts[l] > counts[best]) best = l;
+    return static_cast<SpeedLabel>(best);
+  };
+  EXPECT_EQ(dominant(-5.0, -2.0, z_in - 2.5, z_in + 2.5), SpeedLabel::kIncoming);
+  EXPECT_EQ(dominant(1.5, 4.5, z_out - 2.5, z_out + 2.5), SpeedLabel::kOutgoing);
+  EXPECT_EQ(dominant(x_lat - 1.0, x_lat + 1.0, 19.0, 21.5), SpeedLabel::kLateral);
+  EXPECT_EQ(dominant(-2.0, 2.0, 34.0, 36.5), SpeedLabel::kStatic);
+}
+
+TEST(ParticleGrid, RejectsBadOdometryAndConfiguration) {
+  TrackerConfig config;
+  ParticleGrid grid(config);
+  const MeasurementGrid m(config.grid);
+  EXPECT_THROW(grid.step(m, {std::nan(""), 0.0, kDt}), std::invalid_argument);
+  EXPECT_THROW(grid.step(m, {1.0, std::numeric_limits<double>::infinity(), kDt}), std::invalid_argument);
+  EXPECT_THROW(grid.step(m, {1.0, 0.0, -0.05}), std::invalid_argument);
+  EXPECT_THROW(grid.step(m, {1.0, 0.0, 0.0}), std::invalid_argument);
+  try {
+    grid.step(m, {std::nan(""), 0.0, kDt});
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("speed_mps"), std::string::npos);
+  }
+  TrackerConfig bad = config;
+  bad.particles_per_cell = 0;
+  EXPECT_THROW(ParticleGrid{bad}, std::invalid_argument);
+  bad = config;
+  bad.grid.rows = 0;
+  EXPECT_THROW(ParticleGrid{bad}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pgt::grid
