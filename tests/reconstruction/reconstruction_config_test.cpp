@@ -49,6 +49,11 @@ TEST(ReconstructionConfig, ValidateNamesTheField) {
   ASSERT_TRUE(error.has_value());
   EXPECT_NE(error->find("max_height_m"), std::string::npos);
   c = ReconstructionConfig{};
+  c.polar_angle_step_deg = 0.01f;
+  c.polar_range_cell_fraction = 0.002f;  // 12000 sectors x 2000 rings
+  ASSERT_TRUE(validate(c).has_value());
+  EXPECT_NE(validate(c)->find("polar_range_cell_fraction"), std::string::npos);
+  c = ReconstructionConfig{};
   c.polar_max_range_m = 0.5f;
   ASSERT_TRUE(validate(c).has_value());
   EXPECT_NE(validate(c)->find("polar_max_range_m"), std::string::npos);

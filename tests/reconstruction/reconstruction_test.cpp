@@ -63,6 +63,9 @@ TEST_F(ReconstructionScene, TwoPedestriansPassingAreSeparatedOnlyWithMotion) {
   ASSERT_EQ(vicinity.objects.size(), 1u);
   // Merged: within its bounds both motions vote and neither peak is clear.
   EXPECT_FALSE(vicinity.objects[0].has_motion);
+  ASSERT_EQ(vicinity.objects[0].motion_peaks.size(), 2u);
+  EXPECT_LT(angle_difference_deg(vicinity.objects[0].motion_peaks[0].orientation_deg,
+                                 vicinity.objects[0].motion_peaks[1].orientation_deg + 180.0f), 3.0f);
   EXPECT_EQ(vicinity.objects[0].source, OrientationSource::kGeometry);
 }
 

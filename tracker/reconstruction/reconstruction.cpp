@@ -63,6 +63,7 @@ Cuboid build_cuboid(const Group& group, const std::vector<AugmentedPoint>& point
   c.points_in_bounds = in_bounds;
   c.motion_votes = motion.votes;
   c.motion_peak_weight = motion.peak.weight;
+  c.motion_peaks = motion.peaks;
   c.motion_orientation_valid = motion.valid;
   c.motion_orientation_deg = motion.valid ? motion.peak.orientation_deg : 0.0f;
 
@@ -96,7 +97,8 @@ MotionOrientation motion_orientation(const OrientationHistogram& histogram, int 
   m.votes = histogram.total_weight();
   m.points_in_bounds = points_in_bounds;
   if (m.votes <= 0.0f) return m;  // static or unknown obstacle: no motion orientation
-  m.peak = histogram.largest_peak();
+  m.peaks = histogram.peaks();
+  m.peak = m.peaks.front();
   m.valid = m.peak.weight >= static_cast<float>(config.min_motion_peak_points) &&
             m.peak.weight >= config.min_motion_peak_fraction * m.votes &&
             m.votes >= config.min_moving_point_fraction * static_cast<float>(points_in_bounds) &&

@@ -40,6 +40,7 @@ struct Cuboid {
   int points_in_bounds = 0;   // all points inside its axis-aligned bounds
   float motion_votes = 0.0f;  // moving points among them (histogram total)
   float motion_peak_weight = 0.0f;  // eq. 20 weight of P_max
+  std::vector<HistogramPeak> motion_peaks;  // every peak of the obstacle histogram, heaviest first (Fig. 9c)
   Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero();  // the unoriented bounds (x, y, z)
   Eigen::Vector3f bounds_max = Eigen::Vector3f::Zero();
 };
@@ -57,7 +58,8 @@ struct ReconstructionResult {
 // and faster than static_speed_mps.
 struct MotionOrientation {
   bool valid = false;
-  HistogramPeak peak;
+  HistogramPeak peak;                // P_max
+  std::vector<HistogramPeak> peaks;  // all peaks, heaviest first
   float votes = 0.0f;
   int points_in_bounds = 0;
 };

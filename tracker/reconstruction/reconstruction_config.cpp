@@ -88,6 +88,14 @@ std::optional<std::string> validate(const ReconstructionConfig& c) {
     return bad("polar_max_range_m", "must be greater than polar_min_range_m");
   if (!(c.polar_range_cell_fraction > 0.001f && c.polar_range_cell_fraction <= 1.0f))
     return bad("polar_range_cell_fraction", "must be in (0.001, 1]");
+  {
+    // The grid's per-cell tables are allocated every frame: keep them to a few million cells.
+    const double sectors = std::ceil(2.0 * c.polar_half_fov_deg / c.polar_angle_step_deg);
+    const double rings = std::ceil(std::log(c.polar_max_range_m / c.polar_min_range_m) /
+                                   std::log1p(static_cast<double>(c.polar_range_cell_fraction)));
+    if (sectors * rings > 4.0e6)
+      return bad("polar_range_cell_fraction", "with polar_angle_step_deg gives more than 4 million polar cells");
+  }
   if (c.min_points_per_cell < 1) return bad("min_points_per_cell", "must be >= 1");
   if (!(c.histogram_bin_deg >= 0.5f && c.histogram_bin_deg <= 90.0f))
     return bad("histogram_bin_deg", "must be in [0.5, 90]");
