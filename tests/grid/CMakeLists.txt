@@ -3,6 +3,7 @@ add_executable(grid_tests
   ego_motion_test.cpp
   measurement_model_test.cpp
   particle_grid_test.cpp
+  random_test.cpp
   resample_test.cpp
   tracker_config_test.cpp
 )
@@ -10,3 +11,8 @@ target_link_libraries(grid_tests PRIVATE tracker_grid GTest::gtest_main)
 target_compile_definitions(grid_tests PRIVATE ${PGT_TEST_DEFINITIONS})
 pgt_set_compiler_options(grid_tests)
 gtest_discover_tests(grid_tests)
+
+# Google Benchmark: run by hand or by scripts/bench.sh, never by ctest (timings are not tests).
+add_executable(tracker_benchmarks tracker_benchmarks.cpp)
+target_link_libraries(tracker_benchmarks PRIVATE tracker_grid benchmark::benchmark)
+pgt_set_compiler_options(tracker_benchmarks)

@@ -65,7 +65,7 @@ struct ParticleSummary {
   int count = 0;
   double x = 0, z = 0, vx = 0, vz = 0;
 };
-ParticleSummary summarise(const std::vector<Particle>& particles, double x0, double x1, double z0, double z1) {
+ParticleSummary summarise(ParticleView particles, double x0, double x1, double z0, double z1) {
   ParticleSummary s;
   for (const Particle& p : particles) {
     if (p.x_m < x0 || p.x_m > x1 || p.z_m < z0 || p.z_m > z1) continue;
@@ -284,7 +284,7 @@ TEST(ParticleGrid, SameSeedGivesTheSameParticlesBitForBit) {
       const auto m = testing::stereo_measurement(config.grid, {{1.0, 12.0 + 0.3 * k, 1.8, 4.0}, {-3.0, 25.0, 0.6, 0.6}}, {}, rng);
       grid.step(m, {5.0, 0.1, kDt});
     }
-    return grid.particles();
+    return grid.particles().to_vector();
   };
   const auto a = run(42), b = run(42), c = run(43);
   ASSERT_EQ(a.size(), b.size());

@@ -1,6 +1,21 @@
 #include "tracker/grid/cell_estimates.h"
 
+#include <algorithm>
+
 namespace pgt::grid {
+
+void CellEstimates::clear_cells() {
+  std::fill(occupancy.begin(), occupancy.end(), 0.0f);
+  std::fill(particles.begin(), particles.end(), std::uint16_t{0});
+  std::fill(vx.begin(), vx.end(), 0.0f);
+  std::fill(vz.begin(), vz.end(), 0.0f);
+  std::fill(var_vx.begin(), var_vx.end(), 0.0f);
+  std::fill(var_vz.begin(), var_vz.end(), 0.0f);
+  std::fill(cov_vxvz.begin(), cov_vxvz.end(), 0.0f);
+  std::fill(has_velocity.begin(), has_velocity.end(), std::uint8_t{0});
+  std::fill(dynamic.begin(), dynamic.end(), std::uint8_t{0});
+  std::fill(label.begin(), label.end(), SpeedLabel::kFree);
+}
 
 void CellEstimates::resize(const GridGeometry& g) {
   geometry = g;

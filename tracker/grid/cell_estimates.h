@@ -21,6 +21,7 @@ struct CellEstimates {
   std::vector<SpeedLabel> label;
 
   void resize(const GridGeometry& g);
+  void clear_cells();  // every cell free, no particles, no speed (sizes kept)
 };
 
 }  // namespace pgt::grid

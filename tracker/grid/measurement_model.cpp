@@ -15,43 +15,54 @@ constexpr double kPi = 3.14159265358979323846;
 void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
                                 std::vector<std::int16_t>& nc) {
   const int rows = m.geometry.rows, cols = m.geometry.cols;
-  const auto n = static_cast<std::size_t>(rows * cols);
-  nr.assign(n, -1);
-  nc.assign(n, -1);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (m.occupied[i]) {
-      nr[i] = static_cast<std::int16_t>(static_cast<int>(i) / cols);
-      nc[i] = static_cast<std::int16_t>(static_cast<int>(i) % cols);
+  // Padded by one cell of "no obstacle" so that the raster passes need no bounds checks; each
+  // entry holds the nearest obstacle as row << 16 | col, or -1.
+  const int stride = cols + 2;
+  std::vector<std::int32_t> site(static_cast<std::size_t>((rows + 2) * stride), -1);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c)
+      if (m.occupied[static_cast<std::size_t>(r * cols + c)]) site[static_cast<std::size_t>((r + 1) * stride + c + 1)] = (r << 16) | c;
+  auto relax = [&](std::int32_t& best, int r, int c, std::int32_t candidate) {
+    if (candidate < 0) return;
+    const int dr = r - (candidate >> 16), dc = c - (candidate & 0xffff);
+    if (best >= 0) {
+      const int br = r - (best >> 16), bc = c - (best & 0xffff);
+      if (br * br + bc * bc <= dr * dr + dc * dc) return;
     }
-  }
-  auto dist2 = [](int r, int c, int sr, int sc) { return (r - sr) * (r - sr) + (c - sc) * (c - sc); };
-  auto relax = [&](int r, int c, int r2, int c2) {
-    if (r2 < 0 || r2 >= rows || c2 < 0 || c2 >= cols) return;
-    const auto j = static_cast<std::size_t>(r2 * cols + c2);
-    if (nr[j] < 0) return;
-    const auto i = static_cast<std::size_t>(r * cols + c);
-    if (nr[i] < 0 || dist2(r, c, nr[j], nc[j]) < dist2(r, c, nr[i], nc[i])) {
-      nr[i] = nr[j];
-      nc[i] = nc[j];
-    }
+    best = candidate;
   };
   for (int r = 0; r < rows; ++r) {
+    std::int32_t* row = site.data() + (r + 1) * stride + 1;
+    const std::int32_t* above = row - stride;
     for (int c = 0; c < cols; ++c) {
-      relax(r, c, r - 1, c - 1);
-      relax(r, c, r - 1, c);
-      relax(r, c, r - 1, c + 1);
-      relax(r, c, r, c - 1);
+      relax(row[c], r, c, above[c - 1]);
+      relax(row[c], r, c, above[c]);
+      relax(row[c], r, c, above[c + 1]);
+      relax(row[c], r, c, row[c - 1]);
     }
-    for (int c = cols - 1; c >= 0; --c) relax(r, c, r, c + 1);
+    for (int c = cols - 1; c >= 0; --c) relax(row[c], r, c, row[c + 1]);
   }
   for (int r = rows - 1; r >= 0; --r) {
+    std::int32_t* row = site.data() + (r + 1) * stride + 1;
+    const std::int32_t* below = row + stride;
     for (int c = cols - 1; c >= 0; --c) {
-      relax(r, c, r + 1, c + 1);
-      relax(r, c, r + 1, c);
-      relax(r, c, r + 1, c - 1);
-      relax(r, c, r, c + 1);
+      relax(row[c], r, c, below[c + 1]);
+      relax(row[c], r, c, below[c]);
+      relax(row[c], r, c, below[c - 1]);
+      relax(row[c], r, c, row[c + 1]);
     }
-    for (int c = 0; c < cols; ++c) relax(r, c, r, c - 1);
+    for (int c = 0; c < cols; ++c) relax(row[c], r, c, row[c - 1]);
+  }
+  const auto n = static_cast<std::size_t>(rows * cols);
+  nr.resize(n);
+  nc.resize(n);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const std::int32_t s = site[static_cast<std::size_t>((r + 1) * stride + c + 1)];
+      const auto i = static_cast<std::size_t>(r * cols + c);
+      nr[i] = static_cast<std::int16_t>(s < 0 ? -1 : s >> 16);
+      nc[i] = static_cast<std::int16_t>(s < 0 ? -1 : s & 0xffff);
+    }
   }
 }
 
@@ -110,7 +121,7 @@ MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config
   }
 }
 
-void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out) {
+void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out, const std::uint32_t* cell_start) {
   const GridGeometry& g = config_.grid;
   if (m.geometry.rows != g.rows || m.geometry.cols != g.cols)
     throw std::invalid_argument("measurement grid is " + std::to_string(m.geometry.rows) + "x" +
@@ -121,54 +132,60 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   if (!m.in_view.empty() && m.in_view.size() != n)
     throw std::invalid_argument("measurement grid: in_view has the wrong size");
   const int rows = g.rows, cols = g.cols;
-  out.p_occupied.resize(n);
+  out.p_occupied.assign(n, 0.0f);
   out.p_distance.assign(n, 0.0f);
-  out.w_occupied.resize(n);
-  out.w_free.resize(n);
+  out.w_occupied.assign(n, 0.5f);
+  out.w_free.assign(n, 0.5f);
   out.observable.assign(n, 1);
+
+  needed_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cell_start || m.occupied[i] || cell_start[i + 1] > cell_start[i]) needed_.push_back(static_cast<std::int32_t>(i));
+  }
 
   // Eq. 18 in constant time per cell: integral image with a zero first row and column.
   const int stride = cols + 1;
   integral_.assign(static_cast<std::size_t>((rows + 1) * stride), 0);
   for (int r = 0; r < rows; ++r) {
     std::int32_t row_sum = 0;
+    const std::uint8_t* occupied = m.occupied.data() + r * cols;
+    std::int32_t* line = integral_.data() + (r + 1) * stride + 1;
+    const std::int32_t* previous = line - stride;
     for (int c = 0; c < cols; ++c) {
-      row_sum += m.occupied[static_cast<std::size_t>(r * cols + c)] ? 1 : 0;
-      integral_[static_cast<std::size_t>((r + 1) * stride + c + 1)] =
-          integral_[static_cast<std::size_t>(r * stride + c + 1)] + row_sum;
+      row_sum += occupied[c] ? 1 : 0;
+      line[c] = previous[c] + row_sum;
     }
   }
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const auto i = static_cast<std::size_t>(r * cols + c);
-      // The window is clipped at the grid border and divided by the cells it really covers.
-      const int r0 = std::max(0, r - half_rows_[i]), r1 = std::min(rows - 1, r + half_rows_[i]);
-      const int c0 = std::max(0, c - half_cols_[i]), c1 = std::min(cols - 1, c + half_cols_[i]);
-      const std::int32_t count = integral_[static_cast<std::size_t>((r1 + 1) * stride + c1 + 1)] -
-                                 integral_[static_cast<std::size_t>(r0 * stride + c1 + 1)] -
-                                 integral_[static_cast<std::size_t>((r1 + 1) * stride + c0)] +
-                                 integral_[static_cast<std::size_t>(r0 * stride + c0)];
-      out.p_occupied[i] = static_cast<float>(count) / static_cast<float>((r1 - r0 + 1) * (c1 - c0 + 1));
-    }
+  for (const std::int32_t cell : needed_) {
+    const auto i = static_cast<std::size_t>(cell);
+    const int r = cell / cols, c = cell % cols;
+    // The window is clipped at the grid border and divided by the cells it really covers.
+    const int r0 = std::max(0, r - half_rows_[i]), r1 = std::min(rows - 1, r + half_rows_[i]);
+    const int c0 = std::max(0, c - half_cols_[i]), c1 = std::min(cols - 1, c + half_cols_[i]);
+    const std::int32_t count = integral_[static_cast<std::size_t>((r1 + 1) * stride + c1 + 1)] -
+                               integral_[static_cast<std::size_t>(r0 * stride + c1 + 1)] -
+                               integral_[static_cast<std::size_t>((r1 + 1) * stride + c0)] +
+                               integral_[static_cast<std::size_t>(r0 * stride + c0)];
+    out.p_occupied[i] = static_cast<float>(count) / static_cast<float>((r1 - r0 + 1) * (c1 - c0 + 1));
   }
 
   if (config_.use_distance_cue) {
     nearest_obstacle_transform(m, nearest_row_, nearest_col_);
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < cols; ++c) {
-        const auto i = static_cast<std::size_t>(r * cols + c);
-        if (nearest_row_[i] < 0) continue;
-        // Half a cell is the smallest spread a cell-quantised measurement can have.
-        const float sr = std::max(0.5f, sigma_row_[i]), sc = std::max(0.5f, sigma_col_[i]);
-        const float dr = static_cast<float>(r - nearest_row_[i]) / sr;
-        const float dc = static_cast<float>(c - nearest_col_[i]) / sc;
-        out.p_distance[i] = std::exp(-0.5f * (dr * dr + dc * dc));
-      }
+    for (const std::int32_t cell : needed_) {
+      const auto i = static_cast<std::size_t>(cell);
+      if (nearest_row_[i] < 0) continue;
+      // Half a cell is the smallest spread a cell-quantised measurement can have.
+      const float sr = std::max(0.5f, sigma_row_[i]), sc = std::max(0.5f, sigma_col_[i]);
+      const float dr = static_cast<float>(cell / cols - nearest_row_[i]) / sr;
+      const float dc = static_cast<float>(cell % cols - nearest_col_[i]) / sc;
+      const float q = dr * dr + dc * dc;
+      out.p_distance[i] = q < 40.0f ? std::exp(-0.5f * q) : 0.0f;  // below 2e-9 beyond 6.3 sigma
     }
   }
 
   const float floor = static_cast<float>(config_.likelihood_floor);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::int32_t cell : needed_) {
+    const auto i = static_cast<std::size_t>(cell);
     float w_occ = out.p_occupied[i];  // eq. 18
     float w_free = 1.0f - w_occ;      // eq. 19
     if (config_.use_distance_cue) {
@@ -188,7 +205,8 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
     for (int b = bin_lo_[i]; b <= bin_hi_[i]; ++b)
       first_hit_m_[static_cast<std::size_t>(b)] = std::min(first_hit_m_[static_cast<std::size_t>(b)], range_m_[i]);
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::int32_t cell : needed_) {
+    const auto i = static_cast<std::size_t>(cell);
     const bool in_view = m.in_view.empty() || m.in_view[i] != 0;
     const bool obstructed = !m.occupied[i] &&
                             range_m_[i] > first_hit_m_[static_cast<std::size_t>(bin_[i])] + occlusion_margin_m_[i];

@@ -44,10 +44,14 @@ class MeasurementModel {
   int half_rows(int cell) const { return half_rows_[static_cast<std::size_t>(cell)]; }
   int half_cols(int cell) const { return half_cols_[static_cast<std::size_t>(cell)]; }
 
-  // Fills out (resized as needed) for every cell of the measurement's grid, which must have the
+  // Fills out (resized as needed) for the cells of the measurement's grid, which must have the
   // configured geometry. Constant time per cell (an integral image for eq. 18, a two-pass
   // nearest-cell transform for the distance cue, one polar scan for occlusion).
-  void compute(const MeasurementGrid& measurement, MeasurementWeights& out);
+  // With cell_start (cell_count + 1 offsets of a population sorted by cell), only cells holding
+  // particles or a raw obstacle are weighted, the ones a tracking cycle reads; the others are left
+  // at p = 0, w_occupied = w_free = 0.5, observable = 1.
+  void compute(const MeasurementGrid& measurement, MeasurementWeights& out,
+               const std::uint32_t* cell_start = nullptr);
 
  private:
   TrackerConfig config_;
@@ -58,6 +62,7 @@ class MeasurementModel {
   // Per-frame scratch, kept to avoid allocations.
   std::vector<std::int32_t> integral_;
   std::vector<std::int16_t> nearest_row_, nearest_col_;
+  std::vector<std::int32_t> needed_;
   std::vector<float> first_hit_m_;
 };
 

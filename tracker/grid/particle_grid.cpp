@@ -25,6 +25,11 @@ void check_odometry(const Odometry& odo) {
     throw std::invalid_argument("odometry.dt_s must be a positive number, got " + std::to_string(odo.dt_s));
 }
 
+// Grows a buffer geometrically to hold at least n elements; never shrinks it.
+void reserve_elements(std::vector<Particle>& buffer, std::size_t n) {
+  if (buffer.size() < n) buffer.resize(std::max(n, buffer.size() + buffer.size() / 2));
+}
+
 }  // namespace
 
 int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
@@ -43,7 +48,8 @@ int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w
   } else if (f_c < 1.0) {  // removal with probability 1 - f_C
     const float keep = static_cast<float>(f_c);
     for (int i = 0; i < n_oc; ++i) {
-      if (rng.uniform01() < keep) out[written++] = particles[i];
+      out[written] = particles[i];
+      written += rng.uniform01() < keep ? 1 : 0;
     }
   } else {
     std::copy(particles, particles + n_oc, out);
@@ -58,14 +64,18 @@ ParticleGrid::ParticleGrid(const TrackerConfig& config)
   cell_start_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
 }
 
-void ParticleGrid::set_particles(std::vector<Particle> particles) { particles_ = std::move(particles); }
+void ParticleGrid::set_particles(std::vector<Particle> particles) {
+  count_ = particles.size();
+  population_ = std::move(particles);
+}
 
 const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, const Odometry& odometry) {
   check_odometry(odometry);
   stats_ = {};
-  model_.compute(measurement, weights_);  // eq. 15-19 and the journal's cues; checks the grid size
-  predict(odometry);                      // eq. 3-8, removal outside the grid
+  predict(odometry);  // eq. 3-8, removal outside the grid
   sort_by_cell();
+  // Eq. 15-19 and the journal's cues; weights only where particles are or may be created.
+  model_.compute(measurement, weights_, cell_start_.data());
   resample_initialise_estimate(measurement);  // eq. 9-14, Resample, section VII, eq. 1-2
   return estimates_;
 }
@@ -80,9 +90,13 @@ void ParticleGrid::predict(const Odometry& odometry) {
   const GridGeometry& g = config_.grid;
   const float x_min = static_cast<float>(g.x_min_m), z_min = static_cast<float>(g.z_min_m);
   const float inv_cell = static_cast<float>(1.0 / g.cell_size_m);
+  const float cols = static_cast<float>(g.cols), rows = static_cast<float>(g.rows);
   std::fill(cell_start_.begin(), cell_start_.end(), 0u);
+  std::uint32_t* counts = cell_start_.data() + 1;
   std::size_t kept = 0;
-  for (Particle& p : particles_) {
+  Particle* particles = population_.data();
+  for (std::size_t i = 0; i < count_; ++i) {
+    Particle& p = particles[i];
     // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
     const float dx = p.x_m - tx, dz = p.z_m - tz;
     const float x_n = c * dx + s * dz, z_n = -s * dx + c * dz;
@@ -94,51 +108,59 @@ void ParticleGrid::predict(const Odometry& odometry) {
     p.vx_mps = vx + sigma_velocity * noise[2];
     p.vz_mps = vz + sigma_velocity * noise[3];
     const float col_f = (p.x_m - x_min) * inv_cell, row_f = (p.z_m - z_min) * inv_cell;
-    if (col_f >= 0.0f && row_f >= 0.0f && col_f < static_cast<float>(g.cols) && row_f < static_cast<float>(g.rows)) {
+    if (col_f >= 0.0f && row_f >= 0.0f && col_f < cols && row_f < rows) {
       p.cell = static_cast<int>(row_f) * g.cols + static_cast<int>(col_f);
-      ++cell_start_[static_cast<std::size_t>(p.cell) + 1];
+      ++counts[p.cell];
       ++kept;
     } else {
       p.cell = -1;  // administrative removal: outside the grid
     }
   }
   stats_.predicted = kept;
-  stats_.left_grid = particles_.size() - kept;
+  stats_.left_grid = count_ - kept;
 }
 
 void ParticleGrid::sort_by_cell() {
   // Counting sort by cell: cell_start_[c + 1] holds the count of cell c, turned into offsets.
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  scratch_.resize(stats_.predicted);
-  std::vector<std::uint32_t>& next = cell_cursor_;
-  next.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (const Particle& p : particles_) {
-    if (p.cell >= 0) scratch_[next[static_cast<std::size_t>(p.cell)]++] = p;
+  reserve_elements(sorted_, stats_.predicted);
+  cell_cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  std::uint32_t* next = cell_cursor_.data();
+  Particle* sorted = sorted_.data();
+  const Particle* particles = population_.data();
+  for (std::size_t i = 0; i < count_; ++i) {
+    const Particle& p = particles[i];
+    if (p.cell >= 0) sorted[next[p.cell]++] = p;
   }
 }
 
 void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measurement) {
   const int n_c = config_.particles_per_cell;
+  const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);
   const GridGeometry& g = config_.grid;
-  const int cells = g.cell_count();
+  const auto cells = static_cast<std::size_t>(g.cell_count());
   const float cell_size = static_cast<float>(g.cell_size_m);
+  const bool check_view = config_.use_visibility;
+  const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
+  estimates_.clear_cells();
+  reserve_elements(population_, stats_.predicted + per_cell_max);
   std::size_t n_out = 0;
-  if (particles_.size() < scratch_.size() + 2 * static_cast<std::size_t>(n_c))
-    particles_.resize(scratch_.size() + 2 * static_cast<std::size_t>(n_c));
-  for (int cell = 0; cell < cells; ++cell) {
-    const auto ci = static_cast<std::size_t>(cell);
+  for (std::size_t ci = 0; ci < cells; ++ci) {
     const std::uint32_t start = cell_start_[ci];
     int count = static_cast<int>(cell_start_[ci + 1] - start);
+    const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&
+                          (!check_view || weights_.observable[ci]);
+    if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
+    if (population_.size() < n_out + per_cell_max) reserve_elements(population_, n_out + per_cell_max);
     const std::size_t begin_out = n_out;
-    if (particles_.size() < n_out + 2 * static_cast<std::size_t>(n_c)) particles_.resize(2 * particles_.size() + 2 * static_cast<std::size_t>(n_c));
     if (count > 0) {
-      Particle* in = scratch_.data() + start;
+      Particle* in = sorted_.data() + start;
       if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
         choose_random_subset(in, count, n_c, rng_);
         stats_.over_capacity += static_cast<std::size_t>(count - n_c);
         count = n_c;
       }
-      Particle* out = particles_.data() + n_out;
+      Particle* out = population_.data() + n_out;
       int written = resample_cell(in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, rng_, out);
       if (written > n_c) {  // chance duplications overshot N_C
         choose_random_subset(out, written, n_c, rng_);
@@ -146,87 +168,82 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         written = n_c;
       }
       for (int k = 0; k < written; ++k) {
-        if (out[k].age < std::numeric_limits<std::uint32_t>::max()) ++out[k].age;
-        out[k].cell = cell;
+        out[k].age += out[k].age < std::numeric_limits<std::uint32_t>::max() ? 1u : 0u;
+        out[k].cell = static_cast<std::int32_t>(ci);
       }
       n_out += static_cast<std::size_t>(written);
       stats_.resampled += static_cast<std::size_t>(written);
     }
     // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
     // and no particles gets a few, at random positions in the cell and random velocities.
-    if (n_out == begin_out && measurement.occupied[ci] && weights_.p_occupied[ci] >= config_.init_min_p_occupied &&
-        (!config_.use_visibility || weights_.observable[ci])) {
-      const int row = cell / g.cols, col = cell % g.cols;
+    if (n_out == begin_out && seedable) {
+      const auto row = static_cast<int>(ci) / g.cols, col = static_cast<int>(ci) % g.cols;
       const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
       const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
       for (int k = 0; k < config_.init_particles_per_cell; ++k) {
-        Particle& p = particles_[n_out++];
+        Particle& p = population_[n_out++];
         p.x_m = x0 + cell_size * rng_.uniform01();
         p.z_m = z0 + cell_size * rng_.uniform01();
         p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
         p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
         p.age = 0;
-        p.cell = cell;
+        p.cell = static_cast<std::int32_t>(ci);
       }
       stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
     }
-    estimate_cell(cell, particles_.data() + begin_out, static_cast<int>(n_out - begin_out));
+    estimate_cell(ci, population_.data() + begin_out, static_cast<int>(n_out - begin_out));
   }
-  particles_.resize(n_out);
+  count_ = n_out;
   stats_.total = n_out;
 }
 
-void ParticleGrid::estimate_cell(int cell, const Particle* begin, int count) {
-  const auto i = static_cast<std::size_t>(cell);
+void ParticleGrid::estimate_cell(std::size_t i, const Particle* begin, int count) {
   CellEstimates& e = estimates_;
   e.occupancy[i] = std::min(1.0f, static_cast<float>(count) / static_cast<float>(config_.particles_per_cell));  // eq. 1
   e.particles[i] = static_cast<std::uint16_t>(count);
+  const bool occupied = e.occupancy[i] >= config_.occupied_threshold;
+  e.label[i] = occupied ? SpeedLabel::kStatic : SpeedLabel::kFree;
   // Eq. 2, with the journal's refinement: only particles that survived a few cycles vote.
+  // Sums are taken about the first voter's velocity so that single precision stays exact enough.
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
-  double sum_x = 0, sum_z = 0;
+  float ref_x = 0, ref_z = 0, sx = 0, sz = 0, sxx = 0, szz = 0, sxz = 0;
   int n = 0;
   for (int k = 0; k < count; ++k) {
     if (begin[k].age < min_age) continue;
-    sum_x += begin[k].vx_mps;
-    sum_z += begin[k].vz_mps;
-    ++n;
-  }
-  if (n < config_.min_particles_for_velocity) {
-    e.vx[i] = e.vz[i] = e.var_vx[i] = e.var_vz[i] = e.cov_vxvz[i] = 0.0f;
-    e.has_velocity[i] = 0;
-    e.dynamic[i] = 0;
-    e.label[i] = e.occupancy[i] >= config_.occupied_threshold ? SpeedLabel::kStatic : SpeedLabel::kFree;
-    return;
-  }
-  const double mean_x = sum_x / n, mean_z = sum_z / n;
-  double sxx = 0, szz = 0, sxz = 0;
-  for (int k = 0; k < count; ++k) {
-    if (begin[k].age < min_age) continue;
-    const double dx = begin[k].vx_mps - mean_x, dz = begin[k].vz_mps - mean_z;
+    if (n == 0) {
+      ref_x = begin[k].vx_mps;
+      ref_z = begin[k].vz_mps;
+    }
+    const float dx = begin[k].vx_mps - ref_x, dz = begin[k].vz_mps - ref_z;
+    sx += dx;
+    sz += dz;
     sxx += dx * dx;
     szz += dz * dz;
     sxz += dx * dz;
+    ++n;
   }
-  e.vx[i] = static_cast<float>(mean_x);
-  e.vz[i] = static_cast<float>(mean_z);
-  e.var_vx[i] = static_cast<float>(sxx / n);
-  e.var_vz[i] = static_cast<float>(szz / n);
-  e.cov_vxvz[i] = static_cast<float>(sxz / n);
+  if (n < config_.min_particles_for_velocity) return;  // no speed yet: cleared, labelled static if occupied
+  const float inv_n = 1.0f / static_cast<float>(n);
+  const float mean_dx = sx * inv_n, mean_dz = sz * inv_n;
+  const float mean_x = ref_x + mean_dx, mean_z = ref_z + mean_dz;
+  const float var_x = std::max(0.0f, sxx * inv_n - mean_dx * mean_dx);
+  const float var_z = std::max(0.0f, szz * inv_n - mean_dz * mean_dz);
+  e.vx[i] = mean_x;
+  e.vz[i] = mean_z;
+  e.var_vx[i] = var_x;
+  e.var_vz[i] = var_z;
+  e.cov_vxvz[i] = sxz * inv_n - mean_dx * mean_dz;
   e.has_velocity[i] = 1;
   // Static when both components are below k standard deviations of the cell's particles.
-  const double k_sigma = config_.dynamic_sigma_factor;
-  const bool significant = std::abs(mean_x) >= k_sigma * std::sqrt(sxx / n) || std::abs(mean_z) >= k_sigma * std::sqrt(szz / n);
-  const bool fast_enough = std::hypot(mean_x, mean_z) >= config_.min_dynamic_speed_mps;
-  const bool occupied = e.occupancy[i] >= config_.occupied_threshold;
+  const float k_sigma = static_cast<float>(config_.dynamic_sigma_factor);
+  const bool significant = std::abs(mean_x) >= k_sigma * std::sqrt(var_x) || std::abs(mean_z) >= k_sigma * std::sqrt(var_z);
+  const bool fast_enough = std::hypot(mean_x, mean_z) >= static_cast<float>(config_.min_dynamic_speed_mps);
   e.dynamic[i] = occupied && significant && fast_enough ? 1 : 0;
-  if (!occupied) {
-    e.label[i] = SpeedLabel::kFree;
-  } else if (!e.dynamic[i]) {
-    e.label[i] = SpeedLabel::kStatic;
-  } else if (std::abs(mean_x) > std::abs(mean_z)) {
+  if (!e.dynamic[i]) return;
+  if (std::abs(mean_x) > std::abs(mean_z)) {
     e.label[i] = SpeedLabel::kLateral;
   } else {
-    e.label[i] = mean_z < 0.0 ? SpeedLabel::kIncoming : SpeedLabel::kOutgoing;
+    e.label[i] = mean_z < 0.0f ? SpeedLabel::kIncoming : SpeedLabel::kOutgoing;
   }
 }
 

@@ -49,7 +49,7 @@ class ParticleGrid {
   const TrackerConfig& config() const { return config_; }
   const CellEstimates& estimates() const { return estimates_; }
   const MeasurementWeights& weights() const { return weights_; }
-  const std::vector<Particle>& particles() const { return particles_; }
+  ParticleView particles() const { return {population_.data(), count_}; }
   const CycleStats& stats() const { return stats_; }
   const MeasurementModel& measurement_model() const { return model_; }
 
@@ -60,14 +60,16 @@ class ParticleGrid {
   void predict(const Odometry& odometry);
   void sort_by_cell();
   void resample_initialise_estimate(const MeasurementGrid& measurement);
-  void estimate_cell(int cell, const Particle* begin, int count);
+  void estimate_cell(std::size_t cell, const Particle* begin, int count);
 
   TrackerConfig config_;
   MeasurementModel model_;
   Rng rng_;
-  std::vector<Particle> particles_;   // sorted by cell at the end of each cycle
-  std::vector<Particle> scratch_;
-  std::vector<std::uint32_t> cell_start_;   // first particle of each cell in scratch_
+  // Both buffers only grow (geometrically), so a steady scene allocates and zero-fills nothing.
+  std::vector<Particle> population_;  // the first count_ are the particles, sorted by cell after a cycle
+  std::size_t count_ = 0;
+  std::vector<Particle> sorted_;      // predicted particles grouped by cell
+  std::vector<std::uint32_t> cell_start_;   // first particle of each cell in sorted_ (cell_count + 1)
   std::vector<std::uint32_t> cell_cursor_;
   MeasurementWeights weights_;
   CellEstimates estimates_;

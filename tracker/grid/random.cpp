@@ -50,10 +50,15 @@ double inverse_normal_cdf(double p) {
 
 const float* normal_quantile_table() {
   static const std::vector<float> table = [] {
-    std::vector<float> t(65536);
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      t[i] = static_cast<float>(inverse_normal_cdf((static_cast<double>(i) + 0.5) / 65536.0));
+    const std::size_t n = std::size_t{1} << kNormalTableBits;
+    std::vector<double> q(n);
+    double variance = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      q[i] = inverse_normal_cdf((static_cast<double>(i) + 0.5) / static_cast<double>(n));
+      variance += q[i] * q[i] / static_cast<double>(n);
     }
+    std::vector<float> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<float>(q[i] / std::sqrt(variance));
     return t;
   }();
   return table.data();

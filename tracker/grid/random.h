@@ -38,18 +38,20 @@ class Rng {
   std::array<std::uint64_t, 4> state_{};
 };
 
-// Standard normal quantile table: entry i is the inverse normal CDF at (i + 0.5) / 65536.
-// A 16-bit index into it is an exact draw from a 65536-point discretisation of N(0, 1)
-// (mean 0, variance 1 - 3e-5, tails cut at 4.3 sigma), which is what the diffusion of eq. 8
-// needs at a fraction of the cost of a Box-Muller or ziggurat draw.
+// Standard normal quantile table: entry i is the inverse normal CDF at (i + 0.5) / 4096, scaled
+// so that the table has variance exactly 1. A 12-bit index into it is an exact draw from a
+// 4096-point discretisation of N(0, 1) (symmetric, tails cut at 3.5 sigma), which is what the
+// diffusion of eq. 8 needs: the 16 KB table stays in the L1 cache, so four draws cost one
+// 64-bit random word and four loads instead of a Box-Muller or ziggurat draw each.
+constexpr int kNormalTableBits = 12;
 const float* normal_quantile_table();
 double inverse_normal_cdf(double p);
 
 inline std::array<float, 4> Rng::normal4() {
   const float* table = normal_quantile_table();
   const std::uint64_t bits = next_u64();
-  return {table[bits & 0xffff], table[(bits >> 16) & 0xffff], table[(bits >> 32) & 0xffff],
-          table[bits >> 48]};
+  constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
+  return {table[bits & mask], table[(bits >> 16) & mask], table[(bits >> 32) & mask], table[(bits >> 48) & mask]};
 }
 
 }  // namespace pgt::grid

@@ -1,0 +1,60 @@
+#include "tracker/grid/random.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pgt::grid {
+namespace {
+
+TEST(Rng, InverseNormalCdfKnownValues) {
+  EXPECT_NEAR(inverse_normal_cdf(0.5), 0.0, 1e-12);
+  EXPECT_NEAR(inverse_normal_cdf(0.975), 1.959963984540054, 1e-9);
+  EXPECT_NEAR(inverse_normal_cdf(0.001), -3.090232306167814, 1e-9);
+}
+
+TEST(Rng, NormalDrawsHaveUnitVarianceAndNoCorrelation) {
+  Rng rng(1);
+  const int n = 400000;
+  double sum = 0, sum2 = 0, cross = 0, sum4 = 0;
+  for (int i = 0; i < n / 4; ++i) {
+    const auto d = rng.normal4();
+    for (float v : d) {
+      sum += v;
+      sum2 += v * v;
+      sum4 += static_cast<double>(v) * v * v * v;
+    }
+    cross += d[0] * d[1] + d[2] * d[3];
+  }
+  EXPECT_NEAR(sum / n, 0.0, 5.0 / std::sqrt(n));
+  EXPECT_NEAR(sum2 / n, 1.0, 5.0 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(sum4 / n, 3.0, 0.1);  // kurtosis of a normal, less a little for the cut tails
+  EXPECT_NEAR(cross / (n / 2), 0.0, 5.0 / std::sqrt(n / 2));
+}
+
+TEST(Rng, UniformAndBelowStayInRange) {
+  Rng rng(2);
+  double sum = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const float u = rng.uniform01();
+    ASSERT_GE(u, 0.0f);
+    ASSERT_LT(u, 1.0f);
+    sum += u;
+    ASSERT_LT(rng.below(7), 7u);
+  }
+  EXPECT_NEAR(sum / 100000, 0.5, 0.01);
+}
+
+TEST(Rng, SameSeedSameSequence) {
+  Rng a(99), b(99), c(100);
+  bool differs = false;
+  for (int i = 0; i < 100; ++i) {
+    const auto x = a.next_u64();
+    ASSERT_EQ(x, b.next_u64());
+    differs = differs || x != c.next_u64();
+  }
+  EXPECT_TRUE(differs);
+}
+
+}  // namespace
+}  // namespace pgt::grid

@@ -1,0 +1,83 @@
+// Benchmarks of the tracking cycle (predict, measure, resample, initialise, estimates) on a
+// synthetic "typical urban" scene, and the memory-speed baseline of one read and one write of
+// a particle array of the same size, measured in the same run so that their ratio is meaningful.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "synthetic_world.h"
+#include "tracker/grid/particle_grid.h"
+
+namespace pgt::grid {
+namespace {
+
+constexpr double kDt = 0.05;
+constexpr int kSequence = 40;  // frames of measurement replayed in a loop
+
+// Two incoming and two outgoing cars, a parked car, four pedestrians and a wall, seen from an ego
+// at 8 m/s; a few percent of the cells are raw obstacles.
+std::vector<MeasurementGrid> urban_sequence(const GridGeometry& g) {
+  std::mt19937 rng(17);
+  std::vector<MeasurementGrid> frames;
+  for (int k = 0; k < kSequence; ++k) {
+    const double t = k * kDt, ego = 8.0 * t;
+    std::vector<testing::Box> boxes = {
+        {-2.0, 30.0 - (10.0 + 8.0) * t, 1.8, 4.4},  // incoming
+        {-4.5, 38.0 - (12.0 + 8.0) * t, 1.8, 4.4},  // incoming
+        {1.6, 12.0 + (10.0 - 8.0) * t, 1.8, 4.4},   // outgoing
+        {1.8, 26.0 + (9.0 - 8.0) * t, 1.9, 4.6},    // outgoing
+        {5.0, 20.0 - ego, 1.8, 4.2},                // parked
+        {3.8 - 1.2 * t, 16.0 - ego, 0.6, 0.6},      // pedestrians
+        {4.5 - 1.0 * t, 17.0 - ego, 0.6, 0.6},
+        {-3.5, 22.0 - ego, 0.6, 0.6},
+        {-3.0, 23.0 - ego, 0.6, 0.6},
+        {6.0, 30.0 - ego, 0.3, 10.0},               // wall along the road
+    };
+    frames.push_back(testing::stereo_measurement(g, boxes, {}, rng));
+  }
+  return frames;
+}
+
+void BM_TrackingCycle(benchmark::State& state) {
+  TrackerConfig config;
+  config.particles_per_cell = static_cast<int>(state.range(0));
+  ParticleGrid grid(config);
+  const auto frames = urban_sequence(config.grid);
+  for (int warm = 0; warm < kSequence; ++warm) grid.step(frames[static_cast<std::size_t>(warm)], {8.0, 0.0, kDt});
+  std::size_t k = 0, particles = 0, cycles = 0, occupied = 0;
+  for (const auto& f : frames)
+    for (auto o : f.occupied) occupied += o;
+  for (auto _ : state) {
+    grid.step(frames[k], {8.0, 0.0, kDt});
+    benchmark::DoNotOptimize(grid.estimates().occupancy.data());
+    particles += grid.particles().size();
+    ++cycles;
+    k = (k + 1) % frames.size();
+  }
+  state.counters["particles"] = static_cast<double>(particles) / static_cast<double>(cycles);
+  state.counters["occupied_cells_pct"] = 100.0 * static_cast<double>(occupied) / (frames.size() * frames[0].occupied.size());
+}
+BENCHMARK(BM_TrackingCycle)->Arg(10)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// One read and one write of the same particle array, as large as the tracker's at this N_C.
+void BM_ParticleStream(benchmark::State& state) {
+  TrackerConfig config;
+  config.particles_per_cell = static_cast<int>(state.range(0));
+  ParticleGrid grid(config);
+  const auto frames = urban_sequence(config.grid);
+  for (int warm = 0; warm < kSequence; ++warm) grid.step(frames[static_cast<std::size_t>(warm)], {8.0, 0.0, kDt});
+  std::vector<Particle> particles = grid.particles().to_vector();
+  for (auto _ : state) {
+    for (Particle& p : particles) p.x_m += p.vx_mps * 0.05f;
+    benchmark::DoNotOptimize(particles.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["particles"] = static_cast<double>(particles.size());
+}
+BENCHMARK(BM_ParticleStream)->Arg(10)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace pgt::grid
+
+BENCHMARK_MAIN();
