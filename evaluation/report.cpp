@@ -144,13 +144,12 @@ void run_tool(const std::string& tool, const std::string& command, const fs::pat
                            (detail.empty() ? std::string() : ": " + detail));
 }
 
-// The cairo terminal draws antialiased text and lines; the libgd one is the fallback.
-const std::string& gnuplot_terminal() {
-  static const std::string terminal =
-      std::system("gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1") == 0
-          ? std::string("pngcairo noenhanced size 1000,420 font 'Sans,10'")
-          : std::string("png noenhanced size 1000,420");
-  return terminal;
+// The cairo terminal draws antialiased text and lines; the libgd one is the fallback. Probed on
+// every call (one short gnuplot start) so that a PATH change is never answered from a cache.
+std::string gnuplot_terminal() {
+  return std::system("gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1") == 0
+             ? std::string("pngcairo noenhanced size 1000,420 font 'Sans,10'")
+             : std::string("png noenhanced size 1000,420");
 }
 
 // --- Plots ------------------------------------------------------------------------------------
@@ -451,17 +450,16 @@ std::vector<fs::path> write_plots(const RunRecord& record, const fs::path& dir) 
   // One gnuplot process draws every figure from its own data file into a temporary PNG.
   TempFiles temp;
   std::ostringstream script;
-  script << "set terminal " << gnuplot_terminal() << "\n"
-         << "set grid lc rgb '#dddddd'\nset key outside right top box opaque\nset border lc rgb '#444444'\n";
+  const std::string terminal = gnuplot_terminal();
   for (std::size_t i = 0; i < figures.size(); ++i) {
     const fs::path data = temp.add(dir / (".pgt_plot_" + std::to_string(i) + ".dat"));
     write_text_file(data, figures[i].data);
     const fs::path png_tmp = temp.add(figures[i].png.string() + ".tmp");
-    script << "\nreset session\nset terminal " << gnuplot_terminal() << "\n"
+    script << "reset session\nset terminal " << terminal << "\n"
            << "set grid lc rgb '#dddddd'\nset key outside right top box opaque\n"
            << "DATA = " << gp_quote(data.string()) << "\n"
            << "set output " << gp_quote(png_tmp.string()) << "\n"
-           << figures[i].commands << "unset output\n";
+           << figures[i].commands << "unset output\n\n";
   }
   const fs::path script_file = temp.add(dir / ".pgt_plots.gp");
   const fs::path log = temp.add(dir / ".pgt_plots.log");
@@ -585,7 +583,8 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
     }
   }
 
-  html << "<h2>Settings</h2>\n<details><summary>" << record.settings.size() << " parameters</summary>\n"
+  html << "<h2>Settings</h2>\n<details><summary>" << record.settings.size()
+       << (record.settings.size() == 1 ? " parameter" : " parameters") << "</summary>\n"
        << "<table><tr><th>key</th><th>value</th></tr>\n";
   for (const auto& [key, value] : record.settings)
     html << "<tr><td>" << html_escape(key) << "</td><td>" << html_escape(value) << "</td></tr>\n";

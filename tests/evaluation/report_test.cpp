@@ -251,6 +251,18 @@ TEST_F(ReportTest, PlotsAreRealImagesAndNoTemporariesRemain) {
   for (const auto& entry : fs::directory_iterator(dir_)) EXPECT_EQ(entry.path().extension(), ".png") << entry.path();
 }
 
+TEST_F(ReportTest, CollidingFileNamesAreNumbered) {
+  RunRecord r;
+  r.scenario = "names";
+  const ObjectSeries base = sample_record().objects.at("pole.1");
+  r.objects["a.b"] = base;
+  r.objects["a_b"] = base;
+  const auto plots = write_plots(r, dir_);
+  ASSERT_EQ(plots.size(), 2u);  // no frame summaries: no timing or particle plots
+  EXPECT_EQ(plots[0].filename(), "speed_a_b.png");    // "a.b" sorts first
+  EXPECT_EQ(plots[1].filename(), "speed_a_b_2.png");
+}
+
 TEST_F(ReportTest, PlotColoursShowEachSeries) {
   // The speed plot draws the grid estimate in green (#2ca02c) and the ego in blue (#1f5fbf).
   const auto plots = write_plots(sample_record(), dir_);
