@@ -1,12 +1,27 @@
 find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
-# The bench's driver: scenario files, subcommands. The pgt executable is main.cpp alone.
+# The bench's driver: scenario files, the pipeline, metrics, reports and the subcommands.
+# The pgt executable is main.cpp alone.
 add_library(evaluation STATIC
-  scenario.cpp
+  arguments.cpp
+  cmd_render.cpp
+  cmd_run.cpp
+  cmd_suite.cpp
   cmd_truth.cpp
+  json_writer.cpp
+  metrics.cpp
+  panels.cpp
+  pipeline.cpp
+  report.cpp
+  run.cpp
+  scenario.cpp
+  world_conversion.cpp
 )
 target_include_directories(evaluation PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(evaluation PUBLIC sim PRIVATE yaml-cpp)
+target_link_libraries(evaluation
+  PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction opencv_core opencv_imgproc opencv_imgcodecs
+  PRIVATE yaml-cpp)
 pgt_set_compiler_options(evaluation)
 
 add_executable(pgt main.cpp)

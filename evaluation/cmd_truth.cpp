@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "evaluation/arguments.h"
 #include "evaluation/commands.h"
 #include "evaluation/scenario.h"
 #include "sim/simulation.h"
@@ -19,58 +20,6 @@ constexpr const char* kUsage =
     "Writes DIR/truth.csv (one row per frame and actor near the ego, ego frame: x right, z forward,\n"
     "origin below the left camera; heading_deg = atan2(dir_z, dir_x) in [0, 360)) and\n"
     "DIR/odometry.csv (true and noisy ego speed and yaw rate).\n";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-struct Options {
-  std::string scenario_dir, sumocfg, ego, out;
-  bool ego_given = false;
-  std::optional<int> frames, seed;
-  std::vector<std::pair<std::string, std::string>> sets;
-};
-
-int parse_count(const std::string& flag, const std::string& text, int minimum) {
-  size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || value < minimum)
-    throw UsageError(flag + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
-  return value;
-}
-
-Options parse(const std::vector<std::string>& args) {
-  Options o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--sumocfg") o.sumocfg = value();
-    else if (a == "--ego") o.ego = value(), o.ego_given = true;
-    else if (a == "--out") o.out = value();
-    else if (a == "--frames") o.frames = parse_count(a, value(), 1);
-    else if (a == "--seed") o.seed = parse_count(a, value(), 0);
-    else if (a == "--set") {
-      const std::string& kv = value();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw UsageError("--set expects KEY=VALUE, got '" + kv + "'");
-      o.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
-    else if (o.scenario_dir.empty()) o.scenario_dir = a;
-    else throw UsageError("unexpected argument '" + a + "'");
-  }
-  if (o.scenario_dir.empty() == o.sumocfg.empty()) throw UsageError("give either SCENARIO_DIR or --sumocfg FILE");
-  if (o.ego_given && o.sumocfg.empty()) throw UsageError("--ego goes with --sumocfg (a scenario names its ego)");
-  if (o.out.empty()) throw UsageError("--out DIR is required");
-  return o;
-}
 
 double degrees_0_360(double radians) {
   double d = std::fmod(radians * 180.0 / M_PI, 360.0);
@@ -104,11 +53,11 @@ int truth_command(const std::vector<std::string>& args) {
     }
   }
   try {
-    const Options o = parse(args);
-    Scenario scenario = o.sumocfg.empty() ? load_scenario(o.scenario_dir) : scenario_from_sumocfg(o.sumocfg, o.ego);
+    const CommandLine o = parse_command_line(args, {}, true);
+    Scenario scenario = o.scenario();
     for (const auto& [key, value] : o.sets) apply_override(scenario, key, value);
     if (o.frames) scenario.frames = *o.frames;
-    if (o.seed) scenario.sumo_seed = *o.seed;
+    if (o.seed) scenario.sumo_seed = static_cast<int>(*o.seed);
 
     // Simulate everything first: an error on any frame leaves no output behind.
     std::ostringstream truth, odometry;

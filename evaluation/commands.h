@@ -10,4 +10,13 @@ namespace pgt::eval {
 // pgt truth (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--frames N] [--seed S] [--set K=V]... --out DIR
 int truth_command(const std::vector<std::string>& args);
 
+// pgt run (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--out DIR] [--frames N] [--seed S] [--set K=V]...
+int run_command(const std::vector<std::string>& args);
+
+// pgt suite [SCENARIOS_DIR] [--out DIR] [--frames N] [--seed S] [--set K=V]...
+int suite_command(const std::vector<std::string>& args);
+
+// pgt render (SCENARIO_DIR | --sumocfg FILE [--ego ID]) --frame N --out DIR [--set K=V]...
+int render_command(const std::vector<std::string>& args);
+
 }  // namespace pgt::eval

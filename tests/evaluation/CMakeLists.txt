@@ -1,4 +1,9 @@
 add_executable(evaluation_tests
+  metrics_test.cpp
+  panels_test.cpp
+  render_command_test.cpp
+  report_test.cpp
+  run_command_test.cpp
   scenario_test.cpp
   truth_command_test.cpp
 )
@@ -6,4 +11,4 @@ target_link_libraries(evaluation_tests PRIVATE evaluation GTest::gtest_main)
 target_compile_definitions(evaluation_tests PRIVATE ${PGT_TEST_DEFINITIONS})
 pgt_set_compiler_options(evaluation_tests)
 add_dependencies(evaluation_tests scenario_nets)
-gtest_discover_tests(evaluation_tests)
+gtest_discover_tests(evaluation_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,57 @@
+// pgt run: one scenario through the whole pipeline, with its report and checks.
+#include <unistd.h>
+
+#include <iostream>
+
+#include "evaluation/arguments.h"
+#include "evaluation/commands.h"
+#include "evaluation/run.h"
+
+namespace pgt::eval {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: pgt run (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--out DIR] [--frames N] [--seed S]\n"
+    "               [--set KEY=VALUE]... [--no-report]\n"
+    "Runs SUMO -> render -> stereo (or ideal) -> tracker -> reconstruction -> evaluation and writes\n"
+    "metrics.json, frames.csv, plots, panels, panels.mp4 and report.html into DIR (default\n"
+    "out/<scenario>). Exit 0: every check passed; 1: a check failed; 2: bad input or a fault.\n"
+    "--set takes tracker.*, stereo.*, reconstruction.*, evaluation.*, camera.*, odometry.*, sensor,\n"
+    "frames, dt, sumo.seed (e.g. --set tracker.particles_per_cell=25 --set sensor=ideal).\n";
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& args) {
+  try {
+    std::vector<std::string> rest;
+    bool report = true;
+    for (const auto& a : args) {
+      if (a == "--no-report") report = false;
+      else rest.push_back(a);
+    }
+    const CommandLine line = parse_command_line(rest, {}, false);
+    if (line.help) {
+      std::cout << kUsage;
+      return 0;
+    }
+    const Scenario scenario = line.scenario();
+    RunOptions options;
+    options.out = line.out.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(line.out);
+    options.frames = line.frames;
+    options.seed = line.seed;
+    options.sets = line.sets;
+    options.progress = ::isatty(STDERR_FILENO) != 0;
+    options.report = report;
+    const RunRecord record = run_scenario(scenario, options);
+    std::cout << summary_table(record) << "outputs: " << (options.out / "report.html").string() << "\n";
+    return all_checks_pass(record) ? 0 : 1;
+  } catch (const UsageError& e) {
+    std::cerr << "pgt run: error: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "\npgt run: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace pgt::eval

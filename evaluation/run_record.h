@@ -1,0 +1,67 @@
+#pragma once
+// What one `pgt run` produces, as plain data: per-frame records, per-object series and the
+// flattened metrics. The pipeline fills it; metrics.cpp derives the numbers; report.cpp draws
+// and writes it. No library types beyond the standard ones, so every stage can read it.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pgt::eval {
+
+// One object (SUMO actor or static obstacle) in one frame.
+struct ObjectFrame {
+  int frame = 0;
+  double time_s = 0;
+  bool visible = false;            // enough ground-truth cells in the grid (the camera sees it)
+  int truth_cells = 0;             // cells the ideal sensor attributes to it
+  double truth_speed_mps = 0;      // ground speed
+  double truth_orientation_deg = 0;  // atan2(vz, vx) of its velocity in ego axes, [0, 360); heading when static
+  double x_m = 0, z_m = 0;         // ego-frame centre
+  // From the grid: occupancy-weighted mean velocity of its ground-truth cells.
+  std::optional<double> grid_speed_mps, grid_orientation_deg;
+  // From the associated cuboid.
+  std::optional<double> cuboid_speed_mps;
+  std::optional<double> motion_orientation_deg;    // when the cuboid's motion orientation is valid
+  std::optional<double> geometry_orientation_deg;  // [0, 180), always when a cuboid is associated
+  int cuboid = -1;                 // index into the frame's cuboids (with motion), -1: none
+  int cuboid_no_motion = -1;       // the same with motion switched off in labelling
+};
+
+struct ObjectSeries {
+  std::string id, type;            // SUMO id; vehicle | pedestrian | parked_vehicle | static_obstacle
+  std::vector<ObjectFrame> frames;  // the frames where the actor was in range
+};
+
+struct FrameSummary {
+  int frame = 0;
+  double time_s = 0;
+  double ego_speed_mps = 0, ego_yaw_rate_rps = 0;
+  std::size_t particles = 0;
+  int cuboids = 0;
+  // Wall time of each stage, ms.
+  double sim_ms = 0, render_ms = 0, stereo_ms = 0, measurement_ms = 0, tracking_ms = 0, reconstruction_ms = 0,
+         total_ms = 0;
+};
+
+struct CheckResult {
+  std::string metric;
+  std::optional<double> value;   // absent: the metric could not be computed in this run
+  std::optional<double> min, max;
+  bool pass = false;
+};
+
+struct RunRecord {
+  std::string scenario;
+  int frames = 0;
+  std::uint64_t seed = 0;
+  std::vector<std::pair<std::string, std::string>> settings;  // every parameter with its value
+  std::vector<FrameSummary> frame_summaries;
+  std::map<std::string, ObjectSeries> objects;               // by SUMO id
+  std::map<std::string, double> metrics;                      // flattened metrics.json keys (no checks)
+  std::vector<CheckResult> checks;
+};
+
+}  // namespace pgt::eval
