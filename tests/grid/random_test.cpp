@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace pgt::grid {
 namespace {
@@ -54,6 +55,22 @@ TEST(Rng, SameSeedSameSequence) {
     differs = differs || x != c.next_u64();
   }
   EXPECT_TRUE(differs);
+}
+
+// The SIMD lanes are eight ordinary xoshiro256** streams: lane j seeded with the parent's j-th
+// word gives the same words as an Rng with that seed.
+TEST(RngLanes, EachLaneIsTheScalarGenerator) {
+  Rng parent(7), reference_parent(7);
+  RngLanes lanes(parent);
+  std::vector<Rng> reference;
+  for (std::size_t j = 0; j < RngLanes::kLanes; ++j) reference.emplace_back(reference_parent.next_u64());
+  EXPECT_EQ(parent.next_u64(), reference_parent.next_u64());  // reseed took one word per lane
+  std::vector<std::uint64_t> words(RngLanes::padded(1000));
+  for (int round = 0; round < 3; ++round) {  // the state carries over between fills
+    lanes.fill(words.data(), 1000);
+    for (std::size_t i = 0; i < words.size(); ++i)
+      ASSERT_EQ(words[i], reference[i % RngLanes::kLanes].next_u64()) << "word " << i << " round " << round;
+  }
 }
 
 }  // namespace

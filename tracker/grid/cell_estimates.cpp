@@ -17,6 +17,16 @@ void CellEstimates::clear_cells() {
   std::fill(label.begin(), label.end(), SpeedLabel::kFree);
 }
 
+void CellEstimates::clear_cell(std::size_t i) {
+  occupancy[i] = 0.0f;
+  particles[i] = 0;
+  vx[i] = vz[i] = 0.0f;
+  var_vx[i] = var_vz[i] = cov_vxvz[i] = 0.0f;
+  has_velocity[i] = 0;
+  dynamic[i] = 0;
+  label[i] = SpeedLabel::kFree;
+}
+
 void CellEstimates::resize(const GridGeometry& g) {
   geometry = g;
   const auto n = static_cast<std::size_t>(g.cell_count());

@@ -1,5 +1,6 @@
 #pragma once
 // Per-cell results of one tracking cycle (paper eq. 1-2 and Fig. 10's speed labels).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct CellEstimates {
 
   void resize(const GridGeometry& g);
   void clear_cells();  // every cell free, no particles, no speed (sizes kept)
+  void clear_cell(std::size_t i);  // the same for one cell
 };
 
 }  // namespace pgt::grid

@@ -32,24 +32,37 @@ void reserve_elements(std::vector<Particle>& buffer, std::size_t n) {
 
 }  // namespace
 
-int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
-                  Rng& rng, Particle* out) {
+namespace {
+
+// A draw of probability p from a 32-bit uniform word u: u < threshold(p), so P = threshold / 2^32,
+// within 2^-32 of p.
+std::uint64_t bernoulli_threshold(double p) {
+  if (p <= 0.0) return 0;
+  if (p >= 1.0) return std::uint64_t{1} << 32;
+  return static_cast<std::uint64_t>(p * 4294967296.0);
+}
+
+// The algorithm Resample for one cell; next() gives the 32-bit uniform words, one per particle
+// when f_C != 1 (see resample_cell). Both the public resample_cell and the tracking cycle use it.
+template <typename Uniform32>
+int resample_run(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
+                 Uniform32&& next, Particle* out) {
   const double p_oc = posterior_occupied(n_oc, particles_per_cell, w_occupied, w_free);  // eq. 13
   const double n_rc = p_oc * particles_per_cell;                                        // N_RC = P_OC N_C
   const double f_c = n_rc / n_oc;
   int written = 0;
   if (f_c > 1.0) {  // duplication: Int(f_C) certain copies (the particle itself among them) ...
     const int f_n = static_cast<int>(f_c);
-    const float f_f = static_cast<float>(f_c - f_n);  // ... and one more with probability Frac(f_C)
+    const std::uint64_t extra = bernoulli_threshold(f_c - f_n);  // ... and one more with probability Frac(f_C)
     for (int i = 0; i < n_oc; ++i) {
-      const int copies = f_n + (rng.uniform01() < f_f ? 1 : 0);
+      const int copies = f_n + (next() < extra ? 1 : 0);
       for (int k = 0; k < copies; ++k) out[written++] = particles[i];
     }
   } else if (f_c < 1.0) {  // removal with probability 1 - f_C
-    const float keep = static_cast<float>(f_c);
+    const std::uint64_t keep = bernoulli_threshold(f_c);
     for (int i = 0; i < n_oc; ++i) {
       out[written] = particles[i];
-      written += rng.uniform01() < keep ? 1 : 0;
+      written += next() < keep ? 1 : 0;
     }
   } else {
     std::copy(particles, particles + n_oc, out);
@@ -58,10 +71,39 @@ int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w
   return written;
 }
 
+// Two 32-bit uniform words from each 64-bit word of a buffer filled ahead.
+struct BufferedUniform32 {
+  const std::uint64_t* words;
+  std::size_t next_index = 0;
+  std::uint64_t operator()() {
+    const std::size_t k = next_index++;
+    return (words[k >> 1] >> ((k & 1) * 32)) & 0xffffffffu;
+  }
+};
+
+}  // namespace
+
+int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
+                  Rng& rng, Particle* out) {
+  std::uint64_t word = 0;
+  bool have_half = false;
+  auto next = [&]() -> std::uint64_t {  // the low half of a word, then its high half
+    if (have_half) {
+      have_half = false;
+      return word >> 32;
+    }
+    word = rng.next_u64();
+    have_half = true;
+    return word & 0xffffffffu;
+  };
+  return resample_run(particles, n_oc, w_occupied, w_free, particles_per_cell, next, out);
+}
+
 ParticleGrid::ParticleGrid(const TrackerConfig& config)
-    : config_(config), model_(config), rng_(config.seed) {
+    : config_(config), model_(config), rng_(config.seed), lanes_(rng_) {
   estimates_.resize(config.grid);
   cell_start_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
+  cell_cursor_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
 }
 
 void ParticleGrid::set_particles(std::vector<Particle> particles) {
@@ -91,40 +133,58 @@ void ParticleGrid::predict(const Odometry& odometry) {
   const float x_min = static_cast<float>(g.x_min_m), z_min = static_cast<float>(g.z_min_m);
   const float inv_cell = static_cast<float>(1.0 / g.cell_size_m);
   const float cols = static_cast<float>(g.cols), rows = static_cast<float>(g.rows);
-  std::fill(cell_start_.begin(), cell_start_.end(), 0u);
-  std::uint32_t* counts = cell_start_.data() + 1;
-  std::size_t kept = 0;
+  const float* table = normal_quantile_table();
+  constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
+  const auto cells = static_cast<std::uint32_t>(g.cell_count());
+  // counts[c] is cell c's count; counts[cells] collects the particles that left the grid.
+  std::fill(cell_cursor_.begin(), cell_cursor_.end(), 0u);
+  std::uint32_t* counts = cell_cursor_.data();
   Particle* particles = population_.data();
-  for (std::size_t i = 0; i < count_; ++i) {
-    Particle& p = particles[i];
-    // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
-    const float dx = p.x_m - tx, dz = p.z_m - tz;
-    const float x_n = c * dx + s * dz, z_n = -s * dx + c * dz;
-    const float vx = c * p.vx_mps + s * p.vz_mps, vz = -s * p.vx_mps + c * p.vz_mps;
-    // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q.
-    const auto noise = rng_.normal4();
-    p.x_m = x_n + vx * dt + sigma_position * noise[0];
-    p.z_m = z_n + vz * dt + sigma_position * noise[1];
-    p.vx_mps = vx + sigma_velocity * noise[2];
-    p.vz_mps = vz + sigma_velocity * noise[3];
-    const float col_f = (p.x_m - x_min) * inv_cell, row_f = (p.z_m - z_min) * inv_cell;
-    if (col_f >= 0.0f && row_f >= 0.0f && col_f < cols && row_f < rows) {
-      p.cell = static_cast<int>(row_f) * g.cols + static_cast<int>(col_f);
-      ++counts[p.cell];
-      ++kept;
-    } else {
-      p.cell = -1;  // administrative removal: outside the grid
+  // Random words for a block of particles first (SIMD lanes), then the transform of the block.
+  constexpr std::size_t kBlock = 256;
+  alignas(64) std::uint64_t words[kBlock];
+  for (std::size_t b = 0; b < count_; b += kBlock) {
+    const std::size_t n = std::min(kBlock, count_ - b);
+    lanes_.fill(words, RngLanes::padded(n));
+    Particle* block = particles + b;
+    for (std::size_t i = 0; i < n; ++i) {
+      Particle& p = block[i];
+      const std::uint64_t bits = words[i];
+      // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
+      const float dx = p.x_m - tx, dz = p.z_m - tz;
+      const float x_n = c * dx + s * dz, z_n = -s * dx + c * dz;
+      const float vx = c * p.vx_mps + s * p.vz_mps, vz = -s * p.vx_mps + c * p.vz_mps;
+      // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q (four 12-bit
+      // quantile-table draws from one random word, see Rng::normal4).
+      p.x_m = x_n + vx * dt + sigma_position * table[bits & mask];
+      p.z_m = z_n + vz * dt + sigma_position * table[(bits >> 16) & mask];
+      p.vx_mps = vx + sigma_velocity * table[(bits >> 32) & mask];
+      p.vz_mps = vz + sigma_velocity * table[(bits >> 48) & mask];
+      const float col_f = (p.x_m - x_min) * inv_cell, row_f = (p.z_m - z_min) * inv_cell;
+      const bool inside = col_f >= 0.0f && row_f >= 0.0f && col_f < cols && row_f < rows;
+      // (Converted only when inside: a float out of int's range does not convert.)
+      const auto cell = static_cast<std::uint32_t>(static_cast<int>(inside ? row_f : 0.0f) * g.cols +
+                                                   static_cast<int>(inside ? col_f : 0.0f));
+      p.cell = inside ? static_cast<std::int32_t>(cell) : -1;  // administrative removal outside the grid
+      ++counts[inside ? cell : cells];
     }
   }
+  const std::size_t kept = count_ - counts[cells];
   stats_.predicted = kept;
   stats_.left_grid = count_ - kept;
 }
 
 void ParticleGrid::sort_by_cell() {
-  // Counting sort by cell: cell_start_[c + 1] holds the count of cell c, turned into offsets.
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  // Counting sort by cell: the exclusive prefix sum of the counts is where each cell starts.
+  const std::size_t cells = cell_start_.size() - 1;
+  std::uint32_t offset = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::uint32_t n = cell_cursor_[c];
+    cell_start_[c] = cell_cursor_[c] = offset;
+    offset += n;
+  }
+  cell_start_[cells] = offset;
   reserve_elements(sorted_, stats_.predicted);
-  cell_cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   std::uint32_t* next = cell_cursor_.data();
   Particle* sorted = sorted_.data();
   const Particle* particles = population_.data();
@@ -142,8 +202,15 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   const float cell_size = static_cast<float>(g.cell_size_m);
   const bool check_view = config_.use_visibility;
   const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
-  estimates_.clear_cells();
+  // Only the cells that held particles last cycle have estimates to clear.
+  for (const std::uint32_t ci : estimated_cells_) estimates_.clear_cell(ci);
+  estimated_cells_.clear();
   reserve_elements(population_, stats_.predicted + per_cell_max);
+  // The resampling draws of the whole cycle, one 32-bit word per particle at most (SIMD lanes).
+  const std::size_t draws = std::min(stats_.predicted, static_cast<std::size_t>(n_c) * cells);
+  resample_words_.resize(RngLanes::padded(draws / 2 + 1));
+  lanes_.fill(resample_words_.data(), resample_words_.size());
+  BufferedUniform32 uniform{resample_words_.data()};
   std::size_t n_out = 0;
   for (std::size_t ci = 0; ci < cells; ++ci) {
     const std::uint32_t start = cell_start_[ci];
@@ -161,22 +228,19 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         count = n_c;
       }
       Particle* out = population_.data() + n_out;
-      int written = resample_cell(in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, rng_, out);
+      int written = resample_run(in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, uniform, out);
       if (written > n_c) {  // chance duplications overshot N_C
         choose_random_subset(out, written, n_c, rng_);
         stats_.over_capacity += static_cast<std::size_t>(written - n_c);
         written = n_c;
-      }
-      for (int k = 0; k < written; ++k) {
-        out[k].age += out[k].age < std::numeric_limits<std::uint32_t>::max() ? 1u : 0u;
-        out[k].cell = static_cast<std::int32_t>(ci);
       }
       n_out += static_cast<std::size_t>(written);
       stats_.resampled += static_cast<std::size_t>(written);
     }
     // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
     // and no particles gets a few, at random positions in the cell and random velocities.
-    if (n_out == begin_out && seedable) {
+    const bool initialise = n_out == begin_out && seedable;
+    if (initialise) {
       const auto row = static_cast<int>(ci) / g.cols, col = static_cast<int>(ci) % g.cols;
       const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
       const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
@@ -187,43 +251,45 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
         p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
         p.age = 0;
-        p.cell = static_cast<std::int32_t>(ci);
       }
       stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
     }
-    estimate_cell(ci, population_.data() + begin_out, static_cast<int>(n_out - begin_out));
+    estimate_cell(ci, population_.data() + begin_out, static_cast<int>(n_out - begin_out), !initialise);
+    estimated_cells_.push_back(static_cast<std::uint32_t>(ci));
   }
   count_ = n_out;
   stats_.total = n_out;
 }
 
-void ParticleGrid::estimate_cell(std::size_t i, const Particle* begin, int count) {
+// Also sets the particles' cell and, for resampled ones (age_them), ages them by one cycle.
+void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool age_them) {
   CellEstimates& e = estimates_;
   e.occupancy[i] = std::min(1.0f, static_cast<float>(count) / static_cast<float>(config_.particles_per_cell));  // eq. 1
   e.particles[i] = static_cast<std::uint16_t>(count);
   const bool occupied = e.occupancy[i] >= config_.occupied_threshold;
   e.label[i] = occupied ? SpeedLabel::kStatic : SpeedLabel::kFree;
   // Eq. 2, with the journal's refinement: only particles that survived a few cycles vote.
-  // Sums are taken about the first voter's velocity so that single precision stays exact enough.
+  // Sums are taken about the first particle's velocity so that single precision stays exact enough.
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
-  float ref_x = 0, ref_z = 0, sx = 0, sz = 0, sxx = 0, szz = 0, sxz = 0;
-  int n = 0;
+  const std::int32_t cell = static_cast<std::int32_t>(i);
+  const float ref_x = count > 0 ? begin[0].vx_mps : 0.0f, ref_z = count > 0 ? begin[0].vz_mps : 0.0f;
+  float sx = 0, sz = 0, sxx = 0, szz = 0, sxz = 0, votes = 0;
   for (int k = 0; k < count; ++k) {
-    if (begin[k].age < min_age) continue;
-    if (n == 0) {
-      ref_x = begin[k].vx_mps;
-      ref_z = begin[k].vz_mps;
-    }
-    const float dx = begin[k].vx_mps - ref_x, dz = begin[k].vz_mps - ref_z;
+    Particle& p = begin[k];
+    p.age += age_them && p.age < std::numeric_limits<std::uint32_t>::max() ? 1u : 0u;
+    p.cell = cell;
+    const float vote = p.age >= min_age ? 1.0f : 0.0f;  // branch-free: non-voters add zeros
+    const float dx = (p.vx_mps - ref_x) * vote, dz = (p.vz_mps - ref_z) * vote;
     sx += dx;
     sz += dz;
     sxx += dx * dx;
     szz += dz * dz;
     sxz += dx * dz;
-    ++n;
+    votes += vote;
   }
+  const int n = static_cast<int>(votes);
   if (n < config_.min_particles_for_velocity) return;  // no speed yet: cleared, labelled static if occupied
-  const float inv_n = 1.0f / static_cast<float>(n);
+  const float inv_n = 1.0f / votes;
   const float mean_dx = sx * inv_n, mean_dz = sz * inv_n;
   const float mean_x = ref_x + mean_dx, mean_z = ref_z + mean_dz;
   const float var_x = std::max(0.0f, sxx * inv_n - mean_dx * mean_dx);
@@ -237,7 +303,8 @@ void ParticleGrid::estimate_cell(std::size_t i, const Particle* begin, int count
   // Static when both components are below k standard deviations of the cell's particles.
   const float k_sigma = static_cast<float>(config_.dynamic_sigma_factor);
   const bool significant = std::abs(mean_x) >= k_sigma * std::sqrt(var_x) || std::abs(mean_z) >= k_sigma * std::sqrt(var_z);
-  const bool fast_enough = std::hypot(mean_x, mean_z) >= static_cast<float>(config_.min_dynamic_speed_mps);
+  const float min_speed = static_cast<float>(config_.min_dynamic_speed_mps);
+  const bool fast_enough = mean_x * mean_x + mean_z * mean_z >= min_speed * min_speed;
   e.dynamic[i] = occupied && significant && fast_enough ? 1 : 0;
   if (!e.dynamic[i]) return;
   if (std::abs(mean_x) > std::abs(mean_z)) {

@@ -60,17 +60,20 @@ class ParticleGrid {
   void predict(const Odometry& odometry);
   void sort_by_cell();
   void resample_initialise_estimate(const MeasurementGrid& measurement);
-  void estimate_cell(std::size_t cell, const Particle* begin, int count);
+  void estimate_cell(std::size_t cell, Particle* begin, int count, bool age_them);
 
   TrackerConfig config_;
   MeasurementModel model_;
-  Rng rng_;
+  Rng rng_;          // the scalar draws (subsets, initialisation)
+  RngLanes lanes_;   // the per-particle draws (diffusion, resampling), seeded from rng_
   // Both buffers only grow (geometrically), so a steady scene allocates and zero-fills nothing.
   std::vector<Particle> population_;  // the first count_ are the particles, sorted by cell after a cycle
   std::size_t count_ = 0;
   std::vector<Particle> sorted_;      // predicted particles grouped by cell
   std::vector<std::uint32_t> cell_start_;   // first particle of each cell in sorted_ (cell_count + 1)
-  std::vector<std::uint32_t> cell_cursor_;
+  std::vector<std::uint32_t> cell_cursor_;  // counts (+ the removed), then cursors, per cell
+  std::vector<std::uint64_t> resample_words_;  // the cycle's resampling draws, two per word
+  std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written, cleared next cycle
   MeasurementWeights weights_;
   CellEstimates estimates_;
   CycleStats stats_;

@@ -1,20 +1,102 @@
 #include "tracker/grid/random.h"
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace pgt::grid {
 
-void Rng::reseed(std::uint64_t seed) {
-  // splitmix64 spreads any seed (0 included) over the 256-bit state.
+namespace {
+
+// splitmix64 spreads any seed (0 included) over a 256-bit state.
+std::array<std::uint64_t, 4> splitmix_state(std::uint64_t seed) {
+  std::array<std::uint64_t, 4> state{};
   std::uint64_t z = seed;
-  for (auto& s : state_) {
+  for (auto& s : state) {
     z += 0x9e3779b97f4a7c15ULL;
     std::uint64_t x = z;
     x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
     x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
     s = x ^ (x >> 31);
   }
+  return state;
+}
+
+constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+// One xoshiro256** step of every lane per kLanes words; multiplications by 5 and 9 written as
+// shifts and adds, which SSE2/AVX2 (no 64-bit multiply) have.
+#if defined(__GNUC__)
+// GCC/Clang vector extension: element-wise integer operations, lowered to whatever SIMD width the
+// function is compiled for, so every clone gives the same words.
+typedef std::uint64_t Lanes __attribute__((vector_size(8 * sizeof(std::uint64_t))));
+static_assert(RngLanes::kLanes == 8, "Lanes holds eight words");
+#endif
+
+template <std::size_t kLanes>
+#if defined(__GNUC__)
+__attribute__((always_inline))  // into each clone of RngLanes::fill, compiled for its target
+#endif
+inline void lanes_fill(std::uint64_t (&state)[4][kLanes], std::uint64_t* out, std::size_t n) {
+#if defined(__GNUC__)
+  Lanes s0, s1, s2, s3;
+  std::memcpy(&s0, state[0], sizeof(Lanes));
+  std::memcpy(&s1, state[1], sizeof(Lanes));
+  std::memcpy(&s2, state[2], sizeof(Lanes));
+  std::memcpy(&s3, state[3], sizeof(Lanes));
+  for (std::size_t k = 0; k < n; k += kLanes) {
+    const Lanes s1x5 = (s1 << 2) + s1;
+    const Lanes r = (s1x5 << 7) | (s1x5 >> 57);
+    const Lanes result = (r << 3) + r;
+    std::memcpy(out + k, &result, sizeof(Lanes));
+    const Lanes t = s1 << 17;
+    s2 ^= s0;
+    s3 ^= s1;
+    s1 ^= s2;
+    s0 ^= s3;
+    s2 ^= t;
+    s3 = (s3 << 45) | (s3 >> 19);
+  }
+  std::memcpy(state[0], &s0, sizeof(Lanes));
+  std::memcpy(state[1], &s1, sizeof(Lanes));
+  std::memcpy(state[2], &s2, sizeof(Lanes));
+  std::memcpy(state[3], &s3, sizeof(Lanes));
+#else
+  for (std::size_t k = 0; k < n; k += kLanes) {
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      const std::uint64_t s1x5 = (state[1][j] << 2) + state[1][j];
+      const std::uint64_t r = rotl(s1x5, 7);
+      out[k + j] = (r << 3) + r;
+      const std::uint64_t t = state[1][j] << 17;
+      state[2][j] ^= state[0][j];
+      state[3][j] ^= state[1][j];
+      state[1][j] ^= state[2][j];
+      state[0][j] ^= state[3][j];
+      state[2][j] ^= t;
+      state[3][j] = rotl(state[3][j], 45);
+    }
+  }
+#endif
+}
+
+}  // namespace
+
+void Rng::reseed(std::uint64_t seed) { state_ = splitmix_state(seed); }
+
+void RngLanes::reseed(Rng& parent) {
+  for (std::size_t j = 0; j < kLanes; ++j) {
+    const auto lane = splitmix_state(parent.next_u64());
+    for (std::size_t k = 0; k < 4; ++k) state_[k][j] = lane[k];
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// AVX-512 and AVX2 clones where the CPU has them, chosen at load time; SSE2 otherwise.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void RngLanes::fill(std::uint64_t* out, std::size_t n) {
+  lanes_fill(state_, out, n);
 }
 
 // Acklam's rational approximation (relative error < 1.2e-9) refined by one Halley step.

@@ -2,6 +2,7 @@
 // The tracker's random generator: xoshiro256** seeded through splitmix64, with a table-based
 // standard normal. Every draw in the tracker goes through one of these, so a seed fixes a run.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace pgt::grid {
@@ -46,6 +47,24 @@ class Rng {
 constexpr int kNormalTableBits = 12;
 const float* normal_quantile_table();
 double inverse_normal_cdf(double p);
+
+// Eight independent xoshiro256** streams advanced in step, for the per-particle draws of the
+// hot loops. The lanes do not depend on each other, so fill() runs them in SIMD registers where
+// the CPU has them; integer arithmetic makes every code path give the same words bit for bit.
+class RngLanes {
+ public:
+  static constexpr std::size_t kLanes = 8;
+  RngLanes() = default;
+  explicit RngLanes(Rng& parent) { reseed(parent); }
+  void reseed(Rng& parent);  // each lane from its own splitmix64 seed drawn from parent
+  // Writes n words (n rounded up to a multiple of kLanes: out must hold that many): word
+  // kLanes * k + j is the k-th output of lane j.
+  void fill(std::uint64_t* out, std::size_t n);
+  static std::size_t padded(std::size_t n) { return (n + kLanes - 1) / kLanes * kLanes; }
+
+ private:
+  alignas(64) std::uint64_t state_[4][kLanes] = {};
+};
 
 inline std::array<float, 4> Rng::normal4() {
   const float* table = normal_quantile_table();
