@@ -354,8 +354,6 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
   RunRecord r = record_;
   r.frames = index_;
   auto& m = r.metrics;
-  m["frames"] = index_;
-  m["seed"] = static_cast<double>(configs_.seed);
 
   std::vector<double> sim, render, stereo_ms, measurement, tracking, reconstruction, total, particles;
   for (const auto& f : r.frame_summaries) {
@@ -457,7 +455,9 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
     result.min = check.min;
     result.max = check.max;
     const auto it = m.find(check.metric);
-    if (it != m.end() && std::isfinite(it->second)) result.value = it->second;
+    if (check.metric == "frames") result.value = r.frames;
+    else if (check.metric == "seed") result.value = static_cast<double>(r.seed);
+    else if (it != m.end() && std::isfinite(it->second)) result.value = it->second;
     result.pass = result.value && (!check.min || *result.value >= *check.min) && (!check.max || *result.value <= *check.max);
     r.checks.push_back(result);
   }

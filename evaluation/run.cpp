@@ -137,8 +137,9 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
       outputs.push_back("panels.mp4");
     }
     fs::remove_all(video_frames);
-    const auto plots = write_plots(record, staging.path());
-    for (const auto& p : plots) outputs.push_back(p.filename());
+    std::vector<fs::path> plots;
+    for (const auto& p : write_plots(record, staging.path())) plots.push_back(p.filename());
+    for (const auto& p : plots) outputs.push_back(p);
     for (const auto& p : panels) outputs.push_back(p);
     write_report_html(record, staging.path(), plots, panels, video);
     outputs.push_back("report.html");
