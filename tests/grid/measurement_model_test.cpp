@@ -93,6 +93,78 @@ TEST(DensityCue, SeedModelWeightsAreTheCueAndItsComplement) {
   }
 }
 
+// The plain 8SSEDT (branches, packed sites), kept as the reference of the branch-free one.
+void reference_8ssedt(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
+                                std::vector<std::int16_t>& nc) {
+  const int rows = m.geometry.rows, cols = m.geometry.cols;
+  // Padded by one cell of "no obstacle" so that the raster passes need no bounds checks; each
+  // entry holds the nearest obstacle as row << 16 | col, or -1.
+  const int stride = cols + 2;
+  std::vector<std::int32_t> site(static_cast<std::size_t>((rows + 2) * stride), -1);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c)
+      if (m.occupied[static_cast<std::size_t>(r * cols + c)]) site[static_cast<std::size_t>((r + 1) * stride + c + 1)] = (r << 16) | c;
+  auto relax = [&](std::int32_t& best, int r, int c, std::int32_t candidate) {
+    if (candidate < 0) return;
+    const int dr = r - (candidate >> 16), dc = c - (candidate & 0xffff);
+    if (best >= 0) {
+      const int br = r - (best >> 16), bc = c - (best & 0xffff);
+      if (br * br + bc * bc <= dr * dr + dc * dc) return;
+    }
+    best = candidate;
+  };
+  for (int r = 0; r < rows; ++r) {
+    std::int32_t* row = site.data() + (r + 1) * stride + 1;
+    const std::int32_t* above = row - stride;
+    for (int c = 0; c < cols; ++c) {
+      relax(row[c], r, c, above[c - 1]);
+      relax(row[c], r, c, above[c]);
+      relax(row[c], r, c, above[c + 1]);
+      relax(row[c], r, c, row[c - 1]);
+    }
+    for (int c = cols - 1; c >= 0; --c) relax(row[c], r, c, row[c + 1]);
+  }
+  for (int r = rows - 1; r >= 0; --r) {
+    std::int32_t* row = site.data() + (r + 1) * stride + 1;
+    const std::int32_t* below = row + stride;
+    for (int c = cols - 1; c >= 0; --c) {
+      relax(row[c], r, c, below[c + 1]);
+      relax(row[c], r, c, below[c]);
+      relax(row[c], r, c, below[c - 1]);
+      relax(row[c], r, c, row[c + 1]);
+    }
+    for (int c = 0; c < cols; ++c) relax(row[c], r, c, row[c - 1]);
+  }
+  const auto n = static_cast<std::size_t>(rows * cols);
+  nr.resize(n);
+  nc.resize(n);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const std::int32_t s = site[static_cast<std::size_t>((r + 1) * stride + c + 1)];
+      const auto i = static_cast<std::size_t>(r * cols + c);
+      nr[i] = static_cast<std::int16_t>(s < 0 ? -1 : s >> 16);
+      nc[i] = static_cast<std::int16_t>(s < 0 ? -1 : s & 0xffff);
+    }
+  }
+}
+
+TEST(DistanceCue, NearestObstacleMatchesPlain8SSEDT) {
+  GridGeometry g;
+  g.rows = 120;
+  g.cols = 70;
+  std::mt19937 rng(5);
+  for (double density : {0.0, 0.001, 0.03, 0.3}) {
+    std::bernoulli_distribution occupied(density);
+    MeasurementGrid m(g);
+    for (auto& o : m.occupied) o = occupied(rng) ? 1 : 0;
+    std::vector<std::int16_t> nr, nc, ref_r, ref_c;
+    nearest_obstacle_transform(m, nr, nc);
+    reference_8ssedt(m, ref_r, ref_c);
+    EXPECT_EQ(nr, ref_r) << "density " << density;
+    EXPECT_EQ(nc, ref_c) << "density " << density;
+  }
+}
+
 TEST(DistanceCue, NearestObstacleMatchesBruteForce) {
   GridGeometry g;
   g.rows = 80;

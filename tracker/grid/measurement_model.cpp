@@ -15,53 +15,71 @@ constexpr double kPi = 3.14159265358979323846;
 void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
                                 std::vector<std::int16_t>& nc) {
   const int rows = m.geometry.rows, cols = m.geometry.cols;
-  // Padded by one cell of "no obstacle" so that the raster passes need no bounds checks; each
-  // entry holds the nearest obstacle as row << 16 | col, or -1.
+  // Padded by one cell of "no obstacle" so that the raster passes need no bounds checks. Each
+  // entry holds the nearest obstacle found so far (row, col) and its squared distance; "none" is
+  // a far-away sentinel site, farther than any real obstacle, so that relaxing needs no test for
+  // it and compiles to conditional moves (a branch here mispredicts at every obstacle edge).
+  // (32-bit distances: the sentinel's stay below 2^31 for rows + cols below 16000.)
+  if (rows + cols >= 16000) throw std::invalid_argument("nearest_obstacle_transform: grid too large");
+  const std::int32_t kNone = -(rows + cols + 1);
   const int stride = cols + 2;
-  std::vector<std::int32_t> site(static_cast<std::size_t>((rows + 2) * stride), -1);
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c)
-      if (m.occupied[static_cast<std::size_t>(r * cols + c)]) site[static_cast<std::size_t>((r + 1) * stride + c + 1)] = (r << 16) | c;
-  auto relax = [&](std::int32_t& best, int r, int c, std::int32_t candidate) {
-    if (candidate < 0) return;
-    const int dr = r - (candidate >> 16), dc = c - (candidate & 0xffff);
-    if (best >= 0) {
-      const int br = r - (best >> 16), bc = c - (best & 0xffff);
-      if (br * br + bc * bc <= dr * dr + dc * dc) return;
+  const auto padded = static_cast<std::size_t>((rows + 2) * stride);
+  std::vector<std::int32_t> site_row(padded, kNone), site_col(padded, kNone), dist2(padded);
+  for (int r = -1; r <= rows; ++r)
+    for (int c = -1; c <= cols; ++c) {
+      const auto i = static_cast<std::size_t>((r + 1) * stride + c + 1);
+      const bool obstacle = r >= 0 && r < rows && c >= 0 && c < cols && m.occupied[static_cast<std::size_t>(r * cols + c)];
+      if (obstacle) {
+        site_row[i] = r;
+        site_col[i] = c;
+      }
+      dist2[i] = (r - site_row[i]) * (r - site_row[i]) + (c - site_col[i]) * (c - site_col[i]);
     }
-    best = candidate;
+  std::int32_t* sr = site_row.data();
+  std::int32_t* sc = site_col.data();
+  std::int32_t* d2 = dist2.data();
+  // Take the neighbour's site when it is strictly nearer (the first found wins ties).
+  auto relax = [&](std::size_t i, int r, int c, std::size_t from) {
+    const std::int32_t dr = r - sr[from], dc = c - sc[from];
+    const std::int32_t d = dr * dr + dc * dc;
+    const bool nearer = d < d2[i];
+    sr[i] = nearer ? sr[from] : sr[i];
+    sc[i] = nearer ? sc[from] : sc[i];
+    d2[i] = nearer ? d : d2[i];
   };
+  const auto s = static_cast<std::size_t>(stride);
   for (int r = 0; r < rows; ++r) {
-    std::int32_t* row = site.data() + (r + 1) * stride + 1;
-    const std::int32_t* above = row - stride;
+    const auto row = static_cast<std::size_t>((r + 1) * stride + 1);
     for (int c = 0; c < cols; ++c) {
-      relax(row[c], r, c, above[c - 1]);
-      relax(row[c], r, c, above[c]);
-      relax(row[c], r, c, above[c + 1]);
-      relax(row[c], r, c, row[c - 1]);
+      const std::size_t i = row + static_cast<std::size_t>(c);
+      relax(i, r, c, i - s - 1);
+      relax(i, r, c, i - s);
+      relax(i, r, c, i - s + 1);
+      relax(i, r, c, i - 1);
     }
-    for (int c = cols - 1; c >= 0; --c) relax(row[c], r, c, row[c + 1]);
+    for (int c = cols - 1; c >= 0; --c) relax(row + static_cast<std::size_t>(c), r, c, row + static_cast<std::size_t>(c) + 1);
   }
   for (int r = rows - 1; r >= 0; --r) {
-    std::int32_t* row = site.data() + (r + 1) * stride + 1;
-    const std::int32_t* below = row + stride;
+    const auto row = static_cast<std::size_t>((r + 1) * stride + 1);
     for (int c = cols - 1; c >= 0; --c) {
-      relax(row[c], r, c, below[c + 1]);
-      relax(row[c], r, c, below[c]);
-      relax(row[c], r, c, below[c - 1]);
-      relax(row[c], r, c, row[c + 1]);
+      const std::size_t i = row + static_cast<std::size_t>(c);
+      relax(i, r, c, i + s + 1);
+      relax(i, r, c, i + s);
+      relax(i, r, c, i + s - 1);
+      relax(i, r, c, i + 1);
     }
-    for (int c = 0; c < cols; ++c) relax(row[c], r, c, row[c - 1]);
+    for (int c = 0; c < cols; ++c) relax(row + static_cast<std::size_t>(c), r, c, row + static_cast<std::size_t>(c) - 1);
   }
   const auto n = static_cast<std::size_t>(rows * cols);
   nr.resize(n);
   nc.resize(n);
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
-      const std::int32_t s = site[static_cast<std::size_t>((r + 1) * stride + c + 1)];
+      const auto from = static_cast<std::size_t>((r + 1) * stride + c + 1);
       const auto i = static_cast<std::size_t>(r * cols + c);
-      nr[i] = static_cast<std::int16_t>(s < 0 ? -1 : s >> 16);
-      nc[i] = static_cast<std::int16_t>(s < 0 ? -1 : s & 0xffff);
+      const bool none = sr[from] == kNone;
+      nr[i] = static_cast<std::int16_t>(none ? -1 : sr[from]);
+      nc[i] = static_cast<std::int16_t>(none ? -1 : sc[from]);
     }
   }
 }
@@ -132,11 +150,24 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   if (!m.in_view.empty() && m.in_view.size() != n)
     throw std::invalid_argument("measurement grid: in_view has the wrong size");
   const int rows = g.rows, cols = g.cols;
-  out.p_occupied.assign(n, 0.0f);
-  out.p_distance.assign(n, 0.0f);
-  out.w_occupied.assign(n, 0.5f);
-  out.w_free.assign(n, 0.5f);
-  out.observable.assign(n, 1);
+  // Back to the defaults: everywhere for a new output, else only where the last call wrote.
+  const bool same_output = &out == last_out_ && out.p_occupied.size() == n && out.p_occupied.data() == last_data_;
+  if (same_output) {
+    for (const std::int32_t cell : needed_) {
+      const auto i = static_cast<std::size_t>(cell);
+      out.p_occupied[i] = out.p_distance[i] = 0.0f;
+      out.w_occupied[i] = out.w_free[i] = 0.5f;
+      out.observable[i] = 1;
+    }
+  } else {
+    out.p_occupied.assign(n, 0.0f);
+    out.p_distance.assign(n, 0.0f);
+    out.w_occupied.assign(n, 0.5f);
+    out.w_free.assign(n, 0.5f);
+    out.observable.assign(n, 1);
+  }
+  last_out_ = &out;
+  last_data_ = out.p_occupied.data();
 
   needed_.clear();
   for (std::size_t i = 0; i < n; ++i) {

@@ -49,7 +49,8 @@ class MeasurementModel {
   // nearest-cell transform for the distance cue, one polar scan for occlusion).
   // With cell_start (cell_count + 1 offsets of a population sorted by cell), only cells holding
   // particles or a raw obstacle are weighted, the ones a tracking cycle reads; the others are left
-  // at p = 0, w_occupied = w_free = 0.5, observable = 1.
+  // at p = 0, w_occupied = w_free = 0.5, observable = 1 (assuming that the caller, when it passes
+  // the same out again, did not write to it in between).
   void compute(const MeasurementGrid& measurement, MeasurementWeights& out,
                const std::uint32_t* cell_start = nullptr);
 
@@ -62,7 +63,11 @@ class MeasurementModel {
   // Per-frame scratch, kept to avoid allocations.
   std::vector<std::int32_t> integral_;
   std::vector<std::int16_t> nearest_row_, nearest_col_;
-  std::vector<std::int32_t> needed_;
+  std::vector<std::int32_t> needed_;  // the cells weighted by the last call
+  // The last call's output: called again with it (unchanged by the caller), only the cells it
+  // wrote are reset instead of the whole grid.
+  const MeasurementWeights* last_out_ = nullptr;
+  const float* last_data_ = nullptr;
   std::vector<float> first_hit_m_;
 };
 
