@@ -236,7 +236,9 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     const int key = truth.key[i];
     if (key == 0 || !e.has_velocity[i]) continue;
     grid_weight[key] += e.occupancy[i];
-    grid_velocity[key] += e.occupancy[i] * Eigen::Vector2d(e.vx[i], e.vz[i]);
+    // Eigen vectors are not zeroed by default construction: insert a zero explicitly.
+    auto [it, inserted] = grid_velocity.try_emplace(key, Eigen::Vector2d::Zero());
+    it->second += e.occupancy[i] * Eigen::Vector2d(e.vx[i], e.vz[i]);
   }
   auto associate = [](const sim::Actor& actor, const std::vector<recon::Cuboid>& cuboids) {
     const auto truth_box = rectangle(actor.centre_ego, actor.heading_ego_rad, actor.length_m, actor.width_m);
