@@ -14,6 +14,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
                                 std::vector<std::int16_t>& nc) {
+  NearestObstacleScratch scratch;
+  nearest_obstacle_transform(m, nr, nc, scratch);
+}
+
+void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
+                                std::vector<std::int16_t>& nc, NearestObstacleScratch& scratch) {
   const int rows = m.geometry.rows, cols = m.geometry.cols;
   // Padded by one cell of "no obstacle" so that the raster passes need no bounds checks. Each
   // entry holds the nearest obstacle found so far (row, col) and its squared distance; "none" is
@@ -24,7 +30,12 @@ void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16
   const std::int32_t kNone = -(rows + cols + 1);
   const int stride = cols + 2;
   const auto padded = static_cast<std::size_t>((rows + 2) * stride);
-  std::vector<std::int32_t> site_row(padded, kNone), site_col(padded, kNone), dist2(padded);
+  std::vector<std::int32_t>& site_row = scratch.site_row;
+  std::vector<std::int32_t>& site_col = scratch.site_col;
+  std::vector<std::int32_t>& dist2 = scratch.dist2;
+  site_row.assign(padded, kNone);
+  site_col.assign(padded, kNone);
+  dist2.resize(padded);
   for (int r = -1; r <= rows; ++r)
     for (int c = -1; c <= cols; ++c) {
       const auto i = static_cast<std::size_t>((r + 1) * stride + c + 1);
@@ -201,7 +212,7 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   }
 
   if (config_.use_distance_cue) {
-    nearest_obstacle_transform(m, nearest_row_, nearest_col_);
+    nearest_obstacle_transform(m, nearest_row_, nearest_col_, nearest_scratch_);
     for (const std::int32_t cell : needed_) {
       const auto i = static_cast<std::size_t>(cell);
       if (nearest_row_[i] < 0) continue;

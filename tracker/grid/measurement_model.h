@@ -25,6 +25,12 @@ inline double stereo_sigma_x(double x_m, double z_m, double sigma_z_m) {
 // get row and column -1.
 void nearest_obstacle_transform(const MeasurementGrid& measurement, std::vector<std::int16_t>& nearest_row,
                                 std::vector<std::int16_t>& nearest_col);
+// The same with the working arrays kept by the caller between frames (no allocation).
+struct NearestObstacleScratch {
+  std::vector<std::int32_t> site_row, site_col, dist2;
+};
+void nearest_obstacle_transform(const MeasurementGrid& measurement, std::vector<std::int16_t>& nearest_row,
+                                std::vector<std::int16_t>& nearest_col, NearestObstacleScratch& scratch);
 
 struct MeasurementWeights {
   std::vector<float> p_occupied;      // eq. 18: density of raw obstacle cells around the cell
@@ -63,6 +69,7 @@ class MeasurementModel {
   // Per-frame scratch, kept to avoid allocations.
   std::vector<std::int32_t> integral_;
   std::vector<std::int16_t> nearest_row_, nearest_col_;
+  NearestObstacleScratch nearest_scratch_;
   std::vector<std::int32_t> needed_;  // the cells weighted by the last call
   // The last call's output: called again with it (unchanged by the caller), only the cells it
   // wrote are reset instead of the whole grid.

@@ -47,9 +47,11 @@ std::uint64_t bernoulli_threshold(double p) {
 template <typename Uniform32>
 int resample_run(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
                  Uniform32&& next, Particle* out) {
-  const double p_oc = posterior_occupied(n_oc, particles_per_cell, w_occupied, w_free);  // eq. 13
-  const double n_rc = p_oc * particles_per_cell;                                        // N_RC = P_OC N_C
-  const double f_c = n_rc / n_oc;
+  // f_C = N_RC / N_OC with N_RC = P_OC N_C and P_OC of eq. 13, in one division:
+  // f_C = w_occ N_C / (w_occ N_OC + w_free (N_C - N_OC)); without weight P_OC = N_OC / N_C, f_C = 1.
+  const double occ = static_cast<double>(w_occupied) * n_oc;
+  const double all = occ + static_cast<double>(w_free) * (particles_per_cell - n_oc);
+  const double f_c = all > 0.0 ? static_cast<double>(w_occupied) * particles_per_cell / all : 1.0;
   int written = 0;
   if (f_c > 1.0) {  // duplication: Int(f_C) certain copies (the particle itself among them) ...
     const int f_n = static_cast<int>(f_c);
