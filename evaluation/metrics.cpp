@@ -82,7 +82,8 @@ const std::set<std::string>& object_fields() {
                                           "orientation_geometry_std_deg",
                                           "frames_visible",
                                           "frames_associated",
-                                          "static_label_fraction"};
+                                          "static_label_fraction",
+                                          "dynamic_label_fraction"};
   return f;
 }
 const std::set<std::string>& global_metrics() {
@@ -192,7 +193,8 @@ void MetricsAccumulator::add(const FrameOutput& out) {
   const float occupied = static_cast<float>(configs_.tracker.occupied_threshold);
 
   // Grid metrics over the cells the camera can observe.
-  std::map<int, std::pair<int, int>> static_cells;  // key -> (estimated occupied, labelled static)
+  std::map<int, std::pair<int, int>> static_cells;   // key -> (estimated occupied, labelled static)
+  std::map<int, std::pair<int, int>> dynamic_cells;  // key -> (occupied cells, labelled dynamic)
   for (std::size_t i = 0; i < truth.key.size(); ++i) {
     if (!in_view.empty() && !in_view[i]) continue;
     const bool est_occupied = e.occupancy[i] >= occupied;
@@ -204,16 +206,18 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     const sim::Actor& actor = *it->second;
     ++counts_.truth_occupied;
     counts_.both_occupied += est_occupied;
-    if (actor.speed_mps > ev.dynamic_speed_mps) {
+    // Motion classification is judged where truth and the tracker agree the cell is occupied;
+    // detection itself is grid.occupancy_recall.
+    if (est_occupied && actor.speed_mps > ev.dynamic_speed_mps) {
       ++counts_.dynamic_truth;
       counts_.dynamic_hit += e.dynamic[i];
-    } else {
+      ++dynamic_cells[key].first;
+      dynamic_cells[key].second += e.dynamic[i];
+    } else if (est_occupied) {
       ++counts_.static_truth;
       counts_.static_false += e.dynamic[i];
-      if (est_occupied) {
-        ++static_cells[key].first;
-        static_cells[key].second += e.dynamic[i] ? 0 : 1;
-      }
+      ++static_cells[key].first;
+      static_cells[key].second += e.dynamic[i] ? 0 : 1;
     }
     if (est_occupied && e.has_velocity[i]) {
       const double ex = e.vx[i] - actor.velocity_ego.x(), ez = e.vz[i] - actor.velocity_ego.y();
@@ -294,9 +298,12 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     if (f.visible) visible.emplace_back(&actor, &series.frames.back());
   }
   for (const auto& [key, cells] : static_cells) {
-    const auto it = by_key.find(key);
-    if (it == by_key.end()) continue;
-    auto& tally = static_tally_[it->second->id];
+    auto& tally = static_tally_[by_key.at(key)->id];
+    tally.first += cells.first;
+    tally.second += cells.second;
+  }
+  for (const auto& [key, cells] : dynamic_cells) {
+    auto& tally = dynamic_tally_[by_key.at(key)->id];
     tally.first += cells.first;
     tally.second += cells.second;
   }
@@ -446,6 +453,9 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
     const auto tally = static_tally_.find(id);
     m[p + "static_label_fraction"] =
         tally == static_tally_.end() ? kNaN : ratio(tally->second.second, tally->second.first);
+    const auto moving = dynamic_tally_.find(id);
+    m[p + "dynamic_label_fraction"] =
+        moving == dynamic_tally_.end() ? kNaN : ratio(moving->second.second, moving->second.first);
   }
 
   for (const auto& check : checks) {

@@ -50,6 +50,7 @@ class MetricsAccumulator {
   RunRecord record_;
   Counts counts_;
   std::map<std::string, std::pair<long, long>> static_tally_;    // id -> (occupied cells, labelled static)
+  std::map<std::string, std::pair<long, long>> dynamic_tally_;   // id -> (occupied cells while moving, labelled dynamic)
   std::map<std::string, std::array<double, 4>> quality_sums_;   // band -> measured, matched, reference, matched
   std::unique_ptr<stereo::StereoFrontEnd> ideal_;                // reference grid for measurement.*
   int index_ = 0;

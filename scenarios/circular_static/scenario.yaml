@@ -18,4 +18,5 @@ static_obstacles:
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.pole.speed_mae_kmh, max: 1.0 }
+  - { metric: objects.pole.static_label_fraction, min: 0.9 }   # "labelled static"
 panel_frames: [60, 100]

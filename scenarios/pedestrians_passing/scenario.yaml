@@ -16,4 +16,7 @@ tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.ped_east.speed_mae_kmh, max: 1.5 }
   - { metric: objects.ped_west.speed_mae_kmh, max: 1.5 }
+  # Paper Fig. 13-14: with motion in the labelling, the two are separate objects while they are
+  # close (reconstruction.close_pairs_separated_no_motion reports the same run without it).
+  - { metric: reconstruction.close_pairs_separated, min: 0.9 }
 panel_frames: [80, 100, 120]

@@ -12,3 +12,9 @@ target_compile_definitions(evaluation_tests PRIVATE ${PGT_TEST_DEFINITIONS})
 pgt_set_compiler_options(evaluation_tests)
 add_dependencies(evaluation_tests scenario_nets)
 gtest_discover_tests(evaluation_tests DISCOVERY_TIMEOUT 60)
+
+# Every scenario end to end (about 4 minutes here): the suite must run and write its outputs.
+add_test(NAME pgt_suite
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_smoke.sh $<TARGET_FILE:pgt> ${PROJECT_SOURCE_DIR}/scenarios
+                 ${PROJECT_BINARY_DIR}/suite)
+set_tests_properties(pgt_suite PROPERTIES TIMEOUT 1500)
