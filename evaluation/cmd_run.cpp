@@ -49,7 +49,8 @@ int run_command(const std::vector<std::string>& args) {
     std::cerr << "pgt run: error: " << e.what() << "\n" << kUsage;
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "\npgt run: error: " << e.what() << "\n";
+    if (::isatty(STDERR_FILENO)) std::cerr << "\n";  // end the progress line
+    std::cerr << "pgt run: error: " << e.what() << "\n";
     return 2;
   }
 }
