@@ -7,6 +7,7 @@ add_library(evaluation STATIC
   arguments.cpp
   cmd_render.cpp
   cmd_run.cpp
+  cmd_sweep.cpp
   cmd_suite.cpp
   cmd_truth.cpp
   json_writer.cpp
@@ -16,6 +17,7 @@ add_library(evaluation STATIC
   report.cpp
   run.cpp
   scenario.cpp
+  sweep.cpp
   world_conversion.cpp
 )
 target_include_directories(evaluation PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,6 +16,10 @@ int run_command(const std::vector<std::string>& args);
 // pgt suite [SCENARIOS_DIR] [--out DIR] [--frames N] [--seed S] [--set K=V]...
 int suite_command(const std::vector<std::string>& args);
 
+// pgt sweep SCENARIO_DIR... --param KEY=V1,V2... [--seeds A-B] --out DIR [-j N] [--plan FILE];
+// pgt sweep --plan FILE --point I | --count; pgt sweep --merge DIR
+int sweep_command(const std::vector<std::string>& args);
+
 // pgt render (SCENARIO_DIR | --sumocfg FILE [--ego ID]) --frame N --out DIR [--set K=V]...
 int render_command(const std::vector<std::string>& args);
 

@@ -5,12 +5,13 @@ add_executable(evaluation_tests
   report_test.cpp
   run_command_test.cpp
   scenario_test.cpp
+  sweep_test.cpp
   truth_command_test.cpp
 )
 target_link_libraries(evaluation_tests PRIVATE evaluation GTest::gtest_main)
 target_compile_definitions(evaluation_tests PRIVATE ${PGT_TEST_DEFINITIONS})
 pgt_set_compiler_options(evaluation_tests)
-add_dependencies(evaluation_tests scenario_nets)
+add_dependencies(evaluation_tests scenario_nets pgt)  # sweep_test runs its points with the pgt binary
 gtest_discover_tests(evaluation_tests DISCOVERY_TIMEOUT 60)
 
 # Every scenario end to end (about 4 minutes here): the suite must run and write its outputs.
