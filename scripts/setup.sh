@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)
   libopencv-dev                       # tracker/stereo (SGBM), images; the only package with OpenCVConfig.cmake
   gnuplot-nox ffmpeg                  # report plots and the panel video
+  slurm-wlm munge                     # pgt sweep on a Slurm job array (tests/evaluation/slurm_sweep_test.sh)
 )
 
 missing=()

@@ -19,3 +19,9 @@ add_test(NAME pgt_suite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_smoke.sh $<TARGET_FILE:pgt> ${PROJECT_SOURCE_DIR}/scenarios
                  ${PROJECT_BINARY_DIR}/suite)
 set_tests_properties(pgt_suite PROPERTIES TIMEOUT 1500)
+
+# A sweep as a real Slurm job array on a private single-node cluster (skipped without slurm-wlm/munge).
+add_test(NAME SweepSlurmArray
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:pgt> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/test_tmp/slurm_sweep)
+set_tests_properties(SweepSlurmArray PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
