@@ -53,14 +53,7 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   c.simulation = simulation_config(seeded);
 
   const CameraSpec& cam = scenario.camera;
-  c.rig.width = cam.width;
-  c.rig.height = cam.height;
-  c.rig.focal_px = cam.focal_px;
-  c.rig.baseline_m = cam.baseline_m;
-  c.rig.height_m = cam.height_m;
-  c.rig.pitch_deg = cam.pitch_deg;
-  c.rig.cx = cam.cx;
-  c.rig.cy = cam.cy;
+  c.rig = to_camera_rig(cam);
   c.camera.width = cam.width;
   c.camera.height = cam.height;
   c.camera.focal_px = cam.focal_px;
@@ -135,8 +128,7 @@ FrameOutput Pipeline::step() {
   out.timings.sim = ms_since(t0);
 
   t0 = Clock::now();
-  renderer_.render_into({frame_.ego.rig.x, frame_.ego.rig.y, frame_.ego.rig.heading_rad}, to_render_actors(frame_.actors),
-                        images_);
+  renderer_.render_into(to_rig_pose(frame_.ego.rig), to_render_actors(frame_.actors), images_);
   out.timings.render = ms_since(t0);
   out.left = cv::Mat(images_.height, images_.width, CV_8UC1, images_.left.data());
   out.depth = cv::Mat(images_.height, images_.width, CV_32FC1, images_.depth.data());

@@ -20,28 +20,6 @@ struct RegionSpeed {
   double vx = 0, vz = 0, weight = 0;
   int particles = 0;
 };
-RegionSpeed region_speed(const CellEstimates& e, double x0, double x1, double z0, double z1) {
-  RegionSpeed s;
-  const GridGeometry& g = e.geometry;
-  for (int row = 0; row < g.rows; ++row) {
-    for (int col = 0; col < g.cols; ++col) {
-      const double x = g.col_centre_x(col), z = g.row_centre_z(row);
-      if (x < x0 || x > x1 || z < z0 || z > z1) continue;
-      const auto i = static_cast<std::size_t>(row * g.cols + col);
-      s.particles += e.particles[i];
-      if (!e.has_velocity[i]) continue;
-      s.vx += e.occupancy[i] * e.vx[i];
-      s.vz += e.occupancy[i] * e.vz[i];
-      s.weight += e.occupancy[i];
-    }
-  }
-  if (s.weight > 0) {
-    s.vx /= s.weight;
-    s.vz /= s.weight;
-  }
-  return s;
-}
-
 // Occupancy-weighted mean velocity of the cells marked in a mask.
 RegionSpeed cells_speed(const CellEstimates& e, const std::vector<std::uint8_t>& mask) {
   RegionSpeed s;
@@ -58,6 +36,18 @@ RegionSpeed cells_speed(const CellEstimates& e, const std::vector<std::uint8_t>&
     s.vz /= s.weight;
   }
   return s;
+}
+
+RegionSpeed region_speed(const CellEstimates& e, double x0, double x1, double z0, double z1) {
+  const GridGeometry& g = e.geometry;
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(g.cell_count()), 0);
+  for (int row = 0; row < g.rows; ++row) {
+    for (int col = 0; col < g.cols; ++col) {
+      const double x = g.col_centre_x(col), z = g.row_centre_z(row);
+      mask[static_cast<std::size_t>(row * g.cols + col)] = x >= x0 && x <= x1 && z >= z0 && z <= z1;
+    }
+  }
+  return cells_speed(e, mask);
 }
 
 // Mean position and mean speed of the particles inside a window.
