@@ -17,6 +17,7 @@ add_library(evaluation STATIC
   report.cpp
   run.cpp
   scenario.cpp
+  text_tools.cpp
   sweep.cpp
   world_conversion.cpp
 )

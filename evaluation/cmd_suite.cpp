@@ -11,6 +11,8 @@
 
 #include "evaluation/arguments.h"
 #include "evaluation/commands.h"
+#include "evaluation/json_writer.h"
+#include "evaluation/text_tools.h"
 #include "evaluation/run.h"
 
 namespace pgt::eval {
@@ -31,31 +33,6 @@ struct ScenarioOutcome {
   double seconds = 0;
 };
 
-std::string escape_xml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-std::string escape_json(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-      continue;
-    }
-    out += c;
-  }
-  return out;
-}
 std::string number(std::optional<double> v) {
   if (!v || !std::isfinite(*v)) return "null";
   std::ostringstream s;
@@ -86,9 +63,9 @@ std::string summary_json(const std::vector<ScenarioOutcome>& outcomes, bool pass
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const auto& o = outcomes[i];
     const std::string status = !o.record ? "error" : all_checks_pass(*o.record) ? "pass" : "fail";
-    j << "    {\"name\": \"" << escape_json(o.name) << "\", \"status\": \"" << status << "\", \"seconds\": "
+    j << "    {\"name\": " << json_quote(o.name) << ", \"status\": \"" << status << "\", \"seconds\": "
       << number(o.seconds);
-    if (!o.record) j << ", \"error\": \"" << escape_json(o.error) << "\"";
+    if (!o.record) j << ", \"error\": " << json_quote(o.error);
     if (o.record) {
       const auto total = o.record->metrics.find("timing_ms.total");
       j << ", \"frames\": " << o.record->frames << ", \"timing_ms_total\": "
@@ -96,7 +73,7 @@ std::string summary_json(const std::vector<ScenarioOutcome>& outcomes, bool pass
         << ", \"checks\": [";
       for (std::size_t k = 0; k < o.record->checks.size(); ++k) {
         const auto& c = o.record->checks[k];
-        j << (k ? ", " : "") << "{\"metric\": \"" << escape_json(c.metric) << "\", \"value\": " << number(c.value);
+        j << (k ? ", " : "") << "{\"metric\": " << json_quote(c.metric) << ", \"value\": " << number(c.value);
         if (c.min) j << ", \"min\": " << number(c.min);
         if (c.max) j << ", \"max\": " << number(c.max);
         j << ", \"pass\": " << (c.pass ? "true" : "false") << "}";
@@ -116,16 +93,16 @@ std::string junit_xml(const std::vector<ScenarioOutcome>& outcomes) {
     if (!o.record) {
       ++tests;
       ++errors;
-      cases << "    <testcase classname=\"" << escape_xml(o.name) << "\" name=\"run\" time=\"" << o.seconds
-            << "\">\n      <error message=\"" << escape_xml(o.error) << "\"/>\n    </testcase>\n";
+      cases << "    <testcase classname=\"" << html_escape(o.name) << "\" name=\"run\" time=\"" << o.seconds
+            << "\">\n      <error message=\"" << html_escape(o.error) << "\"/>\n    </testcase>\n";
       continue;
     }
     for (const auto& c : o.record->checks) {
       ++tests;
-      cases << "    <testcase classname=\"" << escape_xml(o.name) << "\" name=\"" << escape_xml(c.metric) << "\">\n";
+      cases << "    <testcase classname=\"" << html_escape(o.name) << "\" name=\"" << html_escape(c.metric) << "\">\n";
       if (!c.pass) {
         ++failures;
-        cases << "      <failure message=\"" << escape_xml(c.metric + " = " + number(c.value) + ", expected " + bound_text(c))
+        cases << "      <failure message=\"" << html_escape(c.metric + " = " + number(c.value) + ", expected " + bound_text(c))
               << "\"/>\n";
       }
       cases << "    </testcase>\n";

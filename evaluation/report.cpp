@@ -1,5 +1,7 @@
 #include "evaluation/report.h"
 
+#include "evaluation/text_tools.h"
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -21,22 +23,11 @@ constexpr double kKmhPerMps = 3.6;
 
 // --- Small text helpers ---------------------------------------------------------------------
 
-std::string format(const char* fmt, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, value);
-  return buf;
-}
 
 // Fixed 6 decimals for CSV numbers (stable across runs, exact enough for m/s and degrees).
 std::string csv_number(double value) { return std::isfinite(value) ? format("%.6f", value) : std::string(); }
 std::string csv_optional(const std::optional<double>& value, double scale = 1.0) {
   return value ? csv_number(*value * scale) : std::string();
-}
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 // Numbers in gnuplot data files: NaN where there is no value (gnuplot skips those points).
@@ -46,111 +37,21 @@ std::string dat_optional(const std::optional<double>& value, double scale = 1.0)
 }
 
 // A gnuplot single-quoted string ('' is a quote inside one).
-std::string gp_quote(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
 // A POSIX shell single-quoted word.
-std::string sh_quote(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read");
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
-std::string base64(const std::string& bytes) {
-  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += kAlphabet[v >> 18 & 63];
-    out += kAlphabet[v >> 12 & 63];
-    out += kAlphabet[v >> 6 & 63];
-    out += kAlphabet[v & 63];
-  }
-  if (i + 1 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    out += kAlphabet[v >> 18 & 63];
-    out += kAlphabet[v >> 12 & 63];
-    out += "==";
-  } else if (i + 2 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8;
-    out += kAlphabet[v >> 18 & 63];
-    out += kAlphabet[v >> 12 & 63];
-    out += kAlphabet[v >> 6 & 63];
-    out += '=';
-  }
-  return out;
-}
 
 // --- External tools ---------------------------------------------------------------------------
 
 // Removes the listed files when it goes out of scope (temporary scripts, data, logs).
-struct TempFiles {
-  std::vector<fs::path> files;
-  ~TempFiles() {
-    std::error_code ignored;
-    for (const auto& f : files) fs::remove(f, ignored);
-  }
-  const fs::path& add(fs::path f) { return files.emplace_back(std::move(f)); }
-};
 
 // Runs `command` (a shell line whose stderr goes to `log`) and throws naming `tool` when it
 // cannot be started or fails; the first lines of its error output are part of the message.
-void run_tool(const std::string& tool, const std::string& command, const fs::path& log, const std::string& what) {
-  const int status = std::system((command + " 2> " + sh_quote(log.string())).c_str());
-  if (status == -1) throw std::runtime_error(what + ": cannot start a shell for " + tool);
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  if (code == 0) return;
-  if (code == 127) throw std::runtime_error(what + ": " + tool + " not found on PATH (install " + tool + ")");
-  std::string detail;
-  std::error_code ec;
-  if (fs::exists(log, ec)) {
-    std::istringstream lines(read_file(log));
-    std::string line;
-    for (int n = 0; n < 4 && std::getline(lines, line);) {
-      if (line.find_first_not_of(" \t^") == std::string::npos) continue;
-      detail += (detail.empty() ? "" : " | ") + line;
-      ++n;
-    }
-  }
-  throw std::runtime_error(what + ": " + tool + " failed (exit " + std::to_string(code) + ")" +
-                           (detail.empty() ? std::string() : ": " + detail));
-}
 
 // The cairo terminal draws antialiased text and lines; the libgd one is the fallback. Probed on
 // every call (one short gnuplot start) so that a PATH change is never answered from a cache.
-std::string gnuplot_terminal() {
-  return std::system("gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1") == 0
-             ? std::string("pngcairo noenhanced size 1000,420 font 'Sans,10'")
-             : std::string("png noenhanced size 1000,420");
-}
 
 // --- Plots ------------------------------------------------------------------------------------
 
@@ -450,7 +351,7 @@ std::vector<fs::path> write_plots(const RunRecord& record, const fs::path& dir) 
   // One gnuplot process draws every figure from its own data file into a temporary PNG.
   TempFiles temp;
   std::ostringstream script;
-  const std::string terminal = gnuplot_terminal();
+  const std::string terminal = gnuplot_terminal(1000, 420);
   for (std::size_t i = 0; i < figures.size(); ++i) {
     const fs::path data = temp.add(dir / (".pgt_plot_" + std::to_string(i) + ".dat"));
     write_text_file(data, figures[i].data);

@@ -1,5 +1,7 @@
 #include "evaluation/sweep.h"
 
+#include "evaluation/text_tools.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -156,63 +158,10 @@ std::optional<PointMetrics> read_point_metrics(const fs::path& file) {
 
 void write_atomically(const fs::path& file, const std::string& text) { write_text_file(file, text); }
 
-// --- Report helpers (the same approach as report.cpp's plots) ---------------------------------
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
-std::string base64(const std::string& bytes) {
-  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  std::size_t i = 0;
-  for (; i + 3 <= bytes.size(); i += 3) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    for (int s = 18; s >= 0; s -= 6) out += kAlphabet[v >> s & 63];
-  }
-  if (i + 1 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    out += kAlphabet[v >> 18 & 63];
-    out += kAlphabet[v >> 12 & 63];
-    out += "==";
-  } else if (i + 2 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8;
-    out += kAlphabet[v >> 18 & 63];
-    out += kAlphabet[v >> 12 & 63];
-    out += kAlphabet[v >> 6 & 63];
-    out += '=';
-  }
-  return out;
-}
 
-std::string sh_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-std::string gp_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 std::string number_text(double v) {
   if (!std::isfinite(v)) return "";
@@ -687,11 +636,6 @@ struct Figure {
   std::vector<std::string> titles;
 };
 
-std::string gnuplot_terminal() {
-  return std::system("gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1") == 0
-             ? std::string("pngcairo noenhanced size 760,440 font 'Sans,10'")
-             : std::string("png noenhanced size 760,440");
-}
 
 // The trade-off plots: for each scenario and accuracy metric, y = the metric, x = tracker ms per
 // frame, one curve per parameter through its values (mean, error bars one standard deviation
@@ -706,7 +650,7 @@ std::vector<Figure> write_tradeoff_plots(const SweepPlan& plan, const std::vecto
   fs::create_directories(dir / "plots");
   std::vector<Figure> figures;
   std::ostringstream script;
-  script << "set terminal " << gnuplot_terminal() << "\nset grid\nset key outside right top\nset datafile missing 'NaN'\n";
+  script << "set terminal " << gnuplot_terminal(760, 440) << "\nset grid\nset key outside right top\nset datafile missing 'NaN'\n";
   int file_index = 0;
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
     for (const auto& metric : accuracy_metrics(rows, scenarios[s])) {

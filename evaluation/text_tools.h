@@ -1,0 +1,34 @@
+#pragma once
+// Small text and external-tool helpers shared by the reports (report.cpp, sweep.cpp, the suite):
+// quoting for CSV, gnuplot, the shell and HTML, base64 for embedded images, and running gnuplot
+// or ffmpeg with a clear error.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pgt::eval {
+
+std::string format(const char* fmt, double value);  // printf-style, one number
+std::string csv_field(const std::string& text);     // quoted when it holds , " or a newline
+std::string gp_quote(const std::string& text);      // a gnuplot single-quoted string
+std::string sh_quote(const std::string& text);      // a POSIX shell single-quoted word
+std::string html_escape(const std::string& text);   // also right for XML attributes and text
+std::string read_file(const std::filesystem::path& file);  // throws naming the file
+std::string base64(const std::string& bytes);
+
+// Removes the listed files when it goes out of scope (temporary scripts, data, logs).
+struct TempFiles {
+  std::vector<std::filesystem::path> files;
+  ~TempFiles();
+  const std::filesystem::path& add(std::filesystem::path f) { return files.emplace_back(std::move(f)); }
+};
+
+// Runs `command` (a shell line whose stderr goes to `log`) and throws naming `tool` when it
+// cannot be started or fails; the first lines of its error output are part of the message.
+void run_tool(const std::string& tool, const std::string& command, const std::filesystem::path& log,
+              const std::string& what);
+
+// gnuplot's PNG terminal at this size: pngcairo where available, else png.
+std::string gnuplot_terminal(int width_px, int height_px);
+
+}  // namespace pgt::eval
