@@ -213,6 +213,11 @@ TEST(DistanceCue, IsOneOnObstaclesAndGaussianAroundThem) {
   const double sr = model.sigma_row(cell);
   EXPECT_NEAR(w.p_distance[static_cast<std::size_t>(cell)], std::exp(-0.5 * 9 / (sr * sr)), 1e-5);
   EXPECT_FLOAT_EQ(w.p_distance[static_cast<std::size_t>(row * cols + col + 1)], std::exp(-0.5f * 4.0f));  // sigma_col floor 0.5
+  // A narrower Gaussian: half the width, so three rows away is as unlikely as six were.
+  config.distance_cue_sigma_scale = 0.5;
+  MeasurementModel narrow(config);
+  narrow.compute(m, w);
+  EXPECT_NEAR(w.p_distance[static_cast<std::size_t>(cell)], std::exp(-0.5 * 9 / (0.25 * sr * sr)), 1e-5);
 }
 
 TEST(Visibility, CellsBehindTheFirstObstacleCarryNoInformation) {

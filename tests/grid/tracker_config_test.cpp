@@ -32,6 +32,7 @@ TEST(TrackerConfig, ValidationNamesTheField) {
   EXPECT_NE(message([](TrackerConfig& c) { c.grid.cell_size_m = std::nan(""); }).find("grid.cell_size_m"), std::string::npos);
   EXPECT_NE(message([](TrackerConfig& c) { c.disparity_sigma_px = -1; }).find("disparity_sigma_px"), std::string::npos);
   EXPECT_NE(message([](TrackerConfig& c) { c.init_particles_per_cell = 60; }).find("init_particles_per_cell"), std::string::npos);
+  EXPECT_NE(message([](TrackerConfig& c) { c.distance_cue_sigma_scale = 0; }).find("distance_cue_sigma_scale"), std::string::npos);
   EXPECT_NE(message([](TrackerConfig& c) { c.init_vz_min_mps = 5; c.init_vz_max_mps = 1; }).find("init_vz_min_mps"), std::string::npos);
 }
 

@@ -217,7 +217,8 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
       const auto i = static_cast<std::size_t>(cell);
       if (nearest_row_[i] < 0) continue;
       // Half a cell is the smallest spread a cell-quantised measurement can have.
-      const float sr = std::max(0.5f, sigma_row_[i]), sc = std::max(0.5f, sigma_col_[i]);
+      const float scale = static_cast<float>(config_.distance_cue_sigma_scale);
+      const float sr = std::max(0.5f, scale * sigma_row_[i]), sc = std::max(0.5f, scale * sigma_col_[i]);
       const float dr = static_cast<float>(cell / cols - nearest_row_[i]) / sr;
       const float dc = static_cast<float>(cell % cols - nearest_col_[i]) / sc;
       const float q = dr * dr + dc * dc;

@@ -76,6 +76,7 @@ const std::vector<Field>& fields() {
       number("occlusion_margin_m", &TrackerConfig::occlusion_margin_m),
       number("occlusion_margin_sigmas", &TrackerConfig::occlusion_margin_sigmas),
       flag("use_distance_cue", &TrackerConfig::use_distance_cue),
+      number("distance_cue_sigma_scale", &TrackerConfig::distance_cue_sigma_scale),
       flag("use_particle_age", &TrackerConfig::use_particle_age),
       number("min_particle_age", &TrackerConfig::min_particle_age),
       number("init_particles_per_cell", &TrackerConfig::init_particles_per_cell),
@@ -129,6 +130,7 @@ std::optional<std::string> validate(const TrackerConfig& c) {
   if (!(c.occlusion_bin_deg > 0.0 && c.occlusion_bin_deg <= 10.0)) return fail("occlusion_bin_deg", "must be in (0, 10]");
   if (!finite_non_negative(c.occlusion_margin_m)) return fail("occlusion_margin_m", "must be a non-negative number");
   if (!finite_non_negative(c.occlusion_margin_sigmas)) return fail("occlusion_margin_sigmas", "must be a non-negative number");
+  if (!finite_positive(c.distance_cue_sigma_scale)) return fail("distance_cue_sigma_scale", "must be a positive number");
   if (c.min_particle_age < 0) return fail("min_particle_age", "must not be negative");
   if (c.init_particles_per_cell <= 0 || c.init_particles_per_cell > c.particles_per_cell)
     return fail("init_particles_per_cell", "must be in [1, particles_per_cell]");

@@ -38,6 +38,7 @@ struct TrackerConfig {
   double occlusion_margin_m = 0.3;   // a cell is obstructed this far behind the first hit ...
   double occlusion_margin_sigmas = 2.0;  // ... plus this many sigma_z at its range
   bool use_distance_cue = true;      // second cue: distance to the nearest raw-occupied cell
+  double distance_cue_sigma_scale = 1.0;  // its Gaussian's width in units of the cell's sigma
   bool use_particle_age = true;      // only particles older than two cycles give the cell speed
   int min_particle_age = 3;          // cycles survived
 
