@@ -16,7 +16,7 @@ int parse_int(const std::string& flag, const std::string& text, int minimum) {
 }
 
 CommandLine parse_command_line(const std::vector<std::string>& args, const std::set<std::string>& extra_flags,
-                               bool require_out) {
+                               bool require_out, bool scenario_required) {
   CommandLine o;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -25,6 +25,7 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
       return args[++i];
     };
     if (a == "--help" || a == "-h") o.help = true;
+    else if (a == "--no-report") o.no_report = true;
     else if (a == "--sumocfg") o.sumocfg = value();
     else if (a == "--ego") o.ego = value(), o.ego_given = true;
     else if (a == "--out") o.out = value();
@@ -41,7 +42,9 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
     else throw UsageError("unexpected argument '" + a + "'");
   }
   if (o.help) return o;
-  if (o.scenario_dir.empty() == o.sumocfg.empty()) throw UsageError("give either SCENARIO_DIR or --sumocfg FILE");
+  if (!scenario_required && !o.sumocfg.empty()) throw UsageError("--sumocfg is not taken here");
+  if (scenario_required && o.scenario_dir.empty() == o.sumocfg.empty())
+    throw UsageError("give either SCENARIO_DIR or --sumocfg FILE");
   if (o.ego_given && o.sumocfg.empty()) throw UsageError("--ego goes with --sumocfg (a scenario names its ego)");
   if (require_out && o.out.empty()) throw UsageError("--out DIR is required");
   return o;

@@ -26,15 +26,18 @@ struct CommandLine {
   std::vector<std::pair<std::string, std::string>> sets;
   std::map<std::string, std::string> extra;  // values of the extra flags given
   bool help = false;
+  bool no_report = false;  // --no-report
 
   // The scenario the command line names (scenario.yaml, or a bare sumocfg with defaults).
   Scenario scenario() const;
 };
 
 // extra_flags: further "--name" flags that take a value. require_out: --out is mandatory.
-// Throws UsageError with a one-line message.
+// scenario_required: exactly one of SCENARIO_DIR and --sumocfg; otherwise the one positional
+// argument (a folder, say) is optional and --sumocfg is not taken. Throws UsageError with a
+// one-line message.
 CommandLine parse_command_line(const std::vector<std::string>& args, const std::set<std::string>& extra_flags,
-                               bool require_out);
+                               bool require_out, bool scenario_required = true);
 
 int parse_int(const std::string& flag, const std::string& text, int minimum);
 

@@ -23,13 +23,7 @@ constexpr const char* kUsage =
 
 int run_command(const std::vector<std::string>& args) {
   try {
-    std::vector<std::string> rest;
-    bool report = true;
-    for (const auto& a : args) {
-      if (a == "--no-report") report = false;
-      else rest.push_back(a);
-    }
-    const CommandLine line = parse_command_line(rest, {}, false);
+    const CommandLine line = parse_command_line(args, {}, false);
     if (line.help) {
       std::cout << kUsage;
       return 0;
@@ -41,9 +35,10 @@ int run_command(const std::vector<std::string>& args) {
     options.seed = line.seed;
     options.sets = line.sets;
     options.progress = ::isatty(STDERR_FILENO) != 0;
-    options.report = report;
+    options.report = !line.no_report;
     const RunRecord record = run_scenario(scenario, options);
-    std::cout << summary_table(record) << "outputs: " << (options.out / "report.html").string() << "\n";
+    std::cout << summary_table(record) << "outputs: " << (options.out / (options.report ? "report.html" : "metrics.json")).string()
+              << "\n";
     return all_checks_pass(record) ? 0 : 1;
   } catch (const UsageError& e) {
     std::cerr << "pgt run: error: " << e.what() << "\n" << kUsage;

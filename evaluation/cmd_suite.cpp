@@ -119,30 +119,12 @@ std::string junit_xml(const std::vector<ScenarioOutcome>& outcomes) {
 
 int suite_command(const std::vector<std::string>& args) {
   try {
-    std::vector<std::string> rest;
-    bool report = true;
-    std::string dir = "scenarios";
-    for (const auto& a : args) {
-      if (a == "--no-report") report = false;
-      else rest.push_back(a);
+    const CommandLine line = parse_command_line(args, {}, false, false);
+    if (line.help) {
+      std::cout << kUsage;
+      return 0;
     }
-    // The suite's folder is the one positional argument; the common parser wants a scenario.
-    std::vector<std::string> flags;
-    for (std::size_t i = 0; i < rest.size(); ++i) {
-      if (rest[i] == "--help" || rest[i] == "-h") {
-        std::cout << kUsage;
-        return 0;
-      }
-      const bool takes_value = rest[i] == "--out" || rest[i] == "--frames" || rest[i] == "--seed" || rest[i] == "--set";
-      if (!rest[i].empty() && rest[i][0] != '-') {
-        dir = rest[i];
-        continue;
-      }
-      flags.push_back(rest[i]);
-      if (takes_value && i + 1 < rest.size()) flags.push_back(rest[++i]);
-    }
-    flags.insert(flags.begin(), dir);  // satisfies the parser; each scenario is loaded below
-    const CommandLine line = parse_command_line(flags, {}, false);
+    const std::string dir = line.scenario_dir.empty() ? "scenarios" : line.scenario_dir;
     const fs::path out = line.out.empty() ? fs::path("out") / "suite" : fs::path(line.out);
     if (!fs::is_directory(dir)) throw UsageError(dir + ": not a folder of scenarios");
     std::vector<fs::path> scenarios;
@@ -165,7 +147,7 @@ int suite_command(const std::vector<std::string>& args) {
         options.frames = line.frames;
         options.seed = line.seed;
         options.sets = line.sets;
-        options.report = report;
+        options.report = !line.no_report;
         options.progress = ::isatty(STDERR_FILENO) != 0;
         o.record = run_scenario(load_scenario(path), options);
       } catch (const std::exception& e) {
