@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "evaluation/commands.h"
+#include "test_files.h"
 
 namespace pgt::eval {
 namespace {
@@ -14,18 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
 
-fs::path out_dir(const std::string& name) {
-  const auto dir = fs::path(PGT_BINARY_DIR) / "test_tmp" / "run" / name;
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path out_dir(const std::string& name) { return testing::scratch_dir("run", name); }
+std::string read(const fs::path& p) { return testing::read_text(p); }
 
 // metrics.json without the timing block, which is the one part allowed to differ.
 std::string without_timings(const std::string& json) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "evaluation/commands.h"
+#include "test_files.h"
 #include "evaluation/scenario.h"
 #include "evaluation/sweep.h"
 
@@ -20,18 +21,8 @@ namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
 const fs::path kPgt = fs::path(PGT_BINARY_DIR) / "pgt";
 
-fs::path out_dir(const std::string& name) {
-  const auto dir = fs::path(PGT_BINARY_DIR) / "test_tmp" / "sweep" / name;
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path out_dir(const std::string& name) { return testing::scratch_dir("sweep", name); }
+std::string read(const fs::path& p) { return testing::read_text(p); }
 
 // The value in `column` (by its header name) of CSV line `row`; the fields here have no quotes.
 double cell(const std::vector<std::string>& rows, std::size_t row, const std::string& column) {
