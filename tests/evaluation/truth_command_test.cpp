@@ -7,24 +7,15 @@
 #include <sstream>
 
 #include "evaluation/commands.h"
+#include "test_files.h"
 
 namespace pgt::eval {
 namespace {
 
 const std::filesystem::path kScenarios = std::filesystem::path(PGT_SOURCE_DIR) / "scenarios";
 
-std::filesystem::path out_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(PGT_BINARY_DIR) / "test_tmp" / "truth" / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::filesystem::path out_dir(const std::string& name) { return testing::scratch_dir("truth", name); }
+std::string read(const std::filesystem::path& p) { return testing::read_text(p); }
 
 TEST(TruthCommand, WritesCsvsAndRepeatsExactly) {
   const auto a = out_dir("a"), b = out_dir("b");
