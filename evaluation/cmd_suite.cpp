@@ -12,6 +12,7 @@
 #include "evaluation/arguments.h"
 #include "evaluation/commands.h"
 #include "evaluation/json_writer.h"
+#include "evaluation/report.h"
 #include "evaluation/text_tools.h"
 #include "evaluation/run.h"
 
@@ -45,16 +46,6 @@ std::string bound_text(const CheckResult& c) {
   if (c.min && c.max) s << ", ";
   if (c.max) s << "<= " << *c.max;
   return s.str();
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error(path.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
 }
 
 std::string summary_json(const std::vector<ScenarioOutcome>& outcomes, bool pass) {
@@ -177,8 +168,8 @@ int suite_command(const std::vector<std::string>& args) {
                   << std::setw(16) << bound_text(c) << (c.pass ? "PASS" : "FAIL") << "\n";
       }
     }
-    write_file(out / "summary.json", summary_json(outcomes, pass && !errors));
-    write_file(out / "junit.xml", junit_xml(outcomes));
+    write_text_file(out / "summary.json", summary_json(outcomes, pass && !errors));
+    write_text_file(out / "junit.xml", junit_xml(outcomes));
     std::cout << "summary: " << (out / "summary.json").string() << ", " << (out / "junit.xml").string() << "\n";
     return errors ? 2 : pass ? 0 : 1;
   } catch (const UsageError& e) {

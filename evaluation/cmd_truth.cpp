@@ -8,6 +8,7 @@
 
 #include "evaluation/arguments.h"
 #include "evaluation/commands.h"
+#include "evaluation/report.h"
 #include "evaluation/scenario.h"
 #include "sim/simulation.h"
 
@@ -25,22 +26,6 @@ double degrees_0_360(double radians) {
   double d = std::fmod(radians * 180.0 / M_PI, 360.0);
   if (d < 0) d += 360.0;
   return d;
-}
-
-// Writes text to DIR/name through a temporary file and a rename, so a reader never sees
-// half a file; returns the temporary path for cleanup on failure.
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error(path.string() + ": cannot write");
-    }
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace
@@ -86,8 +71,8 @@ int truth_command(const std::vector<std::string>& args) {
     }
     const std::filesystem::path out(o.out);
     std::filesystem::create_directories(out);
-    write_atomically(out / "truth.csv", truth.str());
-    write_atomically(out / "odometry.csv", odometry.str());
+    write_text_file(out / "truth.csv", truth.str());
+    write_text_file(out / "odometry.csv", odometry.str());
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "pgt truth: error: " << e.what() << "\n" << kUsage;

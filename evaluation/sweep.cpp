@@ -156,8 +156,6 @@ std::optional<PointMetrics> read_point_metrics(const fs::path& file) {
   }
 }
 
-void write_atomically(const fs::path& file, const std::string& text) { write_text_file(file, text); }
-
 
 
 
@@ -390,7 +388,7 @@ void claim_sweep_folder(const SweepPlan& plan) {
                           " (a plan from another sweep; use its own folder)");
     return;
   }
-  write_atomically(file, plan_json(plan));
+  write_text_file(file, plan_json(plan));
 }
 
 fs::path point_dir(const SweepPlan& plan, int index) { return plan.spec.out / "points" / std::to_string(index); }
@@ -465,7 +463,7 @@ bool finish_point(const SweepPlan& plan, const SweepPoint& point, int exit_code,
     << ",\n  \"frames\": " << optional_json(plan.spec.frames) << ",\n  \"sets\": " << pairs_json(plan.spec.sets)
     << ",\n  \"exit_code\": " << exit_code << ",\n  \"seconds\": " << json_number(seconds) << "\n}\n";
   // point.json last: until it is there, the folder is not a finished point.
-  write_atomically(dir / (ran ? "point.json" : "failed.json"), j.str());
+  write_text_file(dir / (ran ? "point.json" : "failed.json"), j.str());
   return ran;
 }
 
