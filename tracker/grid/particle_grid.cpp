@@ -105,7 +105,7 @@ ParticleGrid::ParticleGrid(const TrackerConfig& config)
     : config_(config), model_(config), rng_(config.seed), lanes_(rng_) {
   estimates_.resize(config.grid);
   cell_start_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
-  cell_cursor_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
+  cell_counts_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
 }
 
 void ParticleGrid::set_particles(std::vector<Particle> particles) {
@@ -139,8 +139,10 @@ void ParticleGrid::predict(const Odometry& odometry) {
   constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
   const auto cells = static_cast<std::uint32_t>(g.cell_count());
   // counts[c] is cell c's count; counts[cells] collects the particles that left the grid.
-  std::fill(cell_cursor_.begin(), cell_cursor_.end(), 0u);
-  std::uint32_t* counts = cell_cursor_.data();
+  std::fill(cell_counts_.begin(), cell_counts_.end(), 0u);
+  std::uint32_t* counts = cell_counts_.data();
+  if (rank_.size() < count_) rank_.resize(std::max(count_, rank_.size() + rank_.size() / 2));
+  std::uint32_t* rank = rank_.data();
   Particle* particles = population_.data();
   // Random words for a block of particles first (SIMD lanes), then the transform of the block.
   constexpr std::size_t kBlock = 256;
@@ -168,7 +170,9 @@ void ParticleGrid::predict(const Odometry& odometry) {
       const auto cell = static_cast<std::uint32_t>(static_cast<int>(inside ? row_f : 0.0f) * g.cols +
                                                    static_cast<int>(inside ? col_f : 0.0f));
       p.cell = inside ? static_cast<std::int32_t>(cell) : -1;  // administrative removal outside the grid
-      ++counts[inside ? cell : cells];
+      // The particle's rank among its cell's particles: where the sort puts it, with no
+      // dependency from one particle to the next there.
+      rank[b + i] = counts[inside ? cell : cells]++;
     }
   }
   const std::size_t kept = count_ - counts[cells];
@@ -181,18 +185,18 @@ void ParticleGrid::sort_by_cell() {
   const std::size_t cells = cell_start_.size() - 1;
   std::uint32_t offset = 0;
   for (std::size_t c = 0; c < cells; ++c) {
-    const std::uint32_t n = cell_cursor_[c];
-    cell_start_[c] = cell_cursor_[c] = offset;
-    offset += n;
+    cell_start_[c] = offset;
+    offset += cell_counts_[c];
   }
   cell_start_[cells] = offset;
   reserve_elements(sorted_, stats_.predicted);
-  std::uint32_t* next = cell_cursor_.data();
   Particle* sorted = sorted_.data();
   const Particle* particles = population_.data();
+  const std::uint32_t* start = cell_start_.data();
+  const std::uint32_t* rank = rank_.data();
   for (std::size_t i = 0; i < count_; ++i) {
     const Particle& p = particles[i];
-    if (p.cell >= 0) sorted[next[p.cell]++] = p;
+    if (p.cell >= 0) sorted[start[p.cell] + rank[i]] = p;  // stable: ranks follow the input order
   }
 }
 
@@ -275,32 +279,42 @@ void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
   const std::int32_t cell = static_cast<std::int32_t>(i);
   const float ref_x = count > 0 ? begin[0].vx_mps : 0.0f, ref_z = count > 0 ? begin[0].vz_mps : 0.0f;
-  float sx = 0, sz = 0, sxx = 0, szz = 0, sxz = 0, votes = 0;
-  for (int k = 0; k < count; ++k) {
-    Particle& p = begin[k];
+  // Two sets of sums (even and odd particles), so that consecutive additions do not wait on
+  // each other; branch-free: non-voters add zeros.
+  struct Sums {
+    float x = 0, z = 0, xx = 0, zz = 0, xz = 0, votes = 0;
+  } even, odd;
+  auto add = [&](Particle& p, Sums& s) {
     p.age += age_them && p.age < std::numeric_limits<std::uint32_t>::max() ? 1u : 0u;
     p.cell = cell;
-    const float vote = p.age >= min_age ? 1.0f : 0.0f;  // branch-free: non-voters add zeros
+    const float vote = p.age >= min_age ? 1.0f : 0.0f;
     const float dx = (p.vx_mps - ref_x) * vote, dz = (p.vz_mps - ref_z) * vote;
-    sx += dx;
-    sz += dz;
-    sxx += dx * dx;
-    szz += dz * dz;
-    sxz += dx * dz;
-    votes += vote;
+    s.x += dx;
+    s.z += dz;
+    s.xx += dx * dx;
+    s.zz += dz * dz;
+    s.xz += dx * dz;
+    s.votes += vote;
+  };
+  int k = 0;
+  for (; k + 1 < count; k += 2) {
+    add(begin[k], even);
+    add(begin[k + 1], odd);
   }
+  if (k < count) add(begin[k], even);
+  const float votes = even.votes + odd.votes;
   const int n = static_cast<int>(votes);
   if (n < config_.min_particles_for_velocity) return;  // no speed yet: cleared, labelled static if occupied
   const float inv_n = 1.0f / votes;
-  const float mean_dx = sx * inv_n, mean_dz = sz * inv_n;
+  const float mean_dx = (even.x + odd.x) * inv_n, mean_dz = (even.z + odd.z) * inv_n;
   const float mean_x = ref_x + mean_dx, mean_z = ref_z + mean_dz;
-  const float var_x = std::max(0.0f, sxx * inv_n - mean_dx * mean_dx);
-  const float var_z = std::max(0.0f, szz * inv_n - mean_dz * mean_dz);
+  const float var_x = std::max(0.0f, (even.xx + odd.xx) * inv_n - mean_dx * mean_dx);
+  const float var_z = std::max(0.0f, (even.zz + odd.zz) * inv_n - mean_dz * mean_dz);
   e.vx[i] = mean_x;
   e.vz[i] = mean_z;
   e.var_vx[i] = var_x;
   e.var_vz[i] = var_z;
-  e.cov_vxvz[i] = sxz * inv_n - mean_dx * mean_dz;
+  e.cov_vxvz[i] = (even.xz + odd.xz) * inv_n - mean_dx * mean_dz;
   e.has_velocity[i] = 1;
   // Static when both components are below k standard deviations of the cell's particles.
   const float k_sigma = static_cast<float>(config_.dynamic_sigma_factor);

@@ -71,7 +71,8 @@ class ParticleGrid {
   std::size_t count_ = 0;
   std::vector<Particle> sorted_;      // predicted particles grouped by cell
   std::vector<std::uint32_t> cell_start_;   // first particle of each cell in sorted_ (cell_count + 1)
-  std::vector<std::uint32_t> cell_cursor_;  // counts (+ the removed), then cursors, per cell
+  std::vector<std::uint32_t> cell_counts_;  // particles per cell after prediction (+ the removed)
+  std::vector<std::uint32_t> rank_;         // each predicted particle's rank within its new cell
   std::vector<std::uint64_t> resample_words_;  // the cycle's resampling draws, two per word
   std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written, cleared next cycle
   MeasurementWeights weights_;
