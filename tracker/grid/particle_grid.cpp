@@ -56,9 +56,16 @@ int resample_run(const Particle* particles, int n_oc, float w_occupied, float w_
   if (f_c > 1.0) {  // duplication: Int(f_C) certain copies (the particle itself among them) ...
     const int f_n = static_cast<int>(f_c);
     const std::uint64_t extra = bernoulli_threshold(f_c - f_n);  // ... and one more with probability Frac(f_C)
-    for (int i = 0; i < n_oc; ++i) {
-      const int copies = f_n + (next() < extra ? 1 : 0);
-      for (int k = 0; k < copies; ++k) out[written++] = particles[i];
+    if (f_n == 1) {  // the usual case, one or two copies: both written, the count says which stay
+      for (int i = 0; i < n_oc; ++i) {
+        out[written] = out[written + 1] = particles[i];
+        written += next() < extra ? 2 : 1;
+      }
+    } else {
+      for (int i = 0; i < n_oc; ++i) {
+        const int copies = f_n + (next() < extra ? 1 : 0);
+        for (int k = 0; k < copies; ++k) out[written++] = particles[i];
+      }
     }
   } else if (f_c < 1.0) {  // removal with probability 1 - f_C
     const std::uint64_t keep = bernoulli_threshold(f_c);
@@ -67,7 +74,7 @@ int resample_run(const Particle* particles, int n_oc, float w_occupied, float w_
       written += next() < keep ? 1 : 0;
     }
   } else {
-    std::copy(particles, particles + n_oc, out);
+    for (int i = 0; i < n_oc; ++i) out[i] = particles[i];  // (a loop: cells are too small for memmove)
     written = n_oc;
   }
   return written;
@@ -117,7 +124,7 @@ const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, cons
   check_odometry(odometry);
   stats_ = {};
   predict(odometry);  // eq. 3-8, removal outside the grid
-  sort_by_cell();
+  sort_by_cell(measurement);
   // Eq. 15-19 and the journal's cues; weights only where particles are or may be created.
   model_.compute(measurement, weights_, cell_start_.data());
   resample_initialise_estimate(measurement);  // eq. 9-14, Resample, section VII, eq. 1-2
@@ -180,13 +187,19 @@ void ParticleGrid::predict(const Odometry& odometry) {
   stats_.left_grid = count_ - kept;
 }
 
-void ParticleGrid::sort_by_cell() {
+void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
   // Counting sort by cell: the exclusive prefix sum of the counts is where each cell starts.
+  // The cells with particles or a raw obstacle are the ones the rest of the cycle visits.
   const std::size_t cells = cell_start_.size() - 1;
+  if (measurement.occupied.size() != cells) throw std::invalid_argument("measurement grid: occupied has the wrong size");
+  const std::uint8_t* occupied = measurement.occupied.data();
+  active_cells_.clear();
   std::uint32_t offset = 0;
   for (std::size_t c = 0; c < cells; ++c) {
     cell_start_[c] = offset;
-    offset += cell_counts_[c];
+    const std::uint32_t n = cell_counts_[c];
+    offset += n;
+    if (n > 0 || occupied[c]) active_cells_.push_back(static_cast<std::uint32_t>(c));
   }
   cell_start_[cells] = offset;
   reserve_elements(sorted_, stats_.predicted);
@@ -218,7 +231,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   lanes_.fill(resample_words_.data(), resample_words_.size());
   BufferedUniform32 uniform{resample_words_.data()};
   std::size_t n_out = 0;
-  for (std::size_t ci = 0; ci < cells; ++ci) {
+  for (const std::uint32_t ci : active_cells_) {
     const std::uint32_t start = cell_start_[ci];
     int count = static_cast<int>(cell_start_[ci + 1] - start);
     const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&

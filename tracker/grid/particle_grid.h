@@ -58,7 +58,7 @@ class ParticleGrid {
 
  private:
   void predict(const Odometry& odometry);
-  void sort_by_cell();
+  void sort_by_cell(const MeasurementGrid& measurement);
   void resample_initialise_estimate(const MeasurementGrid& measurement);
   void estimate_cell(std::size_t cell, Particle* begin, int count, bool age_them);
 
@@ -72,6 +72,7 @@ class ParticleGrid {
   std::vector<Particle> sorted_;      // predicted particles grouped by cell
   std::vector<std::uint32_t> cell_start_;   // first particle of each cell in sorted_ (cell_count + 1)
   std::vector<std::uint32_t> cell_counts_;  // particles per cell after prediction (+ the removed)
+  std::vector<std::uint32_t> active_cells_;  // cells with particles or a raw obstacle, in order
   std::vector<std::uint32_t> rank_;         // each predicted particle's rank within its new cell
   std::vector<std::uint64_t> resample_words_;  // the cycle's resampling draws, two per word
   std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written, cleared next cycle
