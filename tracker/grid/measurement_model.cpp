@@ -2,13 +2,315 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+#include <type_traits>
 
 namespace pgt::grid {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// Each padded cell holds the nearest obstacle found so far, packed as row | col << 16 (two int16,
+// so that SSE2's madd gives dr^2 + dc^2 of four cells at once), and its squared distance. "None"
+// is a far-away sentinel site, farther than any real obstacle, so that relaxing needs no test for
+// it. A pass relaxes each row from its neighbour row first (independent across the row: vector
+// code), then sweeps along the row. In a sweep a site travels unchanged for as long as it is
+// strictly nearer than the cell's own, so only where that starts (flagged by vector code before
+// the sweep) is there sequential work: the result is the one of the plain 8SSEDT, cell by cell.
+constexpr std::int32_t pack_site(int row, int col) {
+  return static_cast<std::int32_t>((static_cast<std::uint32_t>(col) << 16) | (static_cast<std::uint32_t>(row) & 0xffffu));
+}
+inline int site_row(std::int32_t site) { return static_cast<std::int16_t>(site & 0xffff); }
+inline int site_col(std::int32_t site) { return site >> 16; }
+inline std::int32_t site_dist2(std::int32_t site, int r, int c) {
+  const int dr = r - site_row(site), dc = c - site_col(site);
+  return dr * dr + dc * dc;
+}
+
+// One row of a pass before its sweeps. Forward: the cell's own obstacle (or none), then the
+// upper-left, upper and upper-right neighbours; backward: the cell's site from the forward pass,
+// then the lower-right, lower and lower-left ones. The first found wins ties.
+// (From column c_begin on: the AVX2 version below does the first ones where the CPU has it.)
+template <bool kForward>
+void relax_from_row(std::int32_t* site, std::int32_t* d2, const std::int32_t* next_to, const std::uint8_t* occupied,
+                    int r, int cols, std::int32_t none, int c_begin) {
+  constexpr int kFirst = kForward ? -1 : 1;
+  int c = c_begin;
+#if defined(__SSE2__)
+  const __m128i vnone = _mm_set1_epi32(none), zero = _mm_setzero_si128();
+  const __m128i step = _mm_set1_epi32(4 << 16);
+  __m128i pos = _mm_add_epi32(_mm_set1_epi32(pack_site(r, c)), _mm_set_epi32(3 << 16, 2 << 16, 1 << 16, 0));
+  for (; c + 4 <= cols; c += 4) {
+    __m128i best, best_d;
+    if (kForward) {
+      std::int32_t occ4;
+      std::memcpy(&occ4, occupied + c, 4);
+      const __m128i o = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(occ4), zero), zero);
+      const __m128i free = _mm_cmpeq_epi32(o, zero);
+      const __m128i diff = _mm_sub_epi16(pos, vnone);
+      best = _mm_or_si128(_mm_and_si128(free, vnone), _mm_andnot_si128(free, pos));
+      best_d = _mm_and_si128(free, _mm_madd_epi16(diff, diff));
+    } else {
+      best = _mm_loadu_si128(reinterpret_cast<const __m128i*>(site + c));
+      best_d = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d2 + c));
+    }
+    for (int k = 0; k < 3; ++k) {
+      const __m128i cand = _mm_loadu_si128(reinterpret_cast<const __m128i*>(next_to + c + kFirst * (1 - k)));
+      const __m128i diff = _mm_sub_epi16(pos, cand);
+      const __m128i d = _mm_madd_epi16(diff, diff);
+      const __m128i take = _mm_cmplt_epi32(d, best_d);
+      best = _mm_or_si128(_mm_and_si128(take, cand), _mm_andnot_si128(take, best));
+      best_d = _mm_or_si128(_mm_and_si128(take, d), _mm_andnot_si128(take, best_d));
+    }
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(site + c), best);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(d2 + c), best_d);
+    pos = _mm_add_epi32(pos, step);
+  }
+#endif
+  for (; c < cols; ++c) {
+    std::int32_t best = site[c], best_d = d2[c];
+    if (kForward) {
+      best = occupied[c] ? pack_site(r, c) : none;
+      best_d = site_dist2(best, r, c);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t cand = next_to[c + kFirst * (1 - k)];
+      const std::int32_t d = site_dist2(cand, r, c);
+      const bool take = d < best_d;
+      best = take ? cand : best;
+      best_d = take ? d : best_d;
+    }
+    site[c] = best;
+    d2[c] = best_d;
+  }
+}
+
+// Bit c: the neighbour on side kFrom (-1 left, +1 right) is strictly nearer than cell c's site.
+template <int kFrom>
+void flag_sweep_starts(const std::int32_t* site, const std::int32_t* d2, int r, int cols, std::uint64_t* flags) {
+#if defined(__SSE2__)
+  const __m128i step = _mm_set1_epi32(4 << 16);
+  __m128i pos = _mm_add_epi32(_mm_set1_epi32(pack_site(r, 0)), _mm_set_epi32(3 << 16, 2 << 16, 1 << 16, 0));
+#endif
+  for (int word = 0; word * 64 < cols; ++word) {
+    const int end = std::min(cols, word * 64 + 64);
+    std::uint64_t bits = 0;
+    int c = word * 64;
+#if defined(__SSE2__)
+    for (; c + 4 <= end; c += 4) {
+      const __m128i cand = _mm_loadu_si128(reinterpret_cast<const __m128i*>(site + c + kFrom));
+      const __m128i diff = _mm_sub_epi16(pos, cand);
+      const __m128i take = _mm_cmplt_epi32(_mm_madd_epi16(diff, diff), _mm_loadu_si128(reinterpret_cast<const __m128i*>(d2 + c)));
+      bits |= static_cast<std::uint64_t>(_mm_movemask_ps(_mm_castsi128_ps(take))) << (c & 63);
+      pos = _mm_add_epi32(pos, step);
+    }
+#endif
+    for (; c < end; ++c)
+      if (site_dist2(site[c + kFrom], r, c) < d2[c]) bits |= std::uint64_t{1} << (c & 63);
+    flags[word] = bits;
+  }
+}
+
+
+#if defined(__x86_64__) || defined(__i386__)
+#define PGT_HAVE_AVX2_KERNELS 1
+// The same with eight cells per instruction (integer only: the same results as the SSE2 or scalar
+// code). Returns the first column not done.
+template <bool kForward>
+__attribute__((target("avx2"))) int relax_from_row_avx2(std::int32_t* site, std::int32_t* d2, const std::int32_t* next_to,
+                                                      const std::uint8_t* occupied, int r, int cols, std::int32_t none) {
+  constexpr int kFirst = kForward ? -1 : 1;
+  const __m256i vnone = _mm256_set1_epi32(none), zero = _mm256_setzero_si256();
+  const __m256i step = _mm256_set1_epi32(8 << 16);
+  __m256i pos = _mm256_add_epi32(_mm256_set1_epi32(pack_site(r, 0)), _mm256_set_epi32(7 << 16, 6 << 16, 5 << 16, 4 << 16, 3 << 16, 2 << 16, 1 << 16, 0));
+  int c = 0;
+  for (; c + 8 <= cols; c += 8) {
+    __m256i best, best_d;
+    if (kForward) {
+      std::int64_t occ8;
+      std::memcpy(&occ8, occupied + c, 8);
+      const __m256i o = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(occ8));
+      const __m256i free = _mm256_cmpeq_epi32(o, zero);
+      const __m256i diff = _mm256_sub_epi16(pos, vnone);
+      best = _mm256_blendv_epi8(pos, vnone, free);
+      best_d = _mm256_and_si256(free, _mm256_madd_epi16(diff, diff));
+    } else {
+      best = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(site + c));
+      best_d = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(d2 + c));
+    }
+    for (int k = 0; k < 3; ++k) {
+      const __m256i cand = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(next_to + c + kFirst * (1 - k)));
+      const __m256i diff = _mm256_sub_epi16(pos, cand);
+      const __m256i d = _mm256_madd_epi16(diff, diff);
+      const __m256i take = _mm256_cmpgt_epi32(best_d, d);
+      best = _mm256_blendv_epi8(best, cand, take);
+      best_d = _mm256_min_epi32(best_d, d);
+    }
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(site + c), best);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(d2 + c), best_d);
+    pos = _mm256_add_epi32(pos, step);
+  }
+  return c;
+}
+
+template <int kFrom>
+__attribute__((target("avx2"))) void flag_sweep_starts_avx2(const std::int32_t* site, const std::int32_t* d2, int r, int cols,
+                                                          std::uint64_t* flags) {
+  const __m256i step = _mm256_set1_epi32(8 << 16);
+  __m256i pos = _mm256_add_epi32(_mm256_set1_epi32(pack_site(r, 0)), _mm256_set_epi32(7 << 16, 6 << 16, 5 << 16, 4 << 16, 3 << 16, 2 << 16, 1 << 16, 0));
+  for (int word = 0; word * 64 < cols; ++word) {
+    const int end = std::min(cols, word * 64 + 64);
+    std::uint64_t bits = 0;
+    int c = word * 64;
+    for (; c + 8 <= end; c += 8) {
+      const __m256i cand = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(site + c + kFrom));
+      const __m256i diff = _mm256_sub_epi16(pos, cand);
+      const __m256i take = _mm256_cmpgt_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(d2 + c)), _mm256_madd_epi16(diff, diff));
+      bits |= static_cast<std::uint64_t>(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(take)))) << (c & 63);
+      pos = _mm256_add_epi32(pos, step);
+    }
+    for (; c < end; ++c)
+      if (site_dist2(site[c + kFrom], r, c) < d2[c]) bits |= std::uint64_t{1} << (c & 63);
+    flags[word] = bits;
+  }
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#endif
+
+// First flagged column at or after from, or cols.
+int next_flag(const std::uint64_t* flags, int from, int cols) {
+  if (from >= cols) return cols;
+  const int words = (cols + 63) / 64;
+  int w = from >> 6;
+  std::uint64_t bits = flags[w] & (~std::uint64_t{0} << (from & 63));
+  while (bits == 0) {
+    if (++w >= words) return cols;
+    bits = flags[w];
+  }
+  return w * 64 + __builtin_ctzll(bits);
+}
+// Last flagged column at or before from, or -1.
+int previous_flag(const std::uint64_t* flags, int from) {
+  if (from < 0) return -1;
+  int w = from >> 6;
+  std::uint64_t bits = flags[w] & (~std::uint64_t{0} >> (63 - (from & 63)));
+  while (bits == 0) {
+    if (--w < 0) return -1;
+    bits = flags[w];
+  }
+  return w * 64 + 63 - __builtin_clzll(bits);
+}
+
+// The sequential sweep from the left (kFrom = -1) or the right neighbour, in the plain order.
+// Outside a run of taken sites a cell's neighbour is unchanged, so the flags say where runs start.
+template <int kFrom>
+void sweep(std::int32_t* site, std::int32_t* d2, int r, int cols, const std::uint64_t* flags) {
+  if (kFrom < 0) {
+    for (int c = next_flag(flags, 0, cols); c < cols;) {
+      const std::int32_t s = site[c - 1];
+      int k = c;
+      for (; k < cols; ++k) {
+        const std::int32_t d = site_dist2(s, r, k);
+        if (d >= d2[k]) break;
+        site[k] = s;
+        d2[k] = d;
+      }
+      c = next_flag(flags, k + 1, cols);
+    }
+  } else {
+    for (int c = previous_flag(flags, cols - 1); c >= 0;) {
+      const std::int32_t s = site[c + 1];
+      int k = c;
+      for (; k >= 0; --k) {
+        const std::int32_t d = site_dist2(s, r, k);
+        if (d >= d2[k]) break;
+        site[k] = s;
+        d2[k] = d;
+      }
+      c = previous_flag(flags, k - 1);
+    }
+  }
+}
+
+// The two raster passes; row_done(r, sites) is called with each row's final sites, from the
+// last row to the first.
+template <class RowDone>
+void nearest_obstacle_passes(const MeasurementGrid& m, NearestObstacleScratch& scratch, RowDone&& row_done) {
+#if defined(PGT_HAVE_AVX2_KERNELS)
+  const bool avx2 = cpu_has_avx2();
+#else
+  const bool avx2 = false;
+#endif
+  auto relax = [&](auto forward, std::int32_t* site, std::int32_t* d2, const std::int32_t* next_to,
+                   const std::uint8_t* occupied, int r, int cols, std::int32_t none) {
+    constexpr bool kForward = decltype(forward)::value;
+    int done = 0;
+#if defined(PGT_HAVE_AVX2_KERNELS)
+    if (avx2) done = relax_from_row_avx2<kForward>(site, d2, next_to, occupied, r, cols, none);
+#endif
+    if (done < cols) relax_from_row<kForward>(site, d2, next_to, occupied, r, cols, none, done);
+  };
+  auto flag = [&](auto from, const std::int32_t* site, const std::int32_t* d2, int r, int cols, std::uint64_t* flags) {
+    constexpr int kFrom = decltype(from)::value;
+#if defined(PGT_HAVE_AVX2_KERNELS)
+    if (avx2) return flag_sweep_starts_avx2<kFrom>(site, d2, r, cols, flags);
+#endif
+    flag_sweep_starts<kFrom>(site, d2, r, cols, flags);
+  };
+  using Forward = std::true_type;
+  using Backward = std::false_type;
+  using Left = std::integral_constant<int, -1>;
+  using Right = std::integral_constant<int, 1>;
+  const int rows = m.geometry.rows, cols = m.geometry.cols;
+  // (Packed 16-bit coordinates: differences to the sentinel stay below 2^15 for rows + cols
+  // below 16000.)
+  if (rows + cols >= 16000) throw std::invalid_argument("nearest_obstacle_transform: grid too large");
+  const int none_coordinate = -(rows + cols + 1);
+  const std::int32_t none = pack_site(none_coordinate, none_coordinate);
+  const int stride = cols + 2;
+  const auto padded = static_cast<std::size_t>((rows + 2) * stride);
+  scratch.site.resize(padded);
+  scratch.dist2.resize(padded);
+  scratch.flags.resize(static_cast<std::size_t>((cols + 63) / 64));
+  std::int32_t* const site = scratch.site.data();
+  std::int32_t* const d2 = scratch.dist2.data();
+  std::uint64_t* const flags = scratch.flags.data();
+  // The padding is never written by the passes.
+  std::fill(site, site + stride, none);
+  std::fill(site + static_cast<std::size_t>((rows + 1) * stride), site + padded, none);
+  for (int r = 0; r < rows; ++r) {
+    site[static_cast<std::size_t>((r + 1) * stride)] = none;
+    site[static_cast<std::size_t>((r + 1) * stride + cols + 1)] = none;
+  }
+  for (int r = 0; r < rows; ++r) {
+    const auto row = static_cast<std::size_t>((r + 1) * stride + 1);
+    relax(Forward{}, site + row, d2 + row, site + row - static_cast<std::size_t>(stride),
+          m.occupied.data() + static_cast<std::size_t>(r * cols), r, cols, none);
+    flag(Left{}, site + row, d2 + row, r, cols, flags);
+    sweep<-1>(site + row, d2 + row, r, cols, flags);
+    flag(Right{}, site + row, d2 + row, r, cols, flags);
+    sweep<1>(site + row, d2 + row, r, cols, flags);
+  }
+  for (int r = rows - 1; r >= 0; --r) {
+    const auto row = static_cast<std::size_t>((r + 1) * stride + 1);
+    relax(Backward{}, site + row, d2 + row, site + row + static_cast<std::size_t>(stride), nullptr, r, cols, none);
+    flag(Right{}, site + row, d2 + row, r, cols, flags);
+    sweep<1>(site + row, d2 + row, r, cols, flags);
+    flag(Left{}, site + row, d2 + row, r, cols, flags);
+    sweep<-1>(site + row, d2 + row, r, cols, flags);
+    row_done(r, static_cast<const std::int32_t*>(site + row), none);
+  }
+}
 
 }  // namespace
 
@@ -20,79 +322,19 @@ void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16
 
 void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
                                 std::vector<std::int16_t>& nc, NearestObstacleScratch& scratch) {
-  const int rows = m.geometry.rows, cols = m.geometry.cols;
-  // Padded by one cell of "no obstacle" so that the raster passes need no bounds checks. Each
-  // entry holds the nearest obstacle found so far (row, col) and its squared distance; "none" is
-  // a far-away sentinel site, farther than any real obstacle, so that relaxing needs no test for
-  // it and compiles to conditional moves (a branch here mispredicts at every obstacle edge).
-  // (32-bit distances: the sentinel's stay below 2^31 for rows + cols below 16000.)
-  if (rows + cols >= 16000) throw std::invalid_argument("nearest_obstacle_transform: grid too large");
-  const std::int32_t kNone = -(rows + cols + 1);
-  const int stride = cols + 2;
-  const auto padded = static_cast<std::size_t>((rows + 2) * stride);
-  std::vector<std::int32_t>& site_row = scratch.site_row;
-  std::vector<std::int32_t>& site_col = scratch.site_col;
-  std::vector<std::int32_t>& dist2 = scratch.dist2;
-  site_row.assign(padded, kNone);
-  site_col.assign(padded, kNone);
-  dist2.resize(padded);
-  for (int r = -1; r <= rows; ++r)
-    for (int c = -1; c <= cols; ++c) {
-      const auto i = static_cast<std::size_t>((r + 1) * stride + c + 1);
-      const bool obstacle = r >= 0 && r < rows && c >= 0 && c < cols && m.occupied[static_cast<std::size_t>(r * cols + c)];
-      if (obstacle) {
-        site_row[i] = r;
-        site_col[i] = c;
-      }
-      dist2[i] = (r - site_row[i]) * (r - site_row[i]) + (c - site_col[i]) * (c - site_col[i]);
-    }
-  std::int32_t* sr = site_row.data();
-  std::int32_t* sc = site_col.data();
-  std::int32_t* d2 = dist2.data();
-  // Take the neighbour's site when it is strictly nearer (the first found wins ties).
-  auto relax = [&](std::size_t i, int r, int c, std::size_t from) {
-    const std::int32_t dr = r - sr[from], dc = c - sc[from];
-    const std::int32_t d = dr * dr + dc * dc;
-    const bool nearer = d < d2[i];
-    sr[i] = nearer ? sr[from] : sr[i];
-    sc[i] = nearer ? sc[from] : sc[i];
-    d2[i] = nearer ? d : d2[i];
-  };
-  const auto s = static_cast<std::size_t>(stride);
-  for (int r = 0; r < rows; ++r) {
-    const auto row = static_cast<std::size_t>((r + 1) * stride + 1);
-    for (int c = 0; c < cols; ++c) {
-      const std::size_t i = row + static_cast<std::size_t>(c);
-      relax(i, r, c, i - s - 1);
-      relax(i, r, c, i - s);
-      relax(i, r, c, i - s + 1);
-      relax(i, r, c, i - 1);
-    }
-    for (int c = cols - 1; c >= 0; --c) relax(row + static_cast<std::size_t>(c), r, c, row + static_cast<std::size_t>(c) + 1);
-  }
-  for (int r = rows - 1; r >= 0; --r) {
-    const auto row = static_cast<std::size_t>((r + 1) * stride + 1);
-    for (int c = cols - 1; c >= 0; --c) {
-      const std::size_t i = row + static_cast<std::size_t>(c);
-      relax(i, r, c, i + s + 1);
-      relax(i, r, c, i + s);
-      relax(i, r, c, i + s - 1);
-      relax(i, r, c, i + 1);
-    }
-    for (int c = 0; c < cols; ++c) relax(row + static_cast<std::size_t>(c), r, c, row + static_cast<std::size_t>(c) - 1);
-  }
-  const auto n = static_cast<std::size_t>(rows * cols);
+  const int cols = m.geometry.cols;
+  const auto n = static_cast<std::size_t>(m.geometry.cell_count());
   nr.resize(n);
   nc.resize(n);
-  for (int r = 0; r < rows; ++r) {
+  nearest_obstacle_passes(m, scratch, [&](int r, const std::int32_t* site, std::int32_t none) {
+    std::int16_t* row_out = nr.data() + static_cast<std::size_t>(r * cols);
+    std::int16_t* col_out = nc.data() + static_cast<std::size_t>(r * cols);
     for (int c = 0; c < cols; ++c) {
-      const auto from = static_cast<std::size_t>((r + 1) * stride + c + 1);
-      const auto i = static_cast<std::size_t>(r * cols + c);
-      const bool none = sr[from] == kNone;
-      nr[i] = static_cast<std::int16_t>(none ? -1 : sr[from]);
-      nc[i] = static_cast<std::int16_t>(none ? -1 : sc[from]);
+      const bool is_none = site[c] == none;
+      row_out[c] = static_cast<std::int16_t>(is_none ? -1 : site_row(site[c]));
+      col_out[c] = static_cast<std::int16_t>(is_none ? -1 : site_col(site[c]));
     }
-  }
+  });
 }
 
 MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config) {

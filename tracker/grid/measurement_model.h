@@ -27,7 +27,8 @@ void nearest_obstacle_transform(const MeasurementGrid& measurement, std::vector<
                                 std::vector<std::int16_t>& nearest_col);
 // The same with the working arrays kept by the caller between frames (no allocation).
 struct NearestObstacleScratch {
-  std::vector<std::int32_t> site_row, site_col, dist2;
+  std::vector<std::int32_t> site, dist2;  // padded grid: packed nearest site, its squared distance
+  std::vector<std::uint64_t> flags;       // one row's sweep starts
 };
 void nearest_obstacle_transform(const MeasurementGrid& measurement, std::vector<std::int16_t>& nearest_row,
                                 std::vector<std::int16_t>& nearest_col, NearestObstacleScratch& scratch);
