@@ -1,6 +1,8 @@
 #include "tracker/grid/particle_grid.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -26,6 +28,12 @@ void check_odometry(const Odometry& odo) {
 }
 
 // Grows a buffer geometrically to hold at least n elements; never shrinks it.
+#if defined(__GNUC__)
+// GCC/Clang vector extension: a particle's (x, z, vx, vz) in one SIMD register.
+typedef float Float4 __attribute__((vector_size(4 * sizeof(float))));
+static_assert(offsetof(Particle, vz_mps) == 3 * sizeof(float), "x, z, vx, vz are consecutive");
+#endif
+
 void reserve_elements(std::vector<Particle>& buffer, std::size_t n) {
   if (buffer.size() < n) buffer.resize(std::max(n, buffer.size() + buffer.size() / 2));
 }
@@ -142,6 +150,12 @@ void ParticleGrid::predict(const Odometry& odometry) {
   const float x_min = static_cast<float>(g.x_min_m), z_min = static_cast<float>(g.z_min_m);
   const float inv_cell = static_cast<float>(1.0 / g.cell_size_m);
   const float cols = static_cast<float>(g.cols), rows = static_cast<float>(g.rows);
+  const int grid_cols = g.cols;
+#if defined(__GNUC__)
+  const Float4 offset = {tx, tz, 0.0f, 0.0f}, cos4 = {c, c, c, c}, sin4 = {s, -s, s, -s};
+  const Float4 dt4 = {dt, dt, 0.0f, 0.0f};
+  const Float4 sigma4 = {sigma_position, sigma_position, sigma_velocity, sigma_velocity};
+#endif
   const float* table = normal_quantile_table();
   constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
   const auto cells = static_cast<std::uint32_t>(g.cell_count());
@@ -161,20 +175,36 @@ void ParticleGrid::predict(const Odometry& odometry) {
     for (std::size_t i = 0; i < n; ++i) {
       Particle& p = block[i];
       const std::uint64_t bits = words[i];
+      const float n0 = table[bits & mask], n1 = table[(bits >> 16) & mask];
+      const float n2 = table[(bits >> 32) & mask], n3 = table[(bits >> 48) & mask];
+#if defined(__GNUC__)
+      // The same operations as the scalar code below, in the same order (so the same bits), on
+      // the particle's (x, z, vx, vz) as one 4-lane vector.
+      Float4 state;
+      std::memcpy(&state, &p.x_m, sizeof state);
+      state -= offset;
+      const Float4 turned = cos4 * state + sin4 * __builtin_shufflevector(state, state, 1, 0, 3, 2);
+      const Float4 drifted = turned + dt4 * __builtin_shufflevector(turned, turned, 2, 3, 2, 3);
+      const Float4 noise = {n0, n1, n2, n3};
+      const Float4 next = __builtin_shufflevector(drifted, turned, 0, 1, 6, 7) + sigma4 * noise;
+      std::memcpy(&p.x_m, &next, sizeof next);
+      const float col_f = (next[0] - x_min) * inv_cell, row_f = (next[1] - z_min) * inv_cell;
+#else
       // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
       const float dx = p.x_m - tx, dz = p.z_m - tz;
       const float x_n = c * dx + s * dz, z_n = -s * dx + c * dz;
       const float vx = c * p.vx_mps + s * p.vz_mps, vz = -s * p.vx_mps + c * p.vz_mps;
       // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q (four 12-bit
       // quantile-table draws from one random word, see Rng::normal4).
-      p.x_m = x_n + vx * dt + sigma_position * table[bits & mask];
-      p.z_m = z_n + vz * dt + sigma_position * table[(bits >> 16) & mask];
-      p.vx_mps = vx + sigma_velocity * table[(bits >> 32) & mask];
-      p.vz_mps = vz + sigma_velocity * table[(bits >> 48) & mask];
+      p.x_m = x_n + vx * dt + sigma_position * n0;
+      p.z_m = z_n + vz * dt + sigma_position * n1;
+      p.vx_mps = vx + sigma_velocity * n2;
+      p.vz_mps = vz + sigma_velocity * n3;
       const float col_f = (p.x_m - x_min) * inv_cell, row_f = (p.z_m - z_min) * inv_cell;
+#endif
       const bool inside = col_f >= 0.0f && row_f >= 0.0f && col_f < cols && row_f < rows;
       // (Converted only when inside: a float out of int's range does not convert.)
-      const auto cell = static_cast<std::uint32_t>(static_cast<int>(inside ? row_f : 0.0f) * g.cols +
+      const auto cell = static_cast<std::uint32_t>(static_cast<int>(inside ? row_f : 0.0f) * grid_cols +
                                                    static_cast<int>(inside ? col_f : 0.0f));
       p.cell = inside ? static_cast<std::int32_t>(cell) : -1;  // administrative removal outside the grid
       // The particle's rank among its cell's particles: where the sort puts it, with no
