@@ -8,6 +8,7 @@ pgt_set_compiler_options(stereo_test_world)
 
 add_executable(stereo_tests
   stereo_config_test.cpp
+  disparity_test.cpp
   points_test.cpp
   road_test.cpp
   elevation_map_test.cpp

@@ -1,6 +1,8 @@
 #include "tracker/stereo/disparity.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -38,20 +40,60 @@ void check_stereo_pair(const cv::Mat& left, const cv::Mat& right, const StereoCa
 }
 
 ValidColumns valid_disparity_columns(const StereoCamera& camera, const StereoConfig& config) {
-  const int half_block = config.block_size_px / 2;
-  return {std::max(config.min_disparity_px + config.num_disparities - 1, 0) + half_block,
-          camera.width - 1 - half_block};
+  // SGBM also leaves holes in the last column, so the filter erodes both sides.
+  const int margin = config.block_size_px / 2 + config.discontinuity_radius_px;
+  return {std::max(config.min_disparity_px + config.num_disparities - 1, 0) + margin, camera.width - 1 - margin};
 }
 
-cv::Mat texture_mask(const cv::Mat& left, double min_grey, int window_px) {
-  cv::Mat gradient, texture, mask;
+namespace {
+
+// texture_mask's mean |∂I/∂u|, compared into `mask` with `cmp` (CMP_GE: textured, CMP_LT: flat).
+void compare_texture(const cv::Mat& left, double min_grey, int window_px, int cmp, cv::Mat& gradient,
+                     cv::Mat& texture, cv::Mat& mask) {
   // Sobel's 3x3 x-kernel weighs the central difference by 4 (1-2-1 smoothing × ±1 over 2 px):
   // divide by 8 for grey levels per pixel.
   cv::Sobel(left, gradient, CV_16S, 1, 0, 3);
   gradient = cv::abs(gradient);
   cv::boxFilter(gradient, texture, CV_32F, cv::Size(window_px, window_px), cv::Point(-1, -1), true,
                 cv::BORDER_REPLICATE);
-  cv::compare(texture, 8.0 * min_grey, mask, cv::CMP_GE);
+  cv::compare(texture, 8.0 * min_grey, mask, cmp);
+}
+
+// discontinuity_mask into `mask`, with `work` and `high` as scratch.
+void compare_discontinuities(const cv::Mat& disparity16, int radius_px, double max_step_px, int min_disparity_px,
+                             cv::Mat& work, cv::Mat& high, cv::Mat& mask) {
+  if (radius_px <= 0) {
+    mask.create(disparity16.size(), CV_8UC1);
+    mask.setTo(cv::Scalar(0));
+    return;
+  }
+  // Unmatched pixels take the lowest CV_16S value: a window holding one spans (saturated) 32767,
+  // more than any step, so one max and one min filter find both holes and steps.
+  cv::compare(disparity16, min_disparity_px * kDisparityScale, mask, cv::CMP_LT);
+  disparity16.copyTo(work);
+  work.setTo(cv::Scalar(std::numeric_limits<std::int16_t>::min()), mask);
+  const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * radius_px + 1, 2 * radius_px + 1));
+  // The default border value of dilate/erode is neutral: outside the image nothing counts.
+  cv::dilate(work, high, square);
+  cv::erode(work, work, square);
+  cv::subtract(high, work, high);  // saturating
+  cv::compare(high, std::min(max_step_px * kDisparityScale, 32766.0), mask, cv::CMP_GT);
+}
+
+}  // namespace
+
+cv::Mat texture_mask(const cv::Mat& left, double min_grey, int window_px) {
+  cv::Mat gradient, texture, mask;
+  compare_texture(left, min_grey, window_px, cv::CMP_GE, gradient, texture, mask);
+  return mask;
+}
+
+cv::Mat discontinuity_mask(const cv::Mat& disparity16, int radius_px, double max_step_px, int min_disparity_px) {
+  if (disparity16.empty() || disparity16.type() != CV_16SC1) {
+    throw StereoError("stereo: the discontinuity filter needs a non-empty CV_16SC1 disparity");
+  }
+  cv::Mat work, high, mask;
+  compare_discontinuities(disparity16, radius_px, max_step_px, min_disparity_px, work, high, mask);
   return mask;
 }
 
@@ -71,10 +113,19 @@ cv::Mat DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right) {
   check_stereo_pair(left, right, camera_);
   cv::Mat disparity;
   sgbm_->compute(left, right, disparity);
+  const cv::Scalar unmatched((config_.min_disparity_px - 1) * kDisparityScale);
+  cv::Mat& drop = scratch_[2];
   if (config_.min_texture_grey > 0.0) {
-    const cv::Mat mask = texture_mask(left, config_.min_texture_grey, config_.texture_window_px);
-    const auto invalid = static_cast<std::int16_t>((config_.min_disparity_px - 1) * kDisparityScale);
-    disparity.setTo(cv::Scalar(invalid), mask == 0);
+    compare_texture(left, config_.min_texture_grey, config_.texture_window_px, cv::CMP_LT, scratch_[0], scratch_[1],
+                    drop);
+    disparity.setTo(unmatched, drop);
+  }
+  // After the texture check: pixels it removed count as holes, so that the object disparity
+  // SGBM drags into a textureless region is eroded at the region's border as well.
+  if (config_.discontinuity_radius_px > 0) {
+    compare_discontinuities(disparity, config_.discontinuity_radius_px, config_.discontinuity_max_step_px,
+                            config_.min_disparity_px, scratch_[0], scratch_[1], drop);
+    disparity.setTo(unmatched, drop);
   }
   return disparity;
 }

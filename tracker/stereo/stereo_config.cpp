@@ -79,6 +79,8 @@ const std::vector<std::pair<std::string, Setter<StereoConfig>>>& config_fields()
       {"speckle_range_px", number(&C::speckle_range_px)},
       {"min_texture_grey", number(&C::min_texture_grey)},
       {"texture_window_px", number(&C::texture_window_px)},
+      {"discontinuity_radius_px", number(&C::discontinuity_radius_px)},
+      {"discontinuity_max_step_px", number(&C::discontinuity_max_step_px)},
       {"ideal_sigma_d_px", number(&C::ideal_sigma_d_px)},
       {"road_min_z_m", number(&C::road_min_z_m)},
       {"road_max_z_m", number(&C::road_max_z_m)},
@@ -162,6 +164,12 @@ std::optional<std::string> validation_error(const StereoConfig& c) {
   if (c.speckle_range_px < 0) return fail("speckle_range_px", "must be >= 0");
   if (!(c.min_texture_grey >= 0.0)) return fail("min_texture_grey", "must be >= 0");
   if (c.texture_window_px < 1 || c.texture_window_px % 2 == 0) return fail("texture_window_px", "must be odd and >= 1");
+  if (c.discontinuity_radius_px < 0 || c.discontinuity_radius_px > 50) {
+    return fail("discontinuity_radius_px", "must be in [0, 50]");
+  }
+  if (!(c.discontinuity_max_step_px >= 0.0 && c.discontinuity_max_step_px <= 1024.0)) {
+    return fail("discontinuity_max_step_px", "must be in [0, 1024]");
+  }
   if (!(c.ideal_sigma_d_px >= 0.0)) return fail("ideal_sigma_d_px", "must be >= 0");
   if (!(c.road_min_z_m >= 0.0)) return fail("road_min_z_m", "must be >= 0");
   if (!(c.road_max_z_m > c.road_min_z_m)) return fail("road_max_z_m", "must exceed road_min_z_m");

@@ -64,6 +64,18 @@ struct StereoConfig {
   // is below min_texture_grey (grey levels per pixel) get no disparity. 0 disables the check.
   double min_texture_grey = 0.25;
   int texture_window_px = 9;        // odd
+  // SGBM fattens foreground objects at depth discontinuities: background pixels beside an
+  // object's outline inherit the object's disparity, typically off by 0.5-1 px from it, and
+  // the pixels bordering the holes its left-right and uniqueness checks leave (occlusions)
+  // barely passed those checks. Such points stand as obstacle cells 1 m and more behind or in
+  // front of an object at 10-20 m: on the scenarios, 79-87% of the obstacle points in cells
+  // the ideal sensor does not confirm are road or sky pixels, most within 5 px of an object
+  // whose disparity they took. A pixel is dropped when the square of side
+  // 2·discontinuity_radius_px + 1 around it holds a pixel without disparity, or disparities
+  // spanning more than discontinuity_max_step_px. A flat road spans 0.23 px per row (b / h),
+  // so the step must exceed that over the window. Radius 0 disables the filter.
+  int discontinuity_radius_px = 3;
+  double discontinuity_max_step_px = 2.0;
 
   // --- Ideal sensor: rendered depth → disparity, plus Gaussian noise of this σ_d (pixels).
   double ideal_sigma_d_px = 0.0;
