@@ -60,14 +60,22 @@ void BM_TrackingCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_TrackingCycle)->Arg(10)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
 
-// One read and one write of the same particle array, as large as the tracker's at this N_C.
+// One read and one write of a particle array as large as the tracker's population at this N_C
+// (its mean over the replayed sequence, which is what BM_TrackingCycle's counter reports).
 void BM_ParticleStream(benchmark::State& state) {
   TrackerConfig config;
   config.particles_per_cell = static_cast<int>(state.range(0));
   ParticleGrid grid(config);
   const auto frames = urban_sequence(config.grid);
   for (int warm = 0; warm < kSequence; ++warm) grid.step(frames[static_cast<std::size_t>(warm)], {8.0, 0.0, kDt});
-  std::vector<Particle> particles = grid.particles().to_vector();
+  std::size_t total = 0;
+  for (int k = 0; k < 5 * kSequence; ++k) {
+    grid.step(frames[static_cast<std::size_t>(k % kSequence)], {8.0, 0.0, kDt});
+    total += grid.particles().size();
+  }
+  const std::vector<Particle> sample = grid.particles().to_vector();
+  std::vector<Particle> particles(total / (5 * kSequence));
+  for (std::size_t i = 0; i < particles.size(); ++i) particles[i] = sample[i % sample.size()];
   for (auto _ : state) {
     for (Particle& p : particles) p.x_m += p.vx_mps * 0.05f;
     benchmark::DoNotOptimize(particles.data());
