@@ -312,6 +312,180 @@ void nearest_obstacle_passes(const MeasurementGrid& m, NearestObstacleScratch& s
   }
 }
 
+// exp(x) for x in [-20, 0], bit for bit the value of glibc's expf there (checked on all 1.1e9
+// floats of the range, against both its FMA and its plain variant): the same algorithm (ARM's
+// optimized-routines expf: 2^(k/32) from a table, a cubic for the rest, in double), without the
+// special cases, so that it vectorises; and the same on every machine, whether or not it contracts
+// the polynomial into FMAs.
+constexpr std::uint64_t kExp2Table[32] = {
+    0x3ff0000000000000, 0x3fefd9b0d3158574, 0x3fefb5586cf9890f, 0x3fef9301d0125b51, 0x3fef72b83c7d517b,
+    0x3fef54873168b9aa, 0x3fef387a6e756238, 0x3fef1e9df51fdee1, 0x3fef06fe0a31b715, 0x3feef1a7373aa9cb,
+    0x3feedea64c123422, 0x3feece086061892d, 0x3feebfdad5362a27, 0x3feeb42b569d4f82, 0x3feeab07dd485429,
+    0x3feea47eb03a5585, 0x3feea09e667f3bcd, 0x3fee9f75e8ec5f74, 0x3feea11473eb0187, 0x3feea589994cce13,
+    0x3feeace5422aa0db, 0x3feeb737b0cdc5e5, 0x3feec49182a3f090, 0x3feed503b23e255d, 0x3feee89f995ad3ad,
+    0x3feeff76f2fb5e47, 0x3fef199bdd85529c, 0x3fef3720dcef9069, 0x3fef5818dcfba487, 0x3fef7c97337b9b5f,
+    0x3fefa4afa2a490da, 0x3fefd0765b6e4540};  // bits of 2^(i/32), less i << 47
+inline float exp_of_negative(float x) {
+  constexpr double kN = 32.0;
+  constexpr double kInvLn2N = 0x1.71547652b82fep+0 * kN, kShift = 0x1.8p+52;
+  constexpr double kC0 = 0x1.c6af84b912394p-5 / kN / kN / kN, kC1 = 0x1.ebfce50fac4f3p-3 / kN / kN,
+                   kC2 = 0x1.62e42ff0c52d6p-1 / kN;
+  const double z = kInvLn2N * static_cast<double>(x);  // x / ln 2 * 32 = k + r, |r| <= 1/2
+  double kd = z + kShift;
+  std::uint64_t ki;
+  std::memcpy(&ki, &kd, sizeof ki);
+  kd -= kShift;
+  const double r = z - kd;
+  const std::uint64_t t = kExp2Table[ki % 32] + (ki << 47);
+  double s;
+  std::memcpy(&s, &t, sizeof s);
+  const double p = kC0 * r + kC1, r2 = r * r, y = kC2 * r + 1.0;
+  return static_cast<float>((p * r2 + y) * s);
+}
+
+inline std::uint32_t float_bits(float x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
+}
+inline float float_of_bits(std::uint32_t bits) {
+  float x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+// One row of compute(), the cells of the row at consecutive addresses.
+struct WeighRow {
+  int r, cols;
+  const std::uint8_t* occupied;
+  const std::uint8_t* needed;
+  // Eq. 18: integral image rows r0 and r1 + 1 of the row's window, its height, its half-widths.
+  const std::int32_t *top, *bottom;
+  int window_rows;
+  const std::int32_t *window_lo, *window_hi;  // c0 and c1 + 1 of each cell's window
+  // Distance cue (site null: off): nearest obstacle sites, the spreads.
+  const std::int32_t* site;
+  std::int32_t none;
+  float sigma_row;
+  const float* sigma_col;
+  // Visibility (first_hit null: off).
+  const std::uint8_t* in_view;
+  const float* range;
+  const std::int32_t* bin;
+  const float* first_hit;
+  float margin;
+  float floor;
+  // Scratch, cols each.
+  std::int32_t *count, *area, *column_sum;
+  float *hit, *free_factor;
+  const float* ones;
+  float *p_occupied, *p_distance, *w_occupied, *w_free;
+  std::uint8_t* observable;
+};
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// AVX2 clone where the CPU has it (no FMA: the same floats as the SSE2 one).
+__attribute__((target_clones("avx2", "default")))
+#endif
+bool needed_cells(const std::uint8_t* occupied, const std::uint32_t* start, int cols, std::uint8_t* needed) {
+  std::uint8_t any = 0;
+  for (int c = 0; c < cols; ++c) {
+    needed[c] = static_cast<std::uint8_t>((occupied[c] != 0) | (start[c + 1] != start[c]));  // starts never decrease
+    any |= needed[c];
+  }
+  return any != 0;
+}
+
+// The weights (eq. 18 and 19 times the cue factors), clamped, the visibility, and the defaults
+// outside the needed cells. Without the distance cue the factors are one (exact); without the
+// visibility model hit is infinite. (Value selects and flat arguments: the loop vectorises.)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void finish_row(int cols, const std::uint8_t* __restrict needed, const std::uint8_t* __restrict occupied,
+                const std::uint8_t* __restrict in_view, const float* __restrict range, const float* __restrict hit,
+                float margin, const float* __restrict occupied_factor, const float* __restrict free_factor,
+                float floor, float ceiling, float* __restrict p_occupied, float* __restrict p_distance,
+                float* __restrict w_occupied, float* __restrict w_free, std::uint8_t* __restrict observable) {
+  for (int c = 0; c < cols; ++c) {
+    const bool is_needed = needed[c] != 0;
+    const float p_occ = p_occupied[c];
+    float w_occ = p_occ * occupied_factor[c];
+    float w_fr = (1.0f - p_occ) * free_factor[c];
+    w_occ = w_occ < floor ? floor : w_occ;
+    w_occ = ceiling < w_occ ? ceiling : w_occ;
+    w_fr = w_fr < floor ? floor : w_fr;
+    w_fr = ceiling < w_fr ? ceiling : w_fr;
+    const bool obstructed = range[c] > hit[c] + margin;
+    const bool seen = (in_view[c] != 0) & ((occupied[c] != 0) | !obstructed);
+    p_occupied[c] = is_needed ? p_occ : 0.0f;
+    p_distance[c] = is_needed ? p_distance[c] : 0.0f;
+    w_occupied[c] = is_needed & seen ? w_occ : 0.5f;
+    w_free[c] = is_needed & seen ? w_fr : 0.5f;
+    observable[c] = static_cast<std::uint8_t>(!is_needed | seen);
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void weigh_row(const WeighRow& w) {
+  // (Local restrict pointers: the arrays never overlap, which lets the loops vectorise.)
+  const int cols = w.cols, r = w.r;
+  std::int32_t* __restrict count = w.count;
+  std::int32_t* __restrict area = w.area;
+  float* __restrict hit = w.hit;
+  float* __restrict p_occupied = w.p_occupied;
+  float* __restrict p_distance = w.p_distance;
+  // Eq. 18: the window's column sums from the integral image, then each cell's columns.
+  {
+    const std::int32_t* __restrict top = w.top;
+    const std::int32_t* __restrict bottom = w.bottom;
+    const std::int32_t* __restrict window_lo = w.window_lo;
+    const std::int32_t* __restrict window_hi = w.window_hi;
+    std::int32_t* __restrict column_sum = w.column_sum;
+    const int window_rows = w.window_rows;
+    for (int c = 0; c <= cols; ++c) column_sum[c] = bottom[c] - top[c];
+    for (int c = 0; c < cols; ++c) {
+      count[c] = column_sum[window_hi[c]] - column_sum[window_lo[c]];
+      area[c] = window_rows * (window_hi[c] - window_lo[c]);
+    }
+    for (int c = 0; c < cols; ++c) p_occupied[c] = static_cast<float>(count[c]) / static_cast<float>(area[c]);  // eq. 18
+  }
+  const bool distance = w.site != nullptr, visibility = w.first_hit != nullptr;
+  if (distance) {
+    const std::int32_t* __restrict site = w.site;
+    const float* __restrict sigma_col = w.sigma_col;
+    const std::int32_t none = w.none;
+    const float sigma_row = w.sigma_row;
+    float* __restrict free_factor = w.free_factor;
+    for (int c = 0; c < cols; ++c) {
+      const std::int32_t s = site[c];
+      const float dr = static_cast<float>(r - site_row(s)) / sigma_row;
+      const float dc = static_cast<float>(c - site_col(s)) / sigma_col[c];
+      const float q = dr * dr + dc * dc;
+      // Zero below 2e-9, beyond 6.3 sigma. (In integer and bit operations so that the loop
+      // vectorises: q >= 0 orders like its bits; exp's argument is clamped to its range there.)
+      constexpr std::uint32_t kForty = 0x42200000u;  // bits of 40.0f
+      const std::uint32_t q_bits = float_bits(q);
+      const float p = exp_of_negative(-0.5f * float_of_bits(std::min(q_bits, kForty)));
+      const bool keep = (s != none) & (q_bits < kForty);
+      p_distance[c] = float_of_bits(float_bits(p) & (0u - static_cast<std::uint32_t>(keep)));
+      free_factor[c] = 1.0f - p_distance[c];
+    }
+  }
+  if (visibility) {
+    const std::int32_t* __restrict bin = w.bin;
+    const float* __restrict first_hit = w.first_hit;
+    for (int c = 0; c < cols; ++c) hit[c] = first_hit[bin[c]];
+  } else {
+    std::fill(hit, hit + cols, std::numeric_limits<float>::infinity());
+  }
+  finish_row(cols, w.needed, w.occupied, w.in_view, w.range, hit, w.margin, distance ? p_distance : w.ones,
+             distance ? w.free_factor : w.ones, w.floor, 1.0f - w.floor, p_occupied, p_distance, w.w_occupied,
+             w.w_free, w.observable);
+}
+
 }  // namespace
 
 void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16_t>& nr,
@@ -346,7 +520,11 @@ MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config
   half_rows_.resize(n);
   half_cols_.resize(n);
   range_m_.resize(n);
-  occlusion_margin_m_.resize(n);
+  window_lo_.resize(n);
+  window_hi_.resize(n);
+  distance_sigma_col_.resize(n);
+  distance_sigma_row_.resize(static_cast<std::size_t>(g.rows));
+  occlusion_margin_m_.resize(static_cast<std::size_t>(g.rows));
   bin_.resize(n);
   bin_lo_.resize(n);
   bin_hi_.resize(n);
@@ -369,8 +547,16 @@ MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config
           std::min<long>(g.rows, std::max<long>(config.min_window_half_rows, std::lround(sigma_row_[i]))));
       half_cols_[i] = static_cast<std::int16_t>(
           std::min<long>(g.cols, std::max<long>(config.min_window_half_cols, std::lround(sigma_col_[i]))));
+      // The window is clipped at the grid border and divided by the cells it really covers.
+      window_lo_[i] = std::max(0, col - half_cols_[i]);
+      window_hi_[i] = std::min(g.cols - 1, col + half_cols_[i]) + 1;
       range_m_[i] = static_cast<float>(std::hypot(x, z));
-      occlusion_margin_m_[i] = static_cast<float>(config.occlusion_margin_m + config.occlusion_margin_sigmas * sigma_z);
+      // Half a cell is the smallest spread a cell-quantised measurement can have.
+      const float scale = static_cast<float>(config.distance_cue_sigma_scale);
+      distance_sigma_row_[static_cast<std::size_t>(row)] = std::max(0.5f, scale * sigma_row_[i]);  // the same on the row
+      distance_sigma_col_[i] = std::max(0.5f, scale * sigma_col_[i]);
+      occlusion_margin_m_[static_cast<std::size_t>(row)] =
+          static_cast<float>(config.occlusion_margin_m + config.occlusion_margin_sigmas * sigma_z);
       // Angular bin of the centre, and the bins the cell covers (from its corners).
       bin_[i] = bin_of(std::atan2(x, z));
       double lo = kPi, hi = -kPi;
@@ -403,103 +589,119 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   if (!m.in_view.empty() && m.in_view.size() != n)
     throw std::invalid_argument("measurement grid: in_view has the wrong size");
   const int rows = g.rows, cols = g.cols;
-  // Back to the defaults: everywhere for a new output, else only where the last call wrote.
+  // Back to the defaults everywhere for a new output; else each row is rewritten where this call
+  // or the last one weighted a cell of it.
   const bool same_output = &out == last_out_ && out.p_occupied.size() == n && out.p_occupied.data() == last_data_;
-  if (same_output) {
-    for (const std::int32_t cell : needed_) {
-      const auto i = static_cast<std::size_t>(cell);
-      out.p_occupied[i] = out.p_distance[i] = 0.0f;
-      out.w_occupied[i] = out.w_free[i] = 0.5f;
-      out.observable[i] = 1;
-    }
-  } else {
+  if (!same_output) {
     out.p_occupied.assign(n, 0.0f);
     out.p_distance.assign(n, 0.0f);
     out.w_occupied.assign(n, 0.5f);
     out.w_free.assign(n, 0.5f);
     out.observable.assign(n, 1);
+    row_written_.assign(static_cast<std::size_t>(rows), 0);
   }
   last_out_ = &out;
   last_data_ = out.p_occupied.data();
 
-  needed_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!cell_start || m.occupied[i] || cell_start[i + 1] > cell_start[i]) needed_.push_back(static_cast<std::int32_t>(i));
-  }
-
   // Eq. 18 in constant time per cell: integral image with a zero first row and column.
   const int stride = cols + 1;
-  integral_.assign(static_cast<std::size_t>((rows + 1) * stride), 0);
+  integral_.resize(static_cast<std::size_t>((rows + 1) * stride));
+  std::fill(integral_.begin(), integral_.begin() + stride, 0);
   for (int r = 0; r < rows; ++r) {
     std::int32_t row_sum = 0;
     const std::uint8_t* occupied = m.occupied.data() + r * cols;
     std::int32_t* line = integral_.data() + (r + 1) * stride + 1;
     const std::int32_t* previous = line - stride;
+    line[-1] = 0;
     for (int c = 0; c < cols; ++c) {
       row_sum += occupied[c] ? 1 : 0;
       line[c] = previous[c] + row_sum;
     }
   }
-  for (const std::int32_t cell : needed_) {
-    const auto i = static_cast<std::size_t>(cell);
-    const int r = cell / cols, c = cell % cols;
-    // The window is clipped at the grid border and divided by the cells it really covers.
-    const int r0 = std::max(0, r - half_rows_[i]), r1 = std::min(rows - 1, r + half_rows_[i]);
-    const int c0 = std::max(0, c - half_cols_[i]), c1 = std::min(cols - 1, c + half_cols_[i]);
-    const std::int32_t count = integral_[static_cast<std::size_t>((r1 + 1) * stride + c1 + 1)] -
-                               integral_[static_cast<std::size_t>(r0 * stride + c1 + 1)] -
-                               integral_[static_cast<std::size_t>((r1 + 1) * stride + c0)] +
-                               integral_[static_cast<std::size_t>(r0 * stride + c0)];
-    out.p_occupied[i] = static_cast<float>(count) / static_cast<float>((r1 - r0 + 1) * (c1 - c0 + 1));
-  }
 
-  if (config_.use_distance_cue) {
-    nearest_obstacle_transform(m, nearest_row_, nearest_col_, nearest_scratch_);
-    for (const std::int32_t cell : needed_) {
-      const auto i = static_cast<std::size_t>(cell);
-      if (nearest_row_[i] < 0) continue;
-      // Half a cell is the smallest spread a cell-quantised measurement can have.
-      const float scale = static_cast<float>(config_.distance_cue_sigma_scale);
-      const float sr = std::max(0.5f, scale * sigma_row_[i]), sc = std::max(0.5f, scale * sigma_col_[i]);
-      const float dr = static_cast<float>(cell / cols - nearest_row_[i]) / sr;
-      const float dc = static_cast<float>(cell % cols - nearest_col_[i]) / sc;
-      const float q = dr * dr + dc * dc;
-      out.p_distance[i] = q < 40.0f ? std::exp(-0.5f * q) : 0.0f;  // below 2e-9 beyond 6.3 sigma
-    }
-  }
-
-  const float floor = static_cast<float>(config_.likelihood_floor);
-  for (const std::int32_t cell : needed_) {
-    const auto i = static_cast<std::size_t>(cell);
-    float w_occ = out.p_occupied[i];  // eq. 18
-    float w_free = 1.0f - w_occ;      // eq. 19
-    if (config_.use_distance_cue) {
-      w_occ *= out.p_distance[i];
-      w_free *= 1.0f - out.p_distance[i];
-    }
-    out.w_occupied[i] = std::clamp(w_occ, floor, 1.0f - floor);
-    out.w_free[i] = std::clamp(w_free, floor, 1.0f - floor);
-  }
-
-  if (!config_.use_visibility) return;
   // Occlusion: in polar order from the camera, cells farther than the first raw obstacle of
   // their bearing (plus a stereo-sized margin) are obstructed. Measured cells were seen.
-  first_hit_m_.assign(static_cast<std::size_t>(bin_count_), std::numeric_limits<float>::infinity());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!m.occupied[i]) continue;
-    for (int b = bin_lo_[i]; b <= bin_hi_[i]; ++b)
-      first_hit_m_[static_cast<std::size_t>(b)] = std::min(first_hit_m_[static_cast<std::size_t>(b)], range_m_[i]);
-  }
-  for (const std::int32_t cell : needed_) {
-    const auto i = static_cast<std::size_t>(cell);
-    const bool in_view = m.in_view.empty() || m.in_view[i] != 0;
-    const bool obstructed = !m.occupied[i] &&
-                            range_m_[i] > first_hit_m_[static_cast<std::size_t>(bin_[i])] + occlusion_margin_m_[i];
-    if (!in_view || obstructed) {
-      out.observable[i] = 0;
-      out.w_occupied[i] = 0.5f;
-      out.w_free[i] = 0.5f;
+  if (config_.use_visibility) {
+    first_hit_m_.assign(static_cast<std::size_t>(bin_count_), std::numeric_limits<float>::infinity());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i % 8 == 0 && i + 8 <= n) {  // a few percent of the cells: skip empty words
+        std::uint64_t word;
+        std::memcpy(&word, m.occupied.data() + i, sizeof word);
+        if (word == 0) {
+          i += 7;
+          continue;
+        }
+      }
+      if (!m.occupied[i]) continue;
+      for (int b = bin_lo_[i]; b <= bin_hi_[i]; ++b)
+        first_hit_m_[static_cast<std::size_t>(b)] = std::min(first_hit_m_[static_cast<std::size_t>(b)], range_m_[i]);
     }
+  }
+
+  row_needed_.resize(static_cast<std::size_t>(cols));
+  row_scratch_.resize(static_cast<std::size_t>(3 * cols + 1));
+  row_hit_m_.resize(static_cast<std::size_t>(3 * cols));
+  all_in_view_.assign(static_cast<std::size_t>(cols), 1);
+  WeighRow w{};
+  w.cols = cols;
+  w.window_rows = 0;
+  w.sigma_row = 0.0f;
+  w.first_hit = config_.use_visibility ? first_hit_m_.data() : nullptr;
+  w.floor = static_cast<float>(config_.likelihood_floor);
+  w.count = row_scratch_.data();
+  w.area = row_scratch_.data() + cols;
+  w.column_sum = row_scratch_.data() + 2 * cols;
+  w.hit = row_hit_m_.data();
+  w.free_factor = row_hit_m_.data() + cols;
+  w.ones = row_hit_m_.data() + 2 * cols;
+  std::fill_n(row_hit_m_.data() + 2 * cols, cols, 1.0f);
+  w.needed = row_needed_.data();
+  // One row of weights; site: the row's nearest obstacle sites (distance cue only).
+  auto weigh = [&](int r, const std::int32_t* site, std::int32_t none) {
+    const auto base = static_cast<std::size_t>(r * cols);
+    const bool any = cell_start ? needed_cells(m.occupied.data() + base, cell_start + base, cols, row_needed_.data())
+                                : (std::fill(row_needed_.begin(), row_needed_.end(), std::uint8_t{1}), true);
+    std::uint8_t& written = row_written_[static_cast<std::size_t>(r)];
+    if (!any) {
+      if (written) {
+        std::fill_n(out.p_occupied.data() + base, cols, 0.0f);
+        std::fill_n(out.p_distance.data() + base, cols, 0.0f);
+        std::fill_n(out.w_occupied.data() + base, cols, 0.5f);
+        std::fill_n(out.w_free.data() + base, cols, 0.5f);
+        std::fill_n(out.observable.data() + base, cols, std::uint8_t{1});
+        written = 0;
+      }
+      return;
+    }
+    written = 1;
+    const int half_rows = half_rows_[base];  // depends on the row only
+    const int r0 = std::max(0, r - half_rows), r1 = std::min(rows - 1, r + half_rows);
+    w.r = r;
+    w.occupied = m.occupied.data() + base;
+    w.top = integral_.data() + r0 * stride;
+    w.bottom = integral_.data() + (r1 + 1) * stride;
+    w.window_rows = r1 - r0 + 1;
+    w.window_lo = window_lo_.data() + base;
+    w.window_hi = window_hi_.data() + base;
+    w.site = site;
+    w.none = none;
+    w.sigma_row = distance_sigma_row_[static_cast<std::size_t>(r)];
+    w.sigma_col = distance_sigma_col_.data() + base;
+    w.in_view = m.in_view.empty() ? all_in_view_.data() : m.in_view.data() + base;
+    w.range = range_m_.data() + base;
+    w.bin = bin_.data() + base;
+    w.margin = occlusion_margin_m_[static_cast<std::size_t>(r)];
+    w.p_occupied = out.p_occupied.data() + base;
+    w.p_distance = out.p_distance.data() + base;
+    w.w_occupied = out.w_occupied.data() + base;
+    w.w_free = out.w_free.data() + base;
+    w.observable = out.observable.data() + base;
+    weigh_row(w);
+  };
+  if (config_.use_distance_cue) {
+    nearest_obstacle_passes(m, nearest_scratch_, weigh);
+  } else {
+    for (int r = 0; r < rows; ++r) weigh(r, nullptr, 0);
   }
 }
 

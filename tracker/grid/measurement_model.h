@@ -63,17 +63,24 @@ class MeasurementModel {
 
  private:
   TrackerConfig config_;
-  std::vector<float> sigma_row_, sigma_col_, range_m_, occlusion_margin_m_;
+  std::vector<float> sigma_row_, sigma_col_, range_m_;
   std::vector<std::int16_t> half_rows_, half_cols_;
+  std::vector<std::int32_t> window_lo_, window_hi_;  // eq. 18 window columns c0 and c1 + 1, clipped
+  // The distance cue's per-axis spreads (the column one per cell, the row one per row) and the
+  // occlusion margin (per row).
+  std::vector<float> distance_sigma_row_, distance_sigma_col_, occlusion_margin_m_;
   std::vector<std::int32_t> bin_, bin_lo_, bin_hi_;
   int bin_count_ = 0;
   // Per-frame scratch, kept to avoid allocations.
   std::vector<std::int32_t> integral_;
-  std::vector<std::int16_t> nearest_row_, nearest_col_;
   NearestObstacleScratch nearest_scratch_;
-  std::vector<std::int32_t> needed_;  // the cells weighted by the last call
-  // The last call's output: called again with it (unchanged by the caller), only the cells it
-  // wrote are reset instead of the whole grid.
+  std::vector<std::uint8_t> row_needed_;
+  std::vector<std::int32_t> row_scratch_;
+  std::vector<float> row_hit_m_;
+  std::vector<std::uint8_t> all_in_view_;
+  // The last call's output: called again with it (unchanged by the caller), only the rows where
+  // it weighted a cell are reset instead of the whole grid.
+  std::vector<std::uint8_t> row_written_;
   const MeasurementWeights* last_out_ = nullptr;
   const float* last_data_ = nullptr;
   std::vector<float> first_hit_m_;
