@@ -359,7 +359,7 @@ struct WeighRow {
   int r, cols;
   const std::uint8_t* occupied;
   const std::uint8_t* needed;
-  // Eq. 18: integral image rows r0 and r1 + 1 of the row's window, its height, its half-widths.
+  // Eq. 18: cumulative column counts before rows r0 and r1 + 1 of the row's window, its height.
   const std::int32_t *top, *bottom;
   int window_rows;
   const std::int32_t *window_lo, *window_hi;  // c0 and c1 + 1 of each cell's window
@@ -376,7 +376,7 @@ struct WeighRow {
   float margin;
   float floor;
   // Scratch, cols each.
-  std::int32_t *count, *area, *column_sum;
+  std::int32_t *count, *column_sum;
   float *hit, *free_factor;
   const float* ones;
   float *p_occupied, *p_distance, *w_occupied, *w_free;
@@ -394,6 +394,21 @@ bool needed_cells(const std::uint8_t* occupied, const std::uint32_t* start, int 
     any |= needed[c];
   }
   return any != 0;
+}
+
+// count / area of each cell's window (restrict arguments, inlined into the clones: vectorised
+// with gathers).
+__attribute__((always_inline)) inline void window_density(int cols, const std::int32_t* __restrict column_sum,
+                                                          const std::int32_t* __restrict lo,
+                                                          const std::int32_t* __restrict hi, int window_rows,
+                                                          float* __restrict p_occupied) {
+  for (int c = 0; c < cols; ++c)
+    p_occupied[c] = static_cast<float>(column_sum[hi[c]] - column_sum[lo[c]]) /
+                    static_cast<float>(window_rows * (hi[c] - lo[c]));  // eq. 18
+}
+__attribute__((always_inline)) inline void gather(int cols, const float* __restrict from,
+                                                  const std::int32_t* __restrict index, float* __restrict to) {
+  for (int c = 0; c < cols; ++c) to[c] = from[index[c]];
 }
 
 // The weights (eq. 18 and 19 times the cue factors), clamped, the visibility, and the defaults
@@ -433,24 +448,20 @@ void weigh_row(const WeighRow& w) {
   // (Local restrict pointers: the arrays never overlap, which lets the loops vectorise.)
   const int cols = w.cols, r = w.r;
   std::int32_t* __restrict count = w.count;
-  std::int32_t* __restrict area = w.area;
   float* __restrict hit = w.hit;
   float* __restrict p_occupied = w.p_occupied;
   float* __restrict p_distance = w.p_distance;
-  // Eq. 18: the window's column sums from the integral image, then each cell's columns.
+  // Eq. 18: the window's column counts (from the column-wise cumulative counts), their running
+  // sum along the row, and each cell's columns.
   {
     const std::int32_t* __restrict top = w.top;
     const std::int32_t* __restrict bottom = w.bottom;
-    const std::int32_t* __restrict window_lo = w.window_lo;
-    const std::int32_t* __restrict window_hi = w.window_hi;
     std::int32_t* __restrict column_sum = w.column_sum;
-    const int window_rows = w.window_rows;
-    for (int c = 0; c <= cols; ++c) column_sum[c] = bottom[c] - top[c];
-    for (int c = 0; c < cols; ++c) {
-      count[c] = column_sum[window_hi[c]] - column_sum[window_lo[c]];
-      area[c] = window_rows * (window_hi[c] - window_lo[c]);
-    }
-    for (int c = 0; c < cols; ++c) p_occupied[c] = static_cast<float>(count[c]) / static_cast<float>(area[c]);  // eq. 18
+    for (int c = 0; c < cols; ++c) count[c] = bottom[c] - top[c];
+    std::int32_t running = 0;
+    column_sum[0] = 0;
+    for (int c = 0; c < cols; ++c) column_sum[c + 1] = running += count[c];
+    window_density(cols, column_sum, w.window_lo, w.window_hi, w.window_rows, p_occupied);
   }
   const bool distance = w.site != nullptr, visibility = w.first_hit != nullptr;
   if (distance) {
@@ -475,9 +486,7 @@ void weigh_row(const WeighRow& w) {
     }
   }
   if (visibility) {
-    const std::int32_t* __restrict bin = w.bin;
-    const float* __restrict first_hit = w.first_hit;
-    for (int c = 0; c < cols; ++c) hit[c] = first_hit[bin[c]];
+    gather(cols, w.first_hit, w.bin, hit);
   } else {
     std::fill(hit, hit + cols, std::numeric_limits<float>::infinity());
   }
@@ -603,20 +612,15 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   last_out_ = &out;
   last_data_ = out.p_occupied.data();
 
-  // Eq. 18 in constant time per cell: integral image with a zero first row and column.
-  const int stride = cols + 1;
-  integral_.resize(static_cast<std::size_t>((rows + 1) * stride));
-  std::fill(integral_.begin(), integral_.begin() + stride, 0);
+  // Eq. 18 in constant time per cell: cumulative counts down each column (a zero first row),
+  // summed along the row for each row's window.
+  cumulative_.resize(static_cast<std::size_t>((rows + 1) * cols));
+  std::fill_n(cumulative_.begin(), cols, 0);
   for (int r = 0; r < rows; ++r) {
-    std::int32_t row_sum = 0;
-    const std::uint8_t* occupied = m.occupied.data() + r * cols;
-    std::int32_t* line = integral_.data() + (r + 1) * stride + 1;
-    const std::int32_t* previous = line - stride;
-    line[-1] = 0;
-    for (int c = 0; c < cols; ++c) {
-      row_sum += occupied[c] ? 1 : 0;
-      line[c] = previous[c] + row_sum;
-    }
+    const std::uint8_t* __restrict occupied = m.occupied.data() + r * cols;
+    std::int32_t* __restrict line = cumulative_.data() + (r + 1) * cols;
+    const std::int32_t* __restrict previous = line - cols;
+    for (int c = 0; c < cols; ++c) line[c] = previous[c] + (occupied[c] != 0);
   }
 
   // Occlusion: in polar order from the camera, cells farther than the first raw obstacle of
@@ -639,7 +643,7 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   }
 
   row_needed_.resize(static_cast<std::size_t>(cols));
-  row_scratch_.resize(static_cast<std::size_t>(3 * cols + 1));
+  row_scratch_.resize(static_cast<std::size_t>(2 * cols + 1));
   row_hit_m_.resize(static_cast<std::size_t>(3 * cols));
   all_in_view_.assign(static_cast<std::size_t>(cols), 1);
   WeighRow w{};
@@ -649,8 +653,7 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   w.first_hit = config_.use_visibility ? first_hit_m_.data() : nullptr;
   w.floor = static_cast<float>(config_.likelihood_floor);
   w.count = row_scratch_.data();
-  w.area = row_scratch_.data() + cols;
-  w.column_sum = row_scratch_.data() + 2 * cols;
+  w.column_sum = row_scratch_.data() + cols;
   w.hit = row_hit_m_.data();
   w.free_factor = row_hit_m_.data() + cols;
   w.ones = row_hit_m_.data() + 2 * cols;
@@ -678,8 +681,8 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
     const int r0 = std::max(0, r - half_rows), r1 = std::min(rows - 1, r + half_rows);
     w.r = r;
     w.occupied = m.occupied.data() + base;
-    w.top = integral_.data() + r0 * stride;
-    w.bottom = integral_.data() + (r1 + 1) * stride;
+    w.top = cumulative_.data() + r0 * cols;
+    w.bottom = cumulative_.data() + (r1 + 1) * cols;
     w.window_rows = r1 - r0 + 1;
     w.window_lo = window_lo_.data() + base;
     w.window_hi = window_hi_.data() + base;

@@ -72,7 +72,7 @@ class MeasurementModel {
   std::vector<std::int32_t> bin_, bin_lo_, bin_hi_;
   int bin_count_ = 0;
   // Per-frame scratch, kept to avoid allocations.
-  std::vector<std::int32_t> integral_;
+  std::vector<std::int32_t> cumulative_;  // eq. 18: occupied cells above each cell, per column
   NearestObstacleScratch nearest_scratch_;
   std::vector<std::uint8_t> row_needed_;
   std::vector<std::int32_t> row_scratch_;
