@@ -411,6 +411,28 @@ __attribute__((always_inline)) inline void gather(int cols, const float* __restr
   for (int c = 0; c < cols; ++c) to[c] = from[index[c]];
 }
 
+// Journal distance cue: a Gaussian of the per-axis distances to the nearest obstacle cell, in
+// units of the cell's spreads; zero below 2e-9, beyond 6.3 sigma. (In integer and bit operations
+// so that the loop vectorises: q >= 0 orders like its bits; exp's argument is clamped to its
+// range there.)
+__attribute__((always_inline)) inline void distance_cue(int c_begin, int n, int r, const std::int32_t* __restrict site,
+                                                        const float* __restrict sigma_col, std::int32_t none,
+                                                        float sigma_row, float* __restrict p_distance,
+                                                        float* __restrict free_factor) {
+  constexpr std::uint32_t kForty = 0x42200000u;  // bits of 40.0f
+  for (int k = 0; k < n; ++k) {
+    const std::int32_t s = site[k];
+    const float dr = static_cast<float>(r - site_row(s)) / sigma_row;
+    const float dc = static_cast<float>(c_begin + k - site_col(s)) / sigma_col[k];
+    const float q = dr * dr + dc * dc;
+    const std::uint32_t q_bits = float_bits(q);
+    const float p = exp_of_negative(-0.5f * float_of_bits(std::min(q_bits, kForty)));
+    const bool keep = (s != none) & (q_bits < kForty);
+    p_distance[k] = float_of_bits(float_bits(p) & (0u - static_cast<std::uint32_t>(keep)));
+    free_factor[k] = 1.0f - p_distance[k];
+  }
+}
+
 // The weights (eq. 18 and 19 times the cue factors), clamped, the visibility, and the defaults
 // outside the needed cells. Without the distance cue the factors are one (exact); without the
 // visibility model hit is infinite. (Value selects and flat arguments: the loop vectorises.)
@@ -445,15 +467,11 @@ void finish_row(int cols, const std::uint8_t* __restrict needed, const std::uint
 __attribute__((target_clones("avx2", "default")))
 #endif
 void weigh_row(const WeighRow& w) {
-  // (Local restrict pointers: the arrays never overlap, which lets the loops vectorise.)
-  const int cols = w.cols, r = w.r;
-  std::int32_t* __restrict count = w.count;
-  float* __restrict hit = w.hit;
-  float* __restrict p_occupied = w.p_occupied;
-  float* __restrict p_distance = w.p_distance;
+  const int cols = w.cols;
   // Eq. 18: the window's column counts (from the column-wise cumulative counts), their running
-  // sum along the row, and each cell's columns.
+  // sum along the row.
   {
+    std::int32_t* __restrict count = w.count;
     const std::int32_t* __restrict top = w.top;
     const std::int32_t* __restrict bottom = w.bottom;
     std::int32_t* __restrict column_sum = w.column_sum;
@@ -461,37 +479,25 @@ void weigh_row(const WeighRow& w) {
     std::int32_t running = 0;
     column_sum[0] = 0;
     for (int c = 0; c < cols; ++c) column_sum[c + 1] = running += count[c];
-    window_density(cols, column_sum, w.window_lo, w.window_hi, w.window_rows, p_occupied);
   }
   const bool distance = w.site != nullptr, visibility = w.first_hit != nullptr;
-  if (distance) {
-    const std::int32_t* __restrict site = w.site;
-    const float* __restrict sigma_col = w.sigma_col;
-    const std::int32_t none = w.none;
-    const float sigma_row = w.sigma_row;
-    float* __restrict free_factor = w.free_factor;
-    for (int c = 0; c < cols; ++c) {
-      const std::int32_t s = site[c];
-      const float dr = static_cast<float>(r - site_row(s)) / sigma_row;
-      const float dc = static_cast<float>(c - site_col(s)) / sigma_col[c];
-      const float q = dr * dr + dc * dc;
-      // Zero below 2e-9, beyond 6.3 sigma. (In integer and bit operations so that the loop
-      // vectorises: q >= 0 orders like its bits; exp's argument is clamped to its range there.)
-      constexpr std::uint32_t kForty = 0x42200000u;  // bits of 40.0f
-      const std::uint32_t q_bits = float_bits(q);
-      const float p = exp_of_negative(-0.5f * float_of_bits(std::min(q_bits, kForty)));
-      const bool keep = (s != none) & (q_bits < kForty);
-      p_distance[c] = float_of_bits(float_bits(p) & (0u - static_cast<std::uint32_t>(keep)));
-      free_factor[c] = 1.0f - p_distance[c];
-    }
+  // The cues by blocks of eight cells, skipping those without a needed cell (about half).
+  auto cues = [&](int c, int n) {
+    window_density(n, w.column_sum, w.window_lo + c, w.window_hi + c, w.window_rows, w.p_occupied + c);
+    if (distance)
+      distance_cue(c, n, w.r, w.site + c, w.sigma_col + c, w.none, w.sigma_row, w.p_distance + c, w.free_factor + c);
+    if (visibility) gather(n, w.first_hit, w.bin + c, w.hit + c);
+  };
+  int c = 0;
+  for (; c + 8 <= cols; c += 8) {
+    std::uint64_t any;
+    std::memcpy(&any, w.needed + c, sizeof any);
+    if (any != 0) cues(c, 8);
   }
-  if (visibility) {
-    gather(cols, w.first_hit, w.bin, hit);
-  } else {
-    std::fill(hit, hit + cols, std::numeric_limits<float>::infinity());
-  }
-  finish_row(cols, w.needed, w.occupied, w.in_view, w.range, hit, w.margin, distance ? p_distance : w.ones,
-             distance ? w.free_factor : w.ones, w.floor, 1.0f - w.floor, p_occupied, p_distance, w.w_occupied,
+  if (c < cols) cues(c, cols - c);
+  if (!visibility) std::fill(w.hit, w.hit + cols, std::numeric_limits<float>::infinity());
+  finish_row(cols, w.needed, w.occupied, w.in_view, w.range, w.hit, w.margin, distance ? w.p_distance : w.ones,
+             distance ? w.free_factor : w.ones, w.floor, 1.0f - w.floor, w.p_occupied, w.p_distance, w.w_occupied,
              w.w_free, w.observable);
 }
 
