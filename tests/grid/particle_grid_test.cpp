@@ -283,6 +283,31 @@ TEST(ParticleGrid, SameSeedGivesTheSameParticlesBitForBit) {
   EXPECT_TRUE(a.size() != c.size() || std::memcmp(a.data(), c.data(), a.size() * sizeof(Particle)) != 0);
 }
 
+// The prediction has a portable path and an AVX2 one (eight particles at once); a seeded run must
+// give the same particles on any machine, so both must give the same bits. (On a CPU without
+// AVX2 both runs take the portable path.) Turning ego, velocities of both signs, and particles
+// leaving the grid all go through both.
+TEST(ParticleGrid, PortableAndSimdPredictionGiveTheSameBits) {
+  auto run = [](bool portable) {
+    force_portable_prediction(portable);
+    TrackerConfig config;
+    config.seed = 5;
+    ParticleGrid grid(config);
+    std::mt19937 rng(4);
+    for (int k = 0; k < 25; ++k) {
+      const auto m = testing::stereo_measurement(
+          config.grid, {{1.0, 12.0 - 0.5 * k, 1.8, 4.0}, {-3.0 + 0.1 * k, 25.0, 0.6, 0.6}, {5.5, 3.0, 1.0, 4.0}}, {}, rng);
+      grid.step(m, {7.0, 0.3, kDt});
+    }
+    force_portable_prediction(false);
+    return grid.particles().to_vector();
+  };
+  const auto simd = run(false), portable = run(true);
+  ASSERT_EQ(simd.size(), portable.size());
+  ASSERT_GT(simd.size(), 1000u);
+  EXPECT_EQ(std::memcmp(simd.data(), portable.data(), simd.size() * sizeof(Particle)), 0);
+}
+
 TEST(ParticleGrid, NoCellHoldsMoreThanItsCapacity) {
   TrackerConfig config;
   config.particles_per_cell = 10;

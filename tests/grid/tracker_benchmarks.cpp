@@ -60,6 +60,14 @@ void BM_TrackingCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_TrackingCycle)->Arg(10)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
 
+// The same cycle with the prediction's portable code path (what a CPU without AVX2 runs).
+void BM_TrackingCyclePortable(benchmark::State& state) {
+  force_portable_prediction(true);
+  BM_TrackingCycle(state);
+  force_portable_prediction(false);
+}
+BENCHMARK(BM_TrackingCyclePortable)->Arg(50)->Unit(benchmark::kMillisecond);
+
 // One read and one write of a particle array as large as the tracker's population at this N_C
 // (its mean over the replayed sequence, which is what BM_TrackingCycle's counter reports).
 void BM_ParticleStream(benchmark::State& state) {

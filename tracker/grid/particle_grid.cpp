@@ -1,6 +1,7 @@
 #include "tracker/grid/particle_grid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstring>
 #include <cmath>
@@ -8,6 +9,10 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace pgt::grid {
 namespace {
@@ -28,6 +33,12 @@ void check_odometry(const Odometry& odo) {
 }
 
 // Grows a buffer geometrically to hold at least n elements; never shrinks it.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define PGT_AVX2_PREDICTION 1
+#else
+#define PGT_AVX2_PREDICTION 0
+#endif
+
 #if defined(__GNUC__)
 // GCC/Clang vector extension: a particle's (x, z, vx, vz) in one SIMD register.
 typedef float Float4 __attribute__((vector_size(4 * sizeof(float))));
@@ -41,6 +52,132 @@ void reserve_elements(std::vector<Particle>& buffer, std::size_t n) {
 }  // namespace
 
 namespace {
+
+// One cycle's prediction constants (eq. 3-8; see ParticleGrid::predict).
+struct PredictionStep {
+  float c = 1, s = 0, tx = 0, tz = 0;     // the ego's rigid motion since the last frame
+  float dt = 0, sigma_position = 0, sigma_velocity = 0;
+  float x_min = 0, z_min = 0, inv_cell = 0, cols = 0, rows = 0;
+  int grid_cols = 0;
+  const float* table = nullptr;           // normal_quantile_table()
+};
+
+// Eq. 3-8 for one particle, whose random word is bits; sets its cell (-1 outside the grid).
+inline void predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
+  constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
+  // Four 12-bit quantile-table draws from the particle's random word (see Rng::normal4).
+  const float n0 = k.table[bits & mask], n1 = k.table[(bits >> 16) & mask];
+  const float n2 = k.table[(bits >> 32) & mask], n3 = k.table[(bits >> 48) & mask];
+#if defined(__GNUC__)
+  // The same operations as the scalar code below, in the same order (so the same bits), on
+  // the particle's (x, z, vx, vz) as one 4-lane vector.
+  const Float4 offset = {k.tx, k.tz, 0.0f, 0.0f}, cos4 = {k.c, k.c, k.c, k.c}, sin4 = {k.s, -k.s, k.s, -k.s};
+  const Float4 dt4 = {k.dt, k.dt, 0.0f, 0.0f};
+  const Float4 sigma4 = {k.sigma_position, k.sigma_position, k.sigma_velocity, k.sigma_velocity};
+  Float4 state;
+  std::memcpy(&state, &p.x_m, sizeof state);
+  state -= offset;
+  const Float4 turned = cos4 * state + sin4 * __builtin_shufflevector(state, state, 1, 0, 3, 2);
+  const Float4 drifted = turned + dt4 * __builtin_shufflevector(turned, turned, 2, 3, 2, 3);
+  const Float4 noise = {n0, n1, n2, n3};
+  const Float4 next = __builtin_shufflevector(drifted, turned, 0, 1, 6, 7) + sigma4 * noise;
+  std::memcpy(&p.x_m, &next, sizeof next);
+  const float col_f = (next[0] - k.x_min) * k.inv_cell, row_f = (next[1] - k.z_min) * k.inv_cell;
+#else
+  // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
+  const float dx = p.x_m - k.tx, dz = p.z_m - k.tz;
+  const float x_n = k.c * dx + k.s * dz, z_n = -k.s * dx + k.c * dz;
+  const float vx = k.c * p.vx_mps + k.s * p.vz_mps, vz = -k.s * p.vx_mps + k.c * p.vz_mps;
+  // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q.
+  p.x_m = x_n + vx * k.dt + k.sigma_position * n0;
+  p.z_m = z_n + vz * k.dt + k.sigma_position * n1;
+  p.vx_mps = vx + k.sigma_velocity * n2;
+  p.vz_mps = vz + k.sigma_velocity * n3;
+  const float col_f = (p.x_m - k.x_min) * k.inv_cell, row_f = (p.z_m - k.z_min) * k.inv_cell;
+#endif
+  const bool inside = col_f >= 0.0f && row_f >= 0.0f && col_f < k.cols && row_f < k.rows;
+  // (Converted only when inside: a float out of int's range does not convert.) Outside the
+  // grid: administrative removal.
+  p.cell = inside ? static_cast<int>(row_f) * k.grid_cols + static_cast<int>(col_f) : -1;
+}
+
+#if PGT_AVX2_PREDICTION
+// predict_one for eight consecutive particles in AVX2 registers: the same operations per particle
+// in the same order (no fused multiply-add), so the same bits as predict_one.
+__attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k, Particle* p,
+                                                        const std::uint64_t* words) {
+  // Particles j and j + 4 share a register; a 4x4 transpose per 128-bit half gives x, z, vx, vz
+  // of particles 0..7 in lanes 0..7.
+  const __m256 r0 = _mm256_set_m128(_mm_loadu_ps(&p[4].x_m), _mm_loadu_ps(&p[0].x_m));
+  const __m256 r1 = _mm256_set_m128(_mm_loadu_ps(&p[5].x_m), _mm_loadu_ps(&p[1].x_m));
+  const __m256 r2 = _mm256_set_m128(_mm_loadu_ps(&p[6].x_m), _mm_loadu_ps(&p[2].x_m));
+  const __m256 r3 = _mm256_set_m128(_mm_loadu_ps(&p[7].x_m), _mm_loadu_ps(&p[3].x_m));
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  const __m256 x = _mm256_shuffle_ps(t0, t2, 0x44), z = _mm256_shuffle_ps(t0, t2, 0xEE);
+  const __m256 vx = _mm256_shuffle_ps(t1, t3, 0x44), vz = _mm256_shuffle_ps(t1, t3, 0xEE);
+  // The low and high 32 bits of the eight random words, in particle order; then the four 12-bit
+  // table indices of each (bits 0, 16, 32 and 48 of its word).
+  const __m256i even_odd = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+  const __m256i a = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(words)), even_odd);
+  const __m256i b = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(words + 4)), even_odd);
+  const __m256i low = _mm256_permute2x128_si256(a, b, 0x20), high = _mm256_permute2x128_si256(a, b, 0x31);
+  const __m256i mask = _mm256_set1_epi32((1 << kNormalTableBits) - 1);
+  const __m256 n0 = _mm256_i32gather_ps(k.table, _mm256_and_si256(low, mask), 4);
+  const __m256 n1 = _mm256_i32gather_ps(k.table, _mm256_and_si256(_mm256_srli_epi32(low, 16), mask), 4);
+  const __m256 n2 = _mm256_i32gather_ps(k.table, _mm256_and_si256(high, mask), 4);
+  const __m256 n3 = _mm256_i32gather_ps(k.table, _mm256_and_si256(_mm256_srli_epi32(high, 16), mask), 4);
+  const __m256 c = _mm256_set1_ps(k.c), s = _mm256_set1_ps(k.s), minus_s = _mm256_set1_ps(-k.s);
+  const __m256 dt = _mm256_set1_ps(k.dt);
+  const __m256 sigma_p = _mm256_set1_ps(k.sigma_position), sigma_v = _mm256_set1_ps(k.sigma_velocity);
+  // Eq. 3-7, then eq. 8.
+  const __m256 dx = _mm256_sub_ps(x, _mm256_set1_ps(k.tx)), dz = _mm256_sub_ps(z, _mm256_set1_ps(k.tz));
+  const __m256 x_n = _mm256_add_ps(_mm256_mul_ps(c, dx), _mm256_mul_ps(s, dz));
+  const __m256 z_n = _mm256_add_ps(_mm256_mul_ps(minus_s, dx), _mm256_mul_ps(c, dz));
+  const __m256 vx_n = _mm256_add_ps(_mm256_mul_ps(c, vx), _mm256_mul_ps(s, vz));
+  const __m256 vz_n = _mm256_add_ps(_mm256_mul_ps(minus_s, vx), _mm256_mul_ps(c, vz));
+  const __m256 x_p = _mm256_add_ps(_mm256_add_ps(x_n, _mm256_mul_ps(dt, vx_n)), _mm256_mul_ps(sigma_p, n0));
+  const __m256 z_p = _mm256_add_ps(_mm256_add_ps(z_n, _mm256_mul_ps(dt, vz_n)), _mm256_mul_ps(sigma_p, n1));
+  const __m256 vx_p = _mm256_add_ps(vx_n, _mm256_mul_ps(sigma_v, n2));
+  const __m256 vz_p = _mm256_add_ps(vz_n, _mm256_mul_ps(sigma_v, n3));
+  // Cells, -1 outside the grid (converted only when inside).
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 col_f = _mm256_mul_ps(_mm256_sub_ps(x_p, _mm256_set1_ps(k.x_min)), _mm256_set1_ps(k.inv_cell));
+  const __m256 row_f = _mm256_mul_ps(_mm256_sub_ps(z_p, _mm256_set1_ps(k.z_min)), _mm256_set1_ps(k.inv_cell));
+  const __m256 inside = _mm256_and_ps(
+      _mm256_and_ps(_mm256_cmp_ps(col_f, zero, _CMP_GE_OQ), _mm256_cmp_ps(row_f, zero, _CMP_GE_OQ)),
+      _mm256_and_ps(_mm256_cmp_ps(col_f, _mm256_set1_ps(k.cols), _CMP_LT_OQ),
+                    _mm256_cmp_ps(row_f, _mm256_set1_ps(k.rows), _CMP_LT_OQ)));
+  const __m256i col_i = _mm256_cvttps_epi32(_mm256_and_ps(col_f, inside));
+  const __m256i row_i = _mm256_cvttps_epi32(_mm256_and_ps(row_f, inside));
+  const __m256i cell = _mm256_blendv_epi8(_mm256_set1_epi32(-1),
+                                          _mm256_add_epi32(_mm256_mullo_epi32(row_i, _mm256_set1_epi32(k.grid_cols)), col_i),
+                                          _mm256_castps_si256(inside));
+  alignas(32) std::int32_t cells[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(cells), cell);
+  // Back to (x, z, vx, vz) per particle.
+  const __m256 u0 = _mm256_unpacklo_ps(x_p, z_p), u1 = _mm256_unpackhi_ps(x_p, z_p);
+  const __m256 u2 = _mm256_unpacklo_ps(vx_p, vz_p), u3 = _mm256_unpackhi_ps(vx_p, vz_p);
+  const __m256 q[4] = {_mm256_shuffle_ps(u0, u2, 0x44), _mm256_shuffle_ps(u0, u2, 0xEE),
+                       _mm256_shuffle_ps(u1, u3, 0x44), _mm256_shuffle_ps(u1, u3, 0xEE)};
+  for (int j = 0; j < 4; ++j) {
+    _mm_storeu_ps(&p[j].x_m, _mm256_castps256_ps128(q[j]));
+    _mm_storeu_ps(&p[j + 4].x_m, _mm256_extractf128_ps(q[j], 1));
+  }
+  for (int j = 0; j < 8; ++j) p[j].cell = cells[j];
+}
+#endif
+
+std::atomic<bool> portable_prediction_forced{false};
+
+bool use_avx2_prediction() {
+#if PGT_AVX2_PREDICTION
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  return has_avx2 && !portable_prediction_forced.load(std::memory_order_relaxed);
+#else
+  return false;
+#endif
+}
 
 // A draw of probability p from a 32-bit uniform word u: u < threshold(p), so P = threshold / 2^32,
 // within 2^-32 of p.
@@ -100,6 +237,8 @@ struct BufferedUniform32 {
 
 }  // namespace
 
+void force_portable_prediction(bool force) { portable_prediction_forced.store(force, std::memory_order_relaxed); }
+
 int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
                   Rng& rng, Particle* out) {
   std::uint64_t word = 0;
@@ -141,23 +280,22 @@ const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, cons
 
 void ParticleGrid::predict(const Odometry& odometry) {
   const RigidMotion2 motion = ego_motion(odometry);
-  const float dt = static_cast<float>(odometry.dt_s);
-  const float sigma_position = static_cast<float>(config_.position_diffusion_m_per_sqrt_s * std::sqrt(odometry.dt_s));
-  const float sigma_velocity = static_cast<float>(config_.velocity_diffusion_mps_per_sqrt_s * std::sqrt(odometry.dt_s));
-  const float c = static_cast<float>(motion.cos_psi), s = static_cast<float>(motion.sin_psi);
-  const float tx = static_cast<float>(motion.tx_m), tz = static_cast<float>(motion.tz_m);
   const GridGeometry& g = config_.grid;
-  const float x_min = static_cast<float>(g.x_min_m), z_min = static_cast<float>(g.z_min_m);
-  const float inv_cell = static_cast<float>(1.0 / g.cell_size_m);
-  const float cols = static_cast<float>(g.cols), rows = static_cast<float>(g.rows);
-  const int grid_cols = g.cols;
-#if defined(__GNUC__)
-  const Float4 offset = {tx, tz, 0.0f, 0.0f}, cos4 = {c, c, c, c}, sin4 = {s, -s, s, -s};
-  const Float4 dt4 = {dt, dt, 0.0f, 0.0f};
-  const Float4 sigma4 = {sigma_position, sigma_position, sigma_velocity, sigma_velocity};
-#endif
-  const float* table = normal_quantile_table();
-  constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
+  PredictionStep step;
+  step.dt = static_cast<float>(odometry.dt_s);
+  step.sigma_position = static_cast<float>(config_.position_diffusion_m_per_sqrt_s * std::sqrt(odometry.dt_s));
+  step.sigma_velocity = static_cast<float>(config_.velocity_diffusion_mps_per_sqrt_s * std::sqrt(odometry.dt_s));
+  step.c = static_cast<float>(motion.cos_psi);
+  step.s = static_cast<float>(motion.sin_psi);
+  step.tx = static_cast<float>(motion.tx_m);
+  step.tz = static_cast<float>(motion.tz_m);
+  step.x_min = static_cast<float>(g.x_min_m);
+  step.z_min = static_cast<float>(g.z_min_m);
+  step.inv_cell = static_cast<float>(1.0 / g.cell_size_m);
+  step.cols = static_cast<float>(g.cols);
+  step.rows = static_cast<float>(g.rows);
+  step.grid_cols = g.cols;
+  step.table = normal_quantile_table();
   const auto cells = static_cast<std::uint32_t>(g.cell_count());
   // counts[c] is cell c's count; counts[cells] collects the particles that left the grid.
   std::fill(cell_counts_.begin(), cell_counts_.end(), 0u);
@@ -165,6 +303,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
   if (rank_.size() < count_) rank_.resize(std::max(count_, rank_.size() + rank_.size() / 2));
   std::uint32_t* rank = rank_.data();
   Particle* particles = population_.data();
+  const bool eight_at_once = use_avx2_prediction();
   // Random words for a block of particles first (SIMD lanes), then the transform of the block.
   constexpr std::size_t kBlock = 256;
   alignas(64) std::uint64_t words[kBlock];
@@ -172,44 +311,19 @@ void ParticleGrid::predict(const Odometry& odometry) {
     const std::size_t n = std::min(kBlock, count_ - b);
     lanes_.fill(words, RngLanes::padded(n));
     Particle* block = particles + b;
-    for (std::size_t i = 0; i < n; ++i) {
-      Particle& p = block[i];
-      const std::uint64_t bits = words[i];
-      const float n0 = table[bits & mask], n1 = table[(bits >> 16) & mask];
-      const float n2 = table[(bits >> 32) & mask], n3 = table[(bits >> 48) & mask];
-#if defined(__GNUC__)
-      // The same operations as the scalar code below, in the same order (so the same bits), on
-      // the particle's (x, z, vx, vz) as one 4-lane vector.
-      Float4 state;
-      std::memcpy(&state, &p.x_m, sizeof state);
-      state -= offset;
-      const Float4 turned = cos4 * state + sin4 * __builtin_shufflevector(state, state, 1, 0, 3, 2);
-      const Float4 drifted = turned + dt4 * __builtin_shufflevector(turned, turned, 2, 3, 2, 3);
-      const Float4 noise = {n0, n1, n2, n3};
-      const Float4 next = __builtin_shufflevector(drifted, turned, 0, 1, 6, 7) + sigma4 * noise;
-      std::memcpy(&p.x_m, &next, sizeof next);
-      const float col_f = (next[0] - x_min) * inv_cell, row_f = (next[1] - z_min) * inv_cell;
+    std::size_t i = 0;
+#if PGT_AVX2_PREDICTION
+    if (eight_at_once)
+      for (; i + 8 <= n; i += 8) predict_eight_avx2(step, block + i, words + i);
 #else
-      // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
-      const float dx = p.x_m - tx, dz = p.z_m - tz;
-      const float x_n = c * dx + s * dz, z_n = -s * dx + c * dz;
-      const float vx = c * p.vx_mps + s * p.vz_mps, vz = -s * p.vx_mps + c * p.vz_mps;
-      // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q (four 12-bit
-      // quantile-table draws from one random word, see Rng::normal4).
-      p.x_m = x_n + vx * dt + sigma_position * n0;
-      p.z_m = z_n + vz * dt + sigma_position * n1;
-      p.vx_mps = vx + sigma_velocity * n2;
-      p.vz_mps = vz + sigma_velocity * n3;
-      const float col_f = (p.x_m - x_min) * inv_cell, row_f = (p.z_m - z_min) * inv_cell;
+    (void)eight_at_once;
 #endif
-      const bool inside = col_f >= 0.0f && row_f >= 0.0f && col_f < cols && row_f < rows;
-      // (Converted only when inside: a float out of int's range does not convert.)
-      const auto cell = static_cast<std::uint32_t>(static_cast<int>(inside ? row_f : 0.0f) * grid_cols +
-                                                   static_cast<int>(inside ? col_f : 0.0f));
-      p.cell = inside ? static_cast<std::int32_t>(cell) : -1;  // administrative removal outside the grid
-      // The particle's rank among its cell's particles: where the sort puts it, with no
-      // dependency from one particle to the next there.
-      rank[b + i] = counts[inside ? cell : cells]++;
+    for (; i < n; ++i) predict_one(step, block[i], words[i]);
+    // The particle's rank among its cell's particles: where the sort puts it, with no
+    // dependency from one particle to the next there.
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int32_t cell = block[k].cell;
+      rank[b + k] = counts[cell >= 0 ? static_cast<std::uint32_t>(cell) : cells]++;
     }
   }
   const std::size_t kept = count_ - counts[cells];

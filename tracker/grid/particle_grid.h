@@ -29,6 +29,10 @@ inline double posterior_occupied(int n_oc, int particles_per_cell, double w_occu
   return occ + free > 0.0 ? occ / (occ + free) : static_cast<double>(n_oc) / particles_per_cell;
 }
 
+// For tests: run the prediction's portable code path even where the CPU has AVX2 (the two give
+// the same particles bit for bit; the default is the fastest the CPU has).
+void force_portable_prediction(bool force);
+
 struct CycleStats {
   std::size_t predicted = 0;        // particles after prediction, inside the grid
   std::size_t left_grid = 0;        // removed by prediction (outside the grid)
