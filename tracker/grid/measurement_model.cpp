@@ -633,18 +633,20 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   // their bearing (plus a stereo-sized margin) are obstructed. Measured cells were seen.
   if (config_.use_visibility) {
     first_hit_m_.assign(static_cast<std::size_t>(bin_count_), std::numeric_limits<float>::infinity());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i % 8 == 0 && i + 8 <= n) {  // a few percent of the cells: skip empty words
-        std::uint64_t word;
-        std::memcpy(&word, m.occupied.data() + i, sizeof word);
-        if (word == 0) {
-          i += 7;
-          continue;
-        }
+    // A few percent of the cells are occupied: skip the empty words.
+    const std::uint8_t* occupied = m.occupied.data();
+    for (std::size_t word = 0; word < n; word += 8) {
+      const std::size_t end = std::min(n, word + 8);
+      if (end - word == 8) {
+        std::uint64_t bits;
+        std::memcpy(&bits, occupied + word, sizeof bits);
+        if (bits == 0) continue;
       }
-      if (!m.occupied[i]) continue;
-      for (int b = bin_lo_[i]; b <= bin_hi_[i]; ++b)
-        first_hit_m_[static_cast<std::size_t>(b)] = std::min(first_hit_m_[static_cast<std::size_t>(b)], range_m_[i]);
+      for (std::size_t i = word; i < end; ++i) {
+        if (!occupied[i]) continue;
+        for (int b = bin_lo_[i]; b <= bin_hi_[i]; ++b)
+          first_hit_m_[static_cast<std::size_t>(b)] = std::min(first_hit_m_[static_cast<std::size_t>(b)], range_m_[i]);
+      }
     }
   }
 
