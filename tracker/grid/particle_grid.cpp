@@ -414,6 +414,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
         p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
         p.age = 0;
+        p.cell = static_cast<std::int32_t>(ci);
       }
       stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
     }
@@ -424,7 +425,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   stats_.total = n_out;
 }
 
-// Also sets the particles' cell and, for resampled ones (age_them), ages them by one cycle.
+// Also ages resampled particles (age_them) by one cycle.
 void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool age_them) {
   CellEstimates& e = estimates_;
   e.occupancy[i] = std::min(1.0f, static_cast<float>(count) / static_cast<float>(config_.particles_per_cell));  // eq. 1
@@ -434,24 +435,26 @@ void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool
   // Eq. 2, with the journal's refinement: only particles that survived a few cycles vote.
   // Sums are taken about the first particle's velocity so that single precision stays exact enough.
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
-  const std::int32_t cell = static_cast<std::int32_t>(i);
   const float ref_x = count > 0 ? begin[0].vx_mps : 0.0f, ref_z = count > 0 ? begin[0].vz_mps : 0.0f;
-  // Two sets of sums (even and odd particles), so that consecutive additions do not wait on
-  // each other; branch-free: non-voters add zeros.
+  // Sums of (dx, dz, dx, dz) and (dx², dz², dx dz, dz dx) as 4-lane vectors, in two sets (even
+  // and odd particles) so that consecutive additions do not wait on each other. Branch-free:
+  // non-voters add zeros. (The particles' cell is this one already: set by the prediction, or
+  // by the initialisation.)
+  const std::uint32_t age_step = age_them ? 1u : 0u;
+  const Float4 ref = {ref_x, ref_z, ref_x, ref_z};
   struct Sums {
-    float x = 0, z = 0, xx = 0, zz = 0, xz = 0, votes = 0;
+    Float4 linear = {}, quadratic = {};
+    float votes = 0;
   } even, odd;
-  auto add = [&](Particle& p, Sums& s) {
-    p.age += age_them && p.age < std::numeric_limits<std::uint32_t>::max() ? 1u : 0u;
-    p.cell = cell;
+  auto add = [&](Particle& p, Sums& sums) {
+    p.age += p.age != std::numeric_limits<std::uint32_t>::max() ? age_step : 0u;  // saturating
     const float vote = p.age >= min_age ? 1.0f : 0.0f;
-    const float dx = (p.vx_mps - ref_x) * vote, dz = (p.vz_mps - ref_z) * vote;
-    s.x += dx;
-    s.z += dz;
-    s.xx += dx * dx;
-    s.zz += dz * dz;
-    s.xz += dx * dz;
-    s.votes += vote;
+    Float4 state;
+    std::memcpy(&state, &p.x_m, sizeof state);
+    const Float4 d = (__builtin_shufflevector(state, state, 2, 3, 2, 3) - ref) * vote;
+    sums.linear += d;
+    sums.quadratic += d * __builtin_shufflevector(d, d, 0, 1, 1, 0);
+    sums.votes += vote;
   };
   int k = 0;
   for (; k + 1 < count; k += 2) {
@@ -462,16 +465,17 @@ void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool
   const float votes = even.votes + odd.votes;
   const int n = static_cast<int>(votes);
   if (n < config_.min_particles_for_velocity) return;  // no speed yet: cleared, labelled static if occupied
+  const Float4 sum = even.linear + odd.linear, sum_sq = even.quadratic + odd.quadratic;
   const float inv_n = 1.0f / votes;
-  const float mean_dx = (even.x + odd.x) * inv_n, mean_dz = (even.z + odd.z) * inv_n;
+  const float mean_dx = sum[0] * inv_n, mean_dz = sum[1] * inv_n;
   const float mean_x = ref_x + mean_dx, mean_z = ref_z + mean_dz;
-  const float var_x = std::max(0.0f, (even.xx + odd.xx) * inv_n - mean_dx * mean_dx);
-  const float var_z = std::max(0.0f, (even.zz + odd.zz) * inv_n - mean_dz * mean_dz);
+  const float var_x = std::max(0.0f, sum_sq[0] * inv_n - mean_dx * mean_dx);
+  const float var_z = std::max(0.0f, sum_sq[1] * inv_n - mean_dz * mean_dz);
   e.vx[i] = mean_x;
   e.vz[i] = mean_z;
   e.var_vx[i] = var_x;
   e.var_vz[i] = var_z;
-  e.cov_vxvz[i] = (even.xz + odd.xz) * inv_n - mean_dx * mean_dz;
+  e.cov_vxvz[i] = sum_sq[2] * inv_n - mean_dx * mean_dz;
   e.has_velocity[i] = 1;
   // Static when both components are below k standard deviations of the cell's particles.
   const float k_sigma = static_cast<float>(config_.dynamic_sigma_factor);
