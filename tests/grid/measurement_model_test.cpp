@@ -220,6 +220,73 @@ TEST(DistanceCue, IsOneOnObstaclesAndGaussianAroundThem) {
   EXPECT_NEAR(w.p_distance[static_cast<std::size_t>(cell)], std::exp(-0.5 * 9 / (0.25 * sr * sr)), 1e-5);
 }
 
+// The cue of every cell, bit for bit, from the nearest obstacle site and the cell's spreads (with
+// exp from the C library), on a grid whose width is not a multiple of the vector width.
+TEST(DistanceCue, IsExactlyTheGaussianOfTheNearestSite) {
+  TrackerConfig config;
+  config.grid.rows = 120;
+  config.grid.cols = 70;
+  config.use_visibility = false;
+  const GridGeometry& g = config.grid;
+  MeasurementModel model(config);
+  std::mt19937 rng(13);
+  for (double density : {0.0, 0.005, 0.05}) {
+    std::bernoulli_distribution occupied(density);
+    MeasurementGrid m(g);
+    for (auto& o : m.occupied) o = occupied(rng) ? 1 : 0;
+    MeasurementWeights w;
+    model.compute(m, w);
+    std::vector<std::int16_t> nr, nc;
+    nearest_obstacle_transform(m, nr, nc);
+    for (int cell = 0; cell < g.cell_count(); ++cell) {
+      const auto i = static_cast<std::size_t>(cell);
+      float expected = 0.0f;
+      if (nr[i] >= 0) {
+        const float sr = std::max(0.5f, model.sigma_row(cell)), sc = std::max(0.5f, model.sigma_col(cell));
+        const float dr = static_cast<float>(cell / g.cols - nr[i]) / sr;
+        const float dc = static_cast<float>(cell % g.cols - nc[i]) / sc;
+        const float q = dr * dr + dc * dc;
+        expected = q < 40.0f ? std::exp(-0.5f * q) : 0.0f;
+      }
+      ASSERT_EQ(w.p_distance[i], expected) << "density " << density << " cell " << cell;
+    }
+  }
+}
+
+// With cell_start only the cells holding particles or a raw obstacle are weighted, exactly as a
+// full computation weighs them; the others keep the defaults, also when the same output is passed
+// again for another frame.
+TEST(MeasurementModel, NeededCellsEqualTheFullComputationAndTheRestTheDefaults) {
+  TrackerConfig config;  // journal model
+  config.grid.rows = 100;
+  config.grid.cols = 60;
+  const GridGeometry& g = config.grid;
+  MeasurementModel model(config), full_model(config);
+  std::mt19937 rng(17);
+  MeasurementWeights w, full;
+  for (int frame = 0; frame < 4; ++frame) {
+    std::bernoulli_distribution occupied(0.03), in_view(0.95), holds(0.2 * frame);
+    MeasurementGrid m(g);
+    for (auto& o : m.occupied) o = occupied(rng) ? 1 : 0;
+    if (frame % 2 == 1) {
+      m.in_view.resize(m.occupied.size());
+      for (auto& v : m.in_view) v = in_view(rng) ? 1 : 0;
+    }
+    std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(g.cell_count()) + 1, 0);
+    for (std::size_t i = 0; i < m.occupied.size(); ++i) cell_start[i + 1] = cell_start[i] + (holds(rng) ? 3 : 0);
+    model.compute(m, w, cell_start.data());
+    full_model.compute(m, full);
+    for (std::size_t i = 0; i < m.occupied.size(); ++i) {
+      const bool needed = m.occupied[i] || cell_start[i + 1] > cell_start[i];
+      ASSERT_EQ(w.p_occupied[i], needed ? full.p_occupied[i] : 0.0f) << "frame " << frame << " cell " << i;
+      ASSERT_EQ(w.p_distance[i], needed ? full.p_distance[i] : 0.0f) << "frame " << frame << " cell " << i;
+      ASSERT_EQ(w.w_occupied[i], needed ? full.w_occupied[i] : 0.5f) << "frame " << frame << " cell " << i;
+      ASSERT_EQ(w.w_free[i], needed ? full.w_free[i] : 0.5f) << "frame " << frame << " cell " << i;
+      ASSERT_EQ(w.observable[i], needed ? full.observable[i] : 1) << "frame " << frame << " cell " << i;
+    }
+  }
+}
+
 TEST(Visibility, CellsBehindTheFirstObstacleCarryNoInformation) {
   TrackerConfig config;  // journal model
   MeasurementModel model(config);

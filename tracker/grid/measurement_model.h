@@ -52,8 +52,8 @@ class MeasurementModel {
   int half_cols(int cell) const { return half_cols_[static_cast<std::size_t>(cell)]; }
 
   // Fills out (resized as needed) for the cells of the measurement's grid, which must have the
-  // configured geometry. Constant time per cell (an integral image for eq. 18, a two-pass
-  // nearest-cell transform for the distance cue, one polar scan for occlusion).
+  // configured geometry. Constant time per cell (cumulative column counts for eq. 18, a two-pass
+  // nearest-cell transform for the distance cue, one polar scan for occlusion), row by row.
   // With cell_start (cell_count + 1 offsets of a population sorted by cell), only cells holding
   // particles or a raw obstacle are weighted, the ones a tracking cycle reads; the others are left
   // at p = 0, w_occupied = w_free = 0.5, observable = 1 (assuming that the caller, when it passes
