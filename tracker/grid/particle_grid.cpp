@@ -225,14 +225,25 @@ int resample_run(const Particle* particles, int n_oc, float w_occupied, float w_
   return written;
 }
 
-// Two 32-bit uniform words from each 64-bit word of a buffer filled ahead.
-struct BufferedUniform32 {
-  const std::uint64_t* words;
-  std::size_t next_index = 0;
+// Two 32-bit uniform words from each 64-bit word of the SIMD lanes, drawn a chunk at a time when
+// needed (cells without information, f_C = 1, draw none: most of the particles in a scene).
+class BufferedUniform32 {
+ public:
+  explicit BufferedUniform32(RngLanes& lanes) : lanes_(lanes) {}
   std::uint64_t operator()() {
-    const std::size_t k = next_index++;
-    return (words[k >> 1] >> ((k & 1) * 32)) & 0xffffffffu;
+    if (next_ == 2 * kWords) {
+      lanes_.fill(words_, kWords);
+      next_ = 0;
+    }
+    const std::size_t k = next_++;
+    return (words_[k >> 1] >> ((k & 1) * 32)) & 0xffffffffu;
   }
+
+ private:
+  static constexpr std::size_t kWords = 256;  // a multiple of RngLanes::kLanes
+  RngLanes& lanes_;
+  alignas(64) std::uint64_t words_[kWords];
+  std::size_t next_ = 2 * kWords;
 };
 
 }  // namespace
@@ -361,7 +372,6 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   const int n_c = config_.particles_per_cell;
   const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);
   const GridGeometry& g = config_.grid;
-  const auto cells = static_cast<std::size_t>(g.cell_count());
   const float cell_size = static_cast<float>(g.cell_size_m);
   const bool check_view = config_.use_visibility;
   const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
@@ -369,11 +379,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   for (const std::uint32_t ci : estimated_cells_) estimates_.clear_cell(ci);
   estimated_cells_.clear();
   reserve_elements(population_, stats_.predicted + per_cell_max);
-  // The resampling draws of the whole cycle, one 32-bit word per particle at most (SIMD lanes).
-  const std::size_t draws = std::min(stats_.predicted, static_cast<std::size_t>(n_c) * cells);
-  resample_words_.resize(RngLanes::padded(draws / 2 + 1));
-  lanes_.fill(resample_words_.data(), resample_words_.size());
-  BufferedUniform32 uniform{resample_words_.data()};
+  BufferedUniform32 uniform(lanes_);  // the resampling draws
   std::size_t n_out = 0;
   for (const std::uint32_t ci : active_cells_) {
     const std::uint32_t start = cell_start_[ci];

@@ -78,7 +78,6 @@ class ParticleGrid {
   std::vector<std::uint32_t> cell_counts_;  // particles per cell after prediction (+ the removed)
   std::vector<std::uint32_t> active_cells_;  // cells with particles or a raw obstacle, in order
   std::vector<std::uint32_t> rank_;         // each predicted particle's rank within its new cell
-  std::vector<std::uint64_t> resample_words_;  // the cycle's resampling draws, two per word
   std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written, cleared next cycle
   MeasurementWeights weights_;
   CellEstimates estimates_;
