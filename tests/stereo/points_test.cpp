@@ -101,6 +101,34 @@ TEST(PointsFromStereo, FlatRoadPointsLieOnThePlaneWithinSigmaZ) {
   EXPECT_GT(height_ok / n, 0.97);
 }
 
+// Every kept pixel of an SGBM disparity, in row-major order, reprojected by the camera model
+// (camera_point, then ego_from_left_camera) pixel by pixel: the two-pass, row-parallel
+// reprojection must give the same points. A pitched rig, so that both rotation rows count.
+TEST(PointsFromDisparity, EqualTheCameraModelPixelByPixel) {
+  StereoCamera camera = default_camera();
+  camera.pitch_deg = 2.0;
+  const StereoConfig config;
+  const auto& frame = testing::street_frame();
+  const cv::Mat disparity = DisparityMatcher(camera, config).compute(frame.left, frame.right);
+  const PointCloud cloud = points_from_disparity(disparity, camera, config);
+  const double bf = camera.baseline_m * camera.focal_px;
+  std::size_t k = 0;
+  for (int v = 0; v < disparity.rows; ++v) {
+    for (int u = 0; u < disparity.cols; ++u) {
+      const double d = disparity.at<std::int16_t>(v, u) / 16.0;
+      if (!(d > 0.0) || bf / d > camera.max_range_m) continue;
+      ASSERT_LT(k, cloud.size());
+      ASSERT_EQ(cloud.pixels[k], Eigen::Vector2i(u, v));
+      const Eigen::Vector3f expected = ego_from_left_camera(camera) *
+                                       camera_point(camera, static_cast<float>(u), static_cast<float>(v), static_cast<float>(bf / d));
+      ASSERT_LT((cloud.positions[k] - expected).norm(), 1e-5f * expected.z()) << u << "," << v;
+      ++k;
+    }
+  }
+  EXPECT_EQ(k, cloud.size());
+  EXPECT_GT(k, 100000u);
+}
+
 TEST(PointsFromDisparity, DropsUnmatchedPixelsAndFarDepths) {
   StereoCamera camera;
   camera.width = 32;

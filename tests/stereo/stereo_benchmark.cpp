@@ -2,6 +2,7 @@
 // frame on the 2-core machine). Each step is timed alone on the same analytic street frame,
 // and the whole front end once more, reporting its own per-step split as counters.
 #include <benchmark/benchmark.h>
+#include <opencv2/core/utility.hpp>
 
 #include "tests/stereo/test_worlds.h"
 #include "tracker/stereo/front_end.h"
@@ -14,11 +15,15 @@ const testing::RenderedPair& frame() {
   return f;
 }
 
+// Arg: discontinuity_radius_px (0: SGBM and the texture check alone; 3: the default filter).
 void BM_Disparity(benchmark::State& state) {
-  DisparityMatcher matcher(testing::default_camera(), StereoConfig{});
+  StereoConfig config;
+  config.discontinuity_radius_px = static_cast<int>(state.range(0));
+  DisparityMatcher matcher(testing::default_camera(), config);
   for (auto _ : state) benchmark::DoNotOptimize(matcher.compute(frame().left, frame().right));
+  state.counters["opencv_threads"] = cv::getNumThreads();
 }
-BENCHMARK(BM_Disparity)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Disparity)->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond);
 
 void BM_Points(benchmark::State& state) {
   DisparityMatcher matcher(testing::default_camera(), StereoConfig{});

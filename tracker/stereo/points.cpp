@@ -1,7 +1,10 @@
 #include "tracker/stereo/points.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+
+#include <opencv2/core/utility.hpp>
 
 #include "tracker/stereo/camera_model.h"
 #include "tracker/stereo/disparity.h"
@@ -46,23 +49,41 @@ PointCloud points_from_disparity(const cv::Mat& disparity16, const StereoCamera&
   const RowProjector project(camera);
   const float cy = static_cast<float>(camera.principal_v());
   // Smallest disparity kept, in 1/16 px: depth <= max_range_m, and at least one sub-pixel step.
-  const float min_d16 = std::max(
+  // The disparities are whole sixteenths, so the float bound becomes its integer ceiling.
+  const float min_d16_real = std::max(
       {1.0f, static_cast<float>(kDisparityScale * camera.disparity_at_depth(camera.max_range_m)),
        kDisparityScale * static_cast<float>(config.min_disparity_px)});
-  PointCloud cloud;
-  cloud.positions.reserve(static_cast<std::size_t>(disparity16.total()));
-  cloud.pixels.reserve(static_cast<std::size_t>(disparity16.total()));
-  const float bf16 = project.bf * kDisparityScale;
-  for (int v = 0; v < disparity16.rows; ++v) {
+  const auto min_d16 = static_cast<std::int16_t>(std::min(std::ceil(min_d16_real), 32767.0f));
+  const int rows = disparity16.rows, cols = disparity16.cols;
+
+  // Pass 1: kept pixels per row (a vectorisable count), so the cloud is allocated once, at its
+  // size, and pass 2 can fill rows in parallel at known offsets.
+  std::vector<std::size_t> row_start(static_cast<std::size_t>(rows) + 1, 0);
+  for (int v = 0; v < rows; ++v) {
     const auto* row = disparity16.ptr<std::int16_t>(v);
-    const float yc_per_z = (static_cast<float>(v) - cy) * project.inv_f;
-    for (int u = 0; u < disparity16.cols; ++u) {
-      const float d16 = row[u];
-      if (d16 < min_d16) continue;
-      cloud.positions.push_back(project(static_cast<float>(u), yc_per_z, bf16 / d16));
-      cloud.pixels.emplace_back(u, v);
-    }
+    int kept = 0;
+    for (int u = 0; u < cols; ++u) kept += row[u] >= min_d16;
+    row_start[static_cast<std::size_t>(v) + 1] = row_start[static_cast<std::size_t>(v)] + static_cast<std::size_t>(kept);
   }
+  PointCloud cloud;
+  cloud.positions.resize(row_start.back());
+  cloud.pixels.resize(row_start.back());
+
+  // Pass 2: reproject the kept pixels only, row-major like the image.
+  const float bf16 = project.bf * kDisparityScale;
+  cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+    for (int v = range.start; v < range.end; ++v) {
+      const auto* row = disparity16.ptr<std::int16_t>(v);
+      const float yc_per_z = (static_cast<float>(v) - cy) * project.inv_f;
+      Eigen::Vector3f* position = cloud.positions.data() + row_start[static_cast<std::size_t>(v)];
+      Eigen::Vector2i* pixel = cloud.pixels.data() + row_start[static_cast<std::size_t>(v)];
+      for (int u = 0; u < cols; ++u) {
+        if (row[u] < min_d16) continue;
+        *position++ = project(static_cast<float>(u), yc_per_z, bf16 / static_cast<float>(row[u]));
+        *pixel++ = Eigen::Vector2i(u, v);
+      }
+    }
+  });
   return cloud;
 }
 

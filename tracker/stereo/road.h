@@ -27,10 +27,11 @@ struct RoadPlane {
 };
 
 // Candidates: points with z in [road_min_z_m, road_max_z_m], |x| <= road_max_abs_x_m and
-// |y| <= road_prior_band_m. RANSAC (road_ransac_iterations 3-point hypotheses scored on
-// road_ransac_sample_points subsampled candidates, std::mt19937 seeded with road_ransac_seed;
-// hypotheses tilted more than road_max_tilt_deg are rejected), then two rounds of least
-// squares y = a + b z + c x on every candidate within road_inlier_threshold_m.
+// |y| <= road_prior_band_m. RANSAC (road_ransac_iterations 3-point hypotheses drawn with
+// std::mt19937 seeded with road_ransac_seed from, and scored on, a deterministic subsample of
+// at most road_ransac_sample_points candidates: every k-th in the cloud's order; hypotheses
+// tilted more than road_max_tilt_deg are rejected), then two rounds of least squares
+// y = a + b z + c x on every candidate within road_inlier_threshold_m. No copy of the cloud.
 RoadPlane fit_road(const PointCloud& cloud, const StereoConfig& config);
 
 }  // namespace pgt::stereo
