@@ -362,7 +362,7 @@ struct WeighRow {
   // Eq. 18: cumulative column counts before rows r0 and r1 + 1 of the row's window, its height.
   const std::int32_t *top, *bottom;
   int window_rows;
-  const std::int32_t *window_lo, *window_hi;  // c0 and c1 + 1 of each cell's window
+  const std::int16_t* half_cols;
   // Distance cue (site null: off): nearest obstacle sites, the spreads.
   const std::int32_t* site;
   std::int32_t none;
@@ -396,15 +396,17 @@ bool needed_cells(const std::uint8_t* occupied, const std::uint32_t* start, int 
   return any != 0;
 }
 
-// count / area of each cell's window (restrict arguments, inlined into the clones: vectorised
-// with gathers).
-__attribute__((always_inline)) inline void window_density(int cols, const std::int32_t* __restrict column_sum,
-                                                          const std::int32_t* __restrict lo,
-                                                          const std::int32_t* __restrict hi, int window_rows,
+// count / area of each cell's window, clipped at the grid border and divided by the cells it
+// really covers (restrict arguments, inlined into the clones: vectorised with gathers).
+__attribute__((always_inline)) inline void window_density(int c_begin, int n, int cols,
+                                                          const std::int32_t* __restrict column_sum,
+                                                          const std::int16_t* __restrict half_cols, int window_rows,
                                                           float* __restrict p_occupied) {
-  for (int c = 0; c < cols; ++c)
-    p_occupied[c] = static_cast<float>(column_sum[hi[c]] - column_sum[lo[c]]) /
-                    static_cast<float>(window_rows * (hi[c] - lo[c]));  // eq. 18
+  for (int k = 0; k < n; ++k) {
+    const int c = c_begin + k;
+    const int lo = std::max(0, c - half_cols[k]), hi = std::min(cols, c + half_cols[k] + 1);
+    p_occupied[k] = static_cast<float>(column_sum[hi] - column_sum[lo]) / static_cast<float>(window_rows * (hi - lo));  // eq. 18
+  }
 }
 __attribute__((always_inline)) inline void gather(int cols, const float* __restrict from,
                                                   const std::int32_t* __restrict index, float* __restrict to) {
@@ -483,7 +485,7 @@ void weigh_row(const WeighRow& w) {
   const bool distance = w.site != nullptr, visibility = w.first_hit != nullptr;
   // The cues by blocks of eight cells, skipping those without a needed cell (about half).
   auto cues = [&](int c, int n) {
-    window_density(n, w.column_sum, w.window_lo + c, w.window_hi + c, w.window_rows, w.p_occupied + c);
+    window_density(c, n, cols, w.column_sum, w.half_cols + c, w.window_rows, w.p_occupied + c);
     if (distance)
       distance_cue(c, n, w.r, w.site + c, w.sigma_col + c, w.none, w.sigma_row, w.p_distance + c, w.free_factor + c);
     if (visibility) gather(n, w.first_hit, w.bin + c, w.hit + c);
@@ -535,8 +537,6 @@ MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config
   half_rows_.resize(n);
   half_cols_.resize(n);
   range_m_.resize(n);
-  window_lo_.resize(n);
-  window_hi_.resize(n);
   distance_sigma_col_.resize(n);
   distance_sigma_row_.resize(static_cast<std::size_t>(g.rows));
   occlusion_margin_m_.resize(static_cast<std::size_t>(g.rows));
@@ -562,9 +562,6 @@ MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config
           std::min<long>(g.rows, std::max<long>(config.min_window_half_rows, std::lround(sigma_row_[i]))));
       half_cols_[i] = static_cast<std::int16_t>(
           std::min<long>(g.cols, std::max<long>(config.min_window_half_cols, std::lround(sigma_col_[i]))));
-      // The window is clipped at the grid border and divided by the cells it really covers.
-      window_lo_[i] = std::max(0, col - half_cols_[i]);
-      window_hi_[i] = std::min(g.cols - 1, col + half_cols_[i]) + 1;
       range_m_[i] = static_cast<float>(std::hypot(x, z));
       // Half a cell is the smallest spread a cell-quantised measurement can have.
       const float scale = static_cast<float>(config.distance_cue_sigma_scale);
@@ -692,8 +689,7 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
     w.top = cumulative_.data() + r0 * cols;
     w.bottom = cumulative_.data() + (r1 + 1) * cols;
     w.window_rows = r1 - r0 + 1;
-    w.window_lo = window_lo_.data() + base;
-    w.window_hi = window_hi_.data() + base;
+    w.half_cols = half_cols_.data() + base;
     w.site = site;
     w.none = none;
     w.sigma_row = distance_sigma_row_[static_cast<std::size_t>(r)];

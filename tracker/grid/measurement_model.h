@@ -65,7 +65,6 @@ class MeasurementModel {
   TrackerConfig config_;
   std::vector<float> sigma_row_, sigma_col_, range_m_;
   std::vector<std::int16_t> half_rows_, half_cols_;
-  std::vector<std::int32_t> window_lo_, window_hi_;  // eq. 18 window columns c0 and c1 + 1, clipped
   // The distance cue's per-axis spreads (the column one per cell, the row one per row) and the
   // occlusion margin (per row).
   std::vector<float> distance_sigma_row_, distance_sigma_col_, occlusion_margin_m_;
