@@ -664,11 +664,11 @@ void MeasurementModel::compute(const MeasurementGrid& m, MeasurementWeights& out
   w.ones = row_hit_m_.data() + 2 * cols;
   std::fill_n(row_hit_m_.data() + 2 * cols, cols, 1.0f);
   w.needed = row_needed_.data();
+  if (!cell_start) std::fill(row_needed_.begin(), row_needed_.end(), std::uint8_t{1});
   // One row of weights; site: the row's nearest obstacle sites (distance cue only).
   auto weigh = [&](int r, const std::int32_t* site, std::int32_t none) {
     const auto base = static_cast<std::size_t>(r * cols);
-    const bool any = cell_start ? needed_cells(m.occupied.data() + base, cell_start + base, cols, row_needed_.data())
-                                : (std::fill(row_needed_.begin(), row_needed_.end(), std::uint8_t{1}), true);
+    const bool any = !cell_start || needed_cells(m.occupied.data() + base, cell_start + base, cols, row_needed_.data());
     std::uint8_t& written = row_written_[static_cast<std::size_t>(r)];
     if (!any) {
       if (written) {
