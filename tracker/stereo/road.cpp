@@ -24,7 +24,7 @@ struct CandidateRegion {
         z_max(static_cast<float>(c.road_max_z_m)),
         x_max(static_cast<float>(c.road_max_abs_x_m)),
         band(static_cast<float>(c.road_prior_band_m)) {}
-  bool contains(const Eigen::Vector3f& p) const {  // branch-free: candidates mix with obstacles
+  bool contains(const Eigen::Vector3f& p) const {
     return p.z() >= z_min && p.z() <= z_max && std::abs(p.x()) <= x_max && std::abs(p.y()) <= band;
   }
 };
