@@ -447,7 +447,8 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
   const std::vector<std::pair<std::string, std::string>> known = {{"grid", "Grid (cells against the ideal sensor)"},
                                                                    {"measurement", "Measurement quality"},
                                                                    {"timing_ms", "Timing (median ms per frame)"},
-                                                                   {"particles", "Particles"}};
+                                                                   {"particles", "Particles"},
+                                                                   {"reconstruction", "Reconstruction (close pairs, paper Fig. 13-14)"}};
   for (const auto& [group, title] : known) {
     const auto it = groups.find(group);
     if (it == groups.end()) continue;
