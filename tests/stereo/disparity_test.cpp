@@ -1,7 +1,9 @@
 #include "tracker/stereo/disparity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -123,6 +125,90 @@ TEST(DisparityMatcher, MatchesInsideTheValidColumnsOnly) {
       EXPECT_GT(rows, 100) << "column " << u;
     }
   }
+}
+
+}  // namespace
+}  // namespace pgt::stereo
+
+namespace pgt::stereo {
+namespace {
+
+// Median disparity error on a textured fronto-parallel wall at depths 20-26 m (every 0.35 m):
+// the mean over depths of |median|, and the largest.
+struct LockError {
+  double mean = 0, max = 0;
+};
+LockError wall_lock_error(const StereoConfig& config) {
+  const StereoCamera camera = testing::default_camera();
+  DisparityMatcher matcher(camera, config);
+  LockError out;
+  int n = 0;
+  for (double z = 20.0; z < 26.0; z += 0.35) {
+    testing::World world;
+    world.boxes.push_back({Eigen::Vector3d(-1.5, 0.0, z), Eigen::Vector3d(1.5, 1.8, z + 2.0)});
+    const auto frame = testing::render(world, camera);
+    const cv::Mat d16 = matcher.compute(frame.left, frame.right);
+    std::vector<double> errors;
+    for (int v = 0; v < d16.rows; ++v)
+      for (int u = 0; u < d16.cols; ++u) {
+        const std::int16_t d = d16.at<std::int16_t>(v, u);
+        if (frame.object.at<int>(v, u) != 1 || d < 0) continue;
+        errors.push_back(d / kDisparityScale - camera.disparity_at_depth(frame.depth.at<float>(v, u)));
+      }
+    if (errors.size() < 500) continue;
+    std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
+    const double median = std::abs(errors[errors.size() / 2]);
+    out.mean += median;
+    out.max = std::max(out.max, median);
+    ++n;
+  }
+  EXPECT_GE(n, 15);
+  out.mean /= std::max(n, 1);
+  return out;
+}
+
+// SGBM alone locks to whole disparities (median error round(d) - d); the row refinement removes
+// most of it.
+TEST(SubpixelRefinement, RemovesThePixelLockingOfAWall) {
+  const LockError sgbm = wall_lock_error(StereoConfig{});
+  StereoConfig refined;
+  refined.subpixel_window_px = 21;
+  const LockError lk = wall_lock_error(refined);
+  EXPECT_GT(sgbm.mean, 0.1) << "SGBM no longer locks: the refinement's reason is gone";
+  EXPECT_LT(lk.mean, 0.03);
+  EXPECT_LT(lk.max, 0.08);
+  EXPECT_LT(lk.mean, 0.25 * sgbm.mean);
+}
+
+// On the flat road (disparity constant along a row) the refined depths are nearer the truth.
+TEST(SubpixelRefinement, BringsRoadDepthsNearer) {
+  const StereoCamera camera = testing::default_camera();
+  const auto& frame = testing::flat_road_frame();
+  auto within_tenth_px = [&](const StereoConfig& config) {
+    const cv::Mat d16 = DisparityMatcher(camera, config).compute(frame.left, frame.right);
+    int good = 0, all = 0;
+    for (int v = 0; v < d16.rows; ++v)
+      for (int u = 0; u < d16.cols; ++u) {
+        const std::int16_t d = d16.at<std::int16_t>(v, u);
+        const float depth = frame.depth.at<float>(v, u);
+        if (d < 0 || !(depth <= 40.0f)) continue;
+        ++all;
+        good += std::abs(d / kDisparityScale - camera.disparity_at_depth(depth)) <= 0.1;
+      }
+    return static_cast<double>(good) / std::max(all, 1);
+  };
+  StereoConfig refined;
+  refined.subpixel_window_px = 21;
+  const double sgbm = within_tenth_px(StereoConfig{}), lk = within_tenth_px(refined);
+  EXPECT_GT(lk, sgbm + 0.1) << "SGBM " << sgbm << ", refined " << lk;
+}
+
+TEST(SubpixelRefinement, RejectsAnEvenOrNegativeWindow) {
+  StereoConfig config;
+  config.subpixel_window_px = 4;
+  EXPECT_THROW(DisparityMatcher(testing::default_camera(), config), StereoError);
+  config.subpixel_window_px = -1;
+  EXPECT_THROW(DisparityMatcher(testing::default_camera(), config), StereoError);
 }
 
 }  // namespace

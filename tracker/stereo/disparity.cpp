@@ -1,8 +1,10 @@
 #include "tracker/stereo/disparity.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -80,6 +82,61 @@ void compare_discontinuities(const cv::Mat& disparity16, int radius_px, double m
   cv::compare(high, std::min(max_step_px * kDisparityScale, 32766.0), mask, cv::CMP_GT);
 }
 
+// Gradient-based sub-pixel refinement (see StereoConfig::subpixel_window_px) of the matched
+// pixels of disparity16, in place, over a window along the row that stops where the whole
+// disparity changes by more than one pixel (another surface) or a pixel is unmatched.
+void refine_subpixel(const cv::Mat& left, const cv::Mat& right, int window_px, int min_disparity_px,
+                     cv::Mat& disparity16, std::vector<double>& sums, std::vector<int> (&runs)[2]) {
+  const int rows = left.rows, cols = left.cols, radius = window_px / 2;
+  // CV_16S disparities carry 4 fractional bits: (value + 8) >> 4 rounds to the whole disparity.
+  const int matched_min = min_disparity_px * 16;
+  constexpr float kMaxStep = 0.6f;  // px; beyond, the whole disparity itself was wrong
+  // Prefix sums along the row of g (I_R(u - D) - I_L(u)) and g², g = ∂I_R/∂u at u - D.
+  sums.assign(2 * static_cast<std::size_t>(cols + 1), 0.0);
+  double* num = sums.data();
+  double* den = num + cols + 1;
+  std::vector<int>& run_start = runs[0];
+  std::vector<int>& run_end = runs[1];
+  run_start.resize(static_cast<std::size_t>(cols));
+  run_end.resize(static_cast<std::size_t>(cols));
+  for (int v = 0; v < rows; ++v) {
+    std::int16_t* d = disparity16.ptr<std::int16_t>(v);
+    const std::uint8_t* lv = left.ptr<std::uint8_t>(v);
+    const std::uint8_t* rv = right.ptr<std::uint8_t>(v);
+    for (int u = 0; u < cols; ++u) {
+      const int whole = (d[u] + 8) >> 4, x = u - whole;
+      double n = 0.0, q = 0.0;
+      if (d[u] >= matched_min && x >= 1 && x < cols - 1) {
+        const double g = 0.5 * (static_cast<int>(rv[x + 1]) - static_cast<int>(rv[x - 1]));
+        n = g * (static_cast<int>(rv[x]) - static_cast<int>(lv[u]));
+        q = g * g;
+      }
+      num[u + 1] = num[u] + n;
+      den[u + 1] = den[u] + q;
+    }
+    // Runs of matched pixels whose whole disparities step by at most one pixel.
+    for (int u = 0; u < cols; ++u) {
+      const bool joins = u > 0 && d[u] >= matched_min && d[u - 1] >= matched_min &&
+                         std::abs(((d[u] + 8) >> 4) - ((d[u - 1] + 8) >> 4)) <= 1;
+      run_start[static_cast<std::size_t>(u)] = joins ? run_start[static_cast<std::size_t>(u - 1)] : u;
+    }
+    for (int u = cols - 1; u >= 0; --u) {
+      const bool joins = u < cols - 1 && run_start[static_cast<std::size_t>(u + 1)] == run_start[static_cast<std::size_t>(u)];
+      run_end[static_cast<std::size_t>(u)] = joins ? run_end[static_cast<std::size_t>(u + 1)] : u;
+    }
+    for (int u = 0; u < cols; ++u) {
+      if (d[u] < matched_min) continue;
+      const int a = std::max(u - radius, run_start[static_cast<std::size_t>(u)]);
+      const int b = std::min(u + radius, run_end[static_cast<std::size_t>(u)]) + 1;
+      const double q = den[b] - den[a];
+      if (!(q > 1e-3)) continue;  // no gradient in the window: SGBM's value stays
+      const double step = std::clamp((num[b] - num[a]) / q, -double{kMaxStep}, double{kMaxStep});
+      const long refined = std::lround((((d[u] + 8) >> 4) + step) * 16.0);
+      d[u] = static_cast<std::int16_t>(std::clamp<long>(refined, matched_min, 32767));
+    }
+  }
+}
+
 }  // namespace
 
 cv::Mat texture_mask(const cv::Mat& left, double min_grey, int window_px) {
@@ -127,6 +184,8 @@ cv::Mat DisparityMatcher::compute(const cv::Mat& left, const cv::Mat& right) {
                             config_.min_disparity_px, scratch_[0], scratch_[1], drop);
     disparity.setTo(unmatched, drop);
   }
+  if (config_.subpixel_window_px > 0)
+    refine_subpixel(left, right, config_.subpixel_window_px, config_.min_disparity_px, disparity, refine_sums_, refine_runs_);
   return disparity;
 }
 

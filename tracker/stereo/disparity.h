@@ -1,5 +1,7 @@
 #pragma once
 // Dense disparity by semi-global matching (cv::StereoSGBM), the first step of the front end.
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "tracker/stereo/stereo_config.h"
@@ -38,6 +40,8 @@ class DisparityMatcher {
   StereoConfig config_;
   cv::Ptr<cv::StereoSGBM> sgbm_;
   cv::Mat scratch_[3];  // reused frame after frame by the two filters
+  std::vector<double> refine_sums_;  // reused by the sub-pixel refinement
+  std::vector<int> refine_runs_[2];
 };
 
 // CV_8UC1 mask, 255 where the mean |∂I/∂u| of `left` over a window_px square reaches

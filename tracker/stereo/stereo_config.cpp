@@ -81,6 +81,7 @@ const std::vector<std::pair<std::string, Setter<StereoConfig>>>& config_fields()
       {"texture_window_px", number(&C::texture_window_px)},
       {"discontinuity_radius_px", number(&C::discontinuity_radius_px)},
       {"discontinuity_max_step_px", number(&C::discontinuity_max_step_px)},
+      {"subpixel_window_px", number(&C::subpixel_window_px)},
       {"ideal_sigma_d_px", number(&C::ideal_sigma_d_px)},
       {"road_min_z_m", number(&C::road_min_z_m)},
       {"road_max_z_m", number(&C::road_max_z_m)},
@@ -169,6 +170,9 @@ std::optional<std::string> validation_error(const StereoConfig& c) {
   }
   if (!(c.discontinuity_max_step_px >= 0.0 && c.discontinuity_max_step_px <= 1024.0)) {
     return fail("discontinuity_max_step_px", "must be in [0, 1024]");
+  }
+  if (c.subpixel_window_px < 0 || c.subpixel_window_px > 101 || (c.subpixel_window_px > 0 && c.subpixel_window_px % 2 == 0)) {
+    return fail("subpixel_window_px", "must be 0 or odd in [1, 101]");
   }
   if (!(c.ideal_sigma_d_px >= 0.0)) return fail("ideal_sigma_d_px", "must be >= 0");
   if (!(c.road_min_z_m >= 0.0)) return fail("road_min_z_m", "must be >= 0");

@@ -76,6 +76,18 @@ struct StereoConfig {
   // so the step must exceed that over the window. Radius 0 disables the filter.
   int discontinuity_radius_px = 3;
   double discontinuity_max_step_px = 2.0;
+  // SGBM's sub-pixel step fits a parabola to path-aggregated costs, whose neighbours differ from
+  // the minimum by about the penalty P1 on both sides: the result locks to whole disparities
+  // (on a textured fronto-parallel wall at 20-26 m the median error is round(d) - d, mean
+  // 0.16 px, up to 0.34 px), so an object approached slowly seems to keep its depth, then jumps.
+  // With subpixel_window_px > 0 each matched pixel's disparity is refined from the nearest whole
+  // disparity D by one Gauss-Newton step of I_L(u) = I_R(u - d) over a window of that many
+  // pixels along the row (1-D Lucas-Kanade: d = D + Σ g (I_R(u - D) - I_L) / Σ g², g = ∂I_R/∂u
+  // at u - D, clamped to ±0.6 px), cut where the whole disparity steps by more than one pixel.
+  // One row high, because a road's disparity changes from row to row. On that wall: 0.016 px;
+  // road depths within σ_z: 94 % against SGBM's 77 % (21 px). Off by default until a multi-seed
+  // sweep of the scenarios shows it helps the tracker (one seed moved the checks both ways).
+  int subpixel_window_px = 0;  // 0: SGBM's own sub-pixel values; else odd
 
   // --- Ideal sensor: rendered depth → disparity, plus Gaussian noise of this σ_d (pixels).
   double ideal_sigma_d_px = 0.0;
