@@ -9,18 +9,27 @@ namespace {
 
 constexpr float kDegPerRad = 57.29577951308232f;
 
+// The points' extents along u and along w = u rotated +90°.
+struct Extents {
+  float u_min = std::numeric_limits<float>::max(), u_max = -std::numeric_limits<float>::max();
+  float w_min = std::numeric_limits<float>::max(), w_max = -std::numeric_limits<float>::max();
+};
+Extents extents_along(const std::vector<Eigen::Vector2f>& pts, const Eigen::Vector2f& u, const Eigen::Vector2f& w) {
+  Extents e;
+  for (const Eigen::Vector2f& p : pts) {
+    const float pu = p.dot(u), pw = p.dot(w);
+    e.u_min = std::min(e.u_min, pu);
+    e.u_max = std::max(e.u_max, pu);
+    e.w_min = std::min(e.w_min, pw);
+    e.w_max = std::max(e.w_max, pw);
+  }
+  return e;
+}
+
 // Rectangle with axes u (length) and w = u rotated +90°, from the points' extents.
 OrientedRectangle rectangle_along(const std::vector<Eigen::Vector2f>& pts, const Eigen::Vector2f& u) {
   const Eigen::Vector2f w(-u.y(), u.x());
-  float u_min = std::numeric_limits<float>::max(), u_max = -u_min;
-  float w_min = u_min, w_max = -u_min;
-  for (const Eigen::Vector2f& p : pts) {
-    const float pu = p.dot(u), pw = p.dot(w);
-    u_min = std::min(u_min, pu);
-    u_max = std::max(u_max, pu);
-    w_min = std::min(w_min, pw);
-    w_max = std::max(w_max, pw);
-  }
+  const auto [u_min, u_max, w_min, w_max] = extents_along(pts, u, w);
   OrientedRectangle r;
   r.orientation_deg = std::atan2(u.y(), u.x()) * kDegPerRad;
   if (r.orientation_deg < 0.0f) r.orientation_deg += 360.0f;
@@ -54,14 +63,7 @@ OrientedRectangle visible_sides_rectangle(const std::vector<Eigen::Vector2f>& po
     const float a = theta_deg / kDegPerRad;
     const Eigen::Vector2f u(std::cos(a), std::sin(a));
     const Eigen::Vector2f w(-u.y(), u.x());
-    float u_min = std::numeric_limits<float>::max(), u_max = -u_min, w_min = u_min, w_max = -u_min;
-    for (const Eigen::Vector2f& p : pts) {
-      const float pu = p.dot(u), pw = p.dot(w);
-      u_min = std::min(u_min, pu);
-      u_max = std::max(u_max, pu);
-      w_min = std::min(w_min, pw);
-      w_max = std::max(w_max, pw);
-    }
+    const auto [u_min, u_max, w_min, w_max] = extents_along(pts, u, w);
     float sum = 0.0f;
     for (const Eigen::Vector2f& p : pts) {
       const float pu = p.dot(u), pw = p.dot(w);
