@@ -39,17 +39,27 @@ std::vector<MeasurementGrid> urban_sequence(const GridGeometry& g) {
   return frames;
 }
 
-void BM_TrackingCycle(benchmark::State& state) {
+constexpr Odometry kEgo{8.0, 0.0, kDt};
+
+// A tracker with N_C = state.range(0), after one pass of the sequence.
+TrackerConfig config_for(const benchmark::State& state) {
   TrackerConfig config;
   config.particles_per_cell = static_cast<int>(state.range(0));
-  ParticleGrid grid(config);
-  const auto frames = urban_sequence(config.grid);
-  for (int warm = 0; warm < kSequence; ++warm) grid.step(frames[static_cast<std::size_t>(warm)], {8.0, 0.0, kDt});
+  return config;
+}
+void warm_up(ParticleGrid& grid, const std::vector<MeasurementGrid>& frames) {
+  for (const MeasurementGrid& frame : frames) grid.step(frame, kEgo);
+}
+
+void BM_TrackingCycle(benchmark::State& state) {
+  ParticleGrid grid(config_for(state));
+  const auto frames = urban_sequence(grid.config().grid);
+  warm_up(grid, frames);
   std::size_t k = 0, particles = 0, cycles = 0, occupied = 0;
   for (const auto& f : frames)
     for (auto o : f.occupied) occupied += o;
   for (auto _ : state) {
-    grid.step(frames[k], {8.0, 0.0, kDt});
+    grid.step(frames[k], kEgo);
     benchmark::DoNotOptimize(grid.estimates().occupancy.data());
     particles += grid.particles().size();
     ++cycles;
@@ -71,14 +81,12 @@ BENCHMARK(BM_TrackingCyclePortable)->Arg(50)->Unit(benchmark::kMillisecond);
 // One read and one write of a particle array as large as the tracker's population at this N_C
 // (its mean over the replayed sequence, which is what BM_TrackingCycle's counter reports).
 void BM_ParticleStream(benchmark::State& state) {
-  TrackerConfig config;
-  config.particles_per_cell = static_cast<int>(state.range(0));
-  ParticleGrid grid(config);
-  const auto frames = urban_sequence(config.grid);
-  for (int warm = 0; warm < kSequence; ++warm) grid.step(frames[static_cast<std::size_t>(warm)], {8.0, 0.0, kDt});
+  ParticleGrid grid(config_for(state));
+  const auto frames = urban_sequence(grid.config().grid);
+  warm_up(grid, frames);
   std::size_t total = 0;
   for (int k = 0; k < 5 * kSequence; ++k) {
-    grid.step(frames[static_cast<std::size_t>(k % kSequence)], {8.0, 0.0, kDt});
+    grid.step(frames[static_cast<std::size_t>(k % kSequence)], kEgo);
     total += grid.particles().size();
   }
   const std::vector<Particle> sample = grid.particles().to_vector();
