@@ -269,6 +269,7 @@ int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w
 ParticleGrid::ParticleGrid(const TrackerConfig& config)
     : config_(config), model_(config), rng_(config.seed), lanes_(rng_) {
   estimates_.resize(config.grid);
+  estimate_stamp_.assign(static_cast<std::size_t>(config.grid.cell_count()), 0);
   cell_start_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
   cell_counts_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);
 }
@@ -368,113 +369,85 @@ void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
   }
 }
 
-void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measurement) {
-  const int n_c = config_.particles_per_cell;
-  const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);
-  const GridGeometry& g = config_.grid;
-  const float cell_size = static_cast<float>(g.cell_size_m);
-  const bool check_view = config_.use_visibility;
-  const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
-  // Only the cells that held particles last cycle have estimates to clear.
-  for (const std::uint32_t ci : estimated_cells_) estimates_.clear_cell(ci);
-  estimated_cells_.clear();
-  reserve_elements(population_, stats_.predicted + per_cell_max);
-  BufferedUniform32 uniform(lanes_);  // the resampling draws
-  std::size_t n_out = 0;
-  for (const std::uint32_t ci : active_cells_) {
-    const std::uint32_t start = cell_start_[ci];
-    int count = static_cast<int>(cell_start_[ci + 1] - start);
-    const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&
-                          (!check_view || weights_.observable[ci]);
-    if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
-    if (population_.size() < n_out + per_cell_max) reserve_elements(population_, n_out + per_cell_max);
-    const std::size_t begin_out = n_out;
-    if (count > 0) {
-      Particle* in = sorted_.data() + start;
-      if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
-        choose_random_subset(in, count, n_c, rng_);
-        stats_.over_capacity += static_cast<std::size_t>(count - n_c);
-        count = n_c;
-      }
-      Particle* out = population_.data() + n_out;
-      int written = resample_run(in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, uniform, out);
-      if (written > n_c) {  // chance duplications overshot N_C
-        choose_random_subset(out, written, n_c, rng_);
-        stats_.over_capacity += static_cast<std::size_t>(written - n_c);
-        written = n_c;
-      }
-      n_out += static_cast<std::size_t>(written);
-      stats_.resampled += static_cast<std::size_t>(written);
-    }
-    // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
-    // and no particles gets a few, at random positions in the cell and random velocities.
-    const bool initialise = n_out == begin_out && seedable;
-    if (initialise) {
-      const auto row = static_cast<int>(ci) / g.cols, col = static_cast<int>(ci) % g.cols;
-      const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
-      const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
-      for (int k = 0; k < config_.init_particles_per_cell; ++k) {
-        Particle& p = population_[n_out++];
-        p.x_m = x0 + cell_size * rng_.uniform01();
-        p.z_m = z0 + cell_size * rng_.uniform01();
-        p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
-        p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
-        p.age = 0;
-        p.cell = static_cast<std::int32_t>(ci);
-      }
-      stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
-    }
-    estimate_cell(ci, population_.data() + begin_out, static_cast<int>(n_out - begin_out), !initialise);
-    estimated_cells_.push_back(static_cast<std::uint32_t>(ci));
-  }
-  count_ = n_out;
-  stats_.total = n_out;
-}
+namespace {
 
-// Also ages resampled particles (age_them) by one cycle.
-void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool age_them) {
-  CellEstimates& e = estimates_;
-  e.occupancy[i] = std::min(1.0f, static_cast<float>(count) / static_cast<float>(config_.particles_per_cell));  // eq. 1
-  e.particles[i] = static_cast<std::uint16_t>(count);
-  const bool occupied = e.occupancy[i] >= config_.occupied_threshold;
-  e.label[i] = occupied ? SpeedLabel::kStatic : SpeedLabel::kFree;
-  // Eq. 2, with the journal's refinement: only particles that survived a few cycles vote.
-  // Sums are taken about the first particle's velocity so that single precision stays exact enough.
-  const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
-  const float ref_x = count > 0 ? begin[0].vx_mps : 0.0f, ref_z = count > 0 ? begin[0].vz_mps : 0.0f;
-  // Sums of (dx, dz, dx, dz) and (dx², dz², dx dz, dz dx) as 4-lane vectors, in two sets (even
-  // and odd particles) so that consecutive additions do not wait on each other. Branch-free:
-  // non-voters add zeros. (The particles' cell is this one already: set by the prediction, or
-  // by the initialisation.)
-  const std::uint32_t age_step = age_them ? 1u : 0u;
-  const Float4 ref = {ref_x, ref_z, ref_x, ref_z};
-  struct Sums {
+// Sums of the voting particles' velocities about a reference velocity (the cell's first particle's,
+// so that single precision stays exact enough): (dx, dz, dx, dz) and (dx², dz², dx dz, dz dx) as
+// 4-lane vectors, in two sets (even and odd particles) so that consecutive additions do not wait
+// on each other. Branch-free: a non-voter adds zeros.
+struct VelocitySums {
+  struct Set {
     Float4 linear = {}, quadratic = {};
     float votes = 0;
   } even, odd;
-  auto add = [&](Particle& p, Sums& sums) {
-    p.age += p.age != std::numeric_limits<std::uint32_t>::max() ? age_step : 0u;  // saturating
-    const float vote = p.age >= min_age ? 1.0f : 0.0f;
+  Float4 ref = {};
+
+  explicit VelocitySums(const Particle* first) {
+    if (first != nullptr) ref = Float4{first->vx_mps, first->vz_mps, first->vx_mps, first->vz_mps};
+  }
+  static void add(const Particle& p, float vote, Set& set, Float4 ref) {
     Float4 state;
     std::memcpy(&state, &p.x_m, sizeof state);
     const Float4 d = (__builtin_shufflevector(state, state, 2, 3, 2, 3) - ref) * vote;
-    sums.linear += d;
-    sums.quadratic += d * __builtin_shufflevector(d, d, 0, 1, 1, 0);
-    sums.votes += vote;
+    set.linear += d;
+    set.quadratic += d * __builtin_shufflevector(d, d, 0, 1, 1, 0);
+    set.votes += vote;
+  }
+};
+
+// One cycle older, saturating.
+inline std::uint32_t older(std::uint32_t age) { return age + (age != std::numeric_limits<std::uint32_t>::max() ? 1u : 0u); }
+
+// f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C): the algorithm Resample
+// keeps every particle once. Copies the n particles to out one cycle older and sums the velocities
+// of those at least min_age old, in one pass.
+void pass_through(const Particle* in, int n, std::uint32_t min_age, Particle* out, VelocitySums& sums) {
+  auto copy = [&](int k, VelocitySums::Set& set) {
+    Particle q = in[k];
+    q.age = older(q.age);
+    out[k] = q;
+    VelocitySums::add(q, q.age >= min_age ? 1.0f : 0.0f, set, sums.ref);
   };
   int k = 0;
-  for (; k + 1 < count; k += 2) {
-    add(begin[k], even);
-    add(begin[k + 1], odd);
+  for (; k + 1 < n; k += 2) {
+    copy(k, sums.even);
+    copy(k + 1, sums.odd);
   }
-  if (k < count) add(begin[k], even);
-  const float votes = even.votes + odd.votes;
-  const int n = static_cast<int>(votes);
-  if (n < config_.min_particles_for_velocity) return;  // no speed yet: cleared, labelled static if occupied
-  const Float4 sum = even.linear + odd.linear, sum_sq = even.quadratic + odd.quadratic;
+  if (k < n) copy(k, sums.even);
+}
+
+// The same sums over particles already written (ageing them first when age_them).
+void sum_velocities(Particle* particles, int n, bool age_them, std::uint32_t min_age, VelocitySums& sums) {
+  auto add = [&](Particle& p, VelocitySums::Set& set) {
+    if (age_them) p.age = older(p.age);
+    VelocitySums::add(p, p.age >= min_age ? 1.0f : 0.0f, set, sums.ref);
+  };
+  int k = 0;
+  for (; k + 1 < n; k += 2) {
+    add(particles[k], sums.even);
+    add(particles[k + 1], sums.odd);
+  }
+  if (k < n) add(particles[k], sums.even);
+}
+
+// Eq. 1 and 2 for cell i from its count and the velocity sums of its voting particles; writes
+// every field of the cell.
+void estimate_cell(const TrackerConfig& config, std::size_t i, int count, const VelocitySums& sums, CellEstimates& e) {
+  e.occupancy[i] = std::min(1.0f, static_cast<float>(count) / static_cast<float>(config.particles_per_cell));  // eq. 1
+  e.particles[i] = static_cast<std::uint16_t>(count);
+  const bool occupied = e.occupancy[i] >= config.occupied_threshold;
+  e.label[i] = occupied ? SpeedLabel::kStatic : SpeedLabel::kFree;
+  e.dynamic[i] = 0;
+  const float votes = sums.even.votes + sums.odd.votes;
+  if (static_cast<int>(votes) < config.min_particles_for_velocity) {  // no speed yet
+    e.vx[i] = e.vz[i] = e.var_vx[i] = e.var_vz[i] = e.cov_vxvz[i] = 0.0f;
+    e.has_velocity[i] = 0;
+    return;
+  }
+  const Float4 sum = sums.even.linear + sums.odd.linear, sum_sq = sums.even.quadratic + sums.odd.quadratic;
   const float inv_n = 1.0f / votes;
   const float mean_dx = sum[0] * inv_n, mean_dz = sum[1] * inv_n;
-  const float mean_x = ref_x + mean_dx, mean_z = ref_z + mean_dz;
+  const float mean_x = sums.ref[0] + mean_dx, mean_z = sums.ref[1] + mean_dz;
   const float var_x = std::max(0.0f, sum_sq[0] * inv_n - mean_dx * mean_dx);
   const float var_z = std::max(0.0f, sum_sq[1] * inv_n - mean_dz * mean_dz);
   e.vx[i] = mean_x;
@@ -484,9 +457,9 @@ void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool
   e.cov_vxvz[i] = sum_sq[2] * inv_n - mean_dx * mean_dz;
   e.has_velocity[i] = 1;
   // Static when both components are below k standard deviations of the cell's particles.
-  const float k_sigma = static_cast<float>(config_.dynamic_sigma_factor);
+  const float k_sigma = static_cast<float>(config.dynamic_sigma_factor);
   const bool significant = std::abs(mean_x) >= k_sigma * std::sqrt(var_x) || std::abs(mean_z) >= k_sigma * std::sqrt(var_z);
-  const float min_speed = static_cast<float>(config_.min_dynamic_speed_mps);
+  const float min_speed = static_cast<float>(config.min_dynamic_speed_mps);
   const bool fast_enough = mean_x * mean_x + mean_z * mean_z >= min_speed * min_speed;
   e.dynamic[i] = occupied && significant && fast_enough ? 1 : 0;
   if (!e.dynamic[i]) return;
@@ -496,5 +469,86 @@ void ParticleGrid::estimate_cell(std::size_t i, Particle* begin, int count, bool
     e.label[i] = mean_z < 0.0f ? SpeedLabel::kIncoming : SpeedLabel::kOutgoing;
   }
 }
+
+
+}  // namespace
+
+void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measurement) {
+  const int n_c = config_.particles_per_cell;
+  const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);
+  const GridGeometry& g = config_.grid;
+  const float cell_size = static_cast<float>(g.cell_size_m);
+  const bool check_view = config_.use_visibility;
+  const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
+  // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
+  const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
+  ++cycle_;
+  reserve_elements(population_, stats_.predicted + per_cell_max);
+  BufferedUniform32 uniform(lanes_);  // the resampling draws
+  std::vector<std::uint32_t>& estimated = next_estimated_cells_;
+  estimated.clear();
+  std::size_t n_out = 0;
+  for (const std::uint32_t ci : active_cells_) {
+    const std::uint32_t start = cell_start_[ci];
+    int count = static_cast<int>(cell_start_[ci + 1] - start);
+    const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&
+                          (!check_view || weights_.observable[ci]);
+    if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
+    if (population_.size() < n_out + per_cell_max) reserve_elements(population_, n_out + per_cell_max);
+    Particle* out = population_.data() + n_out;
+    Particle* in = sorted_.data() + start;
+    VelocitySums sums(count > 0 ? in : nullptr);
+    const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
+    int written = 0;
+    if (count > 0 && count <= n_c && w_occupied == w_free) {  // the usual case: f_C = 1
+      pass_through(in, count, min_age, out, sums);
+      written = count;
+    } else if (count > 0) {
+      if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
+        choose_random_subset(in, count, n_c, rng_);
+        stats_.over_capacity += static_cast<std::size_t>(count - n_c);
+        count = n_c;
+      }
+      written = resample_run(in, count, w_occupied, w_free, n_c, uniform, out);
+      if (written > n_c) {  // chance duplications overshot N_C
+        choose_random_subset(out, written, n_c, rng_);
+        stats_.over_capacity += static_cast<std::size_t>(written - n_c);
+        written = n_c;
+      }
+      sum_velocities(out, written, true, min_age, sums);
+    }
+    stats_.resampled += static_cast<std::size_t>(written);
+    // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
+    // and no particles gets a few, at random positions in the cell and random velocities.
+    if (written == 0 && seedable) {
+      const auto row = static_cast<int>(ci) / g.cols, col = static_cast<int>(ci) % g.cols;
+      const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
+      const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
+      for (int k = 0; k < config_.init_particles_per_cell; ++k) {
+        Particle& p = out[written++];
+        p.x_m = x0 + cell_size * rng_.uniform01();
+        p.z_m = z0 + cell_size * rng_.uniform01();
+        p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
+        p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
+        p.age = 0;
+        p.cell = static_cast<std::int32_t>(ci);
+      }
+      stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
+      sums = VelocitySums(out);
+      sum_velocities(out, written, false, min_age, sums);
+    }
+    n_out += static_cast<std::size_t>(written);
+    estimate_cell(config_, ci, written, sums, estimates_);
+    estimate_stamp_[ci] = cycle_;
+    estimated.push_back(ci);
+  }
+  // The cells estimated last cycle and not in this one are free now.
+  for (const std::uint32_t ci : estimated_cells_)
+    if (estimate_stamp_[ci] != cycle_) estimates_.clear_cell(ci);
+  std::swap(estimated_cells_, estimated);
+  count_ = n_out;
+  stats_.total = n_out;
+}
+
 
 }  // namespace pgt::grid

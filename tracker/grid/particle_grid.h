@@ -64,7 +64,6 @@ class ParticleGrid {
   void predict(const Odometry& odometry);
   void sort_by_cell(const MeasurementGrid& measurement);
   void resample_initialise_estimate(const MeasurementGrid& measurement);
-  void estimate_cell(std::size_t cell, Particle* begin, int count, bool age_them);
 
   TrackerConfig config_;
   MeasurementModel model_;
@@ -78,7 +77,10 @@ class ParticleGrid {
   std::vector<std::uint32_t> cell_counts_;  // particles per cell after prediction (+ the removed)
   std::vector<std::uint32_t> active_cells_;  // cells with particles or a raw obstacle, in order
   std::vector<std::uint32_t> rank_;         // each predicted particle's rank within its new cell
-  std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written, cleared next cycle
+  std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written in the last cycle
+  std::vector<std::uint32_t> next_estimated_cells_;  // (this cycle's, swapped in at its end)
+  std::vector<std::uint32_t> estimate_stamp_;  // per cell: the cycle that last wrote its estimates
+  std::uint32_t cycle_ = 0;
   MeasurementWeights weights_;
   CellEstimates estimates_;
   CycleStats stats_;
