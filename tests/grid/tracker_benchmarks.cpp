@@ -3,43 +3,18 @@
 // a particle array of the same size, measured in the same run so that their ratio is meaningful.
 #include <benchmark/benchmark.h>
 
-#include <random>
 #include <vector>
 
-#include "synthetic_world.h"
+#include "urban_scene.h"
 #include "tracker/grid/particle_grid.h"
 
 namespace pgt::grid {
 namespace {
 
-constexpr double kDt = 0.05;
-constexpr int kSequence = 40;  // frames of measurement replayed in a loop
+using testing::urban_sequence;
+constexpr int kSequence = testing::kUrbanFrames;  // frames of measurement replayed in a loop
 
-// Two incoming and two outgoing cars, a parked car, four pedestrians and a wall, seen from an ego
-// at 8 m/s; a few percent of the cells are raw obstacles.
-std::vector<MeasurementGrid> urban_sequence(const GridGeometry& g) {
-  std::mt19937 rng(17);
-  std::vector<MeasurementGrid> frames;
-  for (int k = 0; k < kSequence; ++k) {
-    const double t = k * kDt, ego = 8.0 * t;
-    std::vector<testing::Box> boxes = {
-        {-2.0, 30.0 - (10.0 + 8.0) * t, 1.8, 4.4},  // incoming
-        {-4.5, 38.0 - (12.0 + 8.0) * t, 1.8, 4.4},  // incoming
-        {1.6, 12.0 + (10.0 - 8.0) * t, 1.8, 4.4},   // outgoing
-        {1.8, 26.0 + (9.0 - 8.0) * t, 1.9, 4.6},    // outgoing
-        {5.0, 20.0 - ego, 1.8, 4.2},                // parked
-        {3.8 - 1.2 * t, 16.0 - ego, 0.6, 0.6},      // pedestrians
-        {4.5 - 1.0 * t, 17.0 - ego, 0.6, 0.6},
-        {-3.5, 22.0 - ego, 0.6, 0.6},
-        {-3.0, 23.0 - ego, 0.6, 0.6},
-        {6.0, 30.0 - ego, 0.3, 10.0},               // wall along the road
-    };
-    frames.push_back(testing::stereo_measurement(g, boxes, {}, rng));
-  }
-  return frames;
-}
-
-constexpr Odometry kEgo{8.0, 0.0, kDt};
+constexpr Odometry kEgo{testing::kUrbanEgoSpeed, 0.0, testing::kUrbanDt};
 
 // A tracker with N_C = state.range(0), after one pass of the sequence.
 TrackerConfig config_for(const benchmark::State& state) {
