@@ -59,6 +59,7 @@ struct PredictionStep {
   float dt = 0, sigma_position = 0, sigma_velocity = 0;
   float x_min = 0, z_min = 0, inv_cell = 0, cols = 0, rows = 0;
   int grid_cols = 0;
+  std::uint32_t outside_slot = 0;         // the count slot of the particles outside the grid
   const float* table = nullptr;           // normal_quantile_table()
 };
 
@@ -105,7 +106,7 @@ inline void predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits
 // predict_one for eight consecutive particles in AVX2 registers: the same operations per particle
 // in the same order (no fused multiply-add), so the same bits as predict_one.
 __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k, Particle* p,
-                                                        const std::uint64_t* words) {
+                                                        const std::uint64_t* words, std::uint32_t* slots) {
   // Particles j and j + 4 share a register; a 4x4 transpose per 128-bit half gives x, z, vx, vz
   // of particles 0..7 in lanes 0..7.
   const __m256 r0 = _mm256_set_m128(_mm_loadu_ps(&p[4].x_m), _mm_loadu_ps(&p[0].x_m));
@@ -155,6 +156,7 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
                                           _mm256_castps_si256(inside));
   alignas(32) std::int32_t cells[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(cells), cell);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots), _mm256_min_epu32(cell, _mm256_set1_epi32(static_cast<int>(k.outside_slot))));
   // Back to (x, z, vx, vz) per particle.
   const __m256 u0 = _mm256_unpacklo_ps(x_p, z_p), u1 = _mm256_unpackhi_ps(x_p, z_p);
   const __m256 u2 = _mm256_unpacklo_ps(vx_p, vz_p), u3 = _mm256_unpackhi_ps(vx_p, vz_p);
@@ -309,6 +311,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
   step.grid_cols = g.cols;
   step.table = normal_quantile_table();
   const auto cells = static_cast<std::uint32_t>(g.cell_count());
+  step.outside_slot = cells;
   // counts[c] is cell c's count; counts[cells] collects the particles that left the grid.
   std::fill(cell_counts_.begin(), cell_counts_.end(), 0u);
   std::uint32_t* counts = cell_counts_.data();
@@ -319,6 +322,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
   // Random words for a block of particles first (SIMD lanes), then the transform of the block.
   constexpr std::size_t kBlock = 256;
   alignas(64) std::uint64_t words[kBlock];
+  alignas(32) std::uint32_t slots[kBlock];  // each particle's count slot: its cell, or cells outside
   for (std::size_t b = 0; b < count_; b += kBlock) {
     const std::size_t n = std::min(kBlock, count_ - b);
     lanes_.fill(words, RngLanes::padded(n));
@@ -326,17 +330,17 @@ void ParticleGrid::predict(const Odometry& odometry) {
     std::size_t i = 0;
 #if PGT_AVX2_PREDICTION
     if (eight_at_once)
-      for (; i + 8 <= n; i += 8) predict_eight_avx2(step, block + i, words + i);
+      for (; i + 8 <= n; i += 8) predict_eight_avx2(step, block + i, words + i, slots + i);
 #else
     (void)eight_at_once;
 #endif
-    for (; i < n; ++i) predict_one(step, block[i], words[i]);
+    for (; i < n; ++i) {
+      predict_one(step, block[i], words[i]);
+      slots[i] = block[i].cell >= 0 ? static_cast<std::uint32_t>(block[i].cell) : cells;
+    }
     // The particle's rank among its cell's particles: where the sort puts it, with no
     // dependency from one particle to the next there.
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::int32_t cell = block[k].cell;
-      rank[b + k] = counts[cell >= 0 ? static_cast<std::uint32_t>(cell) : cells]++;
-    }
+    for (std::size_t k = 0; k < n; ++k) rank[b + k] = counts[slots[k]]++;
   }
   const std::size_t kept = count_ - counts[cells];
   stats_.predicted = kept;
