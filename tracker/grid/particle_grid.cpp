@@ -156,7 +156,9 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
                                           _mm256_castps_si256(inside));
   alignas(32) std::int32_t cells[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(cells), cell);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots), _mm256_min_epu32(cell, _mm256_set1_epi32(static_cast<int>(k.outside_slot))));
+  // The count slots for the ranks: the cell, or the outside slot for -1 (as unsigned, the largest).
+  const __m256i outside = _mm256_set1_epi32(static_cast<int>(k.outside_slot));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots), _mm256_min_epu32(cell, outside));
   // Back to (x, z, vx, vz) per particle.
   const __m256 u0 = _mm256_unpacklo_ps(x_p, z_p), u1 = _mm256_unpackhi_ps(x_p, z_p);
   const __m256 u2 = _mm256_unpacklo_ps(vx_p, vz_p), u3 = _mm256_unpackhi_ps(vx_p, vz_p);
@@ -473,7 +475,6 @@ void estimate_cell(const TrackerConfig& config, std::size_t i, int count, const 
     e.label[i] = mean_z < 0.0f ? SpeedLabel::kIncoming : SpeedLabel::kOutgoing;
   }
 }
-
 
 }  // namespace
 
