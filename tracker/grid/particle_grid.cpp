@@ -404,13 +404,12 @@ struct VelocitySums {
 // One cycle older, saturating.
 inline std::uint32_t older(std::uint32_t age) { return age + (age != std::numeric_limits<std::uint32_t>::max() ? 1u : 0u); }
 
-// f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C): the algorithm Resample
-// keeps every particle once. Copies the n particles to out one cycle older and sums the velocities
-// of those at least min_age old, in one pass.
-void pass_through(const Particle* in, int n, std::uint32_t min_age, Particle* out, VelocitySums& sums) {
+// Copies the n particles at in to out (which may be in), one cycle older when age_them, and sums
+// the velocities of those at least min_age old, in one pass.
+void age_and_sum(const Particle* in, int n, bool age_them, std::uint32_t min_age, Particle* out, VelocitySums& sums) {
   auto copy = [&](int k, VelocitySums::Set& set) {
     Particle q = in[k];
-    q.age = older(q.age);
+    if (age_them) q.age = older(q.age);
     out[k] = q;
     VelocitySums::add(q, q.age >= min_age ? 1.0f : 0.0f, set, sums.ref);
   };
@@ -420,20 +419,6 @@ void pass_through(const Particle* in, int n, std::uint32_t min_age, Particle* ou
     copy(k + 1, sums.odd);
   }
   if (k < n) copy(k, sums.even);
-}
-
-// The same sums over particles already written (ageing them first when age_them).
-void sum_velocities(Particle* particles, int n, bool age_them, std::uint32_t min_age, VelocitySums& sums) {
-  auto add = [&](Particle& p, VelocitySums::Set& set) {
-    if (age_them) p.age = older(p.age);
-    VelocitySums::add(p, p.age >= min_age ? 1.0f : 0.0f, set, sums.ref);
-  };
-  int k = 0;
-  for (; k + 1 < n; k += 2) {
-    add(particles[k], sums.even);
-    add(particles[k + 1], sums.odd);
-  }
-  if (k < n) add(particles[k], sums.even);
 }
 
 // Eq. 1 and 2 for cell i from its count and the velocity sums of its voting particles; writes
@@ -505,8 +490,10 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
     VelocitySums sums(count > 0 ? in : nullptr);
     const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
     int written = 0;
-    if (count > 0 && count <= n_c && w_occupied == w_free) {  // the usual case: f_C = 1
-      pass_through(in, count, min_age, out, sums);
+    if (count > 0 && count <= n_c && w_occupied == w_free) {
+      // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
+      // the algorithm Resample keeps every particle once.
+      age_and_sum(in, count, true, min_age, out, sums);
       written = count;
     } else if (count > 0) {
       if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
@@ -520,7 +507,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         stats_.over_capacity += static_cast<std::size_t>(written - n_c);
         written = n_c;
       }
-      sum_velocities(out, written, true, min_age, sums);
+      age_and_sum(out, written, true, min_age, out, sums);
     }
     stats_.resampled += static_cast<std::size_t>(written);
     // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
@@ -540,7 +527,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
       }
       stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
       sums = VelocitySums(out);
-      sum_velocities(out, written, false, min_age, sums);
+      age_and_sum(out, written, false, min_age, out, sums);  // (new: age 0)
     }
     n_out += static_cast<std::size_t>(written);
     estimate_cell(config_, ci, written, sums, estimates_);
