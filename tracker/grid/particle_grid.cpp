@@ -17,11 +17,13 @@
 namespace pgt::grid {
 namespace {
 
-// Moves a uniformly chosen subset of k of the n particles to the front (partial Fisher-Yates).
-void choose_random_subset(Particle* particles, int n, int k, Rng& rng) {
+// Moves a uniformly chosen subset of k of the n particles, and their births, to the front
+// (partial Fisher-Yates).
+void choose_random_subset(Particle* particles, std::uint32_t* births, int n, int k, Rng& rng) {
   for (int i = 0; i < k; ++i) {
     const int j = i + static_cast<int>(rng.below(static_cast<std::uint32_t>(n - i)));
     std::swap(particles[i], particles[j]);
+    std::swap(births[i], births[j]);
   }
 }
 
@@ -32,7 +34,6 @@ void check_odometry(const Odometry& odo) {
     throw std::invalid_argument("odometry.dt_s must be a positive number, got " + std::to_string(odo.dt_s));
 }
 
-// Grows a buffer geometrically to hold at least n elements; never shrinks it.
 #if defined(__x86_64__) && defined(__GNUC__)
 #define PGT_AVX2_PREDICTION 1
 #else
@@ -45,7 +46,9 @@ typedef float Float4 __attribute__((vector_size(4 * sizeof(float))));
 static_assert(offsetof(Particle, vz_mps) == 3 * sizeof(float), "x, z, vx, vz are consecutive");
 #endif
 
-void reserve_elements(std::vector<Particle>& buffer, std::size_t n) {
+// Grows a buffer geometrically to hold at least n elements; never shrinks it.
+template <typename T>
+void grow(std::vector<T>& buffer, std::size_t n) {
   if (buffer.size() < n) buffer.resize(std::max(n, buffer.size() + buffer.size() / 2));
 }
 
@@ -63,8 +66,9 @@ struct PredictionStep {
   const float* table = nullptr;           // normal_quantile_table()
 };
 
-// Eq. 3-8 for one particle, whose random word is bits; sets its cell (-1 outside the grid).
-inline void predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
+// Eq. 3-8 for one particle, whose random word is bits; returns its count slot: its cell, or the
+// outside slot outside the grid.
+inline std::uint32_t predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
   constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
   // Four 12-bit quantile-table draws from the particle's random word (see Rng::normal4).
   const float n0 = k.table[bits & mask], n1 = k.table[(bits >> 16) & mask];
@@ -99,7 +103,8 @@ inline void predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits
   const bool inside = col_f >= 0.0f && row_f >= 0.0f && col_f < k.cols && row_f < k.rows;
   // (Converted only when inside: a float out of int's range does not convert.) Outside the
   // grid: administrative removal.
-  p.cell = inside ? static_cast<int>(row_f) * k.grid_cols + static_cast<int>(col_f) : -1;
+  return inside ? static_cast<std::uint32_t>(static_cast<int>(row_f) * k.grid_cols + static_cast<int>(col_f))
+                : k.outside_slot;
 }
 
 #if PGT_AVX2_PREDICTION
@@ -109,10 +114,10 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
                                                         const std::uint64_t* words, std::uint32_t* slots) {
   // Particles j and j + 4 share a register; a 4x4 transpose per 128-bit half gives x, z, vx, vz
   // of particles 0..7 in lanes 0..7.
-  const __m256 r0 = _mm256_set_m128(_mm_loadu_ps(&p[4].x_m), _mm_loadu_ps(&p[0].x_m));
-  const __m256 r1 = _mm256_set_m128(_mm_loadu_ps(&p[5].x_m), _mm_loadu_ps(&p[1].x_m));
-  const __m256 r2 = _mm256_set_m128(_mm_loadu_ps(&p[6].x_m), _mm_loadu_ps(&p[2].x_m));
-  const __m256 r3 = _mm256_set_m128(_mm_loadu_ps(&p[7].x_m), _mm_loadu_ps(&p[3].x_m));
+  const __m256 r0 = _mm256_set_m128(_mm_load_ps(&p[4].x_m), _mm_load_ps(&p[0].x_m));
+  const __m256 r1 = _mm256_set_m128(_mm_load_ps(&p[5].x_m), _mm_load_ps(&p[1].x_m));
+  const __m256 r2 = _mm256_set_m128(_mm_load_ps(&p[6].x_m), _mm_load_ps(&p[2].x_m));
+  const __m256 r3 = _mm256_set_m128(_mm_load_ps(&p[7].x_m), _mm_load_ps(&p[3].x_m));
   const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
   const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
   const __m256 x = _mm256_shuffle_ps(t0, t2, 0x44), z = _mm256_shuffle_ps(t0, t2, 0xEE);
@@ -154,8 +159,6 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
   const __m256i cell = _mm256_blendv_epi8(_mm256_set1_epi32(-1),
                                           _mm256_add_epi32(_mm256_mullo_epi32(row_i, _mm256_set1_epi32(k.grid_cols)), col_i),
                                           _mm256_castps_si256(inside));
-  alignas(32) std::int32_t cells[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(cells), cell);
   // The count slots for the ranks: the cell, or the outside slot for -1 (as unsigned, the largest).
   const __m256i outside = _mm256_set1_epi32(static_cast<int>(k.outside_slot));
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots), _mm256_min_epu32(cell, outside));
@@ -165,10 +168,9 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
   const __m256 q[4] = {_mm256_shuffle_ps(u0, u2, 0x44), _mm256_shuffle_ps(u0, u2, 0xEE),
                        _mm256_shuffle_ps(u1, u3, 0x44), _mm256_shuffle_ps(u1, u3, 0xEE)};
   for (int j = 0; j < 4; ++j) {
-    _mm_storeu_ps(&p[j].x_m, _mm256_castps256_ps128(q[j]));
-    _mm_storeu_ps(&p[j + 4].x_m, _mm256_extractf128_ps(q[j], 1));
+    _mm_store_ps(&p[j].x_m, _mm256_castps256_ps128(q[j]));
+    _mm_store_ps(&p[j + 4].x_m, _mm256_extractf128_ps(q[j], 1));
   }
-  for (int j = 0; j < 8; ++j) p[j].cell = cells[j];
 }
 #endif
 
@@ -192,10 +194,10 @@ std::uint64_t bernoulli_threshold(double p) {
 }
 
 // The algorithm Resample for one cell; next() gives the 32-bit uniform words, one per particle
-// when f_C != 1 (see resample_cell). Both the public resample_cell and the tracking cycle use it.
-template <typename Uniform32>
-int resample_run(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
-                 Uniform32&& next, Particle* out) {
+// when f_C != 1 (see resample_cell), and copy(k, i) writes particle i as output k. Both the public
+// resample_cell and the tracking cycle use it.
+template <typename Uniform32, typename Copy>
+int resample_run(int n_oc, float w_occupied, float w_free, int particles_per_cell, Uniform32&& next, Copy&& copy) {
   // f_C = N_RC / N_OC with N_RC = P_OC N_C and P_OC of eq. 13, in one division:
   // f_C = w_occ N_C / (w_occ N_OC + w_free (N_C - N_OC)); without weight P_OC = N_OC / N_C, f_C = 1.
   const double occ = static_cast<double>(w_occupied) * n_oc;
@@ -207,23 +209,24 @@ int resample_run(const Particle* particles, int n_oc, float w_occupied, float w_
     const std::uint64_t extra = bernoulli_threshold(f_c - f_n);  // ... and one more with probability Frac(f_C)
     if (f_n == 1) {  // the usual case, one or two copies: both written, the count says which stay
       for (int i = 0; i < n_oc; ++i) {
-        out[written] = out[written + 1] = particles[i];
+        copy(written, i);
+        copy(written + 1, i);
         written += next() < extra ? 2 : 1;
       }
     } else {
       for (int i = 0; i < n_oc; ++i) {
         const int copies = f_n + (next() < extra ? 1 : 0);
-        for (int k = 0; k < copies; ++k) out[written++] = particles[i];
+        for (int k = 0; k < copies; ++k) copy(written++, i);
       }
     }
   } else if (f_c < 1.0) {  // removal with probability 1 - f_C
     const std::uint64_t keep = bernoulli_threshold(f_c);
     for (int i = 0; i < n_oc; ++i) {
-      out[written] = particles[i];
+      copy(written, i);
       written += next() < keep ? 1 : 0;
     }
   } else {
-    for (int i = 0; i < n_oc; ++i) out[i] = particles[i];  // (a loop: cells are too small for memmove)
+    for (int i = 0; i < n_oc; ++i) copy(i, i);
     written = n_oc;
   }
   return written;
@@ -267,7 +270,7 @@ int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w
     have_half = true;
     return word & 0xffffffffu;
   };
-  return resample_run(particles, n_oc, w_occupied, w_free, particles_per_cell, next, out);
+  return resample_run(n_oc, w_occupied, w_free, particles_per_cell, next, [&](int k, int i) { out[k] = particles[i]; });
 }
 
 ParticleGrid::ParticleGrid(const TrackerConfig& config)
@@ -281,6 +284,7 @@ ParticleGrid::ParticleGrid(const TrackerConfig& config)
 void ParticleGrid::set_particles(std::vector<Particle> particles) {
   count_ = particles.size();
   population_ = std::move(particles);
+  births_.assign(count_, cycle_);
 }
 
 const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, const Odometry& odometry) {
@@ -317,18 +321,20 @@ void ParticleGrid::predict(const Odometry& odometry) {
   // counts[c] is cell c's count; counts[cells] collects the particles that left the grid.
   std::fill(cell_counts_.begin(), cell_counts_.end(), 0u);
   std::uint32_t* counts = cell_counts_.data();
-  if (rank_.size() < count_) rank_.resize(std::max(count_, rank_.size() + rank_.size() / 2));
+  grow(rank_, count_);
+  grow(slot_, count_);
   std::uint32_t* rank = rank_.data();
+  std::uint32_t* slot = slot_.data();
   Particle* particles = population_.data();
   const bool eight_at_once = use_avx2_prediction();
   // Random words for a block of particles first (SIMD lanes), then the transform of the block.
   constexpr std::size_t kBlock = 256;
   alignas(64) std::uint64_t words[kBlock];
-  alignas(32) std::uint32_t slots[kBlock];  // each particle's count slot: its cell, or cells outside
   for (std::size_t b = 0; b < count_; b += kBlock) {
     const std::size_t n = std::min(kBlock, count_ - b);
     lanes_.fill(words, RngLanes::padded(n));
     Particle* block = particles + b;
+    std::uint32_t* slots = slot + b;  // each particle's count slot: its cell, or cells outside
     std::size_t i = 0;
 #if PGT_AVX2_PREDICTION
     if (eight_at_once)
@@ -336,10 +342,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
 #else
     (void)eight_at_once;
 #endif
-    for (; i < n; ++i) {
-      predict_one(step, block[i], words[i]);
-      slots[i] = block[i].cell >= 0 ? static_cast<std::uint32_t>(block[i].cell) : cells;
-    }
+    for (; i < n; ++i) slots[i] = predict_one(step, block[i], words[i]);
     // The particle's rank among its cell's particles: where the sort puts it, with no
     // dependency from one particle to the next there.
     for (std::size_t k = 0; k < n; ++k) rank[b + k] = counts[slots[k]]++;
@@ -364,14 +367,21 @@ void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
     if (n > 0 || occupied[c]) active_cells_.push_back(static_cast<std::uint32_t>(c));
   }
   cell_start_[cells] = offset;
-  reserve_elements(sorted_, stats_.predicted);
+  grow(sorted_, stats_.predicted);
+  grow(sorted_births_, stats_.predicted);
   Particle* sorted = sorted_.data();
+  std::uint32_t* sorted_births = sorted_births_.data();
   const Particle* particles = population_.data();
+  const std::uint32_t* births = births_.data();
   const std::uint32_t* start = cell_start_.data();
   const std::uint32_t* rank = rank_.data();
+  const std::uint32_t* slot = slot_.data();
+  const auto outside = static_cast<std::uint32_t>(cells);
   for (std::size_t i = 0; i < count_; ++i) {
-    const Particle& p = particles[i];
-    if (p.cell >= 0) sorted[start[p.cell] + rank[i]] = p;  // stable: ranks follow the input order
+    if (slot[i] == outside) continue;
+    const std::uint32_t k = start[slot[i]] + rank[i];  // stable: ranks follow the input order
+    sorted[k] = particles[i];
+    sorted_births[k] = births[i];
   }
 }
 
@@ -401,17 +411,15 @@ struct VelocitySums {
   }
 };
 
-// One cycle older, saturating.
-inline std::uint32_t older(std::uint32_t age) { return age + (age != std::numeric_limits<std::uint32_t>::max() ? 1u : 0u); }
-
-// Copies the n particles at in to out (which may be in), one cycle older when age_them, and sums
-// the velocities of those at least min_age old, in one pass.
-void age_and_sum(const Particle* in, int n, bool age_them, std::uint32_t min_age, Particle* out, VelocitySums& sums) {
+// Copies the n particles at in and their births to out (which may be in), and sums the
+// velocities of those at least min_age old in this cycle, in one pass.
+void copy_and_sum(const Particle* in, const std::uint32_t* in_births, int n, std::uint32_t cycle, std::uint32_t min_age,
+                  Particle* out, std::uint32_t* out_births, VelocitySums& sums) {
   auto copy = [&](int k, VelocitySums::Set& set) {
-    Particle q = in[k];
-    if (age_them) q.age = older(q.age);
-    out[k] = q;
-    VelocitySums::add(q, q.age >= min_age ? 1.0f : 0.0f, set, sums.ref);
+    const std::uint32_t birth = in_births[k];
+    out[k] = in[k];
+    out_births[k] = birth;
+    VelocitySums::add(in[k], cycle - birth >= min_age ? 1.0f : 0.0f, set, sums.ref);
   };
   int k = 0;
   for (; k + 1 < n; k += 2) {
@@ -472,8 +480,9 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
   // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
-  ++cycle_;
-  reserve_elements(population_, stats_.predicted + per_cell_max);
+  const std::uint32_t cycle = ++cycle_;  // this cycle's births; ages are counted from it
+  grow(population_, stats_.predicted + per_cell_max);
+  grow(births_, population_.size());
   BufferedUniform32 uniform(lanes_);  // the resampling draws
   std::vector<std::uint32_t>& estimated = next_estimated_cells_;
   estimated.clear();
@@ -484,30 +493,38 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
     const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&
                           (!check_view || weights_.observable[ci]);
     if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
-    if (population_.size() < n_out + per_cell_max) reserve_elements(population_, n_out + per_cell_max);
+    if (population_.size() < n_out + per_cell_max) {
+      grow(population_, n_out + per_cell_max);
+      grow(births_, population_.size());
+    }
     Particle* out = population_.data() + n_out;
+    std::uint32_t* out_births = births_.data() + n_out;
     Particle* in = sorted_.data() + start;
+    std::uint32_t* in_births = sorted_births_.data() + start;
     VelocitySums sums(count > 0 ? in : nullptr);
     const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
     int written = 0;
     if (count > 0 && count <= n_c && w_occupied == w_free) {
       // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
       // the algorithm Resample keeps every particle once.
-      age_and_sum(in, count, true, min_age, out, sums);
+      copy_and_sum(in, in_births, count, cycle, min_age, out, out_births, sums);
       written = count;
     } else if (count > 0) {
       if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
-        choose_random_subset(in, count, n_c, rng_);
+        choose_random_subset(in, in_births, count, n_c, rng_);
         stats_.over_capacity += static_cast<std::size_t>(count - n_c);
         count = n_c;
       }
-      written = resample_run(in, count, w_occupied, w_free, n_c, uniform, out);
+      written = resample_run(count, w_occupied, w_free, n_c, uniform, [&](int k, int i) {
+        out[k] = in[i];
+        out_births[k] = in_births[i];
+      });
       if (written > n_c) {  // chance duplications overshot N_C
-        choose_random_subset(out, written, n_c, rng_);
+        choose_random_subset(out, out_births, written, n_c, rng_);
         stats_.over_capacity += static_cast<std::size_t>(written - n_c);
         written = n_c;
       }
-      age_and_sum(out, written, true, min_age, out, sums);
+      copy_and_sum(out, out_births, written, cycle, min_age, out, out_births, sums);
     }
     stats_.resampled += static_cast<std::size_t>(written);
     // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
@@ -517,30 +534,28 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
       const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
       const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
       for (int k = 0; k < config_.init_particles_per_cell; ++k) {
-        Particle& p = out[written++];
+        Particle& p = out[written];
         p.x_m = x0 + cell_size * rng_.uniform01();
         p.z_m = z0 + cell_size * rng_.uniform01();
         p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
         p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
-        p.age = 0;
-        p.cell = static_cast<std::int32_t>(ci);
+        out_births[written++] = cycle;  // age 0
       }
       stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
       sums = VelocitySums(out);
-      age_and_sum(out, written, false, min_age, out, sums);  // (new: age 0)
+      copy_and_sum(out, out_births, written, cycle, min_age, out, out_births, sums);
     }
     n_out += static_cast<std::size_t>(written);
     estimate_cell(config_, ci, written, sums, estimates_);
-    estimate_stamp_[ci] = cycle_;
+    estimate_stamp_[ci] = cycle;
     estimated.push_back(ci);
   }
   // The cells estimated last cycle and not in this one are free now.
   for (const std::uint32_t ci : estimated_cells_)
-    if (estimate_stamp_[ci] != cycle_) estimates_.clear_cell(ci);
+    if (estimate_stamp_[ci] != cycle) estimates_.clear_cell(ci);
   std::swap(estimated_cells_, estimated);
   count_ = n_out;
   stats_.total = n_out;
 }
-
 
 }  // namespace pgt::grid

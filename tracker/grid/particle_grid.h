@@ -3,6 +3,7 @@
 // measurement-based weighting (eq. 9-14), resampling (algorithm Resample), continuous
 // initialisation (section VII), administrative removal and the cell estimates (eq. 1-2).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "tracker/grid/cell_estimates.h"
@@ -18,8 +19,8 @@ namespace pgt::grid {
 // Resampling of one cell (eq. 11-14 and the algorithm Resample): each of the n_oc particles is
 // duplicated Int(f_C) times plus once with probability Frac(f_C) when f_C > 1, or kept with
 // probability f_C when f_C < 1, where f_C = P_OC N_C / N_OC. Writes the survivors and copies to
-// out (capacity 2 * N_C; copies inherit the age) and returns how many; more than N_C is not
-// capped here. n_oc must be in [1, N_C].
+// out (capacity 2 * N_C) and returns how many; more than N_C is not capped here. n_oc must be in
+// [1, N_C]. (In the tracker, copies inherit the age.)
 int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free,
                   int particles_per_cell, Rng& rng, Particle* out);
 
@@ -54,10 +55,13 @@ class ParticleGrid {
   const CellEstimates& estimates() const { return estimates_; }
   const MeasurementWeights& weights() const { return weights_; }
   ParticleView particles() const { return {population_.data(), count_}; }
+  // Particle i's age: the cycles it survived since its initialisation (0 in its first cycle).
+  std::uint32_t age(std::size_t i) const { return cycle_ - births_[i]; }
   const CycleStats& stats() const { return stats_; }
   const MeasurementModel& measurement_model() const { return model_; }
 
-  // For tests and replays: replace the population (cells are recomputed on the next step).
+  // For tests and replays: replace the population, all of age 0 (cells are recomputed on the next
+  // step).
   void set_particles(std::vector<Particle> particles);
 
  private:
@@ -69,18 +73,23 @@ class ParticleGrid {
   MeasurementModel model_;
   Rng rng_;          // the scalar draws (subsets, initialisation)
   RngLanes lanes_;   // the per-particle draws (diffusion, resampling), seeded from rng_
-  // Both buffers only grow (geometrically), so a steady scene allocates and zero-fills nothing.
+  // The buffers only grow (geometrically), so a steady scene allocates and zero-fills nothing.
+  // A particle's age is not stored but its birth, the cycle that created it (age = cycle_ - birth),
+  // so that no pass writes ages; births_ and sorted_births_ run beside population_ and sorted_.
   std::vector<Particle> population_;  // the first count_ are the particles, sorted by cell after a cycle
+  std::vector<std::uint32_t> births_;
   std::size_t count_ = 0;
   std::vector<Particle> sorted_;      // predicted particles grouped by cell
+  std::vector<std::uint32_t> sorted_births_;
   std::vector<std::uint32_t> cell_start_;   // first particle of each cell in sorted_ (cell_count + 1)
   std::vector<std::uint32_t> cell_counts_;  // particles per cell after prediction (+ the removed)
   std::vector<std::uint32_t> active_cells_;  // cells with particles or a raw obstacle, in order
+  std::vector<std::uint32_t> slot_;         // each predicted particle's cell, cell_count outside the grid
   std::vector<std::uint32_t> rank_;         // each predicted particle's rank within its new cell
   std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written in the last cycle
   std::vector<std::uint32_t> next_estimated_cells_;  // (this cycle's, swapped in at its end)
   std::vector<std::uint32_t> estimate_stamp_;  // per cell: the cycle that last wrote its estimates
-  std::uint32_t cycle_ = 0;
+  std::uint32_t cycle_ = 0;  // (wraps after 2^32 cycles, as ages do)
   MeasurementWeights weights_;
   CellEstimates estimates_;
   CycleStats stats_;

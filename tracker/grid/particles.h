@@ -1,19 +1,18 @@
 #pragma once
-// A particle of the paper's world model (section III): position and speed, plus the journal
-// version's age. Packed in 24 bytes; the tracker keeps them sorted by cell.
+// A particle of the paper's world model (section III): position and speed, in 16 bytes (one SIMD
+// register). The journal version's age is kept beside it by the tracker (ParticleGrid::age), and
+// its cell follows from its position; the tracker keeps them sorted by cell.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace pgt::grid {
 
-struct Particle {
+struct alignas(16) Particle {
   float x_m = 0, z_m = 0;      // position in the ego frame (continuous, not snapped to cells)
   float vx_mps = 0, vz_mps = 0;  // ground velocity in ego axes
-  std::uint32_t age = 0;       // cycles survived since initialisation
-  std::int32_t cell = -1;      // linear cell index after prediction; -1 outside the grid
 };
-static_assert(sizeof(Particle) == 24, "Particle is meant to stay packed");
+static_assert(sizeof(Particle) == 16, "Particle is meant to stay packed");
 
 // Read-only view of a contiguous particle population.
 class ParticleView {
