@@ -17,13 +17,14 @@
 namespace pgt::grid {
 namespace {
 
-// Moves a uniformly chosen subset of k of the n particles, and their births, to the front
-// (partial Fisher-Yates).
-void choose_random_subset(Particle* particles, std::uint32_t* births, int n, int k, Rng& rng) {
+// Moves a uniformly chosen subset of k of the n particles, and their births when given, to the
+// front (partial Fisher-Yates).
+template <typename T>
+void choose_random_subset(T* particles, std::uint32_t* births, int n, int k, Rng& rng) {
   for (int i = 0; i < k; ++i) {
     const int j = i + static_cast<int>(rng.below(static_cast<std::uint32_t>(n - i)));
     std::swap(particles[i], particles[j]);
-    std::swap(births[i], births[j]);
+    if (births != nullptr) std::swap(births[i], births[j]);
   }
 }
 
@@ -367,22 +368,16 @@ void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
     if (n > 0 || occupied[c]) active_cells_.push_back(static_cast<std::uint32_t>(c));
   }
   cell_start_[cells] = offset;
-  grow(sorted_, stats_.predicted);
-  grow(sorted_births_, stats_.predicted);
-  Particle* sorted = sorted_.data();
-  std::uint32_t* sorted_births = sorted_births_.data();
-  const Particle* particles = population_.data();
-  const std::uint32_t* births = births_.data();
+  grow(source_, stats_.predicted);
+  std::uint32_t* source = source_.data();
   const std::uint32_t* start = cell_start_.data();
   const std::uint32_t* rank = rank_.data();
   const std::uint32_t* slot = slot_.data();
   const auto outside = static_cast<std::uint32_t>(cells);
-  for (std::size_t i = 0; i < count_; ++i) {
-    if (slot[i] == outside) continue;
-    const std::uint32_t k = start[slot[i]] + rank[i];  // stable: ranks follow the input order
-    sorted[k] = particles[i];
-    sorted_births[k] = births[i];
-  }
+  // Four bytes per particle into an array that stays in the cache; the particles themselves move
+  // once, in resampling, read through these indices and written in order.
+  for (std::size_t i = 0; i < count_; ++i)
+    if (slot[i] != outside) source[start[slot[i]] + rank[i]] = static_cast<std::uint32_t>(i);  // stable
 }
 
 namespace {
@@ -411,15 +406,16 @@ struct VelocitySums {
   }
 };
 
-// Copies the n particles at in and their births to out (which may be in), and sums the
-// velocities of those at least min_age old in this cycle, in one pass.
-void copy_and_sum(const Particle* in, const std::uint32_t* in_births, int n, std::uint32_t cycle, std::uint32_t min_age,
-                  Particle* out, std::uint32_t* out_births, VelocitySums& sums) {
+// Writes the n particles at from(k), k = 0..n-1, and their births to out (from may read out
+// itself), and sums the velocities of those at least min_age old in this cycle, in one pass.
+template <typename From>
+void copy_and_sum(From&& from, int n, std::uint32_t cycle, std::uint32_t min_age, Particle* out,
+                  std::uint32_t* out_births, VelocitySums& sums) {
   auto copy = [&](int k, VelocitySums::Set& set) {
-    const std::uint32_t birth = in_births[k];
-    out[k] = in[k];
+    const auto [p, birth] = from(k);
+    out[k] = p;
     out_births[k] = birth;
-    VelocitySums::add(in[k], cycle - birth >= min_age ? 1.0f : 0.0f, set, sums.ref);
+    VelocitySums::add(p, cycle - birth >= min_age ? 1.0f : 0.0f, set, sums.ref);
   };
   int k = 0;
   for (; k + 1 < n; k += 2) {
@@ -481,50 +477,63 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
   const std::uint32_t cycle = ++cycle_;  // this cycle's births; ages are counted from it
-  grow(population_, stats_.predicted + per_cell_max);
-  grow(births_, population_.size());
+  grow(next_population_, stats_.predicted + per_cell_max);
+  grow(next_births_, next_population_.size());
+  const Particle* population = population_.data();
+  const std::uint32_t* births = births_.data();
   BufferedUniform32 uniform(lanes_);  // the resampling draws
   std::vector<std::uint32_t>& estimated = next_estimated_cells_;
   estimated.clear();
   std::size_t n_out = 0;
+  // The reads through source_ jump between a few runs of the population: prefetched a distance
+  // ahead (source_ is visited in order).
+  constexpr std::size_t kAhead = 96;
+  const std::uint32_t* source = source_.data();
+  const std::size_t n_source = stats_.predicted;
+  std::size_t prefetched = 0;
   for (const std::uint32_t ci : active_cells_) {
     const std::uint32_t start = cell_start_[ci];
     int count = static_cast<int>(cell_start_[ci + 1] - start);
+    for (const std::size_t until = std::min(n_source, start + count + kAhead); prefetched < until; ++prefetched) {
+      __builtin_prefetch(population + source[prefetched]);
+      __builtin_prefetch(births + source[prefetched]);
+    }
     const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&
                           (!check_view || weights_.observable[ci]);
     if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
-    if (population_.size() < n_out + per_cell_max) {
-      grow(population_, n_out + per_cell_max);
-      grow(births_, population_.size());
+    if (next_population_.size() < n_out + per_cell_max) {
+      grow(next_population_, n_out + per_cell_max);
+      grow(next_births_, next_population_.size());
     }
-    Particle* out = population_.data() + n_out;
-    std::uint32_t* out_births = births_.data() + n_out;
-    Particle* in = sorted_.data() + start;
-    std::uint32_t* in_births = sorted_births_.data() + start;
-    VelocitySums sums(count > 0 ? in : nullptr);
+    Particle* out = next_population_.data() + n_out;
+    std::uint32_t* out_births = next_births_.data() + n_out;
+    std::uint32_t* in = source_.data() + start;  // the cell's particles, by index
+    auto from_cell = [&](int k) { return std::pair{population[in[k]], births[in[k]]}; };
+    auto from_out = [&](int k) { return std::pair{out[k], out_births[k]}; };
+    VelocitySums sums(count > 0 ? &population[in[0]] : nullptr);
     const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
     int written = 0;
     if (count > 0 && count <= n_c && w_occupied == w_free) {
       // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
       // the algorithm Resample keeps every particle once.
-      copy_and_sum(in, in_births, count, cycle, min_age, out, out_births, sums);
+      copy_and_sum(from_cell, count, cycle, min_age, out, out_births, sums);
       written = count;
     } else if (count > 0) {
       if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
-        choose_random_subset(in, in_births, count, n_c, rng_);
+        choose_random_subset(in, static_cast<std::uint32_t*>(nullptr), count, n_c, rng_);
         stats_.over_capacity += static_cast<std::size_t>(count - n_c);
         count = n_c;
       }
       written = resample_run(count, w_occupied, w_free, n_c, uniform, [&](int k, int i) {
-        out[k] = in[i];
-        out_births[k] = in_births[i];
+        out[k] = population[in[i]];
+        out_births[k] = births[in[i]];
       });
       if (written > n_c) {  // chance duplications overshot N_C
         choose_random_subset(out, out_births, written, n_c, rng_);
         stats_.over_capacity += static_cast<std::size_t>(written - n_c);
         written = n_c;
       }
-      copy_and_sum(out, out_births, written, cycle, min_age, out, out_births, sums);
+      copy_and_sum(from_out, written, cycle, min_age, out, out_births, sums);
     }
     stats_.resampled += static_cast<std::size_t>(written);
     // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
@@ -543,7 +552,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
       }
       stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
       sums = VelocitySums(out);
-      copy_and_sum(out, out_births, written, cycle, min_age, out, out_births, sums);
+      copy_and_sum(from_out, written, cycle, min_age, out, out_births, sums);
     }
     n_out += static_cast<std::size_t>(written);
     estimate_cell(config_, ci, written, sums, estimates_);
@@ -554,6 +563,8 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   for (const std::uint32_t ci : estimated_cells_)
     if (estimate_stamp_[ci] != cycle) estimates_.clear_cell(ci);
   std::swap(estimated_cells_, estimated);
+  std::swap(population_, next_population_);
+  std::swap(births_, next_births_);
   count_ = n_out;
   stats_.total = n_out;
 }

@@ -66,7 +66,7 @@ class ParticleGrid {
 
  private:
   void predict(const Odometry& odometry);
-  void sort_by_cell(const MeasurementGrid& measurement);
+  void sort_by_cell(const MeasurementGrid& measurement);  // groups the particles' indices by cell
   void resample_initialise_estimate(const MeasurementGrid& measurement);
 
   TrackerConfig config_;
@@ -75,13 +75,16 @@ class ParticleGrid {
   RngLanes lanes_;   // the per-particle draws (diffusion, resampling), seeded from rng_
   // The buffers only grow (geometrically), so a steady scene allocates and zero-fills nothing.
   // A particle's age is not stored but its birth, the cycle that created it (age = cycle_ - birth),
-  // so that no pass writes ages; births_ and sorted_births_ run beside population_ and sorted_.
+  // so that no pass writes ages; births_ runs beside population_.
   std::vector<Particle> population_;  // the first count_ are the particles, sorted by cell after a cycle
   std::vector<std::uint32_t> births_;
   std::size_t count_ = 0;
-  std::vector<Particle> sorted_;      // predicted particles grouped by cell
-  std::vector<std::uint32_t> sorted_births_;
-  std::vector<std::uint32_t> cell_start_;   // first particle of each cell in sorted_ (cell_count + 1)
+  // The sort moves indices, not particles: source_ lists the predicted particles grouped by cell,
+  // and resampling reads them through it into the next population (then swapped in).
+  std::vector<std::uint32_t> source_;
+  std::vector<Particle> next_population_;
+  std::vector<std::uint32_t> next_births_;
+  std::vector<std::uint32_t> cell_start_;   // first particle of each cell in source_ (cell_count + 1)
   std::vector<std::uint32_t> cell_counts_;  // particles per cell after prediction (+ the removed)
   std::vector<std::uint32_t> active_cells_;  // cells with particles or a raw obstacle, in order
   std::vector<std::uint32_t> slot_;         // each predicted particle's cell, cell_count outside the grid
