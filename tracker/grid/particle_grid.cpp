@@ -406,13 +406,17 @@ struct VelocitySums {
   }
 };
 
-// Writes the n particles at from(k), k = 0..n-1, and their births to out (from may read out
-// itself), and sums the velocities of those at least min_age old in this cycle, in one pass.
-template <typename From>
-void copy_and_sum(From&& from, int n, std::uint32_t cycle, std::uint32_t min_age, Particle* out,
-                  std::uint32_t* out_births, VelocitySums& sums) {
+// Writes the n particles population[index[k]] (population[k] without an index; population may
+// be out itself) and their births to out, and sums the velocities of those at least min_age old
+// in this cycle, in one pass.
+inline void copy_and_sum(const Particle* population, const std::uint32_t* births, const std::uint32_t* index, int n,
+                         std::uint32_t cycle, std::uint32_t min_age, Particle* out, std::uint32_t* out_births,
+                         VelocitySums& total) {
+  VelocitySums sums = total;  // (in registers: out might alias total)
   auto copy = [&](int k, VelocitySums::Set& set) {
-    const auto [p, birth] = from(k);
+    const std::uint32_t i = index != nullptr ? index[k] : static_cast<std::uint32_t>(k);
+    const Particle p = population[i];
+    const std::uint32_t birth = births[i];
     out[k] = p;
     out_births[k] = birth;
     VelocitySums::add(p, cycle - birth >= min_age ? 1.0f : 0.0f, set, sums.ref);
@@ -423,6 +427,7 @@ void copy_and_sum(From&& from, int n, std::uint32_t cycle, std::uint32_t min_age
     copy(k + 1, sums.odd);
   }
   if (k < n) copy(k, sums.even);
+  total = sums;
 }
 
 // Eq. 1 and 2 for cell i from its count and the velocity sums of its voting particles; writes
@@ -508,15 +513,13 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
     Particle* out = next_population_.data() + n_out;
     std::uint32_t* out_births = next_births_.data() + n_out;
     std::uint32_t* in = source_.data() + start;  // the cell's particles, by index
-    auto from_cell = [&](int k) { return std::pair{population[in[k]], births[in[k]]}; };
-    auto from_out = [&](int k) { return std::pair{out[k], out_births[k]}; };
     VelocitySums sums(count > 0 ? &population[in[0]] : nullptr);
     const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
     int written = 0;
     if (count > 0 && count <= n_c && w_occupied == w_free) {
       // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
       // the algorithm Resample keeps every particle once.
-      copy_and_sum(from_cell, count, cycle, min_age, out, out_births, sums);
+      copy_and_sum(population, births, in, count, cycle, min_age, out, out_births, sums);
       written = count;
     } else if (count > 0) {
       if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
@@ -533,7 +536,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         stats_.over_capacity += static_cast<std::size_t>(written - n_c);
         written = n_c;
       }
-      copy_and_sum(from_out, written, cycle, min_age, out, out_births, sums);
+      copy_and_sum(out, out_births, nullptr, written, cycle, min_age, out, out_births, sums);
     }
     stats_.resampled += static_cast<std::size_t>(written);
     // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
@@ -552,7 +555,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
       }
       stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
       sums = VelocitySums(out);
-      copy_and_sum(from_out, written, cycle, min_age, out, out_births, sums);
+      copy_and_sum(out, out_births, nullptr, written, cycle, min_age, out, out_births, sums);
     }
     n_out += static_cast<std::size_t>(written);
     estimate_cell(config_, ci, written, sums, estimates_);
