@@ -283,13 +283,13 @@ TEST(ParticleGrid, SameSeedGivesTheSameParticlesBitForBit) {
   EXPECT_TRUE(a.size() != c.size() || std::memcmp(a.data(), c.data(), a.size() * sizeof(Particle)) != 0);
 }
 
-// The prediction has a portable path and an AVX2 one (eight particles at once); a seeded run must
-// give the same particles on any machine, so both must give the same bits. (On a CPU without
-// AVX2 both runs take the portable path.) Turning ego, velocities of both signs, and particles
-// leaving the grid all go through both.
-TEST(ParticleGrid, PortableAndSimdPredictionGiveTheSameBits) {
-  auto run = [](bool portable) {
-    force_portable_prediction(portable);
+// The prediction has a portable path, an AVX2 one (eight particles at once) and an AVX-512 one
+// (sixteen); a seeded run must give the same particles on any machine, so all must give the same
+// bits. (Paths the CPU lacks are skipped.) Turning ego, velocities of both signs, and particles
+// leaving the grid all go through each.
+TEST(ParticleGrid, EveryPredictionPathGivesTheSameBits) {
+  auto run = [](PredictionPath path) {
+    force_prediction_path(path);
     TrackerConfig config;
     config.seed = 5;
     ParticleGrid grid(config);
@@ -299,13 +299,18 @@ TEST(ParticleGrid, PortableAndSimdPredictionGiveTheSameBits) {
           config.grid, {{1.0, 12.0 - 0.5 * k, 1.8, 4.0}, {-3.0 + 0.1 * k, 25.0, 0.6, 0.6}, {5.5, 3.0, 1.0, 4.0}}, {}, rng);
       grid.step(m, {7.0, 0.3, kDt});
     }
-    force_portable_prediction(false);
+    force_prediction_path(PredictionPath::kFastest);
     return grid.particles().to_vector();
   };
-  const auto simd = run(false), portable = run(true);
-  ASSERT_EQ(simd.size(), portable.size());
-  ASSERT_GT(simd.size(), 1000u);
-  EXPECT_EQ(std::memcmp(simd.data(), portable.data(), simd.size() * sizeof(Particle)), 0);
+  const auto portable = run(PredictionPath::kPortable);
+  ASSERT_GT(portable.size(), 1000u);
+  for (const PredictionPath path : {PredictionPath::kAvx2, PredictionPath::kAvx512}) {
+    if (!prediction_path_available(path)) continue;
+    const auto simd = run(path);
+    ASSERT_EQ(simd.size(), portable.size());
+    EXPECT_EQ(std::memcmp(simd.data(), portable.data(), simd.size() * sizeof(Particle)), 0)
+        << "path " << static_cast<int>(path);
+  }
 }
 
 TEST(ParticleGrid, NoCellHoldsMoreThanItsCapacity) {

@@ -47,9 +47,9 @@ BENCHMARK(BM_TrackingCycle)->Arg(10)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark
 
 // The same cycle with the prediction's portable code path (what a CPU without AVX2 runs).
 void BM_TrackingCyclePortable(benchmark::State& state) {
-  force_portable_prediction(true);
+  force_prediction_path(PredictionPath::kPortable);
   BM_TrackingCycle(state);
-  force_portable_prediction(false);
+  force_prediction_path(PredictionPath::kFastest);
 }
 BENCHMARK(BM_TrackingCyclePortable)->Arg(50)->Unit(benchmark::kMillisecond);
 

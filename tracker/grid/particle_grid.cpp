@@ -175,15 +175,93 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
 }
 #endif
 
-std::atomic<bool> portable_prediction_forced{false};
-
-bool use_avx2_prediction() {
 #if PGT_AVX2_PREDICTION
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  return has_avx2 && !portable_prediction_forced.load(std::memory_order_relaxed);
-#else
-  return false;
+// predict_one for sixteen consecutive particles in AVX-512 registers (four particles a register):
+// the same operations per particle in the same order, so the same bits as predict_one.
+__attribute__((target("avx512f"))) void predict_sixteen_avx512(const PredictionStep& k, Particle* p,
+                                                               const std::uint64_t* words, std::uint32_t* slots) {
+  const __m512 r0 = _mm512_loadu_ps(&p[0].x_m), r1 = _mm512_loadu_ps(&p[4].x_m);
+  const __m512 r2 = _mm512_loadu_ps(&p[8].x_m), r3 = _mm512_loadu_ps(&p[12].x_m);
+  // Transpose in two rounds of two-register permutes: (x, z) and (vx, vz) of particles 0-7 and
+  // 8-15, then x, z, vx, vz of particles 0-15 in lanes 0-15.
+  const __m512i first_half = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29);
+  const __m512i second_half = _mm512_setr_epi32(2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31);
+  const __m512 xz_lo = _mm512_permutex2var_ps(r0, first_half, r1), v_lo = _mm512_permutex2var_ps(r0, second_half, r1);
+  const __m512 xz_hi = _mm512_permutex2var_ps(r2, first_half, r3), v_hi = _mm512_permutex2var_ps(r2, second_half, r3);
+  const __m512i low8 = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23);
+  const __m512i high8 = _mm512_setr_epi32(8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31);
+  const __m512 x = _mm512_permutex2var_ps(xz_lo, low8, xz_hi), z = _mm512_permutex2var_ps(xz_lo, high8, xz_hi);
+  const __m512 vx = _mm512_permutex2var_ps(v_lo, low8, v_hi), vz = _mm512_permutex2var_ps(v_lo, high8, v_hi);
+  // The low and high 32 bits of the sixteen random words, in particle order; then the four
+  // 12-bit table indices of each (bits 0, 16, 32 and 48 of its word).
+  const __m512i w0 = _mm512_loadu_si512(words), w1 = _mm512_loadu_si512(words + 8);
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  const __m512i low = _mm512_permutex2var_epi32(w0, even, w1), high = _mm512_permutex2var_epi32(w0, odd, w1);
+  const __m512i mask = _mm512_set1_epi32((1 << kNormalTableBits) - 1);
+  // (The masked forms, with every lane on: GCC 12 warns that the unmasked ones read an undefined
+  // register.)
+  constexpr __mmask16 all = 0xFFFF;
+  const __m512 none = _mm512_setzero_ps();
+  const __m512 n0 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(low, mask), k.table, 4);
+  const __m512 n1 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(_mm512_maskz_srli_epi32(all, low, 16), mask), k.table, 4);
+  const __m512 n2 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(high, mask), k.table, 4);
+  const __m512 n3 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(_mm512_maskz_srli_epi32(all, high, 16), mask), k.table, 4);
+  const __m512 c = _mm512_set1_ps(k.c), s = _mm512_set1_ps(k.s), minus_s = _mm512_set1_ps(-k.s);
+  const __m512 dt = _mm512_set1_ps(k.dt);
+  const __m512 sigma_p = _mm512_set1_ps(k.sigma_position), sigma_v = _mm512_set1_ps(k.sigma_velocity);
+  // Eq. 3-7, then eq. 8.
+  const __m512 dx = _mm512_sub_ps(x, _mm512_set1_ps(k.tx)), dz = _mm512_sub_ps(z, _mm512_set1_ps(k.tz));
+  const __m512 x_n = _mm512_add_ps(_mm512_mul_ps(c, dx), _mm512_mul_ps(s, dz));
+  const __m512 z_n = _mm512_add_ps(_mm512_mul_ps(minus_s, dx), _mm512_mul_ps(c, dz));
+  const __m512 vx_n = _mm512_add_ps(_mm512_mul_ps(c, vx), _mm512_mul_ps(s, vz));
+  const __m512 vz_n = _mm512_add_ps(_mm512_mul_ps(minus_s, vx), _mm512_mul_ps(c, vz));
+  const __m512 x_p = _mm512_add_ps(_mm512_add_ps(x_n, _mm512_mul_ps(dt, vx_n)), _mm512_mul_ps(sigma_p, n0));
+  const __m512 z_p = _mm512_add_ps(_mm512_add_ps(z_n, _mm512_mul_ps(dt, vz_n)), _mm512_mul_ps(sigma_p, n1));
+  const __m512 vx_p = _mm512_add_ps(vx_n, _mm512_mul_ps(sigma_v, n2));
+  const __m512 vz_p = _mm512_add_ps(vz_n, _mm512_mul_ps(sigma_v, n3));
+  // Count slots: the cell inside the grid (converted only there), the outside slot elsewhere.
+  const __m512 col_f = _mm512_mul_ps(_mm512_sub_ps(x_p, _mm512_set1_ps(k.x_min)), _mm512_set1_ps(k.inv_cell));
+  const __m512 row_f = _mm512_mul_ps(_mm512_sub_ps(z_p, _mm512_set1_ps(k.z_min)), _mm512_set1_ps(k.inv_cell));
+  const __m512 zero = _mm512_setzero_ps();
+  const __mmask16 inside = _mm512_cmp_ps_mask(col_f, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(row_f, zero, _CMP_GE_OQ) &
+                           _mm512_cmp_ps_mask(col_f, _mm512_set1_ps(k.cols), _CMP_LT_OQ) &
+                           _mm512_cmp_ps_mask(row_f, _mm512_set1_ps(k.rows), _CMP_LT_OQ);
+  const __m512i col_i = _mm512_maskz_cvttps_epi32(inside, col_f), row_i = _mm512_maskz_cvttps_epi32(inside, row_f);
+  const __m512i cell = _mm512_add_epi32(_mm512_mullo_epi32(row_i, _mm512_set1_epi32(k.grid_cols)), col_i);
+  _mm512_storeu_si512(slots, _mm512_mask_blend_epi32(inside, _mm512_set1_epi32(static_cast<int>(k.outside_slot)), cell));
+  // Back to (x, z, vx, vz) per particle: the inverse permutes.
+  const __m512i interleave_lo = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+  const __m512i interleave_hi = _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+  const __m512 xz_0 = _mm512_permutex2var_ps(x_p, interleave_lo, z_p), xz_1 = _mm512_permutex2var_ps(x_p, interleave_hi, z_p);
+  const __m512 v_0 = _mm512_permutex2var_ps(vx_p, interleave_lo, vz_p), v_1 = _mm512_permutex2var_ps(vx_p, interleave_hi, vz_p);
+  // xz_0 = x0 z0 x1 z1 ... x7 z7, v_0 = vx0 vz0 ... vx7 vz7: pairs of 64-bit elements.
+  const __m512i pairs_lo = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), pairs_hi = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
+  const __m512d a0 = _mm512_castps_pd(xz_0), b0 = _mm512_castps_pd(v_0), a1 = _mm512_castps_pd(xz_1), b1 = _mm512_castps_pd(v_1);
+  _mm512_storeu_ps(&p[0].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a0, pairs_lo, b0)));
+  _mm512_storeu_ps(&p[4].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a0, pairs_hi, b0)));
+  _mm512_storeu_ps(&p[8].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a1, pairs_lo, b1)));
+  _mm512_storeu_ps(&p[12].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a1, pairs_hi, b1)));
+}
 #endif
+
+std::atomic<PredictionPath> forced_prediction_path{PredictionPath::kFastest};
+
+bool cpu_has(PredictionPath path) {
+#if PGT_AVX2_PREDICTION
+  static const bool has_avx2 = __builtin_cpu_supports("avx2"), has_avx512 = __builtin_cpu_supports("avx512f");
+  if (path == PredictionPath::kAvx2) return has_avx2;
+  if (path == PredictionPath::kAvx512) return has_avx512;
+#endif
+  return path == PredictionPath::kPortable;
+}
+
+// The path the prediction takes: the forced one where the CPU has it, else the fastest it has.
+PredictionPath prediction_path() {
+  const PredictionPath forced = forced_prediction_path.load(std::memory_order_relaxed);
+  if (forced != PredictionPath::kFastest && cpu_has(forced)) return forced;
+  if (cpu_has(PredictionPath::kAvx512)) return PredictionPath::kAvx512;
+  return cpu_has(PredictionPath::kAvx2) ? PredictionPath::kAvx2 : PredictionPath::kPortable;
 }
 
 // A draw of probability p from a 32-bit uniform word u: u < threshold(p), so P = threshold / 2^32,
@@ -256,7 +334,8 @@ class BufferedUniform32 {
 
 }  // namespace
 
-void force_portable_prediction(bool force) { portable_prediction_forced.store(force, std::memory_order_relaxed); }
+void force_prediction_path(PredictionPath path) { forced_prediction_path.store(path, std::memory_order_relaxed); }
+bool prediction_path_available(PredictionPath path) { return path == PredictionPath::kFastest || cpu_has(path); }
 
 int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w_free, int particles_per_cell,
                   Rng& rng, Particle* out) {
@@ -327,7 +406,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
   std::uint32_t* rank = rank_.data();
   std::uint32_t* slot = slot_.data();
   Particle* particles = population_.data();
-  const bool eight_at_once = use_avx2_prediction();
+  const PredictionPath path = prediction_path();
   // Random words for a block of particles first (SIMD lanes), then the transform of the block.
   constexpr std::size_t kBlock = 256;
   alignas(64) std::uint64_t words[kBlock];
@@ -338,10 +417,12 @@ void ParticleGrid::predict(const Odometry& odometry) {
     std::uint32_t* slots = slot + b;  // each particle's count slot: its cell, or cells outside
     std::size_t i = 0;
 #if PGT_AVX2_PREDICTION
-    if (eight_at_once)
+    if (path == PredictionPath::kAvx512)
+      for (; i + 16 <= n; i += 16) predict_sixteen_avx512(step, block + i, words + i, slots + i);
+    if (path != PredictionPath::kPortable)  // (and the AVX-512 path's last 8 to 15)
       for (; i + 8 <= n; i += 8) predict_eight_avx2(step, block + i, words + i, slots + i);
 #else
-    (void)eight_at_once;
+    (void)path;
 #endif
     for (; i < n; ++i) slots[i] = predict_one(step, block[i], words[i]);
     // The particle's rank among its cell's particles: where the sort puts it, with no

@@ -30,9 +30,11 @@ inline double posterior_occupied(int n_oc, int particles_per_cell, double w_occu
   return occ + free > 0.0 ? occ / (occ + free) : static_cast<double>(n_oc) / particles_per_cell;
 }
 
-// For tests: run the prediction's portable code path even where the CPU has AVX2 (the two give
-// the same particles bit for bit; the default is the fastest the CPU has).
-void force_portable_prediction(bool force);
+// The prediction's code paths: all give the same particles bit for bit. By default the fastest
+// the CPU has runs; tests and benchmarks may force another (where the CPU lacks it, the fastest).
+enum class PredictionPath { kFastest, kPortable, kAvx2, kAvx512 };
+void force_prediction_path(PredictionPath path);
+bool prediction_path_available(PredictionPath path);
 
 struct CycleStats {
   std::size_t predicted = 0;        // particles after prediction, inside the grid
