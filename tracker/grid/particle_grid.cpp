@@ -47,6 +47,10 @@ typedef float Float4 __attribute__((vector_size(4 * sizeof(float))));
 static_assert(offsetof(Particle, vz_mps) == 3 * sizeof(float), "x, z, vx, vz are consecutive");
 #endif
 
+// The reads through the sort's indices jump between a few runs of the population: prefetched
+// this far ahead (source_ has as many entries more, and is visited in order).
+constexpr std::size_t kPrefetchAhead = 96;
+
 // Grows a buffer geometrically to hold at least n elements; never shrinks it.
 template <typename T>
 void grow(std::vector<T>& buffer, std::size_t n) {
@@ -449,8 +453,9 @@ void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
     if (n > 0 || occupied[c]) active_cells_.push_back(static_cast<std::uint32_t>(c));
   }
   cell_start_[cells] = offset;
-  grow(source_, stats_.predicted);
+  grow(source_, stats_.predicted + kPrefetchAhead);
   std::uint32_t* source = source_.data();
+  std::fill_n(source + stats_.predicted, kPrefetchAhead, 0u);  // (prefetched past the end)
   const std::uint32_t* start = cell_start_.data();
   const std::uint32_t* rank = rank_.data();
   const std::uint32_t* slot = slot_.data();
@@ -496,6 +501,10 @@ inline void copy_and_sum(const Particle* population, const std::uint32_t* births
   VelocitySums sums = total;  // (in registers: out might alias total)
   auto copy = [&](int k, VelocitySums::Set& set) {
     const std::uint32_t i = index != nullptr ? index[k] : static_cast<std::uint32_t>(k);
+    if (index != nullptr) {
+      __builtin_prefetch(population + index[k + kPrefetchAhead]);
+      __builtin_prefetch(births + index[k + kPrefetchAhead]);
+    }
     const Particle p = population[i];
     const std::uint32_t birth = births[i];
     out[k] = p;
@@ -571,19 +580,9 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   std::vector<std::uint32_t>& estimated = next_estimated_cells_;
   estimated.clear();
   std::size_t n_out = 0;
-  // The reads through source_ jump between a few runs of the population: prefetched a distance
-  // ahead (source_ is visited in order).
-  constexpr std::size_t kAhead = 96;
-  const std::uint32_t* source = source_.data();
-  const std::size_t n_source = stats_.predicted;
-  std::size_t prefetched = 0;
   for (const std::uint32_t ci : active_cells_) {
     const std::uint32_t start = cell_start_[ci];
     int count = static_cast<int>(cell_start_[ci + 1] - start);
-    for (const std::size_t until = std::min(n_source, start + count + kAhead); prefetched < until; ++prefetched) {
-      __builtin_prefetch(population + source[prefetched]);
-      __builtin_prefetch(births + source[prefetched]);
-    }
     const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&
                           (!check_view || weights_.observable[ci]);
     if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
@@ -609,6 +608,8 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         count = n_c;
       }
       written = resample_run(count, w_occupied, w_free, n_c, uniform, [&](int k, int i) {
+        __builtin_prefetch(population + in[i + kPrefetchAhead]);
+        __builtin_prefetch(births + in[i + kPrefetchAhead]);
         out[k] = population[in[i]];
         out_births[k] = births[in[i]];
       });
