@@ -313,6 +313,35 @@ TEST(ParticleGrid, EveryPredictionPathGivesTheSameBits) {
   }
 }
 
+// Ages count the cycles a particle (or the particle it was copied from) survived: particles given
+// by set_particles are age 0 and one cycle older after each step, new ones start at 0.
+TEST(ParticleGrid, AgesCountTheCyclesSurvived) {
+  TrackerConfig config;
+  ParticleGrid grid(config);
+  std::vector<Particle> particles(400);
+  std::mt19937 place(3);
+  std::uniform_real_distribution<float> x(-2.0f, 2.0f), z(14.0f, 18.0f);
+  for (Particle& p : particles) {
+    p.x_m = x(place);
+    p.z_m = z(place);
+  }
+  grid.set_particles(particles);
+  for (std::size_t i = 0; i < grid.particles().size(); ++i) ASSERT_EQ(grid.age(i), 0u);
+  std::mt19937 rng(6);
+  const std::uint32_t steps = 5;
+  for (std::uint32_t k = 0; k < steps; ++k) grid.step(testing::stereo_measurement(config.grid, {{0.0, 16.0, 4.0, 4.0}}, {}, rng), {0.0, 0.0, kDt});
+  std::uint32_t oldest = 0, newest = steps;
+  int survivors = 0;
+  for (std::size_t i = 0; i < grid.particles().size(); ++i) {
+    oldest = std::max(oldest, grid.age(i));
+    newest = std::min(newest, grid.age(i));
+    survivors += grid.age(i) == steps ? 1 : 0;
+  }
+  EXPECT_EQ(oldest, steps);
+  EXPECT_EQ(newest, 0u);  // continuous initialisation keeps seeding the box's uncovered cells
+  EXPECT_GT(survivors, 100);
+}
+
 TEST(ParticleGrid, NoCellHoldsMoreThanItsCapacity) {
   TrackerConfig config;
   config.particles_per_cell = 10;
