@@ -5,7 +5,6 @@
 #include <cstddef>
 #include <cstring>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -460,8 +459,8 @@ void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
   const std::uint32_t* rank = rank_.data();
   const std::uint32_t* slot = slot_.data();
   const auto outside = static_cast<std::uint32_t>(cells);
-  // Four bytes per particle into an array that stays in the cache; the particles themselves move
-  // once, in resampling, read through these indices and written in order.
+  // Four bytes per particle, into an array a quarter the particles' size; the particles themselves
+  // move once, in resampling, read through these indices and written in order.
   for (std::size_t i = 0; i < count_; ++i)
     if (slot[i] != outside) source[start[slot[i]] + rank[i]] = static_cast<std::uint32_t>(i);  // stable
 }
