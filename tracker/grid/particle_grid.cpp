@@ -112,6 +112,30 @@ inline std::uint32_t predict_one(const PredictionStep& k, Particle& p, std::uint
 }
 
 #if PGT_AVX2_PREDICTION
+// Eq. 3-7, then eq. 8, and the cell coordinates, on the lanes of V (8 or 16 floats: GCC vector
+// types, whose operators are the element-wise instructions of the caller's target): the
+// operations of predict_one in its order, without fused multiply-adds, so the same bits.
+typedef float Lanes8 __attribute__((vector_size(8 * sizeof(float))));    // an __m256
+typedef float Lanes16 __attribute__((vector_size(16 * sizeof(float))));  // an __m512
+template <typename V>
+struct PredictedLanes {
+  V x, z, vx, vz, col_f, row_f;
+};
+template <typename V>
+__attribute__((always_inline)) inline void predict_lanes(const PredictionStep& k, const V& x, const V& z, const V& vx,
+                                                          const V& vz, const V& n0, const V& n1, const V& n2,
+                                                          const V& n3, PredictedLanes<V>& out) {
+  const V dx = x - k.tx, dz = z - k.tz;
+  const V x_n = k.c * dx + k.s * dz, z_n = -k.s * dx + k.c * dz;
+  const V vx_n = k.c * vx + k.s * vz, vz_n = -k.s * vx + k.c * vz;
+  out.x = (x_n + k.dt * vx_n) + k.sigma_position * n0;
+  out.z = (z_n + k.dt * vz_n) + k.sigma_position * n1;
+  out.vx = vx_n + k.sigma_velocity * n2;
+  out.vz = vz_n + k.sigma_velocity * n3;
+  out.col_f = (out.x - k.x_min) * k.inv_cell;
+  out.row_f = (out.z - k.z_min) * k.inv_cell;
+}
+
 // predict_one for eight consecutive particles in AVX2 registers: the same operations per particle
 // in the same order (no fused multiply-add), so the same bits as predict_one.
 __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k, Particle* p,
@@ -137,23 +161,12 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
   const __m256 n1 = _mm256_i32gather_ps(k.table, _mm256_and_si256(_mm256_srli_epi32(low, 16), mask), 4);
   const __m256 n2 = _mm256_i32gather_ps(k.table, _mm256_and_si256(high, mask), 4);
   const __m256 n3 = _mm256_i32gather_ps(k.table, _mm256_and_si256(_mm256_srli_epi32(high, 16), mask), 4);
-  const __m256 c = _mm256_set1_ps(k.c), s = _mm256_set1_ps(k.s), minus_s = _mm256_set1_ps(-k.s);
-  const __m256 dt = _mm256_set1_ps(k.dt);
-  const __m256 sigma_p = _mm256_set1_ps(k.sigma_position), sigma_v = _mm256_set1_ps(k.sigma_velocity);
-  // Eq. 3-7, then eq. 8.
-  const __m256 dx = _mm256_sub_ps(x, _mm256_set1_ps(k.tx)), dz = _mm256_sub_ps(z, _mm256_set1_ps(k.tz));
-  const __m256 x_n = _mm256_add_ps(_mm256_mul_ps(c, dx), _mm256_mul_ps(s, dz));
-  const __m256 z_n = _mm256_add_ps(_mm256_mul_ps(minus_s, dx), _mm256_mul_ps(c, dz));
-  const __m256 vx_n = _mm256_add_ps(_mm256_mul_ps(c, vx), _mm256_mul_ps(s, vz));
-  const __m256 vz_n = _mm256_add_ps(_mm256_mul_ps(minus_s, vx), _mm256_mul_ps(c, vz));
-  const __m256 x_p = _mm256_add_ps(_mm256_add_ps(x_n, _mm256_mul_ps(dt, vx_n)), _mm256_mul_ps(sigma_p, n0));
-  const __m256 z_p = _mm256_add_ps(_mm256_add_ps(z_n, _mm256_mul_ps(dt, vz_n)), _mm256_mul_ps(sigma_p, n1));
-  const __m256 vx_p = _mm256_add_ps(vx_n, _mm256_mul_ps(sigma_v, n2));
-  const __m256 vz_p = _mm256_add_ps(vz_n, _mm256_mul_ps(sigma_v, n3));
+  PredictedLanes<Lanes8> next;
+  predict_lanes<Lanes8>(k, x, z, vx, vz, n0, n1, n2, n3, next);
+  const __m256 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
+  const __m256 col_f = next.col_f, row_f = next.row_f;
   // Cells, -1 outside the grid (converted only when inside).
   const __m256 zero = _mm256_setzero_ps();
-  const __m256 col_f = _mm256_mul_ps(_mm256_sub_ps(x_p, _mm256_set1_ps(k.x_min)), _mm256_set1_ps(k.inv_cell));
-  const __m256 row_f = _mm256_mul_ps(_mm256_sub_ps(z_p, _mm256_set1_ps(k.z_min)), _mm256_set1_ps(k.inv_cell));
   const __m256 inside = _mm256_and_ps(
       _mm256_and_ps(_mm256_cmp_ps(col_f, zero, _CMP_GE_OQ), _mm256_cmp_ps(row_f, zero, _CMP_GE_OQ)),
       _mm256_and_ps(_mm256_cmp_ps(col_f, _mm256_set1_ps(k.cols), _CMP_LT_OQ),
@@ -210,22 +223,11 @@ __attribute__((target("avx512f"))) void predict_sixteen_avx512(const PredictionS
   const __m512 n1 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(_mm512_maskz_srli_epi32(all, low, 16), mask), k.table, 4);
   const __m512 n2 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(high, mask), k.table, 4);
   const __m512 n3 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(_mm512_maskz_srli_epi32(all, high, 16), mask), k.table, 4);
-  const __m512 c = _mm512_set1_ps(k.c), s = _mm512_set1_ps(k.s), minus_s = _mm512_set1_ps(-k.s);
-  const __m512 dt = _mm512_set1_ps(k.dt);
-  const __m512 sigma_p = _mm512_set1_ps(k.sigma_position), sigma_v = _mm512_set1_ps(k.sigma_velocity);
-  // Eq. 3-7, then eq. 8.
-  const __m512 dx = _mm512_sub_ps(x, _mm512_set1_ps(k.tx)), dz = _mm512_sub_ps(z, _mm512_set1_ps(k.tz));
-  const __m512 x_n = _mm512_add_ps(_mm512_mul_ps(c, dx), _mm512_mul_ps(s, dz));
-  const __m512 z_n = _mm512_add_ps(_mm512_mul_ps(minus_s, dx), _mm512_mul_ps(c, dz));
-  const __m512 vx_n = _mm512_add_ps(_mm512_mul_ps(c, vx), _mm512_mul_ps(s, vz));
-  const __m512 vz_n = _mm512_add_ps(_mm512_mul_ps(minus_s, vx), _mm512_mul_ps(c, vz));
-  const __m512 x_p = _mm512_add_ps(_mm512_add_ps(x_n, _mm512_mul_ps(dt, vx_n)), _mm512_mul_ps(sigma_p, n0));
-  const __m512 z_p = _mm512_add_ps(_mm512_add_ps(z_n, _mm512_mul_ps(dt, vz_n)), _mm512_mul_ps(sigma_p, n1));
-  const __m512 vx_p = _mm512_add_ps(vx_n, _mm512_mul_ps(sigma_v, n2));
-  const __m512 vz_p = _mm512_add_ps(vz_n, _mm512_mul_ps(sigma_v, n3));
+  PredictedLanes<Lanes16> next;
+  predict_lanes<Lanes16>(k, x, z, vx, vz, n0, n1, n2, n3, next);
+  const __m512 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
+  const __m512 col_f = next.col_f, row_f = next.row_f;
   // Count slots: the cell inside the grid (converted only there), the outside slot elsewhere.
-  const __m512 col_f = _mm512_mul_ps(_mm512_sub_ps(x_p, _mm512_set1_ps(k.x_min)), _mm512_set1_ps(k.inv_cell));
-  const __m512 row_f = _mm512_mul_ps(_mm512_sub_ps(z_p, _mm512_set1_ps(k.z_min)), _mm512_set1_ps(k.inv_cell));
   const __m512 zero = _mm512_setzero_ps();
   const __mmask16 inside = _mm512_cmp_ps_mask(col_f, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(row_f, zero, _CMP_GE_OQ) &
                            _mm512_cmp_ps_mask(col_f, _mm512_set1_ps(k.cols), _CMP_LT_OQ) &
