@@ -33,14 +33,27 @@ void BM_TrackingCycle(benchmark::State& state) {
   std::size_t k = 0, particles = 0, cycles = 0, occupied = 0;
   for (const auto& f : frames)
     for (auto o : f.occupied) occupied += o;
+  double predict = 0, sort = 0, weights = 0, resample = 0;  // the phases' ms (CycleStats)
   for (auto _ : state) {
     grid.step(frames[k], kEgo);
     benchmark::DoNotOptimize(grid.estimates().occupancy.data());
     particles += grid.particles().size();
+    const CycleStats& s = grid.stats();
+    predict += s.predict_ms;
+    sort += s.sort_ms;
+    weights += s.weights_ms;
+    resample += s.resample_ms;
     ++cycles;
     k = (k + 1) % frames.size();
   }
-  state.counters["particles"] = static_cast<double>(particles) / static_cast<double>(cycles);
+  const auto n = static_cast<double>(cycles);
+  state.counters["particles"] = static_cast<double>(particles) / n;
+  // Where the cycle goes, ms per cycle: prediction with the cell counts, sort, measurement model,
+  // resampling with initialisation and estimates.
+  state.counters["predict_ms"] = predict / n;
+  state.counters["sort_ms"] = sort / n;
+  state.counters["weights_ms"] = weights / n;
+  state.counters["resample_ms"] = resample / n;
   state.counters["occupied_cells_pct"] = 100.0 * static_cast<double>(occupied) / (frames.size() * frames[0].occupied.size());
 }
 BENCHMARK(BM_TrackingCycle)->Arg(10)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstring>
 #include <cmath>
@@ -375,11 +376,24 @@ void ParticleGrid::set_particles(std::vector<Particle> particles) {
 const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, const Odometry& odometry) {
   check_odometry(odometry);
   stats_ = {};
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point from, Clock::time_point to) {
+    return std::chrono::duration<double, std::milli>(to - from).count();
+  };
+  const Clock::time_point t0 = Clock::now();
   predict(odometry);  // eq. 3-8, removal outside the grid
+  const Clock::time_point t1 = Clock::now();
   sort_by_cell(measurement);
+  const Clock::time_point t2 = Clock::now();
   // Eq. 15-19 and the journal's cues; weights only where particles are or may be created.
   model_.compute(measurement, weights_, cell_start_.data());
+  const Clock::time_point t3 = Clock::now();
   resample_initialise_estimate(measurement);  // eq. 9-14, Resample, section VII, eq. 1-2
+  const Clock::time_point t4 = Clock::now();
+  stats_.predict_ms = ms(t0, t1);
+  stats_.sort_ms = ms(t1, t2);
+  stats_.weights_ms = ms(t2, t3);
+  stats_.resample_ms = ms(t3, t4);
   return estimates_;
 }
 

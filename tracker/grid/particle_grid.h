@@ -43,6 +43,10 @@ struct CycleStats {
   std::size_t resampled = 0;        // after resampling
   std::size_t initialised = 0;      // created by continuous initialisation
   std::size_t total = 0;            // at the end of the cycle
+  // Wall time of the cycle's phases (steady clock), ms: the prediction with the per-cell counts,
+  // the sort by cell, the measurement model's weights, and resampling with the initialisation
+  // and the estimates. (The benchmarks report them; nothing depends on them.)
+  double predict_ms = 0, sort_ms = 0, weights_ms = 0, resample_ms = 0;
 };
 
 class ParticleGrid {
