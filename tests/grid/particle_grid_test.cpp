@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -209,10 +210,38 @@ TEST_P(MovingObject, ConvergesToItsVelocity) { expect_convergence(GetParam(), {2
 
 // An approaching object converges more slowly with the journal's visibility model: particles
 // slower than the object fall behind its visible face into the obstructed cells, where nothing
-// weighs them, and keep the estimate low for longer (seen at 18 m: lags up to 33 frames and a
-// mean error near 1 km/h). This bounds that behaviour so that a change to it shows.
+// weighs them, and keep the estimate low for longer (seen at 18 m: lags of 17-18 frames on
+// average, and a mean error near 0.5 km/h). The runs vary widely: over 1 000 seeds, 5-10 % of
+// them take more than 40 frames or end with an MAE above 1.6 km/h. So this bounds statistics of
+// twenty seeds rather than every run of a few: over 50 disjoint sets of twenty seeds (with this
+// release's random stream and the one before it), at least 15 runs were within both bounds,
+// median lags were at most 22.5 frames, median MAEs at most 1.18 km/h and the mean error over
+// the runs at most 0.98 km/h. A change to the behaviour shows; a change of random stream does not.
 TEST(MovingObjectApproaching, ConvergesWithinTheJournalModelsLongerLag) {
-  expect_convergence({1.0, 18.0, 0.0, -4.0, 1.8, 4.2}, {40, 1.6, 1.0});
+  const MovingCase c{1.0, 18.0, 0.0, -4.0, 1.8, 4.2};
+  const int runs = 20;
+  int within = 0, converged = 0;
+  double bias_x = 0, bias_z = 0;
+  std::vector<double> lags, maes;  // (a run that never converges counts as the worst)
+  for (int seed = 1; seed <= runs; ++seed) {
+    const Convergence r = track_moving_object(c, static_cast<std::uint64_t>(seed));
+    lags.push_back(r.lag < 0 ? 1e9 : r.lag);
+    maes.push_back(r.lag < 0 ? 1e9 : r.mae);
+    if (r.lag < 0) continue;
+    ++converged;
+    within += r.lag <= 40 && r.mae < 1.6 ? 1 : 0;
+    bias_x += r.bias_x;
+    bias_z += r.bias_z;
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  EXPECT_GE(within, 14) << "runs within 40 frames and 1.6 km/h, of " << runs;
+  EXPECT_LE(median(lags), 28.0) << "median lag, frames";
+  EXPECT_LT(median(maes), 1.35) << "median MAE, km/h";
+  ASSERT_GT(converged, 0);
+  EXPECT_LT(std::hypot(bias_x, bias_z) / converged, 1.2) << "mean error over the runs, km/h";
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, MovingObject,

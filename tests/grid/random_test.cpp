@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace pgt::grid {
@@ -31,6 +33,39 @@ TEST(Rng, NormalDrawsHaveUnitVarianceAndNoCorrelation) {
   EXPECT_NEAR(sum2 / n, 1.0, 5.0 * std::sqrt(2.0 / n));
   EXPECT_NEAR(sum4 / n, 3.0, 0.1);  // kurtosis of a normal, less a little for the cut tails
   EXPECT_NEAR(cross / (n / 2), 0.0, 5.0 / std::sqrt(n / 2));
+}
+
+// Every one of the 65 536 values a 16-bit field can give, with equal weight: the distribution
+// the diffusion draws from. Mean 0 and variance 1 (the slices carry the normal's conditional
+// moments), symmetric, kurtosis near the normal's 3, tails cut near 3 sigma, and its CDF within
+// 0.004 of the normal's everywhere.
+TEST(Rng, NormalSlicesHaveTheNormalsMoments) {
+  const NormalSlices& t = normal_slices();
+  const int n = 1 << 16;
+  std::vector<double> values(static_cast<std::size_t>(n));
+  double sum = 0, sum2 = 0, sum4 = 0, asymmetry = 0;
+  for (int k = 0; k < n; ++k) {
+    const double v = normal_from_bits(t, static_cast<std::uint32_t>(k));
+    values[static_cast<std::size_t>(k)] = v;
+    sum += v;
+    sum2 += v * v;
+    sum4 += v * v * v * v;
+  }
+  for (int k = 0; k < n; ++k)
+    asymmetry = std::max(asymmetry, std::abs(values[static_cast<std::size_t>(k)] + values[static_cast<std::size_t>(n - 1 - k)]));
+  EXPECT_NEAR(sum / n, 0.0, 1e-6);
+  EXPECT_NEAR(sum2 / n, 1.0, 1e-5);
+  EXPECT_NEAR(sum4 / n, 2.98, 0.01);
+  EXPECT_LT(asymmetry, 1e-5);
+  std::sort(values.begin(), values.end());
+  EXPECT_GT(values.back(), 3.0);
+  EXPECT_LT(values.back(), 3.1);
+  double ks = 0;
+  for (int k = 0; k < n; ++k) {
+    const double cdf = 0.5 * std::erfc(-values[static_cast<std::size_t>(k)] / std::sqrt(2.0));
+    ks = std::max({ks, std::abs(cdf - static_cast<double>(k) / n), std::abs(cdf - static_cast<double>(k + 1) / n)});
+  }
+  EXPECT_LT(ks, 0.004);
 }
 
 TEST(Rng, UniformAndBelowStayInRange) {

@@ -68,16 +68,18 @@ struct PredictionStep {
   float x_min = 0, z_min = 0, inv_cell = 0, cols = 0, rows = 0;
   int grid_cols = 0;
   std::uint32_t outside_slot = 0;         // the count slot of the particles outside the grid
-  const float* table = nullptr;           // normal_quantile_table()
+  const NormalSlices* normals = nullptr;  // normal_slices()
 };
 
 // Eq. 3-8 for one particle, whose random word is bits; returns its count slot: its cell, or the
 // outside slot outside the grid.
 inline std::uint32_t predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
-  constexpr std::uint64_t mask = (1u << kNormalTableBits) - 1;
-  // Four 12-bit quantile-table draws from the particle's random word (see Rng::normal4).
-  const float n0 = k.table[bits & mask], n1 = k.table[(bits >> 16) & mask];
-  const float n2 = k.table[(bits >> 32) & mask], n3 = k.table[(bits >> 48) & mask];
+  // Four normal draws from the particle's random word, 16 bits each (see Rng::normal4).
+  const NormalSlices& t = *k.normals;
+  const float n0 = normal_from_bits(t, static_cast<std::uint32_t>(bits));
+  const float n1 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 16));
+  const float n2 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 32));
+  const float n3 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 48));
 #if defined(__GNUC__)
   // The same operations as the scalar code below, in the same order (so the same bits), on
   // the particle's (x, z, vx, vz) as one 4-lane vector.
@@ -137,6 +139,36 @@ __attribute__((always_inline)) inline void predict_lanes(const PredictionStep& k
   out.row_f = (out.z - k.z_min) * k.inv_cell;
 }
 
+// normal_from_bits on the low 16 bits of eight 32-bit lanes: the 64-entry tables' entries by
+// permutes of eight-entry registers (by the slice's low 3 bits) and selects by its bits 3-5
+// (moved to the sign bit, which blendv reads); the same operations as normal_from_bits.
+__attribute__((target("avx2"), always_inline)) inline __m256 entry_avx2(const float* table, __m256i slice) {
+  __m256 eighths[8];
+  for (int j = 0; j < 8; ++j) eighths[j] = _mm256_permutevar8x32_ps(_mm256_load_ps(table + 8 * j), slice);
+  for (int bit = 3, n = 8; bit < kNormalSliceBits; ++bit, n /= 2) {
+    const __m256 upper = _mm256_castsi256_ps(_mm256_slli_epi32(slice, 31 - bit));
+    for (int j = 0; j < n / 2; ++j) eighths[j] = _mm256_blendv_ps(eighths[2 * j], eighths[2 * j + 1], upper);
+  }
+  return eighths[0];
+}
+__attribute__((target("avx2"), always_inline)) inline __m256 normal_avx2(const NormalSlices& t, __m256i field) {
+  const __m256i slice = _mm256_and_si256(_mm256_srli_epi32(field, kNormalPointBits), _mm256_set1_epi32(kNormalSlices - 1));
+  const __m256 point = _mm256_cvtepi32_ps(_mm256_and_si256(field, _mm256_set1_epi32((1 << kNormalPointBits) - 1)));
+  return _mm256_add_ps(entry_avx2(t.base, slice), _mm256_mul_ps(entry_avx2(t.step, slice), point));
+}
+// The same on sixteen lanes: two-register permutes (32 entries each) and a select by bit 5.
+__attribute__((target("avx512f"), always_inline)) inline __m512 entry_avx512(const float* table, __m512i slice) {
+  const __m512 low = _mm512_permutex2var_ps(_mm512_load_ps(table), slice, _mm512_load_ps(table + 16));
+  const __m512 high = _mm512_permutex2var_ps(_mm512_load_ps(table + 32), slice, _mm512_load_ps(table + 48));
+  return _mm512_mask_blend_ps(_mm512_test_epi32_mask(slice, _mm512_set1_epi32(32)), low, high);
+}
+__attribute__((target("avx512f"), always_inline)) inline __m512 normal_avx512(const NormalSlices& t, __m512i field) {
+  constexpr __mmask16 all = 0xFFFF;
+  const __m512i slice = _mm512_maskz_srli_epi32(all, field, kNormalPointBits);  // (bits above 5 unread)
+  const __m512 point = _mm512_maskz_cvtepi32_ps(all, _mm512_and_si512(field, _mm512_set1_epi32((1 << kNormalPointBits) - 1)));
+  return _mm512_add_ps(entry_avx512(t.base, slice), _mm512_mul_ps(entry_avx512(t.step, slice), point));
+}
+
 // predict_one for eight consecutive particles in AVX2 registers: the same operations per particle
 // in the same order (no fused multiply-add), so the same bits as predict_one.
 __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k, Particle* p,
@@ -151,17 +183,15 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
   const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
   const __m256 x = _mm256_shuffle_ps(t0, t2, 0x44), z = _mm256_shuffle_ps(t0, t2, 0xEE);
   const __m256 vx = _mm256_shuffle_ps(t1, t3, 0x44), vz = _mm256_shuffle_ps(t1, t3, 0xEE);
-  // The low and high 32 bits of the eight random words, in particle order; then the four 12-bit
-  // table indices of each (bits 0, 16, 32 and 48 of its word).
+  // The low and high 32 bits of the eight random words, in particle order; then the four 16-bit
+  // fields of each (bits 0, 16, 32 and 48 of its word), the normal draws of normal_from_bits.
   const __m256i even_odd = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
   const __m256i a = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(words)), even_odd);
   const __m256i b = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(words + 4)), even_odd);
   const __m256i low = _mm256_permute2x128_si256(a, b, 0x20), high = _mm256_permute2x128_si256(a, b, 0x31);
-  const __m256i mask = _mm256_set1_epi32((1 << kNormalTableBits) - 1);
-  const __m256 n0 = _mm256_i32gather_ps(k.table, _mm256_and_si256(low, mask), 4);
-  const __m256 n1 = _mm256_i32gather_ps(k.table, _mm256_and_si256(_mm256_srli_epi32(low, 16), mask), 4);
-  const __m256 n2 = _mm256_i32gather_ps(k.table, _mm256_and_si256(high, mask), 4);
-  const __m256 n3 = _mm256_i32gather_ps(k.table, _mm256_and_si256(_mm256_srli_epi32(high, 16), mask), 4);
+  const NormalSlices& t = *k.normals;
+  const __m256 n0 = normal_avx2(t, low), n1 = normal_avx2(t, _mm256_srli_epi32(low, 16));
+  const __m256 n2 = normal_avx2(t, high), n3 = normal_avx2(t, _mm256_srli_epi32(high, 16));
   PredictedLanes<Lanes8> next;
   predict_lanes<Lanes8>(k, x, z, vx, vz, n0, n1, n2, n3, next);
   const __m256 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
@@ -210,20 +240,16 @@ __attribute__((target("avx512f"))) void predict_sixteen_avx512(const PredictionS
   const __m512 x = _mm512_permutex2var_ps(xz_lo, low8, xz_hi), z = _mm512_permutex2var_ps(xz_lo, high8, xz_hi);
   const __m512 vx = _mm512_permutex2var_ps(v_lo, low8, v_hi), vz = _mm512_permutex2var_ps(v_lo, high8, v_hi);
   // The low and high 32 bits of the sixteen random words, in particle order; then the four
-  // 12-bit table indices of each (bits 0, 16, 32 and 48 of its word).
+  // 16-bit fields of each (bits 0, 16, 32 and 48 of its word), the normal draws of
+  // normal_from_bits, whose 32-entry tables are two registers each (a permute, not a gather).
   const __m512i w0 = _mm512_loadu_si512(words), w1 = _mm512_loadu_si512(words + 8);
   const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
   const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
   const __m512i low = _mm512_permutex2var_epi32(w0, even, w1), high = _mm512_permutex2var_epi32(w0, odd, w1);
-  const __m512i mask = _mm512_set1_epi32((1 << kNormalTableBits) - 1);
-  // (The masked forms, with every lane on: GCC 12 warns that the unmasked ones read an undefined
-  // register.)
-  constexpr __mmask16 all = 0xFFFF;
-  const __m512 none = _mm512_setzero_ps();
-  const __m512 n0 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(low, mask), k.table, 4);
-  const __m512 n1 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(_mm512_maskz_srli_epi32(all, low, 16), mask), k.table, 4);
-  const __m512 n2 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(high, mask), k.table, 4);
-  const __m512 n3 = _mm512_mask_i32gather_ps(none, all, _mm512_and_si512(_mm512_maskz_srli_epi32(all, high, 16), mask), k.table, 4);
+  const NormalSlices& t = *k.normals;
+  constexpr __mmask16 all = 0xFFFF;  // (masked forms: GCC 12 warns that the unmasked ones read an undefined register)
+  const __m512 n0 = normal_avx512(t, low), n1 = normal_avx512(t, _mm512_maskz_srli_epi32(all, low, 16));
+  const __m512 n2 = normal_avx512(t, high), n3 = normal_avx512(t, _mm512_maskz_srli_epi32(all, high, 16));
   PredictedLanes<Lanes16> next;
   predict_lanes<Lanes16>(k, x, z, vx, vz, n0, n1, n2, n3, next);
   const __m512 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
@@ -414,7 +440,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
   step.cols = static_cast<float>(g.cols);
   step.rows = static_cast<float>(g.rows);
   step.grid_cols = g.cols;
-  step.table = normal_quantile_table();
+  step.normals = &normal_slices();
   const auto cells = static_cast<std::uint32_t>(g.cell_count());
   step.outside_slot = cells;
   // counts[c] is cell c's count; counts[cells] collects the particles that left the grid.

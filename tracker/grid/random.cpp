@@ -1,5 +1,6 @@
 #include "tracker/grid/random.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -130,20 +131,29 @@ double inverse_normal_cdf(double p) {
   return x - u / (1.0 + x * u / 2.0);
 }
 
-const float* normal_quantile_table() {
-  static const std::vector<float> table = [] {
-    const std::size_t n = std::size_t{1} << kNormalTableBits;
-    std::vector<double> q(n);
-    double variance = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      q[i] = inverse_normal_cdf((static_cast<double>(i) + 0.5) / static_cast<double>(n));
-      variance += q[i] * q[i] / static_cast<double>(n);
+const NormalSlices& normal_slices() {
+  static const NormalSlices slices = [] {
+    // Slice i is the probability interval [i / 32, (i + 1) / 32), between the quantiles q_i and
+    // q_i+1: conditional mean (phi(q_i) - phi(q_i+1)) / w and second moment
+    // 1 + (q_i phi(q_i) - q_i+1 phi(q_i+1)) / w, for w = 1 / 32 (phi and q phi vanish at +-inf).
+    auto phi = [](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * M_PI); };
+    constexpr double w = 1.0 / kNormalSlices, points = 1 << kNormalPointBits;
+    NormalSlices t{};
+    for (int i = 0; i < kNormalSlices; ++i) {
+      const bool first = i == 0, last = i == kNormalSlices - 1;
+      const double lo = first ? 0.0 : inverse_normal_cdf(i * w), hi = last ? 0.0 : inverse_normal_cdf((i + 1) * w);
+      const double phi_lo = first ? 0.0 : phi(lo), phi_hi = last ? 0.0 : phi(hi);
+      const double mean = (phi_lo - phi_hi) / w;
+      const double second = 1.0 + ((first ? 0.0 : lo * phi_lo) - (last ? 0.0 : hi * phi_hi)) / w;
+      // The uniform distribution with that mean and variance: width sqrt(12 variance), from
+      // mean - width / 2, at the points' midpoints.
+      const double width = std::sqrt(12.0 * std::max(0.0, second - mean * mean));
+      t.step[i] = static_cast<float>(width / points);
+      t.base[i] = static_cast<float>(mean - 0.5 * width + 0.5 * width / points);
     }
-    std::vector<float> t(n);
-    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<float>(q[i] / std::sqrt(variance));
     return t;
   }();
-  return table.data();
+  return slices;
 }
 
 }  // namespace pgt::grid
