@@ -139,34 +139,34 @@ __attribute__((always_inline)) inline void predict_lanes(const PredictionStep& k
   out.row_f = (out.z - k.z_min) * k.inv_cell;
 }
 
-// normal_from_bits on the low 16 bits of eight 32-bit lanes: the 64-entry tables' entries by
-// permutes of eight-entry registers (by the slice's low 3 bits) and selects by its bits 3-5
+// normal_from_bits on the low 16 bits of eight 32-bit lanes: the 32-entry tables' entries by
+// permutes of eight-entry registers (by the slice's low 3 bits) and selects by its bits 3 and 4
 // (moved to the sign bit, which blendv reads); the same operations as normal_from_bits.
 __attribute__((target("avx2"), always_inline)) inline __m256 entry_avx2(const float* table, __m256i slice) {
-  __m256 eighths[8];
-  for (int j = 0; j < 8; ++j) eighths[j] = _mm256_permutevar8x32_ps(_mm256_load_ps(table + 8 * j), slice);
-  for (int bit = 3, n = 8; bit < kNormalSliceBits; ++bit, n /= 2) {
-    const __m256 upper = _mm256_castsi256_ps(_mm256_slli_epi32(slice, 31 - bit));
-    for (int j = 0; j < n / 2; ++j) eighths[j] = _mm256_blendv_ps(eighths[2 * j], eighths[2 * j + 1], upper);
-  }
-  return eighths[0];
+  __m256 eighths[4];
+  for (int j = 0; j < 4; ++j) eighths[j] = _mm256_permutevar8x32_ps(_mm256_load_ps(table + 8 * j), slice);
+  const __m256 bit3 = _mm256_castsi256_ps(_mm256_slli_epi32(slice, 28)), bit4 = _mm256_castsi256_ps(_mm256_slli_epi32(slice, 27));
+  return _mm256_blendv_ps(_mm256_blendv_ps(eighths[0], eighths[1], bit3), _mm256_blendv_ps(eighths[2], eighths[3], bit3), bit4);
 }
-__attribute__((target("avx2"), always_inline)) inline __m256 normal_avx2(const NormalSlices& t, __m256i field) {
-  const __m256i slice = _mm256_and_si256(_mm256_srli_epi32(field, kNormalPointBits), _mm256_set1_epi32(kNormalSlices - 1));
+__attribute__((target("avx2"), always_inline)) inline __m256 normal_avx2(const NormalSlices& t, __m256i bits) {
+  const __m256i upper = _mm256_srai_epi32(_mm256_slli_epi32(bits, 16), 31);  // all ones for bit 15
+  const __m256i field = _mm256_and_si256(_mm256_xor_si256(bits, upper), _mm256_set1_epi32(0x7FFF));
+  const __m256i slice = _mm256_srli_epi32(field, kNormalPointBits);
   const __m256 point = _mm256_cvtepi32_ps(_mm256_and_si256(field, _mm256_set1_epi32((1 << kNormalPointBits) - 1)));
-  return _mm256_add_ps(entry_avx2(t.base, slice), _mm256_mul_ps(entry_avx2(t.step, slice), point));
+  const __m256 v = _mm256_add_ps(entry_avx2(t.base, slice), _mm256_mul_ps(entry_avx2(t.step, slice), point));
+  return _mm256_xor_ps(v, _mm256_castsi256_ps(_mm256_slli_epi32(upper, 31)));  // negated in the upper half
 }
-// The same on sixteen lanes: two-register permutes (32 entries each) and a select by bit 5.
-__attribute__((target("avx512f"), always_inline)) inline __m512 entry_avx512(const float* table, __m512i slice) {
-  const __m512 low = _mm512_permutex2var_ps(_mm512_load_ps(table), slice, _mm512_load_ps(table + 16));
-  const __m512 high = _mm512_permutex2var_ps(_mm512_load_ps(table + 32), slice, _mm512_load_ps(table + 48));
-  return _mm512_mask_blend_ps(_mm512_test_epi32_mask(slice, _mm512_set1_epi32(32)), low, high);
-}
-__attribute__((target("avx512f"), always_inline)) inline __m512 normal_avx512(const NormalSlices& t, __m512i field) {
-  constexpr __mmask16 all = 0xFFFF;
-  const __m512i slice = _mm512_maskz_srli_epi32(all, field, kNormalPointBits);  // (bits above 5 unread)
+// The same on sixteen lanes: a two-register permute (32 entries) per table.
+__attribute__((target("avx512f"), always_inline)) inline __m512 normal_avx512(const NormalSlices& t, __m512i bits) {
+  constexpr __mmask16 all = 0xFFFF;  // (masked forms: GCC 12 warns that the unmasked ones read an undefined register)
+  const __m512i upper = _mm512_maskz_srai_epi32(all, _mm512_maskz_slli_epi32(all, bits, 16), 31);
+  const __m512i field = _mm512_and_si512(_mm512_xor_si512(bits, upper), _mm512_set1_epi32(0x7FFF));
+  const __m512i slice = _mm512_maskz_srli_epi32(all, field, kNormalPointBits);
   const __m512 point = _mm512_maskz_cvtepi32_ps(all, _mm512_and_si512(field, _mm512_set1_epi32((1 << kNormalPointBits) - 1)));
-  return _mm512_add_ps(entry_avx512(t.base, slice), _mm512_mul_ps(entry_avx512(t.step, slice), point));
+  const __m512 base = _mm512_permutex2var_ps(_mm512_load_ps(t.base), slice, _mm512_load_ps(t.base + 16));
+  const __m512 step = _mm512_permutex2var_ps(_mm512_load_ps(t.step), slice, _mm512_load_ps(t.step + 16));
+  const __m512i v = _mm512_castps_si512(_mm512_add_ps(base, _mm512_mul_ps(step, point)));
+  return _mm512_castsi512_ps(_mm512_xor_si512(v, _mm512_maskz_slli_epi32(all, upper, 31)));  // negated in the upper half
 }
 
 // predict_one for eight consecutive particles in AVX2 registers: the same operations per particle

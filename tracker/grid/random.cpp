@@ -133,18 +133,20 @@ double inverse_normal_cdf(double p) {
 
 const NormalSlices& normal_slices() {
   static const NormalSlices slices = [] {
-    // Slice i is the probability interval [i / 32, (i + 1) / 32), between the quantiles q_i and
-    // q_i+1: conditional mean (phi(q_i) - phi(q_i+1)) / w and second moment
-    // 1 + (q_i phi(q_i) - q_i+1 phi(q_i+1)) / w, for w = 1 / 32 (phi and q phi vanish at +-inf).
+    // Slice i is the probability interval [i w, (i + 1) w) for w = 1 / 64, between the quantiles
+    // q_i and q_i+1: conditional mean (phi(q_i) - phi(q_i+1)) / w and second moment
+    // 1 + (q_i phi(q_i) - q_i+1 phi(q_i+1)) / w (phi and q phi vanish at -inf). The lower half's
+    // slices; the upper half mirrors them (normal_from_bits).
     auto phi = [](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * M_PI); };
-    constexpr double w = 1.0 / kNormalSlices, points = 1 << kNormalPointBits;
+    constexpr double w = 1.0 / (1 << kNormalSliceBits), points = 1 << kNormalPointBits;
     NormalSlices t{};
-    for (int i = 0; i < kNormalSlices; ++i) {
-      const bool first = i == 0, last = i == kNormalSlices - 1;
-      const double lo = first ? 0.0 : inverse_normal_cdf(i * w), hi = last ? 0.0 : inverse_normal_cdf((i + 1) * w);
-      const double phi_lo = first ? 0.0 : phi(lo), phi_hi = last ? 0.0 : phi(hi);
+    for (int i = 0; i < kNormalEntries; ++i) {
+      const bool first = i == 0;
+      const double lo = first ? 0.0 : inverse_normal_cdf(i * w);
+      const double hi = i + 1 == kNormalEntries ? 0.0 : inverse_normal_cdf((i + 1) * w);  // (the median)
+      const double phi_lo = first ? 0.0 : phi(lo), phi_hi = phi(hi);
       const double mean = (phi_lo - phi_hi) / w;
-      const double second = 1.0 + ((first ? 0.0 : lo * phi_lo) - (last ? 0.0 : hi * phi_hi)) / w;
+      const double second = 1.0 + ((first ? 0.0 : lo * phi_lo) - hi * phi_hi) / w;
       // The uniform distribution with that mean and variance: width sqrt(12 variance), from
       // mean - width / 2, at the points' midpoints.
       const double width = std::sqrt(12.0 * std::max(0.0, second - mean * mean));

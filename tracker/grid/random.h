@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace pgt::grid {
 
@@ -39,25 +40,34 @@ class Rng {
   std::array<std::uint64_t, 4> state_{};
 };
 
-// Standard normal draws from 16 random bits, without table gathers: the top 5 bits pick one of
-// 32 slices of N(0, 1) of equal probability, the low 11 bits one of 2048 evenly spaced points
+// Standard normal draws from 16 random bits, without table gathers: the top 6 bits pick one of
+// 64 slices of N(0, 1) of equal probability, the low 10 bits one of 1024 evenly spaced points
 // (midpoints) of a uniform distribution with that slice's conditional mean and variance. So the
 // draws have mean 0 and variance 1 (exactly, before the tables' rounding to float), kurtosis
-// 2.96 against the normal's 3, and tails cut at 2.86 sigma, which is what the diffusion of eq. 8
-// needs. A draw is base[slice] + step[slice] * point in float, the same operations on every code
-// path (32-entry tables fit two AVX-512 registers, where a permute replaces the gather).
+// 2.98 against the normal's 3, and tails cut at 3.07 sigma, which is what the diffusion of eq. 8
+// needs. The upper 32 slices mirror the lower 32 (slice 63 - i, point 1023 - p, negated), so the
+// draws are exactly symmetric and the tables hold 32 entries: two AVX-512 registers, where a
+// permute replaces the gather. A draw is the same float operations on every code path.
 constexpr int kNormalSliceBits = 6, kNormalPointBits = 10;
-constexpr int kNormalSlices = 1 << kNormalSliceBits;
+constexpr int kNormalEntries = 1 << (kNormalSliceBits - 1);  // the lower half's slices
 struct NormalSlices {
-  alignas(64) float base[kNormalSlices];
-  alignas(64) float step[kNormalSlices];
+  alignas(64) float base[kNormalEntries];  // slice i's first point
+  alignas(64) float step[kNormalEntries];  // between its points
 };
 const NormalSlices& normal_slices();
-// The draw of the low 16 bits of bits.
+// The draw of the low 16 bits of bits: the lower half's slice and point, mirrored for the upper
+// half (bit 15) by flipping the 15 bits below it, and then negated.
 inline float normal_from_bits(const NormalSlices& t, std::uint32_t bits) {
-  const std::uint32_t slice = (bits >> kNormalPointBits) & (kNormalSlices - 1);
-  const std::uint32_t point = bits & ((1u << kNormalPointBits) - 1);
-  return t.base[slice] + t.step[slice] * static_cast<float>(point);
+  const std::uint32_t upper = (bits >> 15) & 1u;
+  const std::uint32_t field = (bits ^ (0x7FFFu * upper)) & 0x7FFFu;
+  const std::uint32_t slice = field >> kNormalPointBits, point = field & ((1u << kNormalPointBits) - 1);
+  const float v = t.base[slice] + t.step[slice] * static_cast<float>(static_cast<std::int32_t>(point));  // (exact)
+  std::uint32_t v_bits;  // negated by its sign bit (no branch: upper is a coin toss)
+  std::memcpy(&v_bits, &v, sizeof v_bits);
+  v_bits ^= upper << 31;
+  float out;
+  std::memcpy(&out, &v_bits, sizeof out);
+  return out;
 }
 double inverse_normal_cdf(double p);
 
