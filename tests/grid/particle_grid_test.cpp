@@ -215,7 +215,7 @@ TEST_P(MovingObject, ConvergesToItsVelocity) { expect_convergence(GetParam(), {2
 // them take more than 40 frames or end with an MAE above 1.6 km/h. So this bounds statistics of
 // twenty seeds rather than every run of a few: over 50 disjoint sets of twenty seeds (with this
 // release's random stream and the one before it), at least 15 runs were within both bounds,
-// median lags were at most 22.5 frames, median MAEs at most 1.18 km/h and the mean error over
+// median lags were at most 22.5 frames, median MAEs at most 1.15 km/h and the mean error over
 // the runs at most 0.98 km/h. A change to the behaviour shows; a change of random stream does not.
 TEST(MovingObjectApproaching, ConvergesWithinTheJournalModelsLongerLag) {
   const MovingCase c{1.0, 18.0, 0.0, -4.0, 1.8, 4.2};
