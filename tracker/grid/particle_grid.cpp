@@ -139,6 +139,8 @@ __attribute__((always_inline)) inline void predict_lanes(const PredictionStep& k
   out.row_f = (out.z - k.z_min) * k.inv_cell;
 }
 
+static_assert(kNormalEntries == 32, "the SIMD lookups below hold the normal tables in 32 lanes");
+
 // normal_from_bits on the low 16 bits of eight 32-bit lanes: the 32-entry tables' entries by
 // permutes of eight-entry registers (by the slice's low 3 bits) and selects by its bits 3 and 4
 // (moved to the sign bit, which blendv reads); the same operations as normal_from_bits.
@@ -196,7 +198,7 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
   predict_lanes<Lanes8>(k, x, z, vx, vz, n0, n1, n2, n3, next);
   const __m256 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
   const __m256 col_f = next.col_f, row_f = next.row_f;
-  // Cells, -1 outside the grid (converted only when inside).
+  // Count slots: the cell inside the grid (converted only there), the outside slot elsewhere.
   const __m256 zero = _mm256_setzero_ps();
   const __m256 inside = _mm256_and_ps(
       _mm256_and_ps(_mm256_cmp_ps(col_f, zero, _CMP_GE_OQ), _mm256_cmp_ps(row_f, zero, _CMP_GE_OQ)),
@@ -204,12 +206,9 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
                     _mm256_cmp_ps(row_f, _mm256_set1_ps(k.rows), _CMP_LT_OQ)));
   const __m256i col_i = _mm256_cvttps_epi32(_mm256_and_ps(col_f, inside));
   const __m256i row_i = _mm256_cvttps_epi32(_mm256_and_ps(row_f, inside));
-  const __m256i cell = _mm256_blendv_epi8(_mm256_set1_epi32(-1),
-                                          _mm256_add_epi32(_mm256_mullo_epi32(row_i, _mm256_set1_epi32(k.grid_cols)), col_i),
-                                          _mm256_castps_si256(inside));
-  // The count slots for the ranks: the cell, or the outside slot for -1 (as unsigned, the largest).
+  const __m256i cell = _mm256_add_epi32(_mm256_mullo_epi32(row_i, _mm256_set1_epi32(k.grid_cols)), col_i);
   const __m256i outside = _mm256_set1_epi32(static_cast<int>(k.outside_slot));
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots), _mm256_min_epu32(cell, outside));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots), _mm256_blendv_epi8(outside, cell, _mm256_castps_si256(inside)));
   // Back to (x, z, vx, vz) per particle.
   const __m256 u0 = _mm256_unpacklo_ps(x_p, z_p), u1 = _mm256_unpackhi_ps(x_p, z_p);
   const __m256 u2 = _mm256_unpacklo_ps(vx_p, vz_p), u3 = _mm256_unpackhi_ps(vx_p, vz_p);
@@ -533,6 +532,12 @@ struct VelocitySums {
   }
 };
 
+// Prefetches the particle and birth that the copy kPrefetchAhead entries after index will read.
+inline void prefetch_ahead(const Particle* population, const std::uint32_t* births, const std::uint32_t* index) {
+  __builtin_prefetch(population + index[kPrefetchAhead]);
+  __builtin_prefetch(births + index[kPrefetchAhead]);
+}
+
 // Writes the n particles population[index[k]] (population[k] without an index; population may
 // be out itself) and their births to out, and sums the velocities of those at least min_age old
 // in this cycle, in one pass.
@@ -542,10 +547,7 @@ inline void copy_and_sum(const Particle* population, const std::uint32_t* births
   VelocitySums sums = total;  // (in registers: out might alias total)
   auto copy = [&](int k, VelocitySums::Set& set) {
     const std::uint32_t i = index != nullptr ? index[k] : static_cast<std::uint32_t>(k);
-    if (index != nullptr) {
-      __builtin_prefetch(population + index[k + kPrefetchAhead]);
-      __builtin_prefetch(births + index[k + kPrefetchAhead]);
-    }
+    if (index != nullptr) prefetch_ahead(population, births, index + k);
     const Particle p = population[i];
     const std::uint32_t birth = births[i];
     out[k] = p;
@@ -613,8 +615,11 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
   const std::uint32_t cycle = ++cycle_;  // this cycle's births; ages are counted from it
-  grow(next_population_, stats_.predicted + per_cell_max);
-  grow(next_births_, next_population_.size());
+  auto reserve_output = [&](std::size_t n) {  // the next population and its births, side by side
+    grow(next_population_, n);
+    grow(next_births_, next_population_.size());
+  };
+  reserve_output(stats_.predicted + per_cell_max);
   const Particle* population = population_.data();
   const std::uint32_t* births = births_.data();
   BufferedUniform32 uniform(lanes_);  // the resampling draws
@@ -627,10 +632,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
     const bool seedable = measurement.occupied[ci] && weights_.p_occupied[ci] >= init_min_p &&
                           (!check_view || weights_.observable[ci]);
     if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
-    if (next_population_.size() < n_out + per_cell_max) {
-      grow(next_population_, n_out + per_cell_max);
-      grow(next_births_, next_population_.size());
-    }
+    reserve_output(n_out + per_cell_max);
     Particle* out = next_population_.data() + n_out;
     std::uint32_t* out_births = next_births_.data() + n_out;
     std::uint32_t* in = source_.data() + start;  // the cell's particles, by index
@@ -649,8 +651,7 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
         count = n_c;
       }
       written = resample_run(count, w_occupied, w_free, n_c, uniform, [&](int k, int i) {
-        __builtin_prefetch(population + in[i + kPrefetchAhead]);
-        __builtin_prefetch(births + in[i + kPrefetchAhead]);
+        prefetch_ahead(population, births, in + i);
         out[k] = population[in[i]];
         out_births[k] = births[in[i]];
       });
