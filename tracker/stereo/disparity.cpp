@@ -89,6 +89,7 @@ void refine_subpixel(const cv::Mat& left, const cv::Mat& right, int window_px, i
                      cv::Mat& disparity16, std::vector<double>& sums, std::vector<int> (&runs)[2]) {
   const int rows = left.rows, cols = left.cols, radius = window_px / 2;
   // CV_16S disparities carry 4 fractional bits: (value + 8) >> 4 rounds to the whole disparity.
+  auto whole_px = [](std::int16_t value) { return (value + 8) >> 4; };
   const int matched_min = min_disparity_px * 16;
   constexpr float kMaxStep = 0.6f;  // px; beyond, the whole disparity itself was wrong
   // Prefix sums along the row of g (I_R(u - D) - I_L(u)) and g², g = ∂I_R/∂u at u - D.
@@ -104,7 +105,7 @@ void refine_subpixel(const cv::Mat& left, const cv::Mat& right, int window_px, i
     const std::uint8_t* lv = left.ptr<std::uint8_t>(v);
     const std::uint8_t* rv = right.ptr<std::uint8_t>(v);
     for (int u = 0; u < cols; ++u) {
-      const int whole = (d[u] + 8) >> 4, x = u - whole;
+      const int x = u - whole_px(d[u]);
       double n = 0.0, q = 0.0;
       if (d[u] >= matched_min && x >= 1 && x < cols - 1) {
         const double g = 0.5 * (static_cast<int>(rv[x + 1]) - static_cast<int>(rv[x - 1]));
@@ -117,7 +118,7 @@ void refine_subpixel(const cv::Mat& left, const cv::Mat& right, int window_px, i
     // Runs of matched pixels whose whole disparities step by at most one pixel.
     for (int u = 0; u < cols; ++u) {
       const bool joins = u > 0 && d[u] >= matched_min && d[u - 1] >= matched_min &&
-                         std::abs(((d[u] + 8) >> 4) - ((d[u - 1] + 8) >> 4)) <= 1;
+                         std::abs(whole_px(d[u]) - whole_px(d[u - 1])) <= 1;
       run_start[static_cast<std::size_t>(u)] = joins ? run_start[static_cast<std::size_t>(u - 1)] : u;
     }
     for (int u = cols - 1; u >= 0; --u) {
@@ -131,7 +132,7 @@ void refine_subpixel(const cv::Mat& left, const cv::Mat& right, int window_px, i
       const double q = den[b] - den[a];
       if (!(q > 1e-3)) continue;  // no gradient in the window: SGBM's value stays
       const double step = std::clamp((num[b] - num[a]) / q, -double{kMaxStep}, double{kMaxStep});
-      const long refined = std::lround((((d[u] + 8) >> 4) + step) * 16.0);
+      const long refined = std::lround((whole_px(d[u]) + step) * 16.0);
       d[u] = static_cast<std::int16_t>(std::clamp<long>(refined, matched_min, 32767));
     }
   }
