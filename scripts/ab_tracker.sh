@@ -20,7 +20,7 @@ cycles="${3:-400}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# A version's tracker/grid and tests/grid sources, from git or from the working tree.
+# A version's tracker/grid and tests/(tracker/)grid sources, from git or from the working tree.
 checkout() {
   local rev="$1" dest="$2"
   mkdir -p "$dest"
@@ -29,7 +29,11 @@ checkout() {
   else
     git -C "$root" rev-parse --verify --quiet "$rev^{commit}" >/dev/null ||
       { echo "ab_tracker: '$rev' is not a git revision" >&2; exit 2; }
-    git -C "$root" archive "$rev" tracker/grid tests/grid | tar -x -C "$dest"
+    local paths=(tracker/grid) p
+    for p in tests/tracker/grid tests/grid; do  # the tests moved to tests/tracker/grid
+      git -C "$root" cat-file -e "$rev:$p" 2>/dev/null && paths+=("$p")
+    done
+    git -C "$root" archive "$rev" "${paths[@]}" | tar -x -C "$dest"
   fi
 }
 checkout "$rev_a" "$work/a"
@@ -40,17 +44,17 @@ checkout "$rev_b" "$work/b"
 flags=(-O3 -DNDEBUG -ffp-contract=off -std=c++17 -I/usr/include/eigen3)
 for side in a b; do
   src="$work/$side"
-  includes=(-I"$src" -I"$src/tests/grid" -I"$root/tests/grid")
+  includes=(-I"$src" -I"$src/tests/tracker/grid" -I"$src/tests/grid" -I"$root/tests/tracker/grid")
   pids=()
   for f in "$src"/tracker/grid/*.cpp; do
     g++ "${flags[@]}" -Dpgt="pgt_$side" "${includes[@]}" -c "$f" -o "$work/${side}_$(basename "$f" .cpp).o" &
     pids+=($!)
   done
   g++ "${flags[@]}" -Dpgt="pgt_$side" -DPGT_AB_SIDE="$side" "${includes[@]}" \
-    -c "$root/tests/grid/ab/tracker_ab_version.cpp" -o "$work/${side}_ab_version.o" &
+    -c "$root/tests/tracker/grid/ab/tracker_ab_version.cpp" -o "$work/${side}_ab_version.o" &
   pids+=($!)
   for pid in "${pids[@]}"; do wait "$pid"; done  # (set -e: a failed compile stops here)
 done
-g++ "${flags[@]}" "$root/tests/grid/ab/tracker_ab_main.cpp" "$work"/*.o -o "$work/tracker_ab"
+g++ "${flags[@]}" "$root/tests/tracker/grid/ab/tracker_ab_main.cpp" "$work"/*.o -o "$work/tracker_ab"
 echo "A = ${rev_a}, B = ${rev_b:-working tree}"
 "$work/tracker_ab" "$cycles"

@@ -5,9 +5,9 @@ include(GoogleTest)
 # Tests find scenario files through this definition, never through relative paths.
 set(PGT_TEST_DEFINITIONS PGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PGT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-add_subdirectory(grid)
+add_subdirectory(tracker)
 if(NOT PGT_GRID_ONLY)
-  foreach(stage IN ITEMS sim render stereo reconstruction evaluation)
+  foreach(stage IN ITEMS sim render evaluation)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
       add_subdirectory(${stage})
     endif()

@@ -18,7 +18,7 @@ struct TrackerConfig {
 
   // Process noise Q of eq. 8 as random-walk densities: the per-frame sigma is density * sqrt(dt),
   // so Q does not change meaning with the frame rate. The journal version's per-frame 0.1 m and
-  // 1 m/s at 10 frames/s are 0.316 and 3.16 here; on the analytical tests (tests/grid) they gave
+  // 1 m/s at 10 frames/s are 0.316 and 3.16 here; on the analytical tests (tests/tracker/grid) they gave
   // cell speeds twice as noisy as these defaults (static pole: mean 0.26 vs 0.11 m/s).
   double position_diffusion_m_per_sqrt_s = 0.1;
   double velocity_diffusion_mps_per_sqrt_s = 1.0;

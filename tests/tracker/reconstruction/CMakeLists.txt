@@ -12,7 +12,7 @@ target_compile_definitions(reconstruction_tests PRIVATE ${PGT_TEST_DEFINITIONS})
 pgt_set_compiler_options(reconstruction_tests)
 gtest_discover_tests(reconstruction_tests)
 
-# Not run by ctest: `build/tests/reconstruction/reconstruction_benchmarks`.
+# Not run by ctest: `build/tests/tracker/reconstruction/reconstruction_benchmarks`.
 add_executable(reconstruction_benchmarks
   reconstruction_benchmark.cpp
 )

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/stereo/test_worlds.h"
+#include "tests/tracker/stereo/test_worlds.h"
 #include "tracker/stereo/camera_model.h"
 #include "tracker/stereo/front_end.h"
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/reconstruction/scene.h"
+#include "tests/tracker/reconstruction/scene.h"
 
 namespace pgt::recon {
 namespace {

@@ -1,7 +1,7 @@
 // Reconstruction time on a typical urban frame (issue target: at most 5 ms).
 #include <benchmark/benchmark.h>
 
-#include "tests/reconstruction/scene.h"
+#include "tests/tracker/reconstruction/scene.h"
 #include "tracker/reconstruction/reconstruction.h"
 
 namespace pgt::recon {

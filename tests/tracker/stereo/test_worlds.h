@@ -1,6 +1,6 @@
 #pragma once
 // The analytic worlds the tests share, each rendered once per test binary.
-#include "tests/stereo/analytic_world.h"
+#include "tests/tracker/stereo/analytic_world.h"
 
 namespace pgt::stereo::testing {
 

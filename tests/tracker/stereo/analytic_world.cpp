@@ -1,4 +1,4 @@
-#include "tests/stereo/analytic_world.h"
+#include "tests/tracker/stereo/analytic_world.h"
 
 #include <cmath>
 #include <limits>

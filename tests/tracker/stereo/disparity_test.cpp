@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/stereo/test_worlds.h"
+#include "tests/tracker/stereo/test_worlds.h"
 
 namespace pgt::stereo {
 namespace {

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/core/utility.hpp>
 
-#include "tests/stereo/test_worlds.h"
+#include "tests/tracker/stereo/test_worlds.h"
 #include "tracker/stereo/front_end.h"
 
 namespace pgt::stereo {
