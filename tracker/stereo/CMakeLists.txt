@@ -8,7 +8,6 @@ add_library(tracker_stereo STATIC
   points.cpp
   road.cpp
   elevation_map.cpp
-  quality.cpp
   front_end.cpp
 )
 target_include_directories(tracker_stereo PUBLIC ${PROJECT_SOURCE_DIR})

@@ -12,18 +12,11 @@ add_executable(stereo_tests
   points_test.cpp
   road_test.cpp
   elevation_map_test.cpp
-  quality_test.cpp
   front_end_test.cpp
 )
 target_link_libraries(stereo_tests PRIVATE tracker_stereo stereo_test_world GTest::gtest_main)
 target_compile_definitions(stereo_tests PRIVATE ${PGT_TEST_DEFINITIONS})
 pgt_set_compiler_options(stereo_tests)
-# One test on a frame of the OSMesa renderer, once render/ is part of the build (tests only:
-# tracker_stereo itself never depends on render).
-if(TARGET render)
-  target_sources(stereo_tests PRIVATE rendered_frame_test.cpp)
-  target_link_libraries(stereo_tests PRIVATE render)
-endif()
 gtest_discover_tests(stereo_tests DISCOVERY_TIMEOUT 60)
 
 # Timing of each step at 640x480, 64 disparities; run by hand, not by ctest.

@@ -4,7 +4,6 @@
 
 #include "tests/tracker/stereo/test_worlds.h"
 #include "tracker/stereo/camera_model.h"
-#include "tracker/stereo/quality.h"
 
 namespace pgt::stereo {
 namespace {
@@ -50,22 +49,6 @@ TEST(StereoFrontEnd, BoxAtKnownDistanceGivesCellsAtTheRightPlace) {
   for (int row = 34; row < 100 - static_cast<int>(std::ceil(2 * sigma_rows)); ++row) {
     for (int col = 55; col <= 72; ++col) EXPECT_FALSE(result.grid.is_occupied(row, col)) << row << "," << col;
   }
-}
-
-TEST(StereoFrontEnd, StereoMatchesTheIdealGridInPrecisionAndRecall) {
-  const auto quality = measurement_quality(stereo_street().grid, ideal_street().grid, default_camera());
-  for (const auto& band : quality.bands) {
-    RecordProperty("precision_" + std::to_string(int(band.band.z_min_m)), std::to_string(band.precision));
-    RecordProperty("recall_" + std::to_string(int(band.band.z_min_m)), std::to_string(band.recall));
-    std::printf("band %4.0f-%2.0f m: precision %.3f (%d/%d) recall %.3f (%d/%d)\n", band.band.z_min_m,
-                band.band.z_max_m, band.precision, band.measured_matched, band.measured_cells, band.recall,
-                band.reference_matched, band.reference_cells);
-  }
-  // The bar for 0–20 m.
-  EXPECT_GE(quality.bands[0].precision, 0.9);
-  EXPECT_GE(quality.bands[0].recall, 0.8);
-  EXPECT_GE(quality.bands[1].precision, 0.9);
-  EXPECT_GE(quality.bands[1].recall, 0.8);
 }
 
 TEST(StereoFrontEnd, ReportsTimingsAndCarriesTheFieldOfView) {

@@ -1,0 +1,57 @@
+#include "evaluation/cli/arguments.h"
+
+namespace pgt::eval {
+
+int parse_int(const std::string& flag, const std::string& text, int minimum) {
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || value < minimum)
+    throw UsageError(flag + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+  return value;
+}
+
+CommandLine parse_command_line(const std::vector<std::string>& args, const std::set<std::string>& extra_flags,
+                               bool require_out, bool scenario_required) {
+  CommandLine o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") o.help = true;
+    else if (a == "--no-report") o.no_report = true;
+    else if (a == "--sumocfg") o.sumocfg = value();
+    else if (a == "--ego") o.ego = value(), o.ego_given = true;
+    else if (a == "--out") o.out = value();
+    else if (a == "--frames") o.frames = parse_int(a, value(), 1);
+    else if (a == "--seed") o.seed = static_cast<std::uint64_t>(parse_int(a, value(), 0));
+    else if (a == "--set") {
+      const std::string& kv = value();
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw UsageError("--set expects KEY=VALUE, got '" + kv + "'");
+      o.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (extra_flags.count(a)) o.extra[a] = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+    else if (o.scenario_dir.empty()) o.scenario_dir = a;
+    else throw UsageError("unexpected argument '" + a + "'");
+  }
+  if (o.help) return o;
+  if (!scenario_required && !o.sumocfg.empty()) throw UsageError("--sumocfg is not taken here");
+  if (scenario_required && o.scenario_dir.empty() == o.sumocfg.empty())
+    throw UsageError("give either SCENARIO_DIR or --sumocfg FILE");
+  if (o.ego_given && o.sumocfg.empty()) throw UsageError("--ego goes with --sumocfg (a scenario names its ego)");
+  if (require_out && o.out.empty()) throw UsageError("--out DIR is required");
+  return o;
+}
+
+Scenario CommandLine::scenario() const {
+  return sumocfg.empty() ? load_scenario(scenario_dir) : scenario_from_sumocfg(sumocfg, ego);
+}
+
+}  // namespace pgt::eval

@@ -1,0 +1,131 @@
+// pgt render: one frame of a scenario as the camera sees it (simulation and renderer only,
+// no tracker), so a user can check what a scenario looks like before running the pipeline.
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "evaluation/cli/arguments.h"
+#include "evaluation/cli/commands.h"
+#include "evaluation/pipeline/scenario.h"
+#include "evaluation/pipeline/world_conversion.h"
+#include "render/stereo_renderer.h"
+#include "sim/simulation.h"
+
+namespace pgt::eval {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr const char* kUsage =
+    "usage: pgt render (SCENARIO_DIR | --sumocfg FILE [--ego ID]) --frame N [--seed S]\n"
+    "                  [--frames N] [--set KEY=VALUE]... --out DIR\n"
+    "Simulates the scenario up to frame N (0 = the first frame) and writes what the stereo rig\n"
+    "sees then into DIR: left.png and right.png (8-bit grey), depth.tiff (32-bit float, metres\n"
+    "along the left optical axis, inf where sky) and ids.png (16-bit actor keys as in truth.csv,\n"
+    "0 = road, ground, sky).\n";
+
+// The four images of one rendered frame, as OpenCV writes them.
+struct Images {
+  cv::Mat left, right, depth, ids;
+};
+
+Images to_images(const render::StereoFrame& f) {
+  Images im;
+  const int w = f.width, h = f.height;
+  im.left = cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(f.left.data())).clone();
+  im.right = cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(f.right.data())).clone();
+  im.depth = cv::Mat(h, w, CV_32FC1, const_cast<float*>(f.depth.data())).clone();
+  im.ids = cv::Mat(h, w, CV_16UC1);
+  for (int v = 0; v < h; ++v) {
+    auto* row = im.ids.ptr<std::uint16_t>(v);
+    for (int u = 0; u < w; ++u) {
+      const std::uint32_t id = f.ids[static_cast<std::size_t>(v) * w + u];
+      if (id > 0xFFFFu) throw std::runtime_error("actor key " + std::to_string(id) + " does not fit a 16-bit ids.png");
+      row[u] = static_cast<std::uint16_t>(id);
+    }
+  }
+  return im;
+}
+
+// Writes every image under a hidden temporary name (with the final extension, which picks
+// the codec), then renames them all: a failure leaves no file that looks complete.
+void write_images(const fs::path& out, const Images& im) {
+  const std::pair<const char*, const cv::Mat*> files[] = {
+      {"left.png", &im.left}, {"right.png", &im.right}, {"depth.tiff", &im.depth}, {"ids.png", &im.ids}};
+  std::vector<std::pair<fs::path, fs::path>> written;  // (temporary, final)
+  auto cleanup = [&] {
+    std::error_code ignored;
+    for (const auto& [tmp, final_path] : written) fs::remove(tmp, ignored);
+  };
+  try {
+    for (const auto& [name, image] : files) {
+      const fs::path final_path = out / name;
+      const fs::path tmp = out / (std::string(".tmp-") + name);
+      written.emplace_back(tmp, final_path);
+      bool ok = false;
+      try {
+        ok = cv::imwrite(tmp.string(), *image);
+      } catch (const cv::Exception&) {
+        ok = false;
+      }
+      if (!ok) throw std::runtime_error(final_path.string() + ": cannot write");
+    }
+    for (const auto& [tmp, final_path] : written) fs::rename(tmp, final_path);
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+}
+
+}  // namespace
+
+int render_command(const std::vector<std::string>& args) {
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
+  try {
+    const CommandLine o = parse_command_line(args, {"--frame"}, true);
+    if (!o.extra.count("--frame")) throw UsageError("--frame N is required");
+    const int frame_index = parse_int("--frame", o.extra.at("--frame"), 0);
+    Scenario scenario = o.scenario();
+    for (const auto& [key, value] : o.sets) apply_override(scenario, key, value);
+    if (o.frames) scenario.frames = *o.frames;
+    if (o.seed) scenario.sumo_seed = static_cast<int>(*o.seed);
+    if (frame_index >= scenario.frames)
+      throw std::runtime_error("--frame " + std::to_string(frame_index) + " is beyond the scenario's " +
+                               std::to_string(scenario.frames) + " frames (0.." + std::to_string(scenario.frames - 1) + ")");
+
+    // Simulate and render before touching the output directory: errors leave nothing behind.
+    Images images;
+    {
+      sim::Simulation simulation(simulation_config(scenario));
+      sim::Frame frame;
+      for (int i = 0; i <= frame_index; ++i) frame = simulation.next();
+      render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road()));
+      images = to_images(renderer.render(to_rig_pose(frame.ego.rig), to_render_actors(frame.actors)));
+    }
+    const fs::path out(o.out);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out)) throw std::runtime_error(out.string() + ": cannot create the output directory");
+    write_images(out, images);
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "pgt render: error: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pgt render: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace pgt::eval

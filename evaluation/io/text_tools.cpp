@@ -1,0 +1,127 @@
+#include "evaluation/io/text_tools.h"
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+namespace pgt::eval {
+
+namespace fs = std::filesystem;
+
+std::string format(const char* fmt, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, value);
+  return buf;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string gp_quote(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string sh_quote(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string html_escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += kAlphabet[v >> 18 & 63];
+    out += kAlphabet[v >> 12 & 63];
+    out += kAlphabet[v >> 6 & 63];
+    out += kAlphabet[v & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += kAlphabet[v >> 18 & 63];
+    out += kAlphabet[v >> 12 & 63];
+    out += "==";
+  } else if (i + 2 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += kAlphabet[v >> 18 & 63];
+    out += kAlphabet[v >> 12 & 63];
+    out += kAlphabet[v >> 6 & 63];
+    out += '=';
+  }
+  return out;
+}
+
+TempFiles::~TempFiles() {
+  std::error_code ignored;
+  for (const auto& f : files) fs::remove(f, ignored);
+}
+
+void run_tool(const std::string& tool, const std::string& command, const fs::path& log, const std::string& what) {
+  const int status = std::system((command + " 2> " + sh_quote(log.string())).c_str());
+  if (status == -1) throw std::runtime_error(what + ": cannot start a shell for " + tool);
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  if (code == 0) return;
+  if (code == 127) throw std::runtime_error(what + ": " + tool + " not found on PATH (install " + tool + ")");
+  std::string detail;
+  std::error_code ec;
+  if (fs::exists(log, ec)) {
+    std::istringstream lines(read_file(log));
+    std::string line;
+    for (int n = 0; n < 4 && std::getline(lines, line);) {
+      if (line.find_first_not_of(" \t^") == std::string::npos) continue;
+      detail += (detail.empty() ? "" : " | ") + line;
+      ++n;
+    }
+  }
+  throw std::runtime_error(what + ": " + tool + " failed (exit " + std::to_string(code) + ")" +
+                           (detail.empty() ? std::string() : ": " + detail));
+}
+
+// The cairo terminal draws antialiased text and lines; the libgd one is the fallback. Probed on
+// every call (one short gnuplot start) so that a PATH change is never answered from a cache.
+std::string gnuplot_terminal(int width_px, int height_px) {
+  const std::string size = " size " + std::to_string(width_px) + "," + std::to_string(height_px);
+  return std::system("gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1") == 0
+             ? "pngcairo noenhanced" + size + " font 'Sans,10'"
+             : "png noenhanced" + size;
+}
+
+}  // namespace pgt::eval

@@ -1,0 +1,9 @@
+# From pipeline frames to the bench's numbers: ground-truth cells, association, per-object series,
+# grid metrics and the scenario's checks, into a plain RunRecord.
+add_library(eval_metrics STATIC
+  metrics.cpp
+  stereo_quality.cpp
+)
+target_include_directories(eval_metrics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eval_metrics PUBLIC eval_pipeline)
+pgt_set_compiler_options(eval_metrics)

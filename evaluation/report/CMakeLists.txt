@@ -1,0 +1,9 @@
+# What a user reads of one run: metrics.json, frames.csv, plots, the Fig. 10 panels, report.html, video.
+add_library(eval_report STATIC
+  metrics_json.cpp
+  panels.cpp
+  report.cpp
+)
+target_include_directories(eval_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eval_report PUBLIC eval_metrics eval_io opencv_core opencv_imgproc opencv_imgcodecs)
+pgt_set_compiler_options(eval_report)

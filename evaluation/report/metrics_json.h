@@ -1,0 +1,29 @@
+#pragma once
+// metrics.json (DESIGN.md §5 contract): the run's flattened metrics as nested JSON objects,
+// with the scenario, frame count and seed first and the check results last.
+#include <filesystem>
+#include <string>
+
+#include "evaluation/metrics/run_record.h"
+
+namespace pgt::eval {
+
+// The metrics.json text. Layout: "scenario", "frames", "seed", then the metrics nested by
+// their dotted keys in sorted order ("timing_ms.sim" -> {"timing_ms": {"sim": ...}}), then
+// "checks": [{metric, value, min|max, pass}]. Keys under "objects." nest as objects -> id ->
+// metric, the id being everything between the first and the last dot (SUMO ids may contain
+// dots). NaN and infinities are written as null; numbers with 6 significant digits, integral
+// values as integers. Throws std::runtime_error when a key is both a value and a prefix of
+// another key, or a key has an empty segment.
+std::string metrics_json_text(const RunRecord& record);
+
+// Writes metrics_json_text to `file` through `file`.tmp and a rename. Throws
+// std::runtime_error naming the file when it cannot be written.
+void write_metrics_json(const RunRecord& record, const std::filesystem::path& file);
+
+// JSON string literal of `text` (quotes, backslashes and control characters escaped).
+std::string json_quote(const std::string& text);
+// JSON number of `value`: null for NaN/inf, integral values (|v| < 1e15) as integers, else %.6g.
+std::string json_number(double value);
+
+}  // namespace pgt::eval

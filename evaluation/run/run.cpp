@@ -1,0 +1,194 @@
+#include "evaluation/run/run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "evaluation/report/metrics_json.h"
+#include "evaluation/metrics/metrics.h"
+#include "evaluation/report/panels.h"
+#include "evaluation/pipeline/pipeline.h"
+#include "evaluation/report/report.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh staging folder inside the output folder; removed on every exit path.
+class Staging {
+ public:
+  explicit Staging(const fs::path& out) : path_(out / (".pgt-partial-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~Staging() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void check_writable(const fs::path& out) {
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) throw ScenarioError("--out " + out.string() + ": cannot create: " + error.message());
+  const fs::path probe = out / (".pgt-write-test-" + std::to_string(::getpid()));
+  {
+    std::ofstream f(probe);
+    if (!f) throw ScenarioError("--out " + out.string() + ": not writable");
+  }
+  fs::remove(probe, error);
+}
+
+std::string format_duration(double seconds) {
+  std::ostringstream s;
+  const int total = static_cast<int>(std::lround(seconds));
+  if (total >= 60) s << total / 60 << " min " << total % 60 << " s";
+  else s << total << " s";
+  return s.str();
+}
+
+}  // namespace
+
+bool all_checks_pass(const RunRecord& record) {
+  for (const auto& c : record.checks)
+    if (!c.pass) return false;
+  return true;
+}
+
+RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
+  for (const auto& [key, value] : options.sets) apply_override(scenario, key, value);
+  if (options.frames) scenario.frames = *options.frames;
+  const std::uint64_t seed = options.seed.value_or(static_cast<std::uint64_t>(scenario.sumo_seed));
+  validate_check_metrics(scenario.checks);
+  const StageConfigs configs = make_stage_configs(scenario, seed);
+  check_writable(options.out);
+  Staging staging(options.out);
+
+  Pipeline pipeline(configs);
+  MetricsAccumulator metrics(configs, scenario.name);
+  const std::set<int> panel_frames(scenario.panel_frames.begin(), scenario.panel_frames.end());
+  std::vector<fs::path> panels;
+  const fs::path video_frames = staging.path() / "video_frames";
+  const int video_every = options.report ? configs.evaluation.video_every : 0;
+  if (video_every > 0) fs::create_directories(video_frames);
+  int video_index = 0;
+
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < scenario.frames; ++k) {
+    const FrameOutput frame = pipeline.step();
+    metrics.add(frame);
+    const bool panel = options.report && panel_frames.count(k);
+    const bool video = video_every > 0 && k % video_every == 0;
+    if (panel || video) {
+      PanelInputs inputs;
+      inputs.left = &frame.left;
+      inputs.measurement = &frame.sensor->grid;
+      inputs.estimates = frame.estimates;
+      inputs.cuboids = &frame.objects->objects;
+      inputs.camera = configs.camera;
+      inputs.frame = k;
+      inputs.time_s = frame.frame->time_s;
+      const cv::Mat image = make_panel(inputs);
+      if (panel) {
+        const fs::path file = staging.path() / ("panel_" + std::to_string(k) + ".png");
+        if (!cv::imwrite(file.string(), image)) throw std::runtime_error(file.string() + ": cannot write");
+        panels.push_back(file.filename());
+      }
+      if (video) {
+        char name[32];
+        std::snprintf(name, sizeof name, "%05d.png", video_index++);
+        cv::imwrite((video_frames / name).string(), image);
+      }
+    }
+    if (options.progress) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double fps = (k + 1) / std::max(elapsed, 1e-9);
+      std::cerr << "\r" << scenario.name << ": frame " << k + 1 << "/" << scenario.frames << ", " << std::fixed
+                << std::setprecision(1) << fps << " frames/s, " << format_duration((scenario.frames - k - 1) / fps)
+                << " left   " << std::flush;
+    }
+  }
+  if (options.progress) std::cerr << "\n";
+
+  RunRecord record = metrics.finish(scenario.checks);
+
+  // Everything into the staging folder, then moved in; metrics.json last.
+  write_frames_csv(record, staging.path() / "frames.csv");
+  std::vector<fs::path> outputs = {"frames.csv"};
+  if (options.report) {
+    std::optional<fs::path> video;
+    if (video_index > 0) {
+      write_video(video_frames / "%05d.png", staging.path() / "panels.mp4", 20.0 / video_every);
+      video = "panels.mp4";
+      outputs.push_back("panels.mp4");
+    }
+    fs::remove_all(video_frames);
+    std::vector<fs::path> plots;
+    for (const auto& p : write_plots(record, staging.path())) plots.push_back(p.filename());
+    for (const auto& p : plots) outputs.push_back(p);
+    for (const auto& p : panels) outputs.push_back(p);
+    write_report_html(record, staging.path(), plots, panels, video);
+    outputs.push_back("report.html");
+  }
+  write_metrics_json(record, staging.path() / "metrics.json");
+  outputs.push_back("metrics.json");
+  fs::remove(options.out / "metrics.json");  // the old run no longer looks complete while files move
+  for (const auto& name : outputs) fs::rename(staging.path() / name, options.out / name);
+  return record;
+}
+
+std::string summary_table(const RunRecord& r) {
+  std::ostringstream s;
+  auto value = [&](const std::string& key) -> std::string {
+    const auto it = r.metrics.find(key);
+    if (it == r.metrics.end() || !std::isfinite(it->second)) return "-";
+    std::ostringstream v;
+    v << std::setprecision(4) << it->second;
+    return v.str();
+  };
+  s << r.scenario << ": " << r.frames << " frames, seed " << r.seed << "\n";
+  s << "  timing_ms   sim " << value("timing_ms.sim") << "  render " << value("timing_ms.render") << "  stereo "
+    << value("timing_ms.stereo") << "  measurement " << value("timing_ms.measurement") << "  tracking "
+    << value("timing_ms.tracking") << "  reconstruction " << value("timing_ms.reconstruction") << "  total "
+    << value("timing_ms.total") << "\n";
+  s << "  particles   mean " << value("particles.mean") << "  max " << value("particles.max") << "\n";
+  s << "  grid        velocity_rmse_mps " << value("grid.velocity_rmse_mps") << "  dynamic_tpr "
+    << value("grid.dynamic_tpr") << "  dynamic_fpr " << value("grid.dynamic_fpr") << "  nees_mean "
+    << value("grid.nees_mean") << "\n";
+  for (const auto& [id, series] : r.objects) {
+    const std::string p = "objects." + id + ".";
+    if (value(p + "frames_visible") == "0" || value(p + "frames_visible") == "-") continue;
+    s << "  " << std::left << std::setw(12) << id << std::right << " visible " << value(p + "frames_visible")
+      << "  lag " << value(p + "speed_lag_frames") << "  mae_kmh " << value(p + "speed_mae_kmh") << "  cuboid_mae_kmh "
+      << value(p + "speed_mae_cuboid_kmh") << "  orient motion " << value(p + "orientation_motion_mean_deg") << " +- "
+      << value(p + "orientation_motion_std_deg") << "  geometry " << value(p + "orientation_geometry_mean_deg")
+      << " +- " << value(p + "orientation_geometry_std_deg") << "\n";
+  }
+  for (const auto& c : r.checks) {
+    std::ostringstream bound;
+    if (c.min) bound << ">= " << *c.min;
+    if (c.min && c.max) bound << ", ";
+    if (c.max) bound << "<= " << *c.max;
+    std::ostringstream v;
+    if (c.value) v << std::setprecision(4) << *c.value;
+    else v << "-";
+    s << "  check " << (c.pass ? "PASS " : "FAIL ") << c.metric << " = " << v.str() << " (" << bound.str() << ")\n";
+  }
+  return s.str();
+}
+
+}  // namespace pgt::eval

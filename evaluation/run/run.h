@@ -1,0 +1,36 @@
+#pragma once
+// One scenario end to end with every output of DESIGN.md section 5, shared by `pgt run` and
+// `pgt suite`.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "evaluation/metrics/run_record.h"
+#include "evaluation/pipeline/scenario.h"
+
+namespace pgt::eval {
+
+struct RunOptions {
+  std::filesystem::path out;
+  std::optional<int> frames;                                 // --frames
+  std::optional<std::uint64_t> seed;                         // --seed (default: the scenario's sumo.seed)
+  std::vector<std::pair<std::string, std::string>> sets;     // --set KEY=VALUE, in order
+  bool progress = false;                                     // a progress line on stderr
+  bool report = true;                                        // plots, panels, video, report.html
+};
+
+// Runs the pipeline and writes metrics.json, frames.csv, plots, panels, the video and
+// report.html into options.out. Files are written into a staging folder first and moved in at
+// the end, metrics.json last, so a run that fails part-way leaves nothing that looks complete.
+// Throws ScenarioError for bad input (exit 2) and std::exception for faults.
+RunRecord run_scenario(Scenario scenario, const RunOptions& options);
+
+bool all_checks_pass(const RunRecord& record);
+
+// The closing table of a run: key metrics and every check, one per line.
+std::string summary_table(const RunRecord& record);
+
+}  // namespace pgt::eval

@@ -1,0 +1,853 @@
+#include "evaluation/sweep/sweep.h"
+
+#include "evaluation/io/text_tools.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <yaml-cpp/yaml.h>
+
+#include "evaluation/report/metrics_json.h"
+#include "evaluation/metrics/metrics.h"
+#include "evaluation/pipeline/pipeline.h"
+#include "evaluation/report/report.h"
+#include "evaluation/pipeline/scenario.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using Pairs = std::vector<std::pair<std::string, std::string>>;
+
+// Grid metrics every scenario has; with the check metrics they are the sweep's accuracy metrics.
+const char* const kGridMetrics[] = {"grid.velocity_rmse_mps",     "grid.dynamic_tpr",       "grid.dynamic_fpr",
+                                    "grid.occupancy_precision",   "grid.occupancy_recall",  "grid.nees_mean"};
+const char* const kTimings[] = {"timing_ms.sim",         "timing_ms.render",         "timing_ms.stereo",
+                                "timing_ms.measurement", "timing_ms.tracking",       "timing_ms.reconstruction",
+                                "timing_ms.total"};
+// The x axis of the trade-off plots: the tracker's own step (the part N_C and the model change).
+const char* const kTimeAxis = "timing_ms.tracking";
+
+// --- Small helpers ----------------------------------------------------------------------------
+
+// FNV-1a, 64 bit: a stable id for the same text on every machine.
+std::string hash_hex(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream s;
+  s << std::hex << std::setw(16) << std::setfill('0') << h;
+  return s.str();
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string pairs_json(const Pairs& pairs) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    out += (i ? ", [" : "[") + json_quote(pairs[i].first) + ", " + json_quote(pairs[i].second) + "]";
+  return out + "]";
+}
+
+std::string optional_json(const std::optional<std::uint64_t>& v) { return v ? std::to_string(*v) : "null"; }
+std::string optional_json(const std::optional<int>& v) { return v ? std::to_string(*v) : "null"; }
+
+std::uint64_t parse_u64(const std::string& text, const std::string& what) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
+    throw ScenarioError(what + ": expected a non-negative integer, got '" + text + "'");
+  return std::stoull(text);
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string::size_type start = 0;
+  while (true) {
+    const auto end = text.find(sep, start);
+    parts.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return parts;
+    start = end + 1;
+  }
+}
+
+// Everything that defines the sweep, in one canonical text: its hash is the sweep id.
+std::string spec_text(const SweepSpec& spec) {
+  std::ostringstream s;
+  s << "pgt-sweep-1\n";
+  for (const auto& sc : spec.scenarios) s << "scenario\t" << sc.string() << "\n";
+  for (const auto& p : spec.parameters) {
+    s << "param\t" << p.key;
+    for (const auto& v : p.values) s << "\t" << v;
+    s << "\n";
+  }
+  for (auto seed : spec.seeds) s << "seed\t" << seed << "\n";
+  s << "frames\t" << (spec.frames ? std::to_string(*spec.frames) : "-") << "\n";
+  for (const auto& [k, v] : spec.sets) s << "set\t" << k << "\t" << v << "\n";
+  return s.str();
+}
+
+// What a point's point.json must name for its results to count as this point's.
+std::string point_key(const SweepPlan& plan, const SweepPoint& p) {
+  std::ostringstream s;
+  s << plan.id << "\n" << p.index << "\n" << p.scenario.string() << "\n";
+  for (const auto& [k, v] : p.params) s << k << "\t" << v << "\n";
+  s << "seed\t" << optional_json(p.seed) << "\nframes\t" << optional_json(plan.spec.frames) << "\n";
+  for (const auto& [k, v] : plan.spec.sets) s << "set\t" << k << "\t" << v << "\n";
+  return hash_hex(s.str());
+}
+
+// metrics.json flattened back to its dotted keys (null: absent), plus the checks.
+struct PointMetrics {
+  std::map<std::string, double> values;
+  std::vector<std::pair<std::string, bool>> checks;  // metric, pass
+  std::uint64_t seed = 0;
+};
+
+void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, double>& out) {
+  for (const auto& item : node) {
+    const std::string key = prefix.empty() ? item.first.as<std::string>() : prefix + "." + item.first.as<std::string>();
+    if (item.second.IsMap()) flatten(item.second, key, out);
+    else if (item.second.IsScalar()) {
+      try {
+        out[key] = item.second.as<double>();
+      } catch (const YAML::Exception&) {
+        // a string (the scenario name) or null: not a number
+      }
+    }
+  }
+}
+
+std::optional<PointMetrics> read_point_metrics(const fs::path& file) {
+  try {
+    if (!fs::exists(file)) return std::nullopt;
+    const YAML::Node root = YAML::LoadFile(file.string());
+    if (!root.IsMap() || !root["checks"] || !root["seed"]) return std::nullopt;
+    PointMetrics m;
+    m.seed = root["seed"].as<std::uint64_t>();
+    for (const auto& item : root) {
+      const std::string key = item.first.as<std::string>();
+      if (key == "checks" || key == "scenario" || key == "frames" || key == "seed") continue;
+      if (item.second.IsMap()) flatten(item.second, key, m.values);
+    }
+    for (const auto& c : root["checks"]) m.checks.emplace_back(c["metric"].as<std::string>(), c["pass"].as<bool>());
+    return m;
+  } catch (const std::exception&) {
+    return std::nullopt;  // unreadable or half-written: not finished
+  }
+}
+
+
+
+
+
+
+std::string number_text(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+struct Stats {
+  int n = 0;
+  double mean = 0, std = 0;
+};
+Stats stats(const std::vector<double>& v) {
+  Stats s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= s.n;
+  if (s.n > 1) {
+    double sum = 0;
+    for (double x : v) sum += (x - s.mean) * (x - s.mean);
+    s.std = std::sqrt(sum / (s.n - 1));  // sample standard deviation
+  }
+  return s;
+}
+std::string stats_text(const Stats& s) {
+  if (s.n == 0) return "-";
+  std::ostringstream o;
+  o << std::setprecision(4) << s.mean;
+  if (s.n > 1) o << " &plusmn; " << std::setprecision(2) << s.std;
+  o << " <small>(" << s.n << ")</small>";
+  return o.str();
+}
+
+}  // namespace
+
+// --- Parsing ----------------------------------------------------------------------------------
+
+SweepParameter parse_sweep_parameter(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw ScenarioError("--param expects KEY=V1,V2,..., got '" + text + "'");
+  SweepParameter p;
+  p.key = text.substr(0, eq);
+  const std::string list = text.substr(eq + 1);
+  if (list.empty()) throw ScenarioError("--param " + p.key + ": empty list of values");
+  std::set<std::string> seen;
+  for (const auto& v : split(list, ',')) {
+    if (v.empty()) throw ScenarioError("--param " + p.key + ": empty value in '" + list + "'");
+    if (!seen.insert(v).second) throw ScenarioError("--param " + p.key + ": value '" + v + "' given twice");
+    p.values.push_back(v);
+  }
+  return p;
+}
+
+std::vector<std::uint64_t> parse_seeds(const std::string& text) {
+  if (text.empty()) throw ScenarioError("--seeds: empty list");
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  for (const auto& part : split(text, ',')) {
+    const auto dash = part.find('-');
+    std::uint64_t a = 0, b = 0;
+    if (dash == std::string::npos) {
+      a = b = parse_u64(part, "--seeds");
+    } else {
+      a = parse_u64(part.substr(0, dash), "--seeds");
+      b = parse_u64(part.substr(dash + 1), "--seeds");
+      if (a > b) throw ScenarioError("--seeds: range '" + part + "' runs backwards");
+      if (b - a >= 100000) throw ScenarioError("--seeds: range '" + part + "' is too long");
+    }
+    for (std::uint64_t s = a; s <= b; ++s)
+      if (!seen.insert(s).second) throw ScenarioError("--seeds: seed " + std::to_string(s) + " given twice");
+      else seeds.push_back(s);
+  }
+  return seeds;
+}
+
+// --- The plan ---------------------------------------------------------------------------------
+
+SweepPlan make_plan(SweepSpec spec) {
+  if (spec.scenarios.empty()) throw ScenarioError("no scenario given");
+  std::set<std::string> keys;
+  for (const auto& p : spec.parameters) {
+    if (p.values.empty()) throw ScenarioError("--param " + p.key + ": empty list of values");
+    if (!keys.insert(p.key).second) throw ScenarioError("--param " + p.key + ": given twice");
+  }
+  SweepPlan plan;
+  // Every scenario and every value through the path `pgt run` takes, before anything runs.
+  std::vector<std::string> names;
+  for (auto& path : spec.scenarios) {
+    path = fs::absolute(path).lexically_normal();
+    if (path.filename().empty()) path = path.parent_path();
+    Scenario base = load_scenario(path);
+    for (const auto& [k, v] : spec.sets) apply_override(base, k, v);
+    if (spec.frames) base.frames = *spec.frames;
+    validate_check_metrics(base.checks);
+    const std::uint64_t seed = spec.seeds.empty() ? static_cast<std::uint64_t>(base.sumo_seed) : spec.seeds.front();
+    make_stage_configs(base, seed);
+    for (const auto& p : spec.parameters) {
+      for (const auto& v : p.values) {
+        Scenario s = base;
+        try {
+          apply_override(s, p.key, v);
+          make_stage_configs(s, seed);
+        } catch (const ScenarioError& e) {
+          throw ScenarioError("--param " + p.key + "=" + v + ": " + e.what());
+        }
+      }
+    }
+    names.push_back(base.name);
+  }
+  spec.out = fs::absolute(spec.out).lexically_normal();
+  plan.id = hash_hex(spec_text(spec));
+
+  // The Cartesian product: scenarios outermost, then the parameters in order, seeds innermost.
+  std::size_t combos = 1;
+  for (const auto& p : spec.parameters) combos *= p.values.size();
+  const std::size_t seeds = std::max<std::size_t>(1, spec.seeds.size());
+  if (combos * seeds * spec.scenarios.size() > 1000000) throw ScenarioError("the sweep has more than a million points");
+  for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
+    for (std::size_t c = 0; c < combos; ++c) {
+      Pairs params;
+      std::size_t rest = c;
+      std::vector<std::size_t> digits(spec.parameters.size());
+      for (std::size_t k = spec.parameters.size(); k-- > 0;) {
+        digits[k] = rest % spec.parameters[k].values.size();
+        rest /= spec.parameters[k].values.size();
+      }
+      for (std::size_t k = 0; k < spec.parameters.size(); ++k)
+        params.emplace_back(spec.parameters[k].key, spec.parameters[k].values[digits[k]]);
+      for (std::size_t k = 0; k < seeds; ++k) {
+        SweepPoint point;
+        point.index = static_cast<int>(plan.points.size());
+        point.scenario = spec.scenarios[s];
+        point.scenario_name = names[s];
+        point.params = params;
+        if (!spec.seeds.empty()) point.seed = spec.seeds[k];
+        plan.points.push_back(std::move(point));
+      }
+    }
+  }
+  plan.spec = std::move(spec);
+  return plan;
+}
+
+std::string plan_json(const SweepPlan& plan) {
+  const SweepSpec& s = plan.spec;
+  std::ostringstream j;
+  j << "{\n  \"pgt_sweep_plan\": 1,\n  \"id\": " << json_quote(plan.id) << ",\n  \"out\": " << json_quote(s.out.string())
+    << ",\n  \"scenarios\": [";
+  for (std::size_t i = 0; i < s.scenarios.size(); ++i) j << (i ? ", " : "") << json_quote(s.scenarios[i].string());
+  j << "],\n  \"parameters\": [";
+  for (std::size_t i = 0; i < s.parameters.size(); ++i) {
+    j << (i ? ", " : "") << "{\"key\": " << json_quote(s.parameters[i].key) << ", \"values\": [";
+    for (std::size_t k = 0; k < s.parameters[i].values.size(); ++k)
+      j << (k ? ", " : "") << json_quote(s.parameters[i].values[k]);
+    j << "]}";
+  }
+  j << "],\n  \"seeds\": [";
+  for (std::size_t i = 0; i < s.seeds.size(); ++i) j << (i ? ", " : "") << s.seeds[i];
+  j << "],\n  \"frames\": " << optional_json(s.frames) << ",\n  \"sets\": " << pairs_json(s.sets)
+    << ",\n  \"count\": " << plan.points.size() << ",\n  \"points\": [\n";
+  for (const auto& p : plan.points) {
+    j << "    {\"index\": " << p.index << ", \"scenario\": " << json_quote(p.scenario_name)
+      << ", \"params\": " << pairs_json(p.params) << ", \"seed\": " << optional_json(p.seed) << "}"
+      << (p.index + 1 < static_cast<int>(plan.points.size()) ? "," : "") << "\n";
+  }
+  j << "  ]\n}\n";
+  return j.str();
+}
+
+SweepPlan read_plan(const fs::path& file, const fs::path& out) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(file.string() + ": cannot read the plan");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file.string() + ": not a sweep plan (" + e.msg + ")");
+  }
+  SweepSpec spec;
+  std::string id;
+  try {
+    if (!root.IsMap() || !root["pgt_sweep_plan"] || root["pgt_sweep_plan"].as<int>() != 1)
+      throw ScenarioError(file.string() + ": not a pgt sweep plan");
+    id = root["id"].as<std::string>();
+    spec.out = out.empty() ? fs::path(root["out"].as<std::string>()) : out;
+    for (const auto& s : root["scenarios"]) spec.scenarios.emplace_back(s.as<std::string>());
+    for (const auto& p : root["parameters"]) {
+      SweepParameter param{p["key"].as<std::string>(), {}};
+      for (const auto& v : p["values"]) param.values.push_back(v.as<std::string>());
+      spec.parameters.push_back(std::move(param));
+    }
+    for (const auto& s : root["seeds"]) spec.seeds.push_back(s.as<std::uint64_t>());
+    if (root["frames"] && !root["frames"].IsNull()) spec.frames = root["frames"].as<int>();
+    for (const auto& s : root["sets"]) spec.sets.emplace_back(s[0].as<std::string>(), s[1].as<std::string>());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file.string() + ": not a pgt sweep plan (" + e.msg + ")");
+  }
+  SweepPlan plan;
+  try {
+    plan = make_plan(spec);
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(file.string() + ": " + e.what());
+  }
+  if (plan.id != id)
+    throw ScenarioError(file.string() + ": the plan's id " + id + " does not match its contents (" + plan.id +
+                        "): edited or damaged");
+  return plan;
+}
+
+void claim_sweep_folder(const SweepPlan& plan) {
+  const fs::path dir = plan.spec.out;
+  std::error_code error;
+  fs::create_directories(dir / "points", error);
+  if (error) throw ScenarioError("--out " + dir.string() + ": cannot create: " + error.message());
+  const fs::path file = dir / "sweep.json";
+  if (fs::exists(file)) {
+    std::string id;
+    try {
+      id = YAML::LoadFile(file.string())["id"].as<std::string>();
+    } catch (const std::exception&) {
+      throw ScenarioError(file.string() + ": unreadable; remove it or use another --out");
+    }
+    if (id != plan.id)
+      throw ScenarioError(dir.string() + " holds sweep " + id + ", not this plan's " + plan.id +
+                          " (a plan from another sweep; use its own folder)");
+    return;
+  }
+  write_text_file(file, plan_json(plan));
+}
+
+fs::path point_dir(const SweepPlan& plan, int index) { return plan.spec.out / "points" / std::to_string(index); }
+
+std::optional<int> point_exit_code(const SweepPlan& plan, const SweepPoint& point) {
+  const fs::path dir = point_dir(plan, point.index);
+  try {
+    if (!fs::exists(dir / "point.json") || !read_point_metrics(dir / "metrics.json")) return std::nullopt;
+    const YAML::Node p = YAML::LoadFile((dir / "point.json").string());
+    const int code = p["exit_code"].as<int>();
+    if (p["sweep"].as<std::string>() != plan.id || p["key"].as<std::string>() != point_key(plan, point) ||
+        (code != 0 && code != 1))
+      return std::nullopt;
+    return code;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+bool point_finished(const SweepPlan& plan, const SweepPoint& point) { return point_exit_code(plan, point).has_value(); }
+
+// --- Running ----------------------------------------------------------------------------------
+
+namespace {
+
+struct Child {
+  pid_t pid = 0;
+  const SweepPoint* point = nullptr;
+  std::chrono::steady_clock::time_point start;
+};
+
+Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path& exe) {
+  const fs::path dir = point_dir(plan, point.index);
+  fs::create_directories(dir);
+  // Nothing of an earlier try may look finished while this one runs.
+  fs::remove(dir / "point.json");
+  fs::remove(dir / "failed.json");
+  std::vector<std::string> args = {exe.string(), "run", point.scenario.string(), "--no-report", "--out", dir.string()};
+  if (plan.spec.frames) args.insert(args.end(), {"--frames", std::to_string(*plan.spec.frames)});
+  if (point.seed) args.insert(args.end(), {"--seed", std::to_string(*point.seed)});
+  for (const auto& [k, v] : plan.spec.sets) args.insert(args.end(), {"--set", k + "=" + v});
+  for (const auto& [k, v] : point.params) args.insert(args.end(), {"--set", k + "=" + v});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string log = (dir / "run.log").string();
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error(log + ": cannot write: " + std::strerror(errno));
+  const int null_fd = ::open("/dev/null", O_RDONLY);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("cannot start a point: fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(fd);
+  if (null_fd >= 0) ::close(null_fd);
+  return {pid, &point, std::chrono::steady_clock::now()};
+}
+
+// Records how the child ended; true when the point finished (exit 0 or 1 with its metrics).
+bool finish_point(const SweepPlan& plan, const SweepPoint& point, int exit_code, double seconds) {
+  const fs::path dir = point_dir(plan, point.index);
+  const bool ran = (exit_code == 0 || exit_code == 1) && read_point_metrics(dir / "metrics.json").has_value();
+  std::ostringstream j;
+  j << "{\n  \"sweep\": " << json_quote(plan.id) << ",\n  \"key\": " << json_quote(point_key(plan, point))
+    << ",\n  \"index\": " << point.index << ",\n  \"scenario\": " << json_quote(point.scenario.string())
+    << ",\n  \"params\": " << pairs_json(point.params) << ",\n  \"seed\": " << optional_json(point.seed)
+    << ",\n  \"frames\": " << optional_json(plan.spec.frames) << ",\n  \"sets\": " << pairs_json(plan.spec.sets)
+    << ",\n  \"exit_code\": " << exit_code << ",\n  \"seconds\": " << json_number(seconds) << "\n}\n";
+  // point.json last: until it is there, the folder is not a finished point.
+  write_text_file(dir / (ran ? "point.json" : "failed.json"), j.str());
+  return ran;
+}
+
+}  // namespace
+
+SweepRunSummary run_sweep(const SweepPlan& plan, const SweepRunOptions& options, const std::vector<int>& indices) {
+  if (!fs::exists(options.exe)) throw std::runtime_error(options.exe.string() + ": no such program to run the points");
+  SweepRunSummary summary;
+  std::vector<const SweepPoint*> todo;
+  const int total = static_cast<int>(indices.empty() ? plan.points.size() : indices.size());
+  int done = 0;
+  auto emit = [&](PointEvent::Kind kind, const SweepPoint* p, int code, double seconds, int running) {
+    if (!options.on_event) return;
+    PointEvent e;
+    e.kind = kind;
+    e.point = p;
+    e.exit_code = code;
+    e.seconds = seconds;
+    e.done = done;
+    e.failed = summary.failed;
+    e.running = running;
+    e.total = total;
+    options.on_event(e);
+  };
+  auto consider = [&](const SweepPoint& p) {
+    if (point_finished(plan, p)) {
+      ++summary.skipped;
+      ++done;
+      emit(PointEvent::Kind::skipped, &p, 0, 0, 0);
+    } else {
+      todo.push_back(&p);
+    }
+  };
+  if (indices.empty())
+    for (const auto& p : plan.points) consider(p);
+  else
+    for (int i : indices) {
+      if (i < 0 || i >= static_cast<int>(plan.points.size()))
+        throw ScenarioError("point " + std::to_string(i) + " out of range 0-" + std::to_string(plan.points.size() - 1));
+      consider(plan.points[i]);
+    }
+
+  const int jobs = std::max(1, options.jobs);
+  std::vector<Child> running;
+  std::size_t next = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (static_cast<int>(running.size()) < jobs && next < todo.size()) {
+      running.push_back(start_point(plan, *todo[next++], options.exe));
+      emit(PointEvent::Kind::started, running.back().point, 0, 0, static_cast<int>(running.size()));
+    }
+    bool reaped = false;
+    for (std::size_t k = 0; k < running.size();) {
+      int status = 0;
+      const pid_t r = ::waitpid(running[k].pid, &status, WNOHANG);
+      if (r == 0 || (r < 0 && errno == EINTR)) {
+        ++k;
+        continue;
+      }
+      const int code = r < 0 ? 127 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].start).count();
+      const SweepPoint* p = running[k].point;
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+      reaped = true;
+      ++done;
+      if (finish_point(plan, *p, code, seconds)) {
+        ++summary.ran;
+        emit(PointEvent::Kind::finished, p, code, seconds, static_cast<int>(running.size()));
+      } else {
+        ++summary.failed;
+        summary.failed_points.push_back(p->index);
+        emit(PointEvent::Kind::failed, p, code, seconds, static_cast<int>(running.size()));
+      }
+    }
+    if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return summary;
+}
+
+// --- Merging ----------------------------------------------------------------------------------
+
+namespace {
+
+struct Row {
+  const SweepPoint* point = nullptr;
+  PointMetrics metrics;
+  bool pass = true;
+  std::optional<double> value(const std::string& key) const {
+    const auto it = metrics.values.find(key);
+    if (it == metrics.values.end() || !std::isfinite(it->second)) return std::nullopt;
+    return it->second;
+  }
+};
+
+bool is_timing(const std::string& metric) { return metric.rfind("timing_ms.", 0) == 0; }
+
+// The accuracy metrics of one scenario (its check metrics, then the grid's), or of all when
+// scenario is empty.
+std::vector<std::string> accuracy_metrics(const std::vector<Row>& rows, const std::string& scenario) {
+  std::set<std::string> checks;
+  for (const auto& r : rows)
+    if (scenario.empty() || r.point->scenario_name == scenario)
+      for (const auto& [metric, pass] : r.metrics.checks)
+        if (!is_timing(metric)) checks.insert(metric);
+  std::vector<std::string> out(checks.begin(), checks.end());
+  for (const char* g : kGridMetrics)
+    if (!checks.count(g)) out.push_back(g);
+  return out;
+}
+
+std::string sweep_csv(const SweepPlan& plan, const std::vector<Row>& rows) {
+  const auto metrics = accuracy_metrics(rows, "");
+  std::ostringstream c;
+  c << "point,scenario";
+  for (const auto& p : plan.spec.parameters) c << "," << csv_field(p.key);
+  c << ",seed,checks_passed,checks_total";
+  for (const auto& m : metrics) c << "," << csv_field(m);
+  c << ",particles.mean,particles.max";
+  for (const char* t : kTimings) c << "," << t;
+  c << "\n";
+  for (const auto& r : rows) {
+    int passed = 0;
+    for (const auto& [metric, pass] : r.metrics.checks) passed += pass ? 1 : 0;
+    c << r.point->index << "," << csv_field(r.point->scenario_name);
+    for (const auto& [k, v] : r.point->params) c << "," << csv_field(v);
+    c << "," << r.metrics.seed << "," << passed << "," << r.metrics.checks.size();
+    auto cell = [&](const std::string& key) {
+      const auto v = r.value(key);
+      c << "," << (v ? number_text(*v) : "");
+    };
+    for (const auto& m : metrics) cell(m);
+    cell("particles.mean");
+    cell("particles.max");
+    for (const char* t : kTimings) cell(t);
+    c << "\n";
+  }
+  return c.str();
+}
+
+// Rows of one scenario grouped by the value of parameter `key`, in the parameter's order.
+std::vector<std::pair<std::string, std::vector<const Row*>>> group_by(const std::vector<Row>& rows,
+                                                                       const std::string& scenario,
+                                                                       const SweepParameter& param) {
+  std::vector<std::pair<std::string, std::vector<const Row*>>> groups;
+  for (const auto& v : param.values) {
+    std::vector<const Row*> members;
+    for (const auto& r : rows) {
+      if (r.point->scenario_name != scenario) continue;
+      for (const auto& [k, value] : r.point->params)
+        if (k == param.key && value == v) members.push_back(&r);
+    }
+    groups.emplace_back(v, std::move(members));
+  }
+  return groups;
+}
+
+std::vector<double> values_of(const std::vector<const Row*>& rows, const std::string& key) {
+  std::vector<double> out;
+  for (const Row* r : rows)
+    if (const auto v = r->value(key)) out.push_back(*v);
+  return out;
+}
+
+struct Figure {
+  std::string scenario, metric;
+  fs::path png;                        // final, in DIR/plots
+  std::vector<fs::path> data;          // one per curve
+  std::vector<std::string> titles;
+};
+
+
+// The trade-off plots: for each scenario and accuracy metric, y = the metric, x = tracker ms per
+// frame, one curve per parameter through its values (mean, error bars one standard deviation
+// over the seeds and the other parameters' values), each point labelled with its value.
+std::vector<Figure> write_tradeoff_plots(const SweepPlan& plan, const std::vector<Row>& rows, const fs::path& dir,
+                                         const std::vector<std::string>& scenarios) {
+  std::vector<SweepParameter> curves = plan.spec.parameters;
+  if (curves.empty()) curves.push_back({"", {""}});  // seeds only: one point per scenario
+  const fs::path work = dir / (".plots-partial-" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  fs::create_directories(dir / "plots");
+  std::vector<Figure> figures;
+  std::ostringstream script;
+  script << "set terminal " << gnuplot_terminal(760, 440) << "\nset grid\nset key outside right top\nset datafile missing 'NaN'\n";
+  int file_index = 0;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    for (const auto& metric : accuracy_metrics(rows, scenarios[s])) {
+      Figure f;
+      f.scenario = scenarios[s];
+      f.metric = metric;
+      for (const auto& param : curves) {
+        std::ostringstream data;
+        int points = 0;
+        const auto groups = param.key.empty()
+                                ? std::vector<std::pair<std::string, std::vector<const Row*>>>{{"", {}}}
+                                : group_by(rows, scenarios[s], param);
+        for (auto [value, members] : groups) {
+          if (param.key.empty())
+            for (const auto& r : rows)
+              if (r.point->scenario_name == scenarios[s]) members.push_back(&r);
+          std::vector<const Row*> with_value;
+          for (const Row* r : members)
+            if (r->value(metric) && r->value(kTimeAxis)) with_value.push_back(r);
+          if (with_value.empty()) continue;
+          const Stats x = stats(values_of(with_value, kTimeAxis)), y = stats(values_of(with_value, metric));
+          data << x.mean << "\t" << x.std << "\t" << y.mean << "\t" << y.std << "\t\"" << value << "\"\n";
+          ++points;
+        }
+        if (points == 0) continue;
+        const fs::path file = work / ("curve_" + std::to_string(file_index++) + ".dat");
+        write_text_file(file, data.str());
+        f.data.push_back(file);
+        f.titles.push_back(param.key.empty() ? "all points" : param.key);
+      }
+      if (f.data.empty()) continue;
+      f.png = dir / "plots" / ("tradeoff_" + sanitize_id(scenarios[s]) + "_" + sanitize_id(metric) + ".png");
+      script << "set output " << gp_quote((work / f.png.filename()).string()) << "\n"
+             << "set title " << gp_quote(scenarios[s] + ": " + metric) << "\n"
+             << "set xlabel " << gp_quote(std::string(kTimeAxis) + " (median ms per frame)") << "\n"
+             << "set ylabel " << gp_quote(metric) << "\nplot ";
+      for (std::size_t k = 0; k < f.data.size(); ++k) {
+        const std::string q = gp_quote(f.data[k].string());
+        const int lc = static_cast<int>(k) + 1;
+        script << (k ? ", \\\n     " : "") << q << " using 1:3:2:4 with xyerrorbars lc " << lc << " pt 7 title "
+               << gp_quote(f.titles[k]) << ", " << q << " using 1:3 with lines lc " << lc << " notitle, " << q
+               << " using 1:3:(stringcolumn(5)) with labels offset char 1,0.8 tc lt " << lc << " notitle";
+      }
+      script << "\nunset output\n";
+      figures.push_back(std::move(f));
+    }
+  }
+  if (!figures.empty()) {
+    const fs::path script_file = work / "tradeoff.gp", log = work / "gnuplot.log";
+    write_text_file(script_file, script.str());
+    const int status =
+        std::system(("gnuplot " + sh_quote(script_file.string()) + " > /dev/null 2> " + sh_quote(log.string())).c_str());
+    const int code = status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    if (code != 0) {
+      std::string detail = read_text(log);
+      if (detail.size() > 300) detail.resize(300);
+      std::replace(detail.begin(), detail.end(), '\n', ' ');
+      fs::remove_all(work);
+      throw std::runtime_error(dir.string() + ": gnuplot " +
+                               (code == 127 ? std::string("not found on PATH (install gnuplot)")
+                                            : "failed (exit " + std::to_string(code) + "): " + detail));
+    }
+    for (const auto& f : figures) {
+      if (!fs::exists(work / f.png.filename())) {
+        fs::remove_all(work);
+        throw std::runtime_error(f.png.string() + ": gnuplot wrote no image");
+      }
+      fs::rename(work / f.png.filename(), f.png);
+    }
+  }
+  fs::remove_all(work);
+  return figures;
+}
+
+const SweepParameter* model_parameter(const SweepPlan& plan) {
+  for (const auto& p : plan.spec.parameters) {
+    if (p.key != "tracker.model") continue;
+    const bool seed = std::find(p.values.begin(), p.values.end(), "seed") != p.values.end();
+    const bool journal = std::find(p.values.begin(), p.values.end(), "journal") != p.values.end();
+    if (seed && journal) return &p;
+  }
+  return nullptr;
+}
+
+std::string report_html(const SweepPlan& plan, const std::vector<Row>& rows, const std::vector<std::string>& scenarios,
+                        const std::vector<Figure>& figures, const std::vector<int>& unfinished) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pgt sweep " << plan.id << "</title>\n<style>"
+    << "body{font-family:sans-serif;margin:2em;max-width:1600px}table{border-collapse:collapse;margin:1em 0}"
+    << "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}td.l,th.l{text-align:left}"
+    << ".fig{display:inline-block;margin:4px}.bad{color:#b00}</style></head><body>\n";
+  h << "<h1>Parameter sweep " << plan.id << "</h1>\n<p>" << plan.points.size() << " points, " << rows.size()
+    << " finished";
+  if (!unfinished.empty()) {
+    h << ", <span class=\"bad\">" << unfinished.size() << " not finished (failed or not run yet): ";
+    for (std::size_t i = 0; i < unfinished.size() && i < 50; ++i) h << (i ? ", " : "") << unfinished[i];
+    if (unfinished.size() > 50) h << ", ...";
+    h << "</span>";
+  }
+  h << ".</p>\n<table><tr><th class=\"l\">scenarios</th><td class=\"l\">";
+  for (std::size_t i = 0; i < plan.spec.scenarios.size(); ++i)
+    h << (i ? ", " : "") << html_escape(plan.spec.scenarios[i].string());
+  h << "</td></tr>\n";
+  for (const auto& p : plan.spec.parameters) {
+    h << "<tr><th class=\"l\">" << html_escape(p.key) << "</th><td class=\"l\">";
+    for (std::size_t i = 0; i < p.values.size(); ++i) h << (i ? ", " : "") << html_escape(p.values[i]);
+    h << "</td></tr>\n";
+  }
+  h << "<tr><th class=\"l\">seeds</th><td class=\"l\">";
+  if (plan.spec.seeds.empty()) h << "each scenario's sumo.seed";
+  for (std::size_t i = 0; i < plan.spec.seeds.size(); ++i) h << (i ? ", " : "") << plan.spec.seeds[i];
+  h << "</td></tr>\n<tr><th class=\"l\">frames</th><td class=\"l\">"
+    << (plan.spec.frames ? std::to_string(*plan.spec.frames) : std::string("each scenario's")) << "</td></tr>\n";
+  for (const auto& [k, v] : plan.spec.sets)
+    h << "<tr><th class=\"l\">--set</th><td class=\"l\">" << html_escape(k + "=" + v) << "</td></tr>\n";
+  h << "</table>\n<p>Every row of the data is in <a href=\"sweep.csv\">sweep.csv</a>; each point's own outputs are in "
+       "points/&lt;index&gt;/.</p>\n";
+
+  // The seed paper's model against the journal's (occlusion, distance cue, particle age).
+  h << "<h2>Seed paper model against journal model</h2>\n";
+  if (const SweepParameter* model = model_parameter(plan)) {
+    h << "<p>Mean &plusmn; standard deviation (number of points) over the seeds and the other parameters' values.</p>\n";
+    for (const auto& scenario : scenarios) {
+      const auto groups = group_by(rows, scenario, *model);
+      std::vector<const Row*> seed_rows, journal_rows;
+      for (const auto& [value, members] : groups) {
+        if (value == "seed") seed_rows = members;
+        if (value == "journal") journal_rows = members;
+      }
+      h << "<h3>" << html_escape(scenario) << "</h3>\n<table><tr><th class=\"l\">metric</th><th>seed</th><th>journal</th>"
+        << "<th>journal &minus; seed</th></tr>\n";
+      auto line = [&](const std::string& name, const std::vector<double>& a, const std::vector<double>& b) {
+        const Stats sa = stats(a), sb = stats(b);
+        h << "<tr><td class=\"l\">" << html_escape(name) << "</td><td>" << stats_text(sa) << "</td><td>"
+          << stats_text(sb) << "</td><td>" << (sa.n && sb.n ? number_text(sb.mean - sa.mean) : "-") << "</td></tr>\n";
+      };
+      auto pass_fraction = [](const std::vector<const Row*>& members) {
+        std::vector<double> out;
+        for (const Row* r : members) out.push_back(r->pass ? 1.0 : 0.0);
+        return out;
+      };
+      line("all checks pass (fraction)", pass_fraction(seed_rows), pass_fraction(journal_rows));
+      for (const auto& metric : accuracy_metrics(rows, scenario))
+        line(metric, values_of(seed_rows, metric), values_of(journal_rows, metric));
+      line("particles.mean", values_of(seed_rows, "particles.mean"), values_of(journal_rows, "particles.mean"));
+      for (const char* t : kTimings) line(t, values_of(seed_rows, t), values_of(journal_rows, t));
+      h << "</table>\n";
+    }
+  } else {
+    h << "<p>Not in this sweep: add <code>--param tracker.model=seed,journal</code> to compare the two models.</p>\n";
+  }
+
+  h << "<h2>Accuracy against time</h2>\n<p>Each metric against the tracker's median ms per frame (" << kTimeAxis
+    << "); one curve per parameter through its values (labels), error bars one standard deviation over the seeds and "
+       "the other parameters' values.</p>\n";
+  for (const auto& scenario : scenarios) {
+    h << "<h3>" << html_escape(scenario) << "</h3>\n";
+    for (const auto& f : figures)
+      if (f.scenario == scenario)
+        h << "<div class=\"fig\"><img alt=\"" << html_escape(f.metric) << "\" src=\"data:image/png;base64,"
+          << base64(read_text(f.png)) << "\"></div>\n";
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+}  // namespace
+
+MergeSummary merge_sweep(const fs::path& dir) {
+  const fs::path plan_file = dir / "sweep.json";
+  if (!fs::exists(plan_file)) throw ScenarioError(dir.string() + ": no sweep.json, not a sweep folder");
+  const SweepPlan plan = read_plan(plan_file, fs::absolute(dir).lexically_normal());
+  MergeSummary summary;
+  summary.points = static_cast<int>(plan.points.size());
+  std::vector<Row> rows;
+  std::vector<std::string> scenarios;
+  for (const auto& p : plan.points) {
+    if (std::find(scenarios.begin(), scenarios.end(), p.scenario_name) == scenarios.end())
+      scenarios.push_back(p.scenario_name);
+    std::optional<PointMetrics> m;
+    if (point_finished(plan, p)) m = read_point_metrics(point_dir(plan, p.index) / "metrics.json");
+    if (!m) {
+      summary.unfinished.push_back(p.index);
+      continue;
+    }
+    Row r;
+    r.point = &p;
+    r.metrics = std::move(*m);
+    for (const auto& [metric, pass] : r.metrics.checks) r.pass = r.pass && pass;
+    summary.checks_pass = summary.checks_pass && r.pass;
+    rows.push_back(std::move(r));
+  }
+  summary.finished = static_cast<int>(rows.size());
+  summary.csv = plan.spec.out / "sweep.csv";
+  write_text_file(summary.csv, sweep_csv(plan, rows));
+  const auto figures = write_tradeoff_plots(plan, rows, plan.spec.out, scenarios);
+  summary.report = plan.spec.out / "report.html";
+  write_text_file(summary.report, report_html(plan, rows, scenarios, figures, summary.unfinished));
+  return summary;
+}
+
+}  // namespace pgt::eval

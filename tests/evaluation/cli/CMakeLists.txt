@@ -1,0 +1,8 @@
+pgt_evaluation_tests(cli render_command_test.cpp run_command_test.cpp truth_command_test.cpp)
+add_dependencies(cli_tests pgt)
+
+# Every scenario end to end (about 4 minutes here): the suite must run and write its outputs.
+add_test(NAME pgt_suite
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_smoke.sh $<TARGET_FILE:pgt> ${PROJECT_SOURCE_DIR}/scenarios
+                 ${PROJECT_BINARY_DIR}/suite)
+set_tests_properties(pgt_suite PROPERTIES TIMEOUT 1500)

@@ -1,0 +1,102 @@
+// Runs `pgt run` in-process (run_command, the same code path as the executable).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "evaluation/cli/commands.h"
+#include "tests/evaluation/test_files.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
+
+fs::path out_dir(const std::string& name) { return testing::scratch_dir("run", name); }
+std::string read(const fs::path& p) { return testing::read_text(p); }
+
+// metrics.json without the timing block, which is the one part allowed to differ.
+std::string without_timings(const std::string& json) {
+  return std::regex_replace(json, std::regex("\"timing_ms\": \\{[^}]*\\}"), "\"timing_ms\": {}");
+}
+
+// A copy of a scenario folder (with its built net) whose scenario.yaml is replaced.
+fs::path scenario_copy(const std::string& name, const std::string& yaml) {
+  const fs::path dir = out_dir("scenario_" + name);
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(kScenarios / "follow_leader"))
+    if (entry.path().extension() == ".xml" || entry.path().extension() == ".sumocfg")
+      fs::copy_file(entry.path(), dir / entry.path().filename());
+  std::ofstream(dir / "scenario.yaml") << yaml;
+  return dir;
+}
+
+const char* kYaml =
+    "name: copy\n"
+    "sumo: { config: follow_leader.sumocfg, ego: ego, seed: 1 }\n"
+    "frames: 12\n"
+    "dt: 0.05\n";
+
+TEST(RunCommand, SameSeedGivesIdenticalMetricsApartFromTimings) {
+  const auto a = out_dir("repeat_a"), b = out_dir("repeat_b");
+  const std::string scenario = (kScenarios / "follow_leader").string();
+  const int first = run_command({scenario, "--frames", "25", "--no-report", "--out", a.string()});
+  const int second = run_command({scenario, "--frames", "25", "--no-report", "--out", b.string()});
+  ASSERT_NE(first, 2);
+  ASSERT_EQ(first, second);
+  const std::string metrics = read(a / "metrics.json");
+  EXPECT_NE(metrics.find("\"objects\""), std::string::npos);
+  EXPECT_NE(metrics.find("\"leader\""), std::string::npos);
+  EXPECT_NE(metrics.find("\"speed_mae_kmh\""), std::string::npos);
+  EXPECT_EQ(without_timings(metrics), without_timings(read(b / "metrics.json")));
+  EXPECT_EQ(read(a / "frames.csv"), read(b / "frames.csv"));
+  // No staging folder is left behind.
+  for (const auto& entry : fs::directory_iterator(a)) EXPECT_EQ(entry.path().filename().string().rfind(".pgt", 0), std::string::npos);
+}
+
+TEST(RunCommand, BadInputExitsTwoAndWritesNothing) {
+  const std::string scenario = (kScenarios / "follow_leader").string();
+  const auto out = out_dir("bad");
+  // An unknown metric in a check.
+  const fs::path unknown_metric = scenario_copy(
+      "metric", std::string(kYaml) + "checks:\n  - { metric: objects.leader.speed_mea_kmh, max: 1.0 }\n");
+  EXPECT_EQ(run_command({unknown_metric.string(), "--out", out.string()}), 2);
+  // An unknown --set key, in each block.
+  EXPECT_EQ(run_command({scenario, "--set", "tracker.particles_per_cel=25", "--out", out.string()}), 2);
+  EXPECT_EQ(run_command({scenario, "--set", "reconstruction.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(run_command({scenario, "--set", "stereo.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(run_command({scenario, "--set", "evaluation.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(run_command({scenario, "--set", "nonsense=1", "--out", out.string()}), 2);
+  // An impossible parameter.
+  EXPECT_EQ(run_command({scenario, "--set", "tracker.particles_per_cell=0", "--out", out.string()}), 2);
+  // A scenario without frames.
+  const fs::path no_frames = scenario_copy("frames", "name: copy\nsumo: { config: follow_leader.sumocfg, ego: ego }\nframes: 0\n");
+  EXPECT_EQ(run_command({no_frames.string(), "--out", out.string()}), 2);
+  // An ego that does not exist.
+  EXPECT_EQ(run_command({"--sumocfg", (kScenarios / "follow_leader" / "follow_leader.sumocfg").string(), "--ego",
+                         "nobody", "--frames", "5", "--out", out.string()}),
+            2);
+  EXPECT_FALSE(fs::exists(out / "metrics.json"));
+  // An output folder that cannot be written.
+  const fs::path file = out_dir("not_a_folder");
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << "x";
+  EXPECT_EQ(run_command({scenario, "--frames", "3", "--out", (file / "sub").string()}), 2);
+}
+
+TEST(RunCommand, ChecksDecideTheExitCode) {
+  const auto out = out_dir("checks");
+  const fs::path passing =
+      scenario_copy("pass", std::string(kYaml) + "checks:\n  - { metric: particles.max, min: 1 }\n");
+  EXPECT_EQ(run_command({passing.string(), "--no-report", "--out", out.string()}), 0);
+  const fs::path failing =
+      scenario_copy("fail", std::string(kYaml) + "checks:\n  - { metric: particles.max, max: 1 }\n");
+  EXPECT_EQ(run_command({failing.string(), "--no-report", "--out", out.string()}), 1);
+  EXPECT_NE(read(out / "metrics.json").find("\"pass\": false"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pgt::eval

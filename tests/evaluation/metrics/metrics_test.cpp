@@ -1,0 +1,122 @@
+#include "evaluation/metrics/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pgt::eval {
+namespace {
+
+TEST(ConvexOverlap, KnownAreas) {
+  const std::vector<Eigen::Vector2d> unit = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Eigen::Vector2d> shifted = {{0.5, 0}, {1.5, 0}, {1.5, 1}, {0.5, 1}};
+  EXPECT_NEAR(convex_overlap_area(unit, shifted), 0.5, 1e-12);
+  const std::vector<Eigen::Vector2d> far = {{5, 5}, {6, 5}, {6, 6}, {5, 6}};
+  EXPECT_EQ(convex_overlap_area(unit, far), 0.0);
+  // A diamond inscribed in the unit square: its whole area (0.5), whatever the orientation.
+  std::vector<Eigen::Vector2d> diamond = {{0.5, 0}, {1, 0.5}, {0.5, 1}, {0, 0.5}};
+  EXPECT_NEAR(convex_overlap_area(unit, diamond), 0.5, 1e-12);
+  std::reverse(diamond.begin(), diamond.end());  // clockwise
+  EXPECT_NEAR(convex_overlap_area(diamond, unit), 0.5, 1e-12);
+}
+
+// A fronto-parallel face 10 m ahead, pixels 300..340 x 200..300 of actor 7: its cells are the
+// row at z = 10 m and the columns its pixels reproject to.
+render::StereoFrame face_frame(int id, float depth_m) {
+  render::StereoFrame f;
+  f.width = 640;
+  f.height = 480;
+  f.left.assign(640 * 480, 0);
+  f.right = f.left;
+  f.depth.assign(640 * 480, std::numeric_limits<float>::infinity());
+  f.ids.assign(640 * 480, 0);
+  for (int v = 200; v <= 300; ++v)
+    for (int u = 300; u <= 340; ++u) {
+      f.depth[static_cast<std::size_t>(v * 640 + u)] = depth_m;
+      f.ids[static_cast<std::size_t>(v * 640 + u)] = static_cast<std::uint32_t>(id);
+    }
+  return f;
+}
+
+TEST(TruthCells, FaceReprojectsToItsCells) {
+  const stereo::StereoCamera camera;  // 640 x 480, f 600, cx 319.5
+  const grid::GridGeometry g;
+  const TruthCells t = truth_cells(face_frame(7, 10.05f), camera, g);
+  // x = (u - 319.5) * 10.05 / 600: u 300 -> -0.327 m (column 60), u 340 -> 0.343 m (column 67).
+  for (int col = 60; col <= 67; ++col) EXPECT_EQ(t.key[static_cast<std::size_t>(100 * g.cols + col)], 7) << col;
+  EXPECT_EQ(t.key[static_cast<std::size_t>(100 * g.cols + 59)], 0);
+  EXPECT_EQ(t.key[static_cast<std::size_t>(101 * g.cols + 64)], 0);
+  EXPECT_EQ(t.cell_count.at(7), 8);
+}
+
+TEST(Checks, UnknownMetricsAreRejected) {
+  EXPECT_NO_THROW(validate_check_metrics({{"objects.leader.speed_mae_kmh", std::nullopt, 1.0, 3},
+                                          {"grid.dynamic_tpr", 0.9, std::nullopt, 4},
+                                          {"measurement.precision_0_10m", 0.9, std::nullopt, 5}}));
+  EXPECT_THROW(validate_check_metrics({{"objects.leader.speed_mea_kmh", std::nullopt, 1.0, 3}}), ScenarioError);
+  EXPECT_THROW(validate_check_metrics({{"grid.dynamic_tp", 0.9, std::nullopt, 3}}), ScenarioError);
+  EXPECT_THROW(validate_check_metrics({{"speed", 0.9, std::nullopt, 3}}), ScenarioError);
+}
+
+// An actor driving away at 10 m/s whose cell estimate is 10 km/h off for five frames, then
+// 0.5 km/h fast: lag 5 frames, MAE 0.5 km/h, grid velocity RMSE known, checks evaluated.
+TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
+  StageConfigs configs;
+  configs.stereo.sensor = stereo::Sensor::kIdeal;
+  MetricsAccumulator metrics(configs, "analytic");
+  const grid::GridGeometry& g = configs.tracker.grid;
+  const render::StereoFrame images = face_frame(7, 10.05f);
+  stereo::FrameResult sensor;
+  sensor.sensor = stereo::Sensor::kIdeal;
+  sensor.grid = grid::MeasurementGrid(g);
+  recon::ReconstructionResult none;
+  for (int k = 0; k < 30; ++k) {
+    sim::Frame frame;
+    frame.index = k;
+    frame.time_s = 0.05 * k;
+    sim::Actor actor;
+    actor.id = "leader";
+    actor.key = 7;
+    actor.speed_mps = 10.0;
+    actor.velocity_ego = {0.0, 10.0};
+    actor.centre_ego = {0.0, 12.0};
+    actor.heading_ego_rad = M_PI / 2;
+    actor.length_m = 4.0;
+    actor.width_m = 1.8;
+    frame.actors.push_back(actor);
+    grid::CellEstimates e;
+    e.resize(g);
+    const double speed = 10.0 + (k < 5 ? 10.0 : 0.5) / 3.6;
+    for (int col = 60; col <= 67; ++col) {
+      const auto i = static_cast<std::size_t>(100 * g.cols + col);
+      e.occupancy[i] = 1.0f;
+      e.has_velocity[i] = 1;
+      e.vz[i] = static_cast<float>(speed);
+      e.var_vx[i] = e.var_vz[i] = 0.25f;
+      e.dynamic[i] = 1;
+    }
+    FrameOutput out;
+    out.frame = &frame;
+    out.images = &images;
+    out.sensor = &sensor;
+    out.estimates = &e;
+    out.objects = &none;
+    out.objects_no_motion = &none;
+    metrics.add(out);
+  }
+  const RunRecord r = metrics.finish({{"objects.leader.speed_mae_kmh", std::nullopt, 1.0, 1},
+                                      {"objects.leader.speed_lag_frames", std::nullopt, 4.0, 2}});
+  EXPECT_EQ(r.metrics.at("objects.leader.frames_visible"), 30);
+  EXPECT_EQ(r.metrics.at("objects.leader.speed_lag_frames"), 5);
+  EXPECT_NEAR(r.metrics.at("objects.leader.speed_mae_kmh"), 0.5, 1e-4);
+  EXPECT_EQ(r.metrics.at("grid.dynamic_tpr"), 1.0);
+  const double rmse = std::sqrt((5 * std::pow(10.0 / 3.6, 2) + 25 * std::pow(0.5 / 3.6, 2)) / 30);
+  EXPECT_NEAR(r.metrics.at("grid.velocity_rmse_mps"), rmse, 1e-4);
+  ASSERT_EQ(r.checks.size(), 2u);
+  EXPECT_TRUE(r.checks[0].pass);
+  EXPECT_FALSE(r.checks[1].pass);  // lag 5 > 4
+  EXPECT_THROW(metrics.finish({{"objects.nobody.speed_mae_kmh", std::nullopt, 1.0, 1}}), ScenarioError);
+}
+
+}  // namespace
+}  // namespace pgt::eval

@@ -1,0 +1,1 @@
+pgt_evaluation_tests(pipeline scenario_test.cpp)

@@ -1,0 +1,272 @@
+// pgt sweep: the plan, resuming, failed points and the merged table. Points run as children of
+// the real pgt binary (PGT_BINARY_DIR/pgt), 10 frames each.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "evaluation/cli/commands.h"
+#include "tests/evaluation/test_files.h"
+#include "evaluation/pipeline/scenario.h"
+#include "evaluation/sweep/sweep.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
+const fs::path kPgt = fs::path(PGT_BINARY_DIR) / "pgt";
+
+fs::path out_dir(const std::string& name) { return testing::scratch_dir("sweep", name); }
+std::string read(const fs::path& p) { return testing::read_text(p); }
+
+// The value in `column` (by its header name) of CSV line `row`; the fields here have no quotes.
+double cell(const std::vector<std::string>& rows, std::size_t row, const std::string& column) {
+  auto fields = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+    return out;
+  };
+  const auto header = fields(rows.at(0)), values = fields(rows.at(row));
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == column) return i < values.size() && !values[i].empty() ? std::stod(values[i]) : NAN;
+  ADD_FAILURE() << "no column " << column;
+  return NAN;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+SweepSpec small_spec(const fs::path& out) {
+  SweepSpec spec;
+  spec.scenarios = {kScenarios / "follow_leader"};
+  spec.parameters = {{"tracker.particles_per_cell", {"10", "25"}}};
+  spec.seeds = {1, 2};
+  spec.frames = 10;
+  spec.out = out;
+  return spec;
+}
+
+fs::path fake_pgt(const std::string& name, const std::string& body) {
+  const fs::path file = out_dir("bin_" + name);
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << "#!/bin/sh\n" << body << "\n";
+  fs::permissions(file, fs::perms::owner_all);
+  return file;
+}
+
+TEST(SweepParse, ParametersAndSeeds) {
+  const SweepParameter p = parse_sweep_parameter("tracker.particles_per_cell=10,25,50");
+  EXPECT_EQ(p.key, "tracker.particles_per_cell");
+  EXPECT_EQ(p.values, (std::vector<std::string>{"10", "25", "50"}));
+  EXPECT_THROW(parse_sweep_parameter("tracker.particles_per_cell="), ScenarioError);
+  EXPECT_THROW(parse_sweep_parameter("tracker.particles_per_cell=10,,25"), ScenarioError);
+  EXPECT_THROW(parse_sweep_parameter("tracker.particles_per_cell=10,10"), ScenarioError);
+  EXPECT_THROW(parse_sweep_parameter("=10"), ScenarioError);
+  EXPECT_EQ(parse_seeds("1-3,7"), (std::vector<std::uint64_t>{1, 2, 3, 7}));
+  EXPECT_EQ(parse_seeds("4"), (std::vector<std::uint64_t>{4}));
+  EXPECT_THROW(parse_seeds("3-1"), ScenarioError);
+  EXPECT_THROW(parse_seeds("1-3,2"), ScenarioError);
+  EXPECT_THROW(parse_seeds("a"), ScenarioError);
+  EXPECT_THROW(parse_seeds(""), ScenarioError);
+}
+
+TEST(SweepPlan, ProductOrderAndStableId) {
+  SweepSpec spec = small_spec(out_dir("plan"));
+  spec.parameters.push_back({"tracker.model", {"seed", "journal"}});
+  const SweepPlan plan = make_plan(spec);
+  ASSERT_EQ(plan.points.size(), 8u);  // 2 N_C x 2 models x 2 seeds
+  EXPECT_EQ(plan.points[0].params, (std::vector<std::pair<std::string, std::string>>{
+                                       {"tracker.particles_per_cell", "10"}, {"tracker.model", "seed"}}));
+  EXPECT_EQ(plan.points[1].seed, 2u);
+  EXPECT_EQ(plan.points[2].params[1].second, "journal");
+  EXPECT_EQ(plan.points[7].params[0].second, "25");
+  EXPECT_EQ(plan.points[7].scenario_name, "follow_leader");
+  EXPECT_EQ(make_plan(spec).id, plan.id);
+  spec.seeds = {1, 3};
+  EXPECT_NE(make_plan(spec).id, plan.id);
+
+  // The plan file reads back to the same plan; an edited one is refused.
+  const fs::path file = out_dir("plan.json");
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << plan_json(plan);
+  EXPECT_EQ(read_plan(file).id, plan.id);
+  EXPECT_EQ(read_plan(file).points.size(), 8u);
+  std::string text = read(file);
+  text.replace(text.find("\"25\""), 4, "\"26\"");
+  std::ofstream(file) << text;
+  EXPECT_THROW(read_plan(file), ScenarioError);
+}
+
+TEST(SweepCommand, BadInputIsOneLineAndExitTwo) {
+  const std::string scenario = (kScenarios / "follow_leader").string();
+  const fs::path out = out_dir("bad");
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cel=10,25", "--out", out.string()}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "stereo.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=", "--out", out.string()}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10,0", "--out", out.string()}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.model=seed,paper", "--out", out.string()}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10", "--seeds", "5-1", "--out", out.string()}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10"}), 2);  // no --out
+  EXPECT_EQ(sweep_command({(kScenarios / "nowhere").string(), "--param", "tracker.particles_per_cell=10", "--out",
+                           out.string()}),
+            2);
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written before the sweep is valid";
+
+  // A plan, then its points out of range, and a plan used against another sweep's folder.
+  const fs::path plan_a = out_dir("plan_a.json"), plan_b = out_dir("plan_b.json");
+  ASSERT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10,25", "--frames", "5", "--out",
+                           out.string(), "--plan", plan_a.string()}),
+            0);
+  EXPECT_TRUE(fs::exists(out / "sweep.json"));
+  EXPECT_EQ(sweep_command({"--plan", plan_a.string(), "--count"}), 0);
+  EXPECT_EQ(sweep_command({"--plan", plan_a.string(), "--point", "2"}), 2);
+  EXPECT_EQ(sweep_command({"--plan", plan_a.string(), "--point", "-1"}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=50", "--out", out_dir("other").string(),
+                           "--plan", plan_b.string()}),
+            0);
+  EXPECT_EQ(sweep_command({"--plan", plan_b.string(), "--point", "0", "--out", out.string()}), 2);
+  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=50", "--out", out.string()}), 2);
+  EXPECT_FALSE(fs::exists(out / "points" / "0"));
+  EXPECT_EQ(sweep_command({"--plan", (out / "missing.json").string(), "--point", "0"}), 2);
+  EXPECT_EQ(sweep_command({"--merge", out_dir("not_a_sweep").string()}), 2);
+}
+
+TEST(SweepRun, RunsMergesAndResumes) {
+  ASSERT_TRUE(fs::exists(kPgt)) << kPgt;
+  const fs::path out = out_dir("local");
+  const SweepPlan plan = make_plan(small_spec(out));
+  claim_sweep_folder(plan);
+  SweepRunOptions options;
+  options.exe = kPgt;
+  options.jobs = 2;
+  int events = 0;
+  options.on_event = [&](const PointEvent& e) { events += e.kind == PointEvent::Kind::finished; };
+  const SweepRunSummary first = run_sweep(plan, options);
+  EXPECT_EQ(first.ran, 4);
+  EXPECT_EQ(first.failed, 0);
+  EXPECT_EQ(events, 4);
+  for (const auto& p : plan.points) EXPECT_TRUE(point_finished(plan, p)) << p.index;
+
+  MergeSummary merged = merge_sweep(out);
+  EXPECT_EQ(merged.finished, 4);
+  EXPECT_TRUE(merged.unfinished.empty());
+  auto rows = lines(read(out / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].rfind("point,scenario,tracker.particles_per_cell,seed,checks_passed,checks_total,", 0), 0u)
+      << rows[0];
+  for (const char* column : {"objects.leader.speed_mae_kmh", "objects.leader.speed_lag_frames", "grid.dynamic_tpr",
+                             "timing_ms.tracking", "timing_ms.total", "particles.mean"})
+    EXPECT_NE(rows[0].find(column), std::string::npos) << column;
+  EXPECT_EQ(rows[1].rfind("0,follow_leader,10,1,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("1,follow_leader,10,2,", 0), 0u) << rows[2];
+  EXPECT_EQ(rows[4].rfind("3,follow_leader,25,2,", 0), 0u) << rows[4];
+  // N_C really reached the tracker: 25 particles per cell give more particles than 10.
+  EXPECT_GT(cell(rows, 3, "particles.mean"), 1.5 * cell(rows, 1, "particles.mean"));
+  EXPECT_GT(cell(rows, 1, "timing_ms.tracking"), 0);
+  const std::string report = read(out / "report.html");
+  EXPECT_NE(report.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_NE(report.find("tracker.model=seed,journal"), std::string::npos);  // the model table's note
+  EXPECT_TRUE(fs::exists(out / "plots" / "tradeoff_follow_leader_objects_leader_speed_mae_kmh.png"));
+
+  // Resume: point 1 "died" before its point.json, point 2's point.json names other parameters,
+  // point 3 has a half-written metrics.json. Only those three run again.
+  const auto untouched = fs::last_write_time(point_dir(plan, 0) / "metrics.json");
+  fs::remove(point_dir(plan, 1) / "point.json");
+  {
+    std::string text = read(point_dir(plan, 2) / "point.json");
+    const auto key = text.find("\"key\": \"") + 8;
+    text[key] = text[key] == '0' ? '1' : '0';
+    std::ofstream(point_dir(plan, 2) / "point.json") << text;
+  }
+  std::ofstream(point_dir(plan, 3) / "metrics.json") << "{\n  \"scenario\": \"follow_leader\",\n  \"fra";
+  EXPECT_FALSE(point_finished(plan, plan.points[1]));
+  EXPECT_FALSE(point_finished(plan, plan.points[2]));
+  EXPECT_FALSE(point_finished(plan, plan.points[3]));
+  merged = merge_sweep(out);
+  EXPECT_EQ(merged.unfinished, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(lines(read(out / "sweep.csv")).size(), 2u);
+  const SweepRunSummary second = run_sweep(plan, options);
+  EXPECT_EQ(second.ran, 3);
+  EXPECT_EQ(second.skipped, 1);
+  EXPECT_EQ(fs::last_write_time(point_dir(plan, 0) / "metrics.json"), untouched);
+  EXPECT_EQ(run_sweep(plan, options).skipped, 4);
+  EXPECT_EQ(merge_sweep(out).finished, 4);
+}
+
+TEST(SweepRun, FailedAndKilledPointsAreRecordedAndRerun) {
+  ASSERT_TRUE(fs::exists(kPgt)) << kPgt;
+  const fs::path out = out_dir("failing");
+  SweepSpec spec = small_spec(out);
+  spec.seeds = {1};
+  const SweepPlan plan = make_plan(spec);
+  claim_sweep_folder(plan);
+  SweepRunOptions options;
+  std::vector<int> codes;
+  options.on_event = [&](const PointEvent& e) {
+    if (e.kind == PointEvent::Kind::failed) codes.push_back(e.exit_code);
+  };
+
+  // A run that exits 2 (a fault), and one killed by a signal after writing metrics.json.
+  options.exe = fake_pgt("exit2", "echo broken >&2; exit 2");
+  EXPECT_EQ(run_sweep(plan, options).failed, 2);
+  options.exe = fake_pgt("killed", "out=$5; mkdir -p \"$out\"; echo '{}' > \"$out/metrics.json\"; kill -KILL $$");
+  EXPECT_EQ(run_sweep(plan, options, {1}).failed, 1);
+  EXPECT_EQ(codes, (std::vector<int>{2, 2, 128 + 9}));
+  EXPECT_TRUE(fs::exists(point_dir(plan, 0) / "failed.json"));
+  EXPECT_FALSE(fs::exists(point_dir(plan, 1) / "point.json"));
+  EXPECT_NE(read(point_dir(plan, 0) / "run.log").find("broken"), std::string::npos);
+  const MergeSummary partial = merge_sweep(out);
+  EXPECT_EQ(partial.finished, 0);
+  EXPECT_EQ(partial.unfinished, (std::vector<int>{0, 1}));
+  EXPECT_EQ(sweep_command({"--merge", out.string()}), 2);
+
+  // The real binary reruns both; exit 1 (a check failed) is a finished point.
+  options.exe = kPgt;
+  const SweepRunSummary rerun = run_sweep(plan, options);
+  EXPECT_EQ(rerun.ran, 2);
+  EXPECT_FALSE(fs::exists(point_dir(plan, 0) / "failed.json"));
+  for (const auto& p : plan.points) {
+    ASSERT_TRUE(point_exit_code(plan, p).has_value());
+    EXPECT_LE(*point_exit_code(plan, p), 1);
+  }
+  const int merge_code = sweep_command({"--merge", out.string()});
+  EXPECT_TRUE(merge_code == 0 || merge_code == 1) << merge_code;
+}
+
+TEST(SweepRun, ModelTableWhenTheModelIsSwept) {
+  ASSERT_TRUE(fs::exists(kPgt)) << kPgt;
+  const fs::path out = out_dir("models");
+  SweepSpec spec = small_spec(out);
+  spec.parameters = {{"tracker.model", {"seed", "journal"}}};
+  spec.seeds = {1};
+  const SweepPlan plan = make_plan(spec);
+  claim_sweep_folder(plan);
+  SweepRunOptions options;
+  options.exe = kPgt;
+  options.jobs = 2;
+  ASSERT_EQ(run_sweep(plan, options).ran, 2);
+  merge_sweep(out);
+  const std::string report = read(out / "report.html");
+  EXPECT_EQ(report.find("tracker.model=seed,journal"), std::string::npos);
+  EXPECT_NE(report.find("<th>seed</th><th>journal</th>"), std::string::npos);
+  EXPECT_NE(report.find("objects.leader.speed_mae_kmh"), std::string::npos);
+  // The journal model keeps more particles alive than the seed model (particle age, distance cue).
+  const auto rows = lines(read(out / "sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].rfind("0,follow_leader,seed,1,", 0), 0u);
+  EXPECT_EQ(rows[2].rfind("1,follow_leader,journal,1,", 0), 0u);
+  EXPECT_GT(cell(rows, 2, "particles.mean"), cell(rows, 1, "particles.mean"));
+}
+
+}  // namespace
+}  // namespace pgt::eval
