@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev                       # tracker/grid, tracker/reconstruction
   googletest libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   libyaml-cpp-dev                     # scenario.yaml
+  nlohmann-json3-dev                  # every JSON read and write
+  ccache                              # optional: faster rebuilds (CMake uses it when present)
   sumo sumo-tools                     # libsumo, netconvert, SUMO_HOME data
   libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)
   libopencv-dev                       # tracker/stereo (SGBM), images; the only package with OpenCVConfig.cmake
