@@ -1,5 +1,7 @@
 #include "evaluation/io/text_tools.h"
 
+#include "evaluation/io/process.h"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -94,32 +96,11 @@ TempFiles::~TempFiles() {
   for (const auto& f : files) fs::remove(f, ignored);
 }
 
-void run_tool(const std::string& tool, const std::string& command, const fs::path& log, const std::string& what) {
-  const int status = std::system((command + " 2> " + sh_quote(log.string())).c_str());
-  if (status == -1) throw std::runtime_error(what + ": cannot start a shell for " + tool);
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  if (code == 0) return;
-  if (code == 127) throw std::runtime_error(what + ": " + tool + " not found on PATH (install " + tool + ")");
-  std::string detail;
-  std::error_code ec;
-  if (fs::exists(log, ec)) {
-    std::istringstream lines(read_file(log));
-    std::string line;
-    for (int n = 0; n < 4 && std::getline(lines, line);) {
-      if (line.find_first_not_of(" \t^") == std::string::npos) continue;
-      detail += (detail.empty() ? "" : " | ") + line;
-      ++n;
-    }
-  }
-  throw std::runtime_error(what + ": " + tool + " failed (exit " + std::to_string(code) + ")" +
-                           (detail.empty() ? std::string() : ": " + detail));
-}
-
 // The cairo terminal draws antialiased text and lines; the libgd one is the fallback. Probed on
 // every call (one short gnuplot start) so that a PATH change is never answered from a cache.
 std::string gnuplot_terminal(int width_px, int height_px) {
   const std::string size = " size " + std::to_string(width_px) + "," + std::to_string(height_px);
-  return std::system("gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1") == 0
+  return succeeds({"gnuplot", "-e", "set terminal pngcairo"})
              ? "pngcairo noenhanced" + size + " font 'Sans,10'"
              : "png noenhanced" + size;
 }

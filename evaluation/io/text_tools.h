@@ -1,7 +1,7 @@
 #pragma once
 // Small text and external-tool helpers shared by the reports (report.cpp, sweep.cpp, the suite):
-// quoting for CSV, gnuplot, the shell and HTML, base64 for embedded images, and running gnuplot
-// or ffmpeg with a clear error.
+// quoting for CSV, gnuplot, the shell and HTML, base64 for embedded images. Programs are started
+// through process.h.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,11 +22,6 @@ struct TempFiles {
   ~TempFiles();
   const std::filesystem::path& add(std::filesystem::path f) { return files.emplace_back(std::move(f)); }
 };
-
-// Runs `command` (a shell line whose stderr goes to `log`) and throws naming `tool` when it
-// cannot be started or fails; the first lines of its error output are part of the message.
-void run_tool(const std::string& tool, const std::string& command, const std::filesystem::path& log,
-              const std::string& what);
 
 // gnuplot's PNG terminal at this size: pngcairo where available, else png.
 std::string gnuplot_terminal(int width_px, int height_px);

@@ -1,5 +1,6 @@
 #include "evaluation/report/report.h"
 
+#include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 
 #include <sys/wait.h>
@@ -365,7 +366,7 @@ std::vector<fs::path> write_plots(const RunRecord& record, const fs::path& dir) 
   const fs::path script_file = temp.add(dir / ".pgt_plots.gp");
   const fs::path log = temp.add(dir / ".pgt_plots.log");
   write_text_file(script_file, script.str());
-  run_tool("gnuplot", "gnuplot " + sh_quote(script_file.string()) + " > /dev/null", log, (dir / "plots").string());
+  run_tool({"gnuplot", script_file.string()}, log, (dir / "plots").string());
 
   std::vector<fs::path> written;
   for (const Figure& f : figures) {
@@ -506,12 +507,10 @@ fs::path write_video(const fs::path& frame_pattern, const fs::path& out_mp4, dou
   const fs::path tmp = temp.add(out_mp4.string() + ".tmp");
   const fs::path log = temp.add(out_mp4.string() + ".log");
   // yuv420p (what players accept) needs even sizes: pad by at most one pixel.
-  const std::string command = "ffmpeg -nostdin -loglevel error -y -framerate " + format("%.6g", fps) +
-                              " -start_number " + std::to_string(start_number) + " -i " +
-                              sh_quote(frame_pattern.string()) +
-                              " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -f mp4 " +
-                              sh_quote(tmp.string()) + " > /dev/null";
-  run_tool("ffmpeg", command, log, out_mp4.string());
+  run_tool({"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-framerate", format("%.6g", fps), "-start_number",
+            std::to_string(start_number), "-i", frame_pattern.string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+            "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", tmp.string()},
+           log, out_mp4.string());
   if (!fs::exists(tmp) || fs::file_size(tmp) == 0) throw std::runtime_error(out_mp4.string() + ": ffmpeg wrote nothing");
   fs::rename(tmp, out_mp4);
   return out_mp4;

@@ -1,10 +1,5 @@
 #include "evaluation/sweep/sweep.h"
 
-#include "evaluation/io/text_tools.h"
-
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,11 +16,13 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "evaluation/report/metrics_json.h"
+#include "evaluation/io/process.h"
+#include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/pipeline/pipeline.h"
-#include "evaluation/report/report.h"
 #include "evaluation/pipeline/scenario.h"
+#include "evaluation/report/metrics_json.h"
+#include "evaluation/report/report.h"
 
 namespace pgt::eval {
 namespace {
@@ -431,24 +428,7 @@ Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path
   if (point.seed) args.insert(args.end(), {"--seed", std::to_string(*point.seed)});
   for (const auto& [k, v] : plan.spec.sets) args.insert(args.end(), {"--set", k + "=" + v});
   for (const auto& [k, v] : point.params) args.insert(args.end(), {"--set", k + "=" + v});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const std::string log = (dir / "run.log").string();
-  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error(log + ": cannot write: " + std::strerror(errno));
-  const int null_fd = ::open("/dev/null", O_RDONLY);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot start a point: fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
-    ::dup2(fd, STDOUT_FILENO);
-    ::dup2(fd, STDERR_FILENO);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ::close(fd);
-  if (null_fd >= 0) ::close(null_fd);
+  const pid_t pid = spawn_process({args, dir / "run.log", dir / "run.log"});
   return {pid, &point, std::chrono::steady_clock::now()};
 }
 
@@ -516,13 +496,12 @@ SweepRunSummary run_sweep(const SweepPlan& plan, const SweepRunOptions& options,
     }
     bool reaped = false;
     for (std::size_t k = 0; k < running.size();) {
-      int status = 0;
-      const pid_t r = ::waitpid(running[k].pid, &status, WNOHANG);
-      if (r == 0 || (r < 0 && errno == EINTR)) {
+      const std::optional<int> ended = poll_process(running[k].pid);
+      if (!ended) {
         ++k;
         continue;
       }
-      const int code = r < 0 ? 127 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      const int code = *ended;
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].start).count();
       const SweepPoint* p = running[k].point;
@@ -699,9 +678,12 @@ std::vector<Figure> write_tradeoff_plots(const SweepPlan& plan, const std::vecto
   if (!figures.empty()) {
     const fs::path script_file = work / "tradeoff.gp", log = work / "gnuplot.log";
     write_text_file(script_file, script.str());
-    const int status =
-        std::system(("gnuplot " + sh_quote(script_file.string()) + " > /dev/null 2> " + sh_quote(log.string())).c_str());
-    const int code = status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    int code = 127;
+    try {
+      code = wait_process(spawn_process({{"gnuplot", script_file.string()}, {}, log}));
+    } catch (const std::exception&) {
+      // not found on PATH: code stays 127
+    }
     if (code != 0) {
       std::string detail = read_text(log);
       if (detail.size() > 300) detail.resize(300);

@@ -9,6 +9,7 @@ function(pgt_evaluation_tests room)
   gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(io)
 add_subdirectory(pipeline)
 add_subdirectory(metrics)
 add_subdirectory(report)

@@ -1,0 +1,37 @@
+#pragma once
+// The one way the bench starts another program (gnuplot, ffmpeg, the Slurm tools, pgt itself for
+// sweep and suite points): posix_spawn with the arguments as a vector, never a shell line, so a
+// path or a name is passed as one argument whatever characters it holds.
+#include <sys/types.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pgt::eval {
+
+struct ProcessSpec {
+  std::vector<std::string> argv;         // argv[0] is the program: a path, or a name looked up on PATH
+  std::filesystem::path stdout_file;     // empty: /dev/null
+  std::filesystem::path stderr_file;     // empty: /dev/null; the same path as stdout_file: both into one file
+};
+
+// Starts the program with stdin from /dev/null. Throws std::runtime_error naming the program when
+// it cannot be started (not found on PATH, not executable) or a log file cannot be opened.
+pid_t spawn_process(const ProcessSpec& spec);
+
+// The exit status of a started process: its exit code, or 128 + the signal that ended it.
+// wait_process blocks; poll_process returns nullopt while it still runs.
+int wait_process(pid_t pid);
+std::optional<int> poll_process(pid_t pid);
+
+// Runs a tool to the end with stdout discarded and stderr in `log`; throws std::runtime_error
+// "<what>: <tool> failed (exit N): <first lines of its error output>" when it fails, or
+// "<what>: <tool> not found on PATH (install <tool>)" when it cannot be started.
+void run_tool(const std::vector<std::string>& argv, const std::filesystem::path& log, const std::string& what);
+
+// Whether `argv` runs and exits 0 (stdout and stderr discarded); false when it cannot start.
+bool succeeds(const std::vector<std::string>& argv);
+
+}  // namespace pgt::eval

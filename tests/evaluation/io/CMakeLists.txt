@@ -1,0 +1,1 @@
+pgt_evaluation_tests(io process_test.cpp)
