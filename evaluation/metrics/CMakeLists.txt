@@ -2,6 +2,7 @@
 # grid metrics and the scenario's checks, into a plain RunRecord.
 add_library(eval_metrics STATIC
   metrics.cpp
+  statistics.cpp
   stereo_quality.cpp
 )
 target_include_directories(eval_metrics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -466,6 +466,7 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
     result.metric = check.metric;
     result.min = check.min;
     result.max = check.max;
+    result.expect_fail = check.expect_fail;
     const auto it = m.find(check.metric);
     if (check.metric == "frames") result.value = r.frames;
     else if (check.metric == "seed") result.value = static_cast<double>(r.seed);

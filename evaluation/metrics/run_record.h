@@ -50,7 +50,11 @@ struct CheckResult {
   std::string metric;
   std::optional<double> value;   // absent: the metric could not be computed in this run
   std::optional<double> min, max;
-  bool pass = false;
+  bool pass = false;             // the value is within the bounds
+  std::optional<std::string> expect_fail;  // a known failure, with its reason
+  // pass | fail | xfail (failed as expected) | xpass (expected to fail, passed: tighten the bound)
+  std::string status() const { return pass ? (expect_fail ? "xpass" : "pass") : (expect_fail ? "xfail" : "fail"); }
+  bool unexpected_failure() const { return !pass && !expect_fail; }
 };
 
 struct RunRecord {

@@ -9,6 +9,16 @@
 #include <set>
 
 namespace pgt::eval {
+
+const char* to_string(CheckOver over) {
+  switch (over) {
+    case CheckOver::kMean: return "mean";
+    case CheckOver::kWorst: return "worst";
+    case CheckOver::kEvery: return "every";
+    case CheckOver::kMedian: break;
+  }
+  return "median";
+}
 namespace {
 
 const std::set<std::string> kRawBlocks = {"tracker", "stereo", "reconstruction", "evaluation"};
@@ -248,6 +258,13 @@ class Reader {
     }
   }
 
+  CheckOver over(const YAML::Node& node) const {
+    const std::string text = scalar(node, "checks.over");
+    for (const CheckOver o : {CheckOver::kMedian, CheckOver::kMean, CheckOver::kWorst, CheckOver::kEvery})
+      if (text == to_string(o)) return o;
+    fail(node, "checks.over", "'" + text + "' is not one of median, mean, worst, every");
+  }
+
   void read_checks(Scenario& s, const YAML::Node& node) const {
     const std::string key = "checks";
     require_sequence(node, key);
@@ -260,7 +277,11 @@ class Reader {
         if (name == "metric") c.metric = scalar(field.second, "checks.metric");
         else if (name == "min") c.min = number(field.second, "checks.min");
         else if (name == "max") c.max = number(field.second, "checks.max");
-        else fail(field.first, "checks." + name, "unknown key");
+        else if (name == "over") c.over = over(field.second);
+        else if (name == "expect_fail") {
+          c.expect_fail = scalar(field.second, "checks.expect_fail");
+          if (c.expect_fail->empty()) fail(field.second, "checks.expect_fail", "give the reason in a sentence");
+        } else fail(field.first, "checks." + name, "unknown key");
       }
       if (c.metric.empty()) fail(item, "checks.metric", "missing");
       if (!c.min && !c.max) fail(item, "checks", "'" + c.metric + "' needs min or max");

@@ -33,10 +33,16 @@ struct OdometrySpec {
   double speed_bias_mps = 0, yaw_rate_bias_dps = 0;    // constant offsets
 };
 
+// Which statistic of a check's values over a suite's seeds is held against its bounds.
+enum class CheckOver { kMedian, kMean, kWorst, kEvery };
+const char* to_string(CheckOver over);
+
 struct CheckSpec {
   std::string metric;              // a metrics.json key, e.g. objects.leader.speed_mae_kmh
   std::optional<double> min, max;  // at least one is set
   int line = 0;                    // in scenario.yaml, for messages
+  CheckOver over = CheckOver::kMedian;     // `over:` median (default) | mean | worst | every
+  std::optional<std::string> expect_fail;  // `expect_fail: "why"`: a known failure, reported, not fatal
 };
 
 struct StaticObstacleSpec {

@@ -136,7 +136,9 @@ std::string metrics_json_text(const RunRecord& record) {
     out += ", \"value\": " + (c.value ? json_number(*c.value) : std::string("null"));
     if (c.min) out += ", \"min\": " + json_number(*c.min);
     if (c.max) out += ", \"max\": " + json_number(*c.max);
-    out += std::string(", \"pass\": ") + (c.pass ? "true" : "false") + "}";
+    out += std::string(", \"pass\": ") + (c.pass ? "true" : "false");
+    if (c.expect_fail) out += ", \"expect_fail\": " + json_quote(*c.expect_fail);
+    out += ", \"status\": " + json_quote(c.status()) + "}";
   }
   out += record.checks.empty() ? "]\n" : "\n  ]\n";
   out += "}\n";

@@ -203,8 +203,10 @@ th { background: #eef1f5; font-weight: 600; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; font-family: ui-monospace, monospace; }
 td.pass { background: #dff3e2; color: #176b2c; font-weight: 600; }
 td.fail { background: #fbe0e0; color: #a1161b; font-weight: 600; }
+td.xfail { background: #fdf0d5; color: #8a5a00; font-weight: 600; }
+td.xpass { background: #e0ecfb; color: #1a4f8a; font-weight: 600; }
 .badge { display: inline-block; padding: 3px 10px; border-radius: 12px; font-weight: 600; font-size: 13px; margin-left: 10px; }
-.badge.pass { background: #2e9d4b; } .badge.fail { background: #c9302c; } .badge.none { background: #6c7a89; }
+.badge.pass { background: #2e9d4b; } .badge.xfail { background: #b7791f; } .badge.fail { background: #c9302c; } .badge.none { background: #6c7a89; }
 .plots img { max-width: 100%; display: block; margin: 0 0 14px 0; background: #fff; border: 1px solid #e1e4e8; }
 .strip { display: flex; gap: 12px; overflow-x: auto; padding-bottom: 8px; }
 .strip figure { margin: 0; flex: 0 0 auto; }
@@ -382,10 +384,13 @@ std::vector<fs::path> write_plots(const RunRecord& record, const fs::path& dir) 
 fs::path write_report_html(const RunRecord& record, const fs::path& dir, const std::vector<fs::path>& plots,
                            const std::vector<fs::path>& panels, const std::optional<fs::path>& video) {
   std::ostringstream html;
-  const auto failed = std::count_if(record.checks.begin(), record.checks.end(), [](const CheckResult& c) { return !c.pass; });
+  const auto failed = std::count_if(record.checks.begin(), record.checks.end(), [](const CheckResult& c) { return c.unexpected_failure(); });
+  const auto expected = std::count_if(record.checks.begin(), record.checks.end(), [](const CheckResult& c) { return !c.pass && c.expect_fail; });
   std::string badge;
   if (record.checks.empty()) badge = "<span class=\"badge none\">no checks</span>";
-  else if (failed == 0) badge = "<span class=\"badge pass\">all " + std::to_string(record.checks.size()) + " checks pass</span>";
+  else if (failed == 0 && expected == 0) badge = "<span class=\"badge pass\">all " + std::to_string(record.checks.size()) + " checks pass</span>";
+  else if (failed == 0) badge = "<span class=\"badge xfail\">" + std::to_string(expected) + " of " + std::to_string(record.checks.size()) +
+               " checks fail as expected</span>";
   else badge = "<span class=\"badge fail\">" + std::to_string(failed) + " of " + std::to_string(record.checks.size()) +
                " checks fail</span>";
 
@@ -407,7 +412,9 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
       else if (c.max) bound = "&le; " + html_number(*c.max);
       html << "<tr><td>" << html_escape(c.metric) << "</td><td class=\"num\">"
            << (c.value ? html_number(*c.value) : std::string("not computed")) << "</td><td class=\"num\">" << bound
-           << "</td><td class=\"" << (c.pass ? "pass\">pass" : "fail\">FAIL") << "</td></tr>\n";
+           << "</td><td class=\"" << c.status() << "\">" << c.status()
+           << (c.expect_fail ? " <span class=\"muted\">(expected: " + html_escape(*c.expect_fail) + ")</span>" : std::string())
+           << "</td></tr>\n";
     }
     html << "</table>\n";
   }

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -65,7 +67,7 @@ std::string format_duration(double seconds) {
 
 bool all_checks_pass(const RunRecord& record) {
   for (const auto& c : record.checks)
-    if (!c.pass) return false;
+    if (c.unexpected_failure()) return false;
   return true;
 }
 
@@ -186,7 +188,11 @@ std::string summary_table(const RunRecord& r) {
     std::ostringstream v;
     if (c.value) v << std::setprecision(4) << *c.value;
     else v << "-";
-    s << "  check " << (c.pass ? "PASS " : "FAIL ") << c.metric << " = " << v.str() << " (" << bound.str() << ")\n";
+    std::string status = c.status();
+    std::transform(status.begin(), status.end(), status.begin(), ::toupper);
+    status.resize(6, ' ');
+    s << "  check " << status << c.metric << " = " << v.str() << " (" << bound.str() << ")"
+      << (c.expect_fail ? " expected to fail: " + *c.expect_fail : std::string()) << "\n";
   }
   return s.str();
 }

@@ -28,6 +28,7 @@ struct RunOptions {
 // Throws ScenarioError for bad input (exit 2) and std::exception for faults.
 RunRecord run_scenario(Scenario scenario, const RunOptions& options);
 
+// No check failed unexpectedly (an expected failure, `expect_fail`, does not count).
 bool all_checks_pass(const RunRecord& record);
 
 // The closing table of a run: key metrics and every check, one per line.
