@@ -23,6 +23,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(tracker)
 if(NOT PGT_GRID_ONLY)
+  find_package(nlohmann_json 3 REQUIRED)  # the evaluation's JSON (and its tests')
   # While the bench is being assembled, a stage folder joins the build once it has a CMakeLists.txt.
   foreach(stage IN ITEMS sim render scenarios evaluation)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)

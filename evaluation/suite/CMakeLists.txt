@@ -1,6 +1,5 @@
 # pgt suite: every scenario at each seed as child runs, checks judged over the seeds, summary.json,
 # junit.xml and the suite's report.html.
-find_package(nlohmann_json 3 REQUIRED)
 add_library(eval_suite STATIC
   suite.cpp
   suite_report.cpp

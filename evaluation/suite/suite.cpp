@@ -11,6 +11,7 @@
 
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
+#include "evaluation/metrics/metrics.h"
 
 namespace pgt::eval {
 namespace {
@@ -132,6 +133,7 @@ SuiteResult run_suite(const SuiteSpec& spec, const std::function<void(const std:
   std::vector<Scenario> loaded;
   for (const auto& path : spec.scenarios) {
     loaded.push_back(load_scenario(path));  // bad scenario files stop the suite before anything runs
+    validate_check_metrics(loaded.back().checks);
     SuiteScenario s;
     s.name = path.filename().string();
     for (const auto& check : loaded.back().checks) s.checks.push_back({check, {}, {}, std::nullopt, false});

@@ -1,2 +1,2 @@
-pgt_evaluation_tests(metrics metrics_test.cpp rendered_frame_test.cpp stereo_quality_test.cpp)
+pgt_evaluation_tests(metrics metrics_test.cpp rendered_frame_test.cpp statistics_test.cpp stereo_quality_test.cpp)
 target_link_libraries(metrics_tests PRIVATE stereo_test_world)
