@@ -8,6 +8,7 @@
 #include <random>
 
 #include "synthetic_world.h"
+#include "urban_scene.h"
 
 namespace pgt::grid {
 namespace {
@@ -310,6 +311,48 @@ TEST(ParticleGrid, SameSeedGivesTheSameParticlesBitForBit) {
   ASSERT_GT(a.size(), 1000u);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Particle)), 0);
   EXPECT_TRUE(a.size() != c.size() || std::memcmp(a.data(), c.data(), a.size() * sizeof(Particle)) != 0);
+}
+
+// FNV-1a, 64 bit, over raw bytes: a fingerprint of a run's exact floats.
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = 0xcbf29ce484222325ULL) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 0x100000001b3ULL;
+  return hash;
+}
+template <typename T>
+std::uint64_t fnv1a(const std::vector<T>& v, std::uint64_t hash) {
+  return fnv1a(v.data(), v.size() * sizeof(T), hash);
+}
+
+// The seeded run's particles, ages and cell estimates, pinned to the bits of the release that
+// introduced this test: a rewrite of the cycle (prediction, resampling, initialisation, estimates)
+// that claims the same particles bit for bit must keep this value. The benchmarks' urban scene
+// with a turning ego, so that rotation, particles leaving the grid, duplication, removal,
+// administrative removal and initialisation all take part.
+TEST(ParticleGrid, SeededUrbanRunMatchesItsChecksum) {
+  TrackerConfig config;
+  config.seed = 11;
+  ParticleGrid grid(config);
+  const auto frames = testing::urban_sequence(config.grid);
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  std::size_t over_capacity = 0, initialised = 0;
+  for (int k = 0; k < 60; ++k) {
+    const CellEstimates& e = grid.step(frames[static_cast<std::size_t>(k) % frames.size()], {8.0, 0.15, kDt});
+    over_capacity += grid.stats().over_capacity;
+    initialised += grid.stats().initialised;
+    if (k % 20 != 19) continue;
+    const ParticleView particles = grid.particles();
+    hash = fnv1a(particles.data(), particles.size() * sizeof(Particle), hash);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const std::uint32_t age = grid.age(i);
+      hash = fnv1a(&age, sizeof age, hash);
+    }
+    for (const auto* field : {&e.occupancy, &e.vx, &e.vz, &e.var_vx, &e.var_vz, &e.cov_vxvz}) hash = fnv1a(*field, hash);
+    hash = fnv1a(e.particles, fnv1a(e.has_velocity, fnv1a(e.dynamic, fnv1a(e.label, hash))));
+  }
+  EXPECT_GT(over_capacity, 0u);
+  EXPECT_GT(initialised, 0u);
+  EXPECT_EQ(hash, 0xb4f23bf1fc03204bULL) << std::hex << "0x" << hash;
 }
 
 // The prediction has a portable path, an AVX2 one (eight particles at once) and an AVX-512 one
