@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__)
 #include <immintrin.h>
 #endif
 
@@ -35,17 +35,16 @@ void check_odometry(const Odometry& odo) {
     throw std::invalid_argument("odometry.dt_s must be a positive number, got " + std::to_string(odo.dt_s));
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__)
 #define PGT_AVX2_PREDICTION 1
 #else
 #define PGT_AVX2_PREDICTION 0
 #endif
 
-#if defined(__GNUC__)
-// GCC/Clang vector extension: a particle's (x, z, vx, vz) in one SIMD register.
+// GCC/Clang vector extension (the code needs GCC or Clang): a particle's (x, z, vx, vz) in one
+// SIMD register.
 typedef float Float4 __attribute__((vector_size(4 * sizeof(float))));
 static_assert(offsetof(Particle, vz_mps) == 3 * sizeof(float), "x, z, vx, vz are consecutive");
-#endif
 
 // The reads through the sort's indices jump between a few runs of the population: prefetched
 // this far ahead (source_ has as many entries more, and is visited in order).
@@ -71,75 +70,55 @@ struct PredictionStep {
   const NormalSlices* normals = nullptr;  // normal_slices()
 };
 
-// Eq. 3-8 for one particle, whose random word is bits; returns its count slot: its cell, or the
-// outside slot outside the grid.
-inline std::uint32_t predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
-  // Four normal draws from the particle's random word, 16 bits each (see Rng::normal4).
-  const NormalSlices& t = *k.normals;
-  const float n0 = normal_from_bits(t, static_cast<std::uint32_t>(bits));
-  const float n1 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 16));
-  const float n2 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 32));
-  const float n3 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 48));
-#if defined(__GNUC__)
-  // The same operations as the scalar code below, in the same order (so the same bits), on
-  // the particle's (x, z, vx, vz) as one 4-lane vector.
-  const Float4 offset = {k.tx, k.tz, 0.0f, 0.0f}, cos4 = {k.c, k.c, k.c, k.c}, sin4 = {k.s, -k.s, k.s, -k.s};
-  const Float4 dt4 = {k.dt, k.dt, 0.0f, 0.0f};
-  const Float4 sigma4 = {k.sigma_position, k.sigma_position, k.sigma_velocity, k.sigma_velocity};
-  Float4 state;
-  std::memcpy(&state, &p.x_m, sizeof state);
-  state -= offset;
-  const Float4 turned = cos4 * state + sin4 * __builtin_shufflevector(state, state, 1, 0, 3, 2);
-  const Float4 drifted = turned + dt4 * __builtin_shufflevector(turned, turned, 2, 3, 2, 3);
-  const Float4 noise = {n0, n1, n2, n3};
-  const Float4 next = __builtin_shufflevector(drifted, turned, 0, 1, 6, 7) + sigma4 * noise;
-  std::memcpy(&p.x_m, &next, sizeof next);
-  const float col_f = (next[0] - k.x_min) * k.inv_cell, row_f = (next[1] - k.z_min) * k.inv_cell;
-#else
-  // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
-  const float dx = p.x_m - k.tx, dz = p.z_m - k.tz;
-  const float x_n = k.c * dx + k.s * dz, z_n = -k.s * dx + k.c * dz;
-  const float vx = k.c * p.vx_mps + k.s * p.vz_mps, vz = -k.s * p.vx_mps + k.c * p.vz_mps;
-  // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q.
-  p.x_m = x_n + vx * k.dt + k.sigma_position * n0;
-  p.z_m = z_n + vz * k.dt + k.sigma_position * n1;
-  p.vx_mps = vx + k.sigma_velocity * n2;
-  p.vz_mps = vz + k.sigma_velocity * n3;
-  const float col_f = (p.x_m - k.x_min) * k.inv_cell, row_f = (p.z_m - k.z_min) * k.inv_cell;
-#endif
-  const bool inside = col_f >= 0.0f && row_f >= 0.0f && col_f < k.cols && row_f < k.rows;
-  // (Converted only when inside: a float out of int's range does not convert.) Outside the
-  // grid: administrative removal.
-  return inside ? static_cast<std::uint32_t>(static_cast<int>(row_f) * k.grid_cols + static_cast<int>(col_f))
-                : k.outside_slot;
-}
-
-#if PGT_AVX2_PREDICTION
-// Eq. 3-7, then eq. 8, and the cell coordinates, on the lanes of V (8 or 16 floats: GCC vector
-// types, whose operators are the element-wise instructions of the caller's target): the
-// operations of predict_one in its order, without fused multiply-adds, so the same bits.
-typedef float Lanes8 __attribute__((vector_size(8 * sizeof(float))));    // an __m256
-typedef float Lanes16 __attribute__((vector_size(16 * sizeof(float))));  // an __m512
+// A particle's predicted state and its continuous cell coordinates, one particle per lane of V.
 template <typename V>
 struct PredictedLanes {
-  V x, z, vx, vz, col_f, row_f;
+  V x, z, vx, vz;      // m, m/s
+  V col_f, row_f;      // cells from the grid's corner
 };
+
+// Eq. 3-8 on the lanes of V, n0..n3 the four standard normal draws of each particle: V is float
+// for one particle (the portable path) or eight floats (a GCC vector type, whose operators are the
+// element-wise instructions of the caller's target: the AVX2 path). The same operations in the
+// same order on every path, with no fused multiply-add (-ffp-contract=off), so the same bits.
 template <typename V>
-__attribute__((always_inline)) inline void predict_lanes(const PredictionStep& k, const V& x, const V& z, const V& vx,
-                                                          const V& vz, const V& n0, const V& n1, const V& n2,
-                                                          const V& n3, PredictedLanes<V>& out) {
+__attribute__((always_inline)) inline PredictedLanes<V> predict_lanes(const PredictionStep& k, V x, V z, V vx, V vz,
+                                                                       V n0, V n1, V n2, V n3) {
+  // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
   const V dx = x - k.tx, dz = z - k.tz;
   const V x_n = k.c * dx + k.s * dz, z_n = -k.s * dx + k.c * dz;
   const V vx_n = k.c * vx + k.s * vz, vz_n = -k.s * vx + k.c * vz;
+  // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q.
+  PredictedLanes<V> out;
   out.x = (x_n + k.dt * vx_n) + k.sigma_position * n0;
   out.z = (z_n + k.dt * vz_n) + k.sigma_position * n1;
   out.vx = vx_n + k.sigma_velocity * n2;
   out.vz = vz_n + k.sigma_velocity * n3;
   out.col_f = (out.x - k.x_min) * k.inv_cell;
   out.row_f = (out.z - k.z_min) * k.inv_cell;
+  return out;
 }
 
-static_assert(kNormalEntries == 32, "the SIMD lookups below hold the normal tables in 32 lanes");
+// The portable path: eq. 3-8 for one particle, whose random word is bits (four normal draws, 16
+// bits each, as Rng::normal4); returns its count slot: its cell, or the outside slot outside the
+// grid (administrative removal).
+inline std::uint32_t predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
+  const NormalSlices& t = *k.normals;
+  const PredictedLanes<float> next = predict_lanes<float>(
+      k, p.x_m, p.z_m, p.vx_mps, p.vz_mps, normal_from_bits(t, static_cast<std::uint32_t>(bits)),
+      normal_from_bits(t, static_cast<std::uint32_t>(bits >> 16)), normal_from_bits(t, static_cast<std::uint32_t>(bits >> 32)),
+      normal_from_bits(t, static_cast<std::uint32_t>(bits >> 48)));
+  p = {next.x, next.z, next.vx, next.vz};
+  const bool inside = next.col_f >= 0.0f && next.row_f >= 0.0f && next.col_f < k.cols && next.row_f < k.rows;
+  // (Converted only when inside: a float out of int's range does not convert.)
+  return inside ? static_cast<std::uint32_t>(static_cast<int>(next.row_f) * k.grid_cols + static_cast<int>(next.col_f))
+                : k.outside_slot;
+}
+
+#if PGT_AVX2_PREDICTION
+typedef float Lanes8 __attribute__((vector_size(8 * sizeof(float))));  // an __m256
+
+static_assert(kNormalEntries == 32, "normal_avx2 holds each normal table in four eight-lane registers");
 
 // normal_from_bits on the low 16 bits of eight 32-bit lanes: the 32-entry tables' entries by
 // permutes of eight-entry registers (by the slice's low 3 bits) and selects by its bits 3 and 4
@@ -158,21 +137,9 @@ __attribute__((target("avx2"), always_inline)) inline __m256 normal_avx2(const N
   const __m256 v = _mm256_add_ps(entry_avx2(t.base, slice), _mm256_mul_ps(entry_avx2(t.step, slice), point));
   return _mm256_xor_ps(v, _mm256_castsi256_ps(_mm256_slli_epi32(upper, 31)));  // negated in the upper half
 }
-// The same on sixteen lanes: a two-register permute (32 entries) per table.
-__attribute__((target("avx512f"), always_inline)) inline __m512 normal_avx512(const NormalSlices& t, __m512i bits) {
-  constexpr __mmask16 all = 0xFFFF;  // (masked forms: GCC 12 warns that the unmasked ones read an undefined register)
-  const __m512i upper = _mm512_maskz_srai_epi32(all, _mm512_maskz_slli_epi32(all, bits, 16), 31);
-  const __m512i field = _mm512_and_si512(_mm512_xor_si512(bits, upper), _mm512_set1_epi32(0x7FFF));
-  const __m512i slice = _mm512_maskz_srli_epi32(all, field, kNormalPointBits);
-  const __m512 point = _mm512_maskz_cvtepi32_ps(all, _mm512_and_si512(field, _mm512_set1_epi32((1 << kNormalPointBits) - 1)));
-  const __m512 base = _mm512_permutex2var_ps(_mm512_load_ps(t.base), slice, _mm512_load_ps(t.base + 16));
-  const __m512 step = _mm512_permutex2var_ps(_mm512_load_ps(t.step), slice, _mm512_load_ps(t.step + 16));
-  const __m512i v = _mm512_castps_si512(_mm512_add_ps(base, _mm512_mul_ps(step, point)));
-  return _mm512_castsi512_ps(_mm512_xor_si512(v, _mm512_maskz_slli_epi32(all, upper, 31)));  // negated in the upper half
-}
 
-// predict_one for eight consecutive particles in AVX2 registers: the same operations per particle
-// in the same order (no fused multiply-add), so the same bits as predict_one.
+// predict_one for eight consecutive particles in AVX2 registers: predict_lanes on eight lanes, with
+// the normal draws of normal_avx2, so the same bits as predict_one.
 __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k, Particle* p,
                                                         const std::uint64_t* words, std::uint32_t* slots) {
   // Particles j and j + 4 share a register; a 4x4 transpose per 128-bit half gives x, z, vx, vz
@@ -194,8 +161,7 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
   const NormalSlices& t = *k.normals;
   const __m256 n0 = normal_avx2(t, low), n1 = normal_avx2(t, _mm256_srli_epi32(low, 16));
   const __m256 n2 = normal_avx2(t, high), n3 = normal_avx2(t, _mm256_srli_epi32(high, 16));
-  PredictedLanes<Lanes8> next;
-  predict_lanes<Lanes8>(k, x, z, vx, vz, n0, n1, n2, n3, next);
+  const PredictedLanes<Lanes8> next = predict_lanes<Lanes8>(k, x, z, vx, vz, n0, n1, n2, n3);
   const __m256 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
   const __m256 col_f = next.col_f, row_f = next.row_f;
   // Count slots: the cell inside the grid (converted only there), the outside slot elsewhere.
@@ -221,68 +187,12 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
 }
 #endif
 
-#if PGT_AVX2_PREDICTION
-// predict_one for sixteen consecutive particles in AVX-512 registers (four particles a register):
-// the same operations per particle in the same order, so the same bits as predict_one.
-__attribute__((target("avx512f"))) void predict_sixteen_avx512(const PredictionStep& k, Particle* p,
-                                                               const std::uint64_t* words, std::uint32_t* slots) {
-  const __m512 r0 = _mm512_loadu_ps(&p[0].x_m), r1 = _mm512_loadu_ps(&p[4].x_m);
-  const __m512 r2 = _mm512_loadu_ps(&p[8].x_m), r3 = _mm512_loadu_ps(&p[12].x_m);
-  // Transpose in two rounds of two-register permutes: (x, z) and (vx, vz) of particles 0-7 and
-  // 8-15, then x, z, vx, vz of particles 0-15 in lanes 0-15.
-  const __m512i first_half = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29);
-  const __m512i second_half = _mm512_setr_epi32(2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31);
-  const __m512 xz_lo = _mm512_permutex2var_ps(r0, first_half, r1), v_lo = _mm512_permutex2var_ps(r0, second_half, r1);
-  const __m512 xz_hi = _mm512_permutex2var_ps(r2, first_half, r3), v_hi = _mm512_permutex2var_ps(r2, second_half, r3);
-  const __m512i low8 = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23);
-  const __m512i high8 = _mm512_setr_epi32(8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31);
-  const __m512 x = _mm512_permutex2var_ps(xz_lo, low8, xz_hi), z = _mm512_permutex2var_ps(xz_lo, high8, xz_hi);
-  const __m512 vx = _mm512_permutex2var_ps(v_lo, low8, v_hi), vz = _mm512_permutex2var_ps(v_lo, high8, v_hi);
-  // The low and high 32 bits of the sixteen random words, in particle order; then the four
-  // 16-bit fields of each (bits 0, 16, 32 and 48 of its word), the normal draws of
-  // normal_from_bits, whose 32-entry tables are two registers each (a permute, not a gather).
-  const __m512i w0 = _mm512_loadu_si512(words), w1 = _mm512_loadu_si512(words + 8);
-  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
-  const __m512i low = _mm512_permutex2var_epi32(w0, even, w1), high = _mm512_permutex2var_epi32(w0, odd, w1);
-  const NormalSlices& t = *k.normals;
-  constexpr __mmask16 all = 0xFFFF;  // (masked forms: GCC 12 warns that the unmasked ones read an undefined register)
-  const __m512 n0 = normal_avx512(t, low), n1 = normal_avx512(t, _mm512_maskz_srli_epi32(all, low, 16));
-  const __m512 n2 = normal_avx512(t, high), n3 = normal_avx512(t, _mm512_maskz_srli_epi32(all, high, 16));
-  PredictedLanes<Lanes16> next;
-  predict_lanes<Lanes16>(k, x, z, vx, vz, n0, n1, n2, n3, next);
-  const __m512 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
-  const __m512 col_f = next.col_f, row_f = next.row_f;
-  // Count slots: the cell inside the grid (converted only there), the outside slot elsewhere.
-  const __m512 zero = _mm512_setzero_ps();
-  const __mmask16 inside = _mm512_cmp_ps_mask(col_f, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(row_f, zero, _CMP_GE_OQ) &
-                           _mm512_cmp_ps_mask(col_f, _mm512_set1_ps(k.cols), _CMP_LT_OQ) &
-                           _mm512_cmp_ps_mask(row_f, _mm512_set1_ps(k.rows), _CMP_LT_OQ);
-  const __m512i col_i = _mm512_maskz_cvttps_epi32(inside, col_f), row_i = _mm512_maskz_cvttps_epi32(inside, row_f);
-  const __m512i cell = _mm512_add_epi32(_mm512_mullo_epi32(row_i, _mm512_set1_epi32(k.grid_cols)), col_i);
-  _mm512_storeu_si512(slots, _mm512_mask_blend_epi32(inside, _mm512_set1_epi32(static_cast<int>(k.outside_slot)), cell));
-  // Back to (x, z, vx, vz) per particle: the inverse permutes.
-  const __m512i interleave_lo = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
-  const __m512i interleave_hi = _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
-  const __m512 xz_0 = _mm512_permutex2var_ps(x_p, interleave_lo, z_p), xz_1 = _mm512_permutex2var_ps(x_p, interleave_hi, z_p);
-  const __m512 v_0 = _mm512_permutex2var_ps(vx_p, interleave_lo, vz_p), v_1 = _mm512_permutex2var_ps(vx_p, interleave_hi, vz_p);
-  // xz_0 = x0 z0 x1 z1 ... x7 z7, v_0 = vx0 vz0 ... vx7 vz7: pairs of 64-bit elements.
-  const __m512i pairs_lo = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), pairs_hi = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
-  const __m512d a0 = _mm512_castps_pd(xz_0), b0 = _mm512_castps_pd(v_0), a1 = _mm512_castps_pd(xz_1), b1 = _mm512_castps_pd(v_1);
-  _mm512_storeu_ps(&p[0].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a0, pairs_lo, b0)));
-  _mm512_storeu_ps(&p[4].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a0, pairs_hi, b0)));
-  _mm512_storeu_ps(&p[8].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a1, pairs_lo, b1)));
-  _mm512_storeu_ps(&p[12].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a1, pairs_hi, b1)));
-}
-#endif
-
 std::atomic<PredictionPath> forced_prediction_path{PredictionPath::kFastest};
 
 bool cpu_has(PredictionPath path) {
 #if PGT_AVX2_PREDICTION
-  static const bool has_avx2 = __builtin_cpu_supports("avx2"), has_avx512 = __builtin_cpu_supports("avx512f");
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
   if (path == PredictionPath::kAvx2) return has_avx2;
-  if (path == PredictionPath::kAvx512) return has_avx512;
 #endif
   return path == PredictionPath::kPortable;
 }
@@ -291,7 +201,6 @@ bool cpu_has(PredictionPath path) {
 PredictionPath prediction_path() {
   const PredictionPath forced = forced_prediction_path.load(std::memory_order_relaxed);
   if (forced != PredictionPath::kFastest && cpu_has(forced)) return forced;
-  if (cpu_has(PredictionPath::kAvx512)) return PredictionPath::kAvx512;
   return cpu_has(PredictionPath::kAvx2) ? PredictionPath::kAvx2 : PredictionPath::kPortable;
 }
 
@@ -461,9 +370,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
     std::uint32_t* slots = slot + b;  // each particle's count slot: its cell, or cells outside
     std::size_t i = 0;
 #if PGT_AVX2_PREDICTION
-    if (path == PredictionPath::kAvx512)
-      for (; i + 16 <= n; i += 16) predict_sixteen_avx512(step, block + i, words + i, slots + i);
-    if (path != PredictionPath::kPortable)  // (and the AVX-512 path's last 8 to 15)
+    if (path == PredictionPath::kAvx2)
       for (; i + 8 <= n; i += 8) predict_eight_avx2(step, block + i, words + i, slots + i);
 #else
     (void)path;

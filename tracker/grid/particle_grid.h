@@ -30,9 +30,10 @@ inline double posterior_occupied(int n_oc, int particles_per_cell, double w_occu
   return occ + free > 0.0 ? occ / (occ + free) : static_cast<double>(n_oc) / particles_per_cell;
 }
 
-// The prediction's code paths: all give the same particles bit for bit. By default the fastest
-// the CPU has runs; tests and benchmarks may force another (where the CPU lacks it, the fastest).
-enum class PredictionPath { kFastest, kPortable, kAvx2, kAvx512 };
+// The prediction's code paths, one particle at a time or eight in AVX2 registers: both give the
+// same particles bit for bit. By default the fastest the CPU has runs; tests and benchmarks may
+// force the other (where the CPU lacks it, the fastest).
+enum class PredictionPath { kFastest, kPortable, kAvx2 };
 void force_prediction_path(PredictionPath path);
 bool prediction_path_available(PredictionPath path);
 

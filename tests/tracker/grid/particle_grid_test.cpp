@@ -355,10 +355,10 @@ TEST(ParticleGrid, SeededUrbanRunMatchesItsChecksum) {
   EXPECT_EQ(hash, 0xb4f23bf1fc03204bULL) << std::hex << "0x" << hash;
 }
 
-// The prediction has a portable path, an AVX2 one (eight particles at once) and an AVX-512 one
-// (sixteen); a seeded run must give the same particles on any machine, so all must give the same
-// bits. (Paths the CPU lacks are skipped.) Turning ego, velocities of both signs, and particles
-// leaving the grid all go through each.
+// The prediction has a portable path (one particle at a time) and an AVX2 one (eight at once); a
+// seeded run must give the same particles on any machine, so both must give the same bits. (The
+// AVX2 path is skipped where the CPU lacks it.) Turning ego, velocities of both signs, and
+// particles leaving the grid all go through each.
 TEST(ParticleGrid, EveryPredictionPathGivesTheSameBits) {
   auto run = [](PredictionPath path) {
     force_prediction_path(path);
@@ -376,13 +376,10 @@ TEST(ParticleGrid, EveryPredictionPathGivesTheSameBits) {
   };
   const auto portable = run(PredictionPath::kPortable);
   ASSERT_GT(portable.size(), 1000u);
-  for (const PredictionPath path : {PredictionPath::kAvx2, PredictionPath::kAvx512}) {
-    if (!prediction_path_available(path)) continue;
-    const auto simd = run(path);
-    ASSERT_EQ(simd.size(), portable.size());
-    EXPECT_EQ(std::memcmp(simd.data(), portable.data(), simd.size() * sizeof(Particle)), 0)
-        << "path " << static_cast<int>(path);
-  }
+  if (!prediction_path_available(PredictionPath::kAvx2)) GTEST_SKIP() << "no AVX2 on this CPU";
+  const auto simd = run(PredictionPath::kAvx2);
+  ASSERT_EQ(simd.size(), portable.size());
+  EXPECT_EQ(std::memcmp(simd.data(), portable.data(), simd.size() * sizeof(Particle)), 0);
 }
 
 // Ages count the cycles a particle (or the particle it was copied from) survived: particles given
