@@ -322,7 +322,8 @@ const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, cons
   // Eq. 15-19 and the journal's cues; weights only where particles are or may be created.
   model_.compute(measurement, weights_, cell_start_.data());
   const Clock::time_point t3 = Clock::now();
-  resample_initialise_estimate(measurement);  // eq. 9-14, Resample, section VII, eq. 1-2
+  resample_and_initialise(measurement);  // eq. 9-14, Resample, section VII
+  estimate_cells();                      // eq. 1-2
   const Clock::time_point t4 = Clock::now();
   stats_.predict_ms = ms(t0, t1);
   stats_.sort_ms = ms(t1, t2);
@@ -415,29 +416,43 @@ void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
 
 namespace {
 
-// Sums of the voting particles' velocities about a reference velocity (the cell's first particle's,
-// so that single precision stays exact enough): (dx, dz, dx, dz) and (dx², dz², dx dz, dz dx) as
-// 4-lane vectors, in two sets (even and odd particles) so that consecutive additions do not wait
-// on each other. Branch-free: a non-voter adds zeros.
+// Eq. 2's sums over a cell's voting particles: their velocities less a reference velocity (the
+// cell's first predicted particle's, or its first new one's, so that single precision stays exact
+// enough), (dx, dz, dx, dz) and (dx², dz², dx dz, dz dx) as 4-lane vectors, in two sets (even and
+// odd particles) so that consecutive additions do not wait on each other.
 struct VelocitySums {
   struct Set {
     Float4 linear = {}, quadratic = {};
     float votes = 0;
   } even, odd;
-  Float4 ref = {};
+  Float4 ref = {};  // (vx, vz, vx, vz), m/s
+};
 
-  explicit VelocitySums(const Particle* first) {
-    if (first != nullptr) ref = Float4{first->vx_mps, first->vz_mps, first->vx_mps, first->vz_mps};
-  }
-  static void add(const Particle& p, float vote, Set& set, Float4 ref) {
+// The sums over the n particles p[0..n) with their births, about the reference velocity (ref_vx,
+// ref_vz): only those at least min_age cycles old in this cycle vote (the journal's age rule for
+// eq. 2). Branch-free: a non-voter adds zeros.
+VelocitySums sum_voting_velocities(const Particle* p, const std::uint32_t* births, int n, std::uint32_t cycle,
+                                   std::uint32_t min_age, float ref_vx, float ref_vz) {
+  VelocitySums sums;
+  const Float4 ref = {ref_vx, ref_vz, ref_vx, ref_vz};
+  sums.ref = ref;
+  auto add = [&](int k, VelocitySums::Set& set) {
+    const float vote = cycle - births[k] >= min_age ? 1.0f : 0.0f;
     Float4 state;
-    std::memcpy(&state, &p.x_m, sizeof state);
+    std::memcpy(&state, &p[k].x_m, sizeof state);
     const Float4 d = (__builtin_shufflevector(state, state, 2, 3, 2, 3) - ref) * vote;
     set.linear += d;
     set.quadratic += d * __builtin_shufflevector(d, d, 0, 1, 1, 0);
     set.votes += vote;
+  };
+  int k = 0;
+  for (; k + 1 < n; k += 2) {
+    add(k, sums.even);
+    add(k + 1, sums.odd);
   }
-};
+  if (k < n) add(k, sums.even);
+  return sums;
+}
 
 // Prefetches the particle and birth that the copy kPrefetchAhead entries after index will read.
 inline void prefetch_ahead(const Particle* population, const std::uint32_t* births, const std::uint32_t* index) {
@@ -445,29 +460,56 @@ inline void prefetch_ahead(const Particle* population, const std::uint32_t* birt
   __builtin_prefetch(births + index[kPrefetchAhead]);
 }
 
-// Writes the n particles population[index[k]] (population[k] without an index; population may
-// be out itself) and their births to out, and sums the velocities of those at least min_age old
-// in this cycle, in one pass.
-inline void copy_and_sum(const Particle* population, const std::uint32_t* births, const std::uint32_t* index, int n,
-                         std::uint32_t cycle, std::uint32_t min_age, Particle* out, std::uint32_t* out_births,
-                         VelocitySums& total) {
-  VelocitySums sums = total;  // (in registers: out might alias total)
-  auto copy = [&](int k, VelocitySums::Set& set) {
-    const std::uint32_t i = index != nullptr ? index[k] : static_cast<std::uint32_t>(k);
-    if (index != nullptr) prefetch_ahead(population, births, index + k);
-    const Particle p = population[i];
-    const std::uint32_t birth = births[i];
-    out[k] = p;
-    out_births[k] = birth;
-    VelocitySums::add(p, cycle - birth >= min_age ? 1.0f : 0.0f, set, sums.ref);
+// The next population's buffers, where one cell's particles and their births are written.
+struct CellOutput {
+  Particle* particles;
+  std::uint32_t* births;
+};
+
+// The algorithm Resample (section V.B, eq. 11-14) for one cell's n predicted particles,
+// population[in[k]] for k < n (at most N_C, after the administrative removal), into out; copies
+// inherit their birth. Returns how many were written, at most N_C: chance duplications beyond
+// N_C are removed at random (administrative removal), counted in over_capacity.
+int resample(const Particle* population, const std::uint32_t* births, const std::uint32_t* in, int n, float w_occupied,
+             float w_free, int particles_per_cell, BufferedUniform32& uniform, Rng& rng, CellOutput out,
+             std::size_t& over_capacity) {
+  auto copy = [&](int k, int i) {
+    prefetch_ahead(population, births, in + i);
+    out.particles[k] = population[in[i]];
+    out.births[k] = births[in[i]];
   };
-  int k = 0;
-  for (; k + 1 < n; k += 2) {
-    copy(k, sums.even);
-    copy(k + 1, sums.odd);
+  if (w_occupied == w_free) {
+    // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
+    // every particle is kept once, without a draw.
+    for (int i = 0; i < n; ++i) copy(i, i);
+    return n;
   }
-  if (k < n) copy(k, sums.even);
-  total = sums;
+  int written = resample_run(n, w_occupied, w_free, particles_per_cell, uniform, copy);
+  if (written > particles_per_cell) {
+    choose_random_subset(out.particles, out.births, written, particles_per_cell, rng);
+    over_capacity += static_cast<std::size_t>(written - particles_per_cell);
+    written = particles_per_cell;
+  }
+  return written;
+}
+
+// Continuous initialisation (section VII) of the cell at (row, col): init_particles_per_cell new
+// particles at uniform positions in the cell and uniform velocities in the configured ranges,
+// born in this cycle (age 0). Returns how many were written.
+int initialise(const TrackerConfig& config, int row, int col, std::uint32_t cycle, Rng& rng, CellOutput out) {
+  const GridGeometry& g = config.grid;
+  const float cell_size = static_cast<float>(g.cell_size_m);
+  const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;  // the cell's corner, m
+  const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
+  for (int k = 0; k < config.init_particles_per_cell; ++k) {
+    Particle& p = out.particles[k];
+    p.x_m = x0 + cell_size * rng.uniform01();
+    p.z_m = z0 + cell_size * rng.uniform01();
+    p.vx_mps = rng.uniform(static_cast<float>(config.init_vx_min_mps), static_cast<float>(config.init_vx_max_mps));
+    p.vz_mps = rng.uniform(static_cast<float>(config.init_vz_min_mps), static_cast<float>(config.init_vz_max_mps));
+    out.births[k] = cycle;
+  }
+  return config.init_particles_per_cell;
 }
 
 // Eq. 1 and 2 for cell i from its count and the velocity sums of its voting particles; writes
@@ -484,6 +526,7 @@ void estimate_cell(const TrackerConfig& config, std::size_t i, int count, const 
     e.has_velocity[i] = 0;
     return;
   }
+  // Eq. 2: the voters' mean velocity, and their covariance.
   const Float4 sum = sums.even.linear + sums.odd.linear, sum_sq = sums.even.quadratic + sums.odd.quadratic;
   const float inv_n = 1.0f / votes;
   const float mean_dx = sum[0] * inv_n, mean_dz = sum[1] * inv_n;
@@ -512,15 +555,12 @@ void estimate_cell(const TrackerConfig& config, std::size_t i, int count, const 
 
 }  // namespace
 
-void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measurement) {
+void ParticleGrid::resample_and_initialise(const MeasurementGrid& measurement) {
   const int n_c = config_.particles_per_cell;
-  const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);
-  const GridGeometry& g = config_.grid;
-  const float cell_size = static_cast<float>(g.cell_size_m);
+  const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);  // (Resample writes up to 2 N_C)
+  const int cols = config_.grid.cols;
   const bool check_view = config_.use_visibility;
   const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
-  // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
-  const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
   const std::uint32_t cycle = ++cycle_;  // this cycle's births; ages are counted from it
   auto reserve_output = [&](std::size_t n) {  // the next population and its births, side by side
     grow(next_population_, n);
@@ -530,9 +570,10 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   const Particle* population = population_.data();
   const std::uint32_t* births = births_.data();
   BufferedUniform32 uniform(lanes_);  // the resampling draws
-  std::vector<std::uint32_t>& estimated = next_estimated_cells_;
-  estimated.clear();
+  cell_runs_.clear();
   std::size_t n_out = 0;
+  // Cell by cell, in order, so that the next population stays sorted by cell and the scalar
+  // draws (rng_) of the removals and the initialisation keep their order.
   for (const std::uint32_t ci : active_cells_) {
     const std::uint32_t start = cell_start_[ci];
     int count = static_cast<int>(cell_start_[ci + 1] - start);
@@ -540,67 +581,47 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
                           (!check_view || weights_.observable[ci]);
     if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
     reserve_output(n_out + per_cell_max);
-    Particle* out = next_population_.data() + n_out;
-    std::uint32_t* out_births = next_births_.data() + n_out;
-    std::uint32_t* in = source_.data() + start;  // the cell's particles, by index
-    VelocitySums sums(count > 0 ? &population[in[0]] : nullptr);
-    const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
-    int written = 0;
-    if (count > 0 && count <= n_c && w_occupied == w_free) {
-      // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
-      // the algorithm Resample keeps every particle once.
-      copy_and_sum(population, births, in, count, cycle, min_age, out, out_births, sums);
-      written = count;
-    } else if (count > 0) {
-      if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
-        choose_random_subset(in, static_cast<std::uint32_t*>(nullptr), count, n_c, rng_);
-        stats_.over_capacity += static_cast<std::size_t>(count - n_c);
-        count = n_c;
-      }
-      written = resample_run(count, w_occupied, w_free, n_c, uniform, [&](int k, int i) {
-        prefetch_ahead(population, births, in + i);
-        out[k] = population[in[i]];
-        out_births[k] = births[in[i]];
-      });
-      if (written > n_c) {  // chance duplications overshot N_C
-        choose_random_subset(out, out_births, written, n_c, rng_);
-        stats_.over_capacity += static_cast<std::size_t>(written - n_c);
-        written = n_c;
-      }
-      copy_and_sum(out, out_births, nullptr, written, cycle, min_age, out, out_births, sums);
+    const CellOutput out{next_population_.data() + n_out, next_births_.data() + n_out};
+    std::uint32_t* in = source_.data() + start;  // the cell's predicted particles, by index
+    const Particle* first = count > 0 ? &population[in[0]] : nullptr;  // (eq. 2's reference velocity)
+    // Administrative removal: drift brought more than N_C particles here; N_C of them, at random, stay.
+    if (count > n_c) {
+      choose_random_subset(in, static_cast<std::uint32_t*>(nullptr), count, n_c, rng_);
+      stats_.over_capacity += static_cast<std::size_t>(count - n_c);
+      count = n_c;
     }
+    int written = resample(population, births, in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, uniform,
+                           rng_, out, stats_.over_capacity);
     stats_.resampled += static_cast<std::size_t>(written);
-    // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
-    // and no particles gets a few, at random positions in the cell and random velocities.
+    // A measured obstacle cell with a high p(m|occ) and no particles gets a few new ones.
     if (written == 0 && seedable) {
-      const auto row = static_cast<int>(ci) / g.cols, col = static_cast<int>(ci) % g.cols;
-      const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
-      const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
-      for (int k = 0; k < config_.init_particles_per_cell; ++k) {
-        Particle& p = out[written];
-        p.x_m = x0 + cell_size * rng_.uniform01();
-        p.z_m = z0 + cell_size * rng_.uniform01();
-        p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
-        p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
-        out_births[written++] = cycle;  // age 0
-      }
-      stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
-      sums = VelocitySums(out);
-      copy_and_sum(out, out_births, nullptr, written, cycle, min_age, out, out_births, sums);
+      written = initialise(config_, static_cast<int>(ci) / cols, static_cast<int>(ci) % cols, cycle, rng_, out);
+      stats_.initialised += static_cast<std::size_t>(written);
+      first = out.particles;
     }
+    const float ref_vx = first != nullptr ? first->vx_mps : 0.0f, ref_vz = first != nullptr ? first->vz_mps : 0.0f;
+    cell_runs_.push_back({ci, static_cast<std::uint32_t>(n_out), static_cast<std::uint32_t>(written), ref_vx, ref_vz});
     n_out += static_cast<std::size_t>(written);
-    estimate_cell(config_, ci, written, sums, estimates_);
-    estimate_stamp_[ci] = cycle;
-    estimated.push_back(ci);
   }
-  // The cells estimated last cycle and not in this one are free now.
-  for (const std::uint32_t ci : estimated_cells_)
-    if (estimate_stamp_[ci] != cycle) estimates_.clear_cell(ci);
-  std::swap(estimated_cells_, estimated);
   std::swap(population_, next_population_);
   std::swap(births_, next_births_);
   count_ = n_out;
   stats_.total = n_out;
+}
+
+void ParticleGrid::estimate_cells() {
+  // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
+  const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
+  for (const CellRun& run : cell_runs_) {
+    const VelocitySums sums = sum_voting_velocities(population_.data() + run.begin, births_.data() + run.begin,
+                                                    static_cast<int>(run.count), cycle_, min_age, run.ref_vx_mps, run.ref_vz_mps);
+    estimate_cell(config_, run.cell, static_cast<int>(run.count), sums, estimates_);
+    estimate_stamp_[run.cell] = cycle_;
+  }
+  // The cells estimated last cycle and not in this one are free now.
+  for (const CellRun& run : previous_cell_runs_)
+    if (estimate_stamp_[run.cell] != cycle_) estimates_.clear_cell(run.cell);
+  std::swap(previous_cell_runs_, cell_runs_);
 }
 
 }  // namespace pgt::grid

@@ -74,7 +74,18 @@ class ParticleGrid {
  private:
   void predict(const Odometry& odometry);
   void sort_by_cell(const MeasurementGrid& measurement);  // groups the particles' indices by cell
-  void resample_initialise_estimate(const MeasurementGrid& measurement);
+  // Resampling (eq. 9-14, the algorithm Resample) with the administrative removal, and the
+  // continuous initialisation (section VII), cell by cell into the next population.
+  void resample_and_initialise(const MeasurementGrid& measurement);
+  void estimate_cells();  // eq. 1-2 for the cells resample_and_initialise wrote, and the clearing of the rest
+
+  // One cell's particles in the population after resampling and initialisation.
+  struct CellRun {
+    std::uint32_t cell, begin, count;
+    // Eq. 2's sums are taken about this velocity: the cell's first predicted particle's, or its
+    // first new one's.
+    float ref_vx_mps, ref_vz_mps;
+  };
 
   TrackerConfig config_;
   MeasurementModel model_;
@@ -96,8 +107,8 @@ class ParticleGrid {
   std::vector<std::uint32_t> active_cells_;  // cells with particles or a raw obstacle, in order
   std::vector<std::uint32_t> slot_;         // each predicted particle's cell, cell_count outside the grid
   std::vector<std::uint32_t> rank_;         // each predicted particle's rank within its new cell
-  std::vector<std::uint32_t> estimated_cells_;  // cells with estimates written in the last cycle
-  std::vector<std::uint32_t> next_estimated_cells_;  // (this cycle's, swapped in at its end)
+  std::vector<CellRun> cell_runs_;           // this cycle's, in cell order
+  std::vector<CellRun> previous_cell_runs_;  // the last cycle's, whose other cells are cleared
   std::vector<std::uint32_t> estimate_stamp_;  // per cell: the cycle that last wrote its estimates
   std::uint32_t cycle_ = 0;  // (wraps after 2^32 cycles, as ages do)
   MeasurementWeights weights_;
