@@ -48,6 +48,8 @@ void BM_TrackingCycle(benchmark::State& state) {
   }
   const auto n = static_cast<double>(cycles);
   state.counters["particles"] = static_cast<double>(particles) / n;
+  // The guard figure, comparable across populations: particles through a whole cycle per second.
+  state.counters["particles_per_s"] = benchmark::Counter(static_cast<double>(particles), benchmark::Counter::kIsRate);
   // Where the cycle goes, ms per cycle: prediction with the cell counts, sort, measurement model,
   // resampling with initialisation and estimates.
   state.counters["predict_ms"] = predict / n;
