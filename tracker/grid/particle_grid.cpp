@@ -56,10 +56,6 @@ void grow(std::vector<T>& buffer, std::size_t n) {
   if (buffer.size() < n) buffer.resize(std::max(n, buffer.size() + buffer.size() / 2));
 }
 
-}  // namespace
-
-namespace {
-
 // One cycle's prediction constants (eq. 3-8; see ParticleGrid::predict).
 struct PredictionStep {
   float c = 1, s = 0, tx = 0, tz = 0;     // the ego's rigid motion since the last frame

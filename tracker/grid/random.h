@@ -46,8 +46,8 @@ class Rng {
 // draws have mean 0 and variance 1 (exactly, before the tables' rounding to float), kurtosis
 // 2.98 against the normal's 3, and tails cut at 3.07 sigma, which is what the diffusion of eq. 8
 // needs. The upper 32 slices mirror the lower 32 (slice 63 - i, point 1023 - p, negated), so the
-// draws are exactly symmetric and the tables hold 32 entries: two AVX-512 registers, where a
-// permute replaces the gather. A draw is the same float operations on every code path.
+// draws are exactly symmetric and the tables hold 32 entries: four AVX2 registers each, where
+// permutes and blends replace a gather. A draw is the same float operations on every code path.
 constexpr int kNormalSliceBits = 6, kNormalPointBits = 10;
 constexpr int kNormalEntries = 1 << (kNormalSliceBits - 1);  // the lower half's slices
 struct NormalSlices {
