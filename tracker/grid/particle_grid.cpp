@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__)
 #include <immintrin.h>
 #endif
 
@@ -35,17 +35,16 @@ void check_odometry(const Odometry& odo) {
     throw std::invalid_argument("odometry.dt_s must be a positive number, got " + std::to_string(odo.dt_s));
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__)
 #define PGT_AVX2_PREDICTION 1
 #else
 #define PGT_AVX2_PREDICTION 0
 #endif
 
-#if defined(__GNUC__)
-// GCC/Clang vector extension: a particle's (x, z, vx, vz) in one SIMD register.
+// GCC/Clang vector extension (the code needs GCC or Clang): a particle's (x, z, vx, vz) in one
+// SIMD register.
 typedef float Float4 __attribute__((vector_size(4 * sizeof(float))));
 static_assert(offsetof(Particle, vz_mps) == 3 * sizeof(float), "x, z, vx, vz are consecutive");
-#endif
 
 // The reads through the sort's indices jump between a few runs of the population: prefetched
 // this far ahead (source_ has as many entries more, and is visited in order).
@@ -57,10 +56,6 @@ void grow(std::vector<T>& buffer, std::size_t n) {
   if (buffer.size() < n) buffer.resize(std::max(n, buffer.size() + buffer.size() / 2));
 }
 
-}  // namespace
-
-namespace {
-
 // One cycle's prediction constants (eq. 3-8; see ParticleGrid::predict).
 struct PredictionStep {
   float c = 1, s = 0, tx = 0, tz = 0;     // the ego's rigid motion since the last frame
@@ -71,75 +66,55 @@ struct PredictionStep {
   const NormalSlices* normals = nullptr;  // normal_slices()
 };
 
-// Eq. 3-8 for one particle, whose random word is bits; returns its count slot: its cell, or the
-// outside slot outside the grid.
-inline std::uint32_t predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
-  // Four normal draws from the particle's random word, 16 bits each (see Rng::normal4).
-  const NormalSlices& t = *k.normals;
-  const float n0 = normal_from_bits(t, static_cast<std::uint32_t>(bits));
-  const float n1 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 16));
-  const float n2 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 32));
-  const float n3 = normal_from_bits(t, static_cast<std::uint32_t>(bits >> 48));
-#if defined(__GNUC__)
-  // The same operations as the scalar code below, in the same order (so the same bits), on
-  // the particle's (x, z, vx, vz) as one 4-lane vector.
-  const Float4 offset = {k.tx, k.tz, 0.0f, 0.0f}, cos4 = {k.c, k.c, k.c, k.c}, sin4 = {k.s, -k.s, k.s, -k.s};
-  const Float4 dt4 = {k.dt, k.dt, 0.0f, 0.0f};
-  const Float4 sigma4 = {k.sigma_position, k.sigma_position, k.sigma_velocity, k.sigma_velocity};
-  Float4 state;
-  std::memcpy(&state, &p.x_m, sizeof state);
-  state -= offset;
-  const Float4 turned = cos4 * state + sin4 * __builtin_shufflevector(state, state, 1, 0, 3, 2);
-  const Float4 drifted = turned + dt4 * __builtin_shufflevector(turned, turned, 2, 3, 2, 3);
-  const Float4 noise = {n0, n1, n2, n3};
-  const Float4 next = __builtin_shufflevector(drifted, turned, 0, 1, 6, 7) + sigma4 * noise;
-  std::memcpy(&p.x_m, &next, sizeof next);
-  const float col_f = (next[0] - k.x_min) * k.inv_cell, row_f = (next[1] - k.z_min) * k.inv_cell;
-#else
-  // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
-  const float dx = p.x_m - k.tx, dz = p.z_m - k.tz;
-  const float x_n = k.c * dx + k.s * dz, z_n = -k.s * dx + k.c * dz;
-  const float vx = k.c * p.vx_mps + k.s * p.vz_mps, vz = -k.s * p.vx_mps + k.c * p.vz_mps;
-  // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q.
-  p.x_m = x_n + vx * k.dt + k.sigma_position * n0;
-  p.z_m = z_n + vz * k.dt + k.sigma_position * n1;
-  p.vx_mps = vx + k.sigma_velocity * n2;
-  p.vz_mps = vz + k.sigma_velocity * n3;
-  const float col_f = (p.x_m - k.x_min) * k.inv_cell, row_f = (p.z_m - k.z_min) * k.inv_cell;
-#endif
-  const bool inside = col_f >= 0.0f && row_f >= 0.0f && col_f < k.cols && row_f < k.rows;
-  // (Converted only when inside: a float out of int's range does not convert.) Outside the
-  // grid: administrative removal.
-  return inside ? static_cast<std::uint32_t>(static_cast<int>(row_f) * k.grid_cols + static_cast<int>(col_f))
-                : k.outside_slot;
-}
-
-#if PGT_AVX2_PREDICTION
-// Eq. 3-7, then eq. 8, and the cell coordinates, on the lanes of V (8 or 16 floats: GCC vector
-// types, whose operators are the element-wise instructions of the caller's target): the
-// operations of predict_one in its order, without fused multiply-adds, so the same bits.
-typedef float Lanes8 __attribute__((vector_size(8 * sizeof(float))));    // an __m256
-typedef float Lanes16 __attribute__((vector_size(16 * sizeof(float))));  // an __m512
+// A particle's predicted state and its continuous cell coordinates, one particle per lane of V.
 template <typename V>
 struct PredictedLanes {
-  V x, z, vx, vz, col_f, row_f;
+  V x, z, vx, vz;      // m, m/s
+  V col_f, row_f;      // cells from the grid's corner
 };
+
+// Eq. 3-8 on the lanes of V, n0..n3 the four standard normal draws of each particle: V is float
+// for one particle (the portable path) or eight floats (a GCC vector type, whose operators are the
+// element-wise instructions of the caller's target: the AVX2 path). The same operations in the
+// same order on every path, with no fused multiply-add (-ffp-contract=off), so the same bits.
 template <typename V>
-__attribute__((always_inline)) inline void predict_lanes(const PredictionStep& k, const V& x, const V& z, const V& vx,
-                                                          const V& vz, const V& n0, const V& n1, const V& n2,
-                                                          const V& n3, PredictedLanes<V>& out) {
+__attribute__((always_inline)) inline PredictedLanes<V> predict_lanes(const PredictionStep& k, V x, V z, V vx, V vz,
+                                                                       V n0, V n1, V n2, V n3) {
+  // Ego-motion compensation (eq. 3-7): rigid motion of position and velocity into the new frame.
   const V dx = x - k.tx, dz = z - k.tz;
   const V x_n = k.c * dx + k.s * dz, z_n = -k.s * dx + k.c * dz;
   const V vx_n = k.c * vx + k.s * vz, vz_n = -k.s * vx + k.c * vz;
+  // Eq. 8: constant-velocity drift plus Gaussian diffusion with covariance Q.
+  PredictedLanes<V> out;
   out.x = (x_n + k.dt * vx_n) + k.sigma_position * n0;
   out.z = (z_n + k.dt * vz_n) + k.sigma_position * n1;
   out.vx = vx_n + k.sigma_velocity * n2;
   out.vz = vz_n + k.sigma_velocity * n3;
   out.col_f = (out.x - k.x_min) * k.inv_cell;
   out.row_f = (out.z - k.z_min) * k.inv_cell;
+  return out;
 }
 
-static_assert(kNormalEntries == 32, "the SIMD lookups below hold the normal tables in 32 lanes");
+// The portable path: eq. 3-8 for one particle, whose random word is bits (four normal draws, 16
+// bits each, as Rng::normal4); returns its count slot: its cell, or the outside slot outside the
+// grid (administrative removal).
+inline std::uint32_t predict_one(const PredictionStep& k, Particle& p, std::uint64_t bits) {
+  const NormalSlices& t = *k.normals;
+  const PredictedLanes<float> next = predict_lanes<float>(
+      k, p.x_m, p.z_m, p.vx_mps, p.vz_mps, normal_from_bits(t, static_cast<std::uint32_t>(bits)),
+      normal_from_bits(t, static_cast<std::uint32_t>(bits >> 16)), normal_from_bits(t, static_cast<std::uint32_t>(bits >> 32)),
+      normal_from_bits(t, static_cast<std::uint32_t>(bits >> 48)));
+  p = {next.x, next.z, next.vx, next.vz};
+  const bool inside = next.col_f >= 0.0f && next.row_f >= 0.0f && next.col_f < k.cols && next.row_f < k.rows;
+  // (Converted only when inside: a float out of int's range does not convert.)
+  return inside ? static_cast<std::uint32_t>(static_cast<int>(next.row_f) * k.grid_cols + static_cast<int>(next.col_f))
+                : k.outside_slot;
+}
+
+#if PGT_AVX2_PREDICTION
+typedef float Lanes8 __attribute__((vector_size(8 * sizeof(float))));  // an __m256
+
+static_assert(kNormalEntries == 32, "normal_avx2 holds each normal table in four eight-lane registers");
 
 // normal_from_bits on the low 16 bits of eight 32-bit lanes: the 32-entry tables' entries by
 // permutes of eight-entry registers (by the slice's low 3 bits) and selects by its bits 3 and 4
@@ -158,21 +133,9 @@ __attribute__((target("avx2"), always_inline)) inline __m256 normal_avx2(const N
   const __m256 v = _mm256_add_ps(entry_avx2(t.base, slice), _mm256_mul_ps(entry_avx2(t.step, slice), point));
   return _mm256_xor_ps(v, _mm256_castsi256_ps(_mm256_slli_epi32(upper, 31)));  // negated in the upper half
 }
-// The same on sixteen lanes: a two-register permute (32 entries) per table.
-__attribute__((target("avx512f"), always_inline)) inline __m512 normal_avx512(const NormalSlices& t, __m512i bits) {
-  constexpr __mmask16 all = 0xFFFF;  // (masked forms: GCC 12 warns that the unmasked ones read an undefined register)
-  const __m512i upper = _mm512_maskz_srai_epi32(all, _mm512_maskz_slli_epi32(all, bits, 16), 31);
-  const __m512i field = _mm512_and_si512(_mm512_xor_si512(bits, upper), _mm512_set1_epi32(0x7FFF));
-  const __m512i slice = _mm512_maskz_srli_epi32(all, field, kNormalPointBits);
-  const __m512 point = _mm512_maskz_cvtepi32_ps(all, _mm512_and_si512(field, _mm512_set1_epi32((1 << kNormalPointBits) - 1)));
-  const __m512 base = _mm512_permutex2var_ps(_mm512_load_ps(t.base), slice, _mm512_load_ps(t.base + 16));
-  const __m512 step = _mm512_permutex2var_ps(_mm512_load_ps(t.step), slice, _mm512_load_ps(t.step + 16));
-  const __m512i v = _mm512_castps_si512(_mm512_add_ps(base, _mm512_mul_ps(step, point)));
-  return _mm512_castsi512_ps(_mm512_xor_si512(v, _mm512_maskz_slli_epi32(all, upper, 31)));  // negated in the upper half
-}
 
-// predict_one for eight consecutive particles in AVX2 registers: the same operations per particle
-// in the same order (no fused multiply-add), so the same bits as predict_one.
+// predict_one for eight consecutive particles in AVX2 registers: predict_lanes on eight lanes, with
+// the normal draws of normal_avx2, so the same bits as predict_one.
 __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k, Particle* p,
                                                         const std::uint64_t* words, std::uint32_t* slots) {
   // Particles j and j + 4 share a register; a 4x4 transpose per 128-bit half gives x, z, vx, vz
@@ -194,8 +157,7 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
   const NormalSlices& t = *k.normals;
   const __m256 n0 = normal_avx2(t, low), n1 = normal_avx2(t, _mm256_srli_epi32(low, 16));
   const __m256 n2 = normal_avx2(t, high), n3 = normal_avx2(t, _mm256_srli_epi32(high, 16));
-  PredictedLanes<Lanes8> next;
-  predict_lanes<Lanes8>(k, x, z, vx, vz, n0, n1, n2, n3, next);
+  const PredictedLanes<Lanes8> next = predict_lanes<Lanes8>(k, x, z, vx, vz, n0, n1, n2, n3);
   const __m256 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
   const __m256 col_f = next.col_f, row_f = next.row_f;
   // Count slots: the cell inside the grid (converted only there), the outside slot elsewhere.
@@ -221,68 +183,12 @@ __attribute__((target("avx2"))) void predict_eight_avx2(const PredictionStep& k,
 }
 #endif
 
-#if PGT_AVX2_PREDICTION
-// predict_one for sixteen consecutive particles in AVX-512 registers (four particles a register):
-// the same operations per particle in the same order, so the same bits as predict_one.
-__attribute__((target("avx512f"))) void predict_sixteen_avx512(const PredictionStep& k, Particle* p,
-                                                               const std::uint64_t* words, std::uint32_t* slots) {
-  const __m512 r0 = _mm512_loadu_ps(&p[0].x_m), r1 = _mm512_loadu_ps(&p[4].x_m);
-  const __m512 r2 = _mm512_loadu_ps(&p[8].x_m), r3 = _mm512_loadu_ps(&p[12].x_m);
-  // Transpose in two rounds of two-register permutes: (x, z) and (vx, vz) of particles 0-7 and
-  // 8-15, then x, z, vx, vz of particles 0-15 in lanes 0-15.
-  const __m512i first_half = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29);
-  const __m512i second_half = _mm512_setr_epi32(2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31);
-  const __m512 xz_lo = _mm512_permutex2var_ps(r0, first_half, r1), v_lo = _mm512_permutex2var_ps(r0, second_half, r1);
-  const __m512 xz_hi = _mm512_permutex2var_ps(r2, first_half, r3), v_hi = _mm512_permutex2var_ps(r2, second_half, r3);
-  const __m512i low8 = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23);
-  const __m512i high8 = _mm512_setr_epi32(8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31);
-  const __m512 x = _mm512_permutex2var_ps(xz_lo, low8, xz_hi), z = _mm512_permutex2var_ps(xz_lo, high8, xz_hi);
-  const __m512 vx = _mm512_permutex2var_ps(v_lo, low8, v_hi), vz = _mm512_permutex2var_ps(v_lo, high8, v_hi);
-  // The low and high 32 bits of the sixteen random words, in particle order; then the four
-  // 16-bit fields of each (bits 0, 16, 32 and 48 of its word), the normal draws of
-  // normal_from_bits, whose 32-entry tables are two registers each (a permute, not a gather).
-  const __m512i w0 = _mm512_loadu_si512(words), w1 = _mm512_loadu_si512(words + 8);
-  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
-  const __m512i low = _mm512_permutex2var_epi32(w0, even, w1), high = _mm512_permutex2var_epi32(w0, odd, w1);
-  const NormalSlices& t = *k.normals;
-  constexpr __mmask16 all = 0xFFFF;  // (masked forms: GCC 12 warns that the unmasked ones read an undefined register)
-  const __m512 n0 = normal_avx512(t, low), n1 = normal_avx512(t, _mm512_maskz_srli_epi32(all, low, 16));
-  const __m512 n2 = normal_avx512(t, high), n3 = normal_avx512(t, _mm512_maskz_srli_epi32(all, high, 16));
-  PredictedLanes<Lanes16> next;
-  predict_lanes<Lanes16>(k, x, z, vx, vz, n0, n1, n2, n3, next);
-  const __m512 x_p = next.x, z_p = next.z, vx_p = next.vx, vz_p = next.vz;
-  const __m512 col_f = next.col_f, row_f = next.row_f;
-  // Count slots: the cell inside the grid (converted only there), the outside slot elsewhere.
-  const __m512 zero = _mm512_setzero_ps();
-  const __mmask16 inside = _mm512_cmp_ps_mask(col_f, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(row_f, zero, _CMP_GE_OQ) &
-                           _mm512_cmp_ps_mask(col_f, _mm512_set1_ps(k.cols), _CMP_LT_OQ) &
-                           _mm512_cmp_ps_mask(row_f, _mm512_set1_ps(k.rows), _CMP_LT_OQ);
-  const __m512i col_i = _mm512_maskz_cvttps_epi32(inside, col_f), row_i = _mm512_maskz_cvttps_epi32(inside, row_f);
-  const __m512i cell = _mm512_add_epi32(_mm512_mullo_epi32(row_i, _mm512_set1_epi32(k.grid_cols)), col_i);
-  _mm512_storeu_si512(slots, _mm512_mask_blend_epi32(inside, _mm512_set1_epi32(static_cast<int>(k.outside_slot)), cell));
-  // Back to (x, z, vx, vz) per particle: the inverse permutes.
-  const __m512i interleave_lo = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
-  const __m512i interleave_hi = _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
-  const __m512 xz_0 = _mm512_permutex2var_ps(x_p, interleave_lo, z_p), xz_1 = _mm512_permutex2var_ps(x_p, interleave_hi, z_p);
-  const __m512 v_0 = _mm512_permutex2var_ps(vx_p, interleave_lo, vz_p), v_1 = _mm512_permutex2var_ps(vx_p, interleave_hi, vz_p);
-  // xz_0 = x0 z0 x1 z1 ... x7 z7, v_0 = vx0 vz0 ... vx7 vz7: pairs of 64-bit elements.
-  const __m512i pairs_lo = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), pairs_hi = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
-  const __m512d a0 = _mm512_castps_pd(xz_0), b0 = _mm512_castps_pd(v_0), a1 = _mm512_castps_pd(xz_1), b1 = _mm512_castps_pd(v_1);
-  _mm512_storeu_ps(&p[0].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a0, pairs_lo, b0)));
-  _mm512_storeu_ps(&p[4].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a0, pairs_hi, b0)));
-  _mm512_storeu_ps(&p[8].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a1, pairs_lo, b1)));
-  _mm512_storeu_ps(&p[12].x_m, _mm512_castpd_ps(_mm512_permutex2var_pd(a1, pairs_hi, b1)));
-}
-#endif
-
 std::atomic<PredictionPath> forced_prediction_path{PredictionPath::kFastest};
 
 bool cpu_has(PredictionPath path) {
 #if PGT_AVX2_PREDICTION
-  static const bool has_avx2 = __builtin_cpu_supports("avx2"), has_avx512 = __builtin_cpu_supports("avx512f");
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
   if (path == PredictionPath::kAvx2) return has_avx2;
-  if (path == PredictionPath::kAvx512) return has_avx512;
 #endif
   return path == PredictionPath::kPortable;
 }
@@ -291,7 +197,6 @@ bool cpu_has(PredictionPath path) {
 PredictionPath prediction_path() {
   const PredictionPath forced = forced_prediction_path.load(std::memory_order_relaxed);
   if (forced != PredictionPath::kFastest && cpu_has(forced)) return forced;
-  if (cpu_has(PredictionPath::kAvx512)) return PredictionPath::kAvx512;
   return cpu_has(PredictionPath::kAvx2) ? PredictionPath::kAvx2 : PredictionPath::kPortable;
 }
 
@@ -413,7 +318,8 @@ const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, cons
   // Eq. 15-19 and the journal's cues; weights only where particles are or may be created.
   model_.compute(measurement, weights_, cell_start_.data());
   const Clock::time_point t3 = Clock::now();
-  resample_initialise_estimate(measurement);  // eq. 9-14, Resample, section VII, eq. 1-2
+  resample_and_initialise(measurement);  // eq. 9-14, Resample, section VII
+  estimate_cells();                      // eq. 1-2
   const Clock::time_point t4 = Clock::now();
   stats_.predict_ms = ms(t0, t1);
   stats_.sort_ms = ms(t1, t2);
@@ -461,9 +367,7 @@ void ParticleGrid::predict(const Odometry& odometry) {
     std::uint32_t* slots = slot + b;  // each particle's count slot: its cell, or cells outside
     std::size_t i = 0;
 #if PGT_AVX2_PREDICTION
-    if (path == PredictionPath::kAvx512)
-      for (; i + 16 <= n; i += 16) predict_sixteen_avx512(step, block + i, words + i, slots + i);
-    if (path != PredictionPath::kPortable)  // (and the AVX-512 path's last 8 to 15)
+    if (path == PredictionPath::kAvx2)
       for (; i + 8 <= n; i += 8) predict_eight_avx2(step, block + i, words + i, slots + i);
 #else
     (void)path;
@@ -508,29 +412,43 @@ void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {
 
 namespace {
 
-// Sums of the voting particles' velocities about a reference velocity (the cell's first particle's,
-// so that single precision stays exact enough): (dx, dz, dx, dz) and (dx², dz², dx dz, dz dx) as
-// 4-lane vectors, in two sets (even and odd particles) so that consecutive additions do not wait
-// on each other. Branch-free: a non-voter adds zeros.
+// Eq. 2's sums over a cell's voting particles: their velocities less a reference velocity (the
+// cell's first predicted particle's, or its first new one's, so that single precision stays exact
+// enough), (dx, dz, dx, dz) and (dx², dz², dx dz, dz dx) as 4-lane vectors, in two sets (even and
+// odd particles) so that consecutive additions do not wait on each other.
 struct VelocitySums {
   struct Set {
     Float4 linear = {}, quadratic = {};
     float votes = 0;
   } even, odd;
-  Float4 ref = {};
+  Float4 ref = {};  // (vx, vz, vx, vz), m/s
+};
 
-  explicit VelocitySums(const Particle* first) {
-    if (first != nullptr) ref = Float4{first->vx_mps, first->vz_mps, first->vx_mps, first->vz_mps};
-  }
-  static void add(const Particle& p, float vote, Set& set, Float4 ref) {
+// The sums over the n particles p[0..n) with their births, about the reference velocity (ref_vx,
+// ref_vz): only those at least min_age cycles old in this cycle vote (the journal's age rule for
+// eq. 2). Branch-free: a non-voter adds zeros.
+VelocitySums sum_voting_velocities(const Particle* p, const std::uint32_t* births, int n, std::uint32_t cycle,
+                                   std::uint32_t min_age, float ref_vx, float ref_vz) {
+  VelocitySums sums;
+  const Float4 ref = {ref_vx, ref_vz, ref_vx, ref_vz};
+  sums.ref = ref;
+  auto add = [&](int k, VelocitySums::Set& set) {
+    const float vote = cycle - births[k] >= min_age ? 1.0f : 0.0f;
     Float4 state;
-    std::memcpy(&state, &p.x_m, sizeof state);
+    std::memcpy(&state, &p[k].x_m, sizeof state);
     const Float4 d = (__builtin_shufflevector(state, state, 2, 3, 2, 3) - ref) * vote;
     set.linear += d;
     set.quadratic += d * __builtin_shufflevector(d, d, 0, 1, 1, 0);
     set.votes += vote;
+  };
+  int k = 0;
+  for (; k + 1 < n; k += 2) {
+    add(k, sums.even);
+    add(k + 1, sums.odd);
   }
-};
+  if (k < n) add(k, sums.even);
+  return sums;
+}
 
 // Prefetches the particle and birth that the copy kPrefetchAhead entries after index will read.
 inline void prefetch_ahead(const Particle* population, const std::uint32_t* births, const std::uint32_t* index) {
@@ -538,29 +456,56 @@ inline void prefetch_ahead(const Particle* population, const std::uint32_t* birt
   __builtin_prefetch(births + index[kPrefetchAhead]);
 }
 
-// Writes the n particles population[index[k]] (population[k] without an index; population may
-// be out itself) and their births to out, and sums the velocities of those at least min_age old
-// in this cycle, in one pass.
-inline void copy_and_sum(const Particle* population, const std::uint32_t* births, const std::uint32_t* index, int n,
-                         std::uint32_t cycle, std::uint32_t min_age, Particle* out, std::uint32_t* out_births,
-                         VelocitySums& total) {
-  VelocitySums sums = total;  // (in registers: out might alias total)
-  auto copy = [&](int k, VelocitySums::Set& set) {
-    const std::uint32_t i = index != nullptr ? index[k] : static_cast<std::uint32_t>(k);
-    if (index != nullptr) prefetch_ahead(population, births, index + k);
-    const Particle p = population[i];
-    const std::uint32_t birth = births[i];
-    out[k] = p;
-    out_births[k] = birth;
-    VelocitySums::add(p, cycle - birth >= min_age ? 1.0f : 0.0f, set, sums.ref);
+// The next population's buffers, where one cell's particles and their births are written.
+struct CellOutput {
+  Particle* particles;
+  std::uint32_t* births;
+};
+
+// The algorithm Resample (section V.B, eq. 11-14) for one cell's n predicted particles,
+// population[in[k]] for k < n (at most N_C, after the administrative removal), into out; copies
+// inherit their birth. Returns how many were written, at most N_C: chance duplications beyond
+// N_C are removed at random (administrative removal), counted in over_capacity.
+int resample(const Particle* population, const std::uint32_t* births, const std::uint32_t* in, int n, float w_occupied,
+             float w_free, int particles_per_cell, BufferedUniform32& uniform, Rng& rng, CellOutput out,
+             std::size_t& over_capacity) {
+  auto copy = [&](int k, int i) {
+    prefetch_ahead(population, births, in + i);
+    out.particles[k] = population[in[i]];
+    out.births[k] = births[in[i]];
   };
-  int k = 0;
-  for (; k + 1 < n; k += 2) {
-    copy(k, sums.even);
-    copy(k + 1, sums.odd);
+  if (w_occupied == w_free) {
+    // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
+    // every particle is kept once, without a draw.
+    for (int i = 0; i < n; ++i) copy(i, i);
+    return n;
   }
-  if (k < n) copy(k, sums.even);
-  total = sums;
+  int written = resample_run(n, w_occupied, w_free, particles_per_cell, uniform, copy);
+  if (written > particles_per_cell) {
+    choose_random_subset(out.particles, out.births, written, particles_per_cell, rng);
+    over_capacity += static_cast<std::size_t>(written - particles_per_cell);
+    written = particles_per_cell;
+  }
+  return written;
+}
+
+// Continuous initialisation (section VII) of the cell at (row, col): init_particles_per_cell new
+// particles at uniform positions in the cell and uniform velocities in the configured ranges,
+// born in this cycle (age 0). Returns how many were written.
+int initialise(const TrackerConfig& config, int row, int col, std::uint32_t cycle, Rng& rng, CellOutput out) {
+  const GridGeometry& g = config.grid;
+  const float cell_size = static_cast<float>(g.cell_size_m);
+  const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;  // the cell's corner, m
+  const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
+  for (int k = 0; k < config.init_particles_per_cell; ++k) {
+    Particle& p = out.particles[k];
+    p.x_m = x0 + cell_size * rng.uniform01();
+    p.z_m = z0 + cell_size * rng.uniform01();
+    p.vx_mps = rng.uniform(static_cast<float>(config.init_vx_min_mps), static_cast<float>(config.init_vx_max_mps));
+    p.vz_mps = rng.uniform(static_cast<float>(config.init_vz_min_mps), static_cast<float>(config.init_vz_max_mps));
+    out.births[k] = cycle;
+  }
+  return config.init_particles_per_cell;
 }
 
 // Eq. 1 and 2 for cell i from its count and the velocity sums of its voting particles; writes
@@ -577,6 +522,7 @@ void estimate_cell(const TrackerConfig& config, std::size_t i, int count, const 
     e.has_velocity[i] = 0;
     return;
   }
+  // Eq. 2: the voters' mean velocity, and their covariance.
   const Float4 sum = sums.even.linear + sums.odd.linear, sum_sq = sums.even.quadratic + sums.odd.quadratic;
   const float inv_n = 1.0f / votes;
   const float mean_dx = sum[0] * inv_n, mean_dz = sum[1] * inv_n;
@@ -605,15 +551,12 @@ void estimate_cell(const TrackerConfig& config, std::size_t i, int count, const 
 
 }  // namespace
 
-void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measurement) {
+void ParticleGrid::resample_and_initialise(const MeasurementGrid& measurement) {
   const int n_c = config_.particles_per_cell;
-  const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);
-  const GridGeometry& g = config_.grid;
-  const float cell_size = static_cast<float>(g.cell_size_m);
+  const auto per_cell_max = 2 * static_cast<std::size_t>(n_c);  // (Resample writes up to 2 N_C)
+  const int cols = config_.grid.cols;
   const bool check_view = config_.use_visibility;
   const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
-  // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
-  const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
   const std::uint32_t cycle = ++cycle_;  // this cycle's births; ages are counted from it
   auto reserve_output = [&](std::size_t n) {  // the next population and its births, side by side
     grow(next_population_, n);
@@ -623,9 +566,10 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
   const Particle* population = population_.data();
   const std::uint32_t* births = births_.data();
   BufferedUniform32 uniform(lanes_);  // the resampling draws
-  std::vector<std::uint32_t>& estimated = next_estimated_cells_;
-  estimated.clear();
+  cell_runs_.clear();
   std::size_t n_out = 0;
+  // Cell by cell, in order, so that the next population stays sorted by cell and the scalar
+  // draws (rng_) of the removals and the initialisation keep their order.
   for (const std::uint32_t ci : active_cells_) {
     const std::uint32_t start = cell_start_[ci];
     int count = static_cast<int>(cell_start_[ci + 1] - start);
@@ -633,67 +577,47 @@ void ParticleGrid::resample_initialise_estimate(const MeasurementGrid& measureme
                           (!check_view || weights_.observable[ci]);
     if (count == 0 && !seedable) continue;  // nothing here: the estimates stay cleared
     reserve_output(n_out + per_cell_max);
-    Particle* out = next_population_.data() + n_out;
-    std::uint32_t* out_births = next_births_.data() + n_out;
-    std::uint32_t* in = source_.data() + start;  // the cell's particles, by index
-    VelocitySums sums(count > 0 ? &population[in[0]] : nullptr);
-    const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
-    int written = 0;
-    if (count > 0 && count <= n_c && w_occupied == w_free) {
-      // The usual case, f_C = 1 (no information in the cell, or a posterior equal to N_OC / N_C):
-      // the algorithm Resample keeps every particle once.
-      copy_and_sum(population, births, in, count, cycle, min_age, out, out_births, sums);
-      written = count;
-    } else if (count > 0) {
-      if (count > n_c) {  // administrative removal: drift brought more than N_C particles here
-        choose_random_subset(in, static_cast<std::uint32_t*>(nullptr), count, n_c, rng_);
-        stats_.over_capacity += static_cast<std::size_t>(count - n_c);
-        count = n_c;
-      }
-      written = resample_run(count, w_occupied, w_free, n_c, uniform, [&](int k, int i) {
-        prefetch_ahead(population, births, in + i);
-        out[k] = population[in[i]];
-        out_births[k] = births[in[i]];
-      });
-      if (written > n_c) {  // chance duplications overshot N_C
-        choose_random_subset(out, out_births, written, n_c, rng_);
-        stats_.over_capacity += static_cast<std::size_t>(written - n_c);
-        written = n_c;
-      }
-      copy_and_sum(out, out_births, nullptr, written, cycle, min_age, out, out_births, sums);
+    const CellOutput out{next_population_.data() + n_out, next_births_.data() + n_out};
+    std::uint32_t* in = source_.data() + start;  // the cell's predicted particles, by index
+    const Particle* first = count > 0 ? &population[in[0]] : nullptr;  // (eq. 2's reference velocity)
+    // Administrative removal: drift brought more than N_C particles here; N_C of them, at random, stay.
+    if (count > n_c) {
+      choose_random_subset(in, static_cast<std::uint32_t*>(nullptr), count, n_c, rng_);
+      stats_.over_capacity += static_cast<std::size_t>(count - n_c);
+      count = n_c;
     }
+    int written = resample(population, births, in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, uniform,
+                           rng_, out, stats_.over_capacity);
     stats_.resampled += static_cast<std::size_t>(written);
-    // Continuous initialisation (section VII): a measured obstacle cell with a high p(m|occ)
-    // and no particles gets a few, at random positions in the cell and random velocities.
+    // A measured obstacle cell with a high p(m|occ) and no particles gets a few new ones.
     if (written == 0 && seedable) {
-      const auto row = static_cast<int>(ci) / g.cols, col = static_cast<int>(ci) % g.cols;
-      const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
-      const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
-      for (int k = 0; k < config_.init_particles_per_cell; ++k) {
-        Particle& p = out[written];
-        p.x_m = x0 + cell_size * rng_.uniform01();
-        p.z_m = z0 + cell_size * rng_.uniform01();
-        p.vx_mps = rng_.uniform(static_cast<float>(config_.init_vx_min_mps), static_cast<float>(config_.init_vx_max_mps));
-        p.vz_mps = rng_.uniform(static_cast<float>(config_.init_vz_min_mps), static_cast<float>(config_.init_vz_max_mps));
-        out_births[written++] = cycle;  // age 0
-      }
-      stats_.initialised += static_cast<std::size_t>(config_.init_particles_per_cell);
-      sums = VelocitySums(out);
-      copy_and_sum(out, out_births, nullptr, written, cycle, min_age, out, out_births, sums);
+      written = initialise(config_, static_cast<int>(ci) / cols, static_cast<int>(ci) % cols, cycle, rng_, out);
+      stats_.initialised += static_cast<std::size_t>(written);
+      first = out.particles;
     }
+    const float ref_vx = first != nullptr ? first->vx_mps : 0.0f, ref_vz = first != nullptr ? first->vz_mps : 0.0f;
+    cell_runs_.push_back({ci, static_cast<std::uint32_t>(n_out), static_cast<std::uint32_t>(written), ref_vx, ref_vz});
     n_out += static_cast<std::size_t>(written);
-    estimate_cell(config_, ci, written, sums, estimates_);
-    estimate_stamp_[ci] = cycle;
-    estimated.push_back(ci);
   }
-  // The cells estimated last cycle and not in this one are free now.
-  for (const std::uint32_t ci : estimated_cells_)
-    if (estimate_stamp_[ci] != cycle) estimates_.clear_cell(ci);
-  std::swap(estimated_cells_, estimated);
   std::swap(population_, next_population_);
   std::swap(births_, next_births_);
   count_ = n_out;
   stats_.total = n_out;
+}
+
+void ParticleGrid::estimate_cells() {
+  // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
+  const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
+  for (const CellRun& run : cell_runs_) {
+    const VelocitySums sums = sum_voting_velocities(population_.data() + run.begin, births_.data() + run.begin,
+                                                    static_cast<int>(run.count), cycle_, min_age, run.ref_vx_mps, run.ref_vz_mps);
+    estimate_cell(config_, run.cell, static_cast<int>(run.count), sums, estimates_);
+    estimate_stamp_[run.cell] = cycle_;
+  }
+  // The cells estimated last cycle and not in this one are free now.
+  for (const CellRun& run : previous_cell_runs_)
+    if (estimate_stamp_[run.cell] != cycle_) estimates_.clear_cell(run.cell);
+  std::swap(previous_cell_runs_, cell_runs_);
 }
 
 }  // namespace pgt::grid
