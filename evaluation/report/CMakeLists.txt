@@ -5,5 +5,5 @@ add_library(eval_report STATIC
   report.cpp
 )
 target_include_directories(eval_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eval_report PUBLIC eval_metrics eval_io opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(eval_report PUBLIC eval_metrics eval_io nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 pgt_set_compiler_options(eval_report)

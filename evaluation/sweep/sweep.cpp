@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-#include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
@@ -29,6 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Pairs = std::vector<std::pair<std::string, std::string>>;
+using Json = nlohmann::ordered_json;
 
 // Grid metrics every scenario has; with the check metrics they are the sweep's accuracy metrics.
 const char* const kGridMetrics[] = {"grid.velocity_rmse_mps",     "grid.dynamic_tpr",       "grid.dynamic_fpr",
@@ -60,15 +61,26 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
-std::string pairs_json(const Pairs& pairs) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < pairs.size(); ++i)
-    out += (i ? ", [" : "[") + json_quote(pairs[i].first) + ", " + json_quote(pairs[i].second) + "]";
-  return out + "]";
+Json pairs_json(const Pairs& pairs) {
+  Json out = Json::array();
+  for (const auto& [k, v] : pairs) out.push_back(Json::array({k, v}));
+  return out;
 }
 
-std::string optional_json(const std::optional<std::uint64_t>& v) { return v ? std::to_string(*v) : "null"; }
-std::string optional_json(const std::optional<int>& v) { return v ? std::to_string(*v) : "null"; }
+template <typename T>
+Json optional_json(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+template <typename T>
+std::string optional_text(const std::optional<T>& v) {
+  return v ? std::to_string(*v) : "null";
+}
+
+Json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read");
+  return Json::parse(in);
+}
 
 std::uint64_t parse_u64(const std::string& text, const std::string& what) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
@@ -108,7 +120,7 @@ std::string point_key(const SweepPlan& plan, const SweepPoint& p) {
   std::ostringstream s;
   s << plan.id << "\n" << p.index << "\n" << p.scenario.string() << "\n";
   for (const auto& [k, v] : p.params) s << k << "\t" << v << "\n";
-  s << "seed\t" << optional_json(p.seed) << "\nframes\t" << optional_json(plan.spec.frames) << "\n";
+  s << "seed\t" << optional_text(p.seed) << "\nframes\t" << optional_text(plan.spec.frames) << "\n";
   for (const auto& [k, v] : plan.spec.sets) s << "set\t" << k << "\t" << v << "\n";
   return hash_hex(s.str());
 }
@@ -120,33 +132,29 @@ struct PointMetrics {
   std::uint64_t seed = 0;
 };
 
-void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, double>& out) {
-  for (const auto& item : node) {
-    const std::string key = prefix.empty() ? item.first.as<std::string>() : prefix + "." + item.first.as<std::string>();
-    if (item.second.IsMap()) flatten(item.second, key, out);
-    else if (item.second.IsScalar()) {
-      try {
-        out[key] = item.second.as<double>();
-      } catch (const YAML::Exception&) {
-        // a string (the scenario name) or null: not a number
-      }
-    }
+void flatten(const Json& node, const std::string& prefix, std::map<std::string, double>& out) {
+  for (const auto& [name, value] : node.items()) {
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (value.is_object()) flatten(value, key, out);
+    else if (value.is_number()) out[key] = value.get<double>();  // strings and nulls are not numbers
   }
 }
 
 std::optional<PointMetrics> read_point_metrics(const fs::path& file) {
   try {
     if (!fs::exists(file)) return std::nullopt;
-    const YAML::Node root = YAML::LoadFile(file.string());
-    if (!root.IsMap() || !root["checks"] || !root["seed"]) return std::nullopt;
+    const Json root = read_json(file);
+    if (!root.is_object() || !root.contains("checks") || !root.contains("seed")) return std::nullopt;
     PointMetrics m;
-    m.seed = root["seed"].as<std::uint64_t>();
-    for (const auto& item : root) {
-      const std::string key = item.first.as<std::string>();
+    m.seed = root.at("seed").get<std::uint64_t>();
+    for (const auto& [key, value] : root.items()) {
       if (key == "checks" || key == "scenario" || key == "frames" || key == "seed") continue;
-      if (item.second.IsMap()) flatten(item.second, key, m.values);
+      if (value.is_object()) flatten(value, key, m.values);
     }
-    for (const auto& c : root["checks"]) m.checks.emplace_back(c["metric"].as<std::string>(), c["pass"].as<bool>());
+    // An expected failure (expect_fail) does not fail the point.
+    for (const auto& c : root.at("checks"))
+      m.checks.emplace_back(c.at("metric").get<std::string>(),
+                            c.at("pass").get<bool>() || c.value("status", std::string()) == "xfail");
     return m;
   } catch (const std::exception&) {
     return std::nullopt;  // unreadable or half-written: not finished
@@ -303,57 +311,48 @@ SweepPlan make_plan(SweepSpec spec) {
 
 std::string plan_json(const SweepPlan& plan) {
   const SweepSpec& s = plan.spec;
-  std::ostringstream j;
-  j << "{\n  \"pgt_sweep_plan\": 1,\n  \"id\": " << json_quote(plan.id) << ",\n  \"out\": " << json_quote(s.out.string())
-    << ",\n  \"scenarios\": [";
-  for (std::size_t i = 0; i < s.scenarios.size(); ++i) j << (i ? ", " : "") << json_quote(s.scenarios[i].string());
-  j << "],\n  \"parameters\": [";
-  for (std::size_t i = 0; i < s.parameters.size(); ++i) {
-    j << (i ? ", " : "") << "{\"key\": " << json_quote(s.parameters[i].key) << ", \"values\": [";
-    for (std::size_t k = 0; k < s.parameters[i].values.size(); ++k)
-      j << (k ? ", " : "") << json_quote(s.parameters[i].values[k]);
-    j << "]}";
-  }
-  j << "],\n  \"seeds\": [";
-  for (std::size_t i = 0; i < s.seeds.size(); ++i) j << (i ? ", " : "") << s.seeds[i];
-  j << "],\n  \"frames\": " << optional_json(s.frames) << ",\n  \"sets\": " << pairs_json(s.sets)
-    << ",\n  \"count\": " << plan.points.size() << ",\n  \"points\": [\n";
-  for (const auto& p : plan.points) {
-    j << "    {\"index\": " << p.index << ", \"scenario\": " << json_quote(p.scenario_name)
-      << ", \"params\": " << pairs_json(p.params) << ", \"seed\": " << optional_json(p.seed) << "}"
-      << (p.index + 1 < static_cast<int>(plan.points.size()) ? "," : "") << "\n";
-  }
-  j << "  ]\n}\n";
-  return j.str();
+  Json j;
+  j["pgt_sweep_plan"] = 1;
+  j["id"] = plan.id;
+  j["out"] = s.out.string();
+  j["scenarios"] = Json::array();
+  for (const auto& sc : s.scenarios) j["scenarios"].push_back(sc.string());
+  j["parameters"] = Json::array();
+  for (const auto& p : s.parameters) j["parameters"].push_back({{"key", p.key}, {"values", p.values}});
+  j["seeds"] = s.seeds;
+  j["frames"] = optional_json(s.frames);
+  j["sets"] = pairs_json(s.sets);
+  j["count"] = plan.points.size();
+  j["points"] = Json::array();
+  for (const auto& p : plan.points)
+    j["points"].push_back(
+        {{"index", p.index}, {"scenario", p.scenario_name}, {"params", pairs_json(p.params)}, {"seed", optional_json(p.seed)}});
+  return j.dump(2) + "\n";
 }
 
 SweepPlan read_plan(const fs::path& file, const fs::path& out) {
-  YAML::Node root;
+  Json root;
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
+    root = read_json(file);
+  } catch (const Json::parse_error& e) {
+    throw ScenarioError(file.string() + ": not a sweep plan (" + e.what() + ")");
+  } catch (const std::exception&) {
     throw ScenarioError(file.string() + ": cannot read the plan");
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file.string() + ": not a sweep plan (" + e.msg + ")");
   }
   SweepSpec spec;
   std::string id;
   try {
-    if (!root.IsMap() || !root["pgt_sweep_plan"] || root["pgt_sweep_plan"].as<int>() != 1)
-      throw ScenarioError(file.string() + ": not a pgt sweep plan");
-    id = root["id"].as<std::string>();
-    spec.out = out.empty() ? fs::path(root["out"].as<std::string>()) : out;
-    for (const auto& s : root["scenarios"]) spec.scenarios.emplace_back(s.as<std::string>());
-    for (const auto& p : root["parameters"]) {
-      SweepParameter param{p["key"].as<std::string>(), {}};
-      for (const auto& v : p["values"]) param.values.push_back(v.as<std::string>());
-      spec.parameters.push_back(std::move(param));
-    }
-    for (const auto& s : root["seeds"]) spec.seeds.push_back(s.as<std::uint64_t>());
-    if (root["frames"] && !root["frames"].IsNull()) spec.frames = root["frames"].as<int>();
-    for (const auto& s : root["sets"]) spec.sets.emplace_back(s[0].as<std::string>(), s[1].as<std::string>());
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file.string() + ": not a pgt sweep plan (" + e.msg + ")");
+    if (!root.is_object() || root.value("pgt_sweep_plan", 0) != 1) throw ScenarioError(file.string() + ": not a pgt sweep plan");
+    id = root.at("id").get<std::string>();
+    spec.out = out.empty() ? fs::path(root.at("out").get<std::string>()) : out;
+    for (const auto& sc : root.at("scenarios")) spec.scenarios.emplace_back(sc.get<std::string>());
+    for (const auto& p : root.at("parameters"))
+      spec.parameters.push_back({p.at("key").get<std::string>(), p.at("values").get<std::vector<std::string>>()});
+    spec.seeds = root.at("seeds").get<std::vector<std::uint64_t>>();
+    if (!root.at("frames").is_null()) spec.frames = root.at("frames").get<int>();
+    for (const auto& kv : root.at("sets")) spec.sets.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+  } catch (const Json::exception& e) {
+    throw ScenarioError(file.string() + ": not a pgt sweep plan (" + e.what() + ")");
   }
   SweepPlan plan;
   try {
@@ -376,7 +375,7 @@ void claim_sweep_folder(const SweepPlan& plan) {
   if (fs::exists(file)) {
     std::string id;
     try {
-      id = YAML::LoadFile(file.string())["id"].as<std::string>();
+      id = read_json(file).at("id").get<std::string>();
     } catch (const std::exception&) {
       throw ScenarioError(file.string() + ": unreadable; remove it or use another --out");
     }
@@ -394,9 +393,9 @@ std::optional<int> point_exit_code(const SweepPlan& plan, const SweepPoint& poin
   const fs::path dir = point_dir(plan, point.index);
   try {
     if (!fs::exists(dir / "point.json") || !read_point_metrics(dir / "metrics.json")) return std::nullopt;
-    const YAML::Node p = YAML::LoadFile((dir / "point.json").string());
-    const int code = p["exit_code"].as<int>();
-    if (p["sweep"].as<std::string>() != plan.id || p["key"].as<std::string>() != point_key(plan, point) ||
+    const Json p = read_json(dir / "point.json");
+    const int code = p.at("exit_code").get<int>();
+    if (p.at("sweep").get<std::string>() != plan.id || p.at("key").get<std::string>() != point_key(plan, point) ||
         (code != 0 && code != 1))
       return std::nullopt;
     return code;
@@ -436,14 +435,18 @@ Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path
 bool finish_point(const SweepPlan& plan, const SweepPoint& point, int exit_code, double seconds) {
   const fs::path dir = point_dir(plan, point.index);
   const bool ran = (exit_code == 0 || exit_code == 1) && read_point_metrics(dir / "metrics.json").has_value();
-  std::ostringstream j;
-  j << "{\n  \"sweep\": " << json_quote(plan.id) << ",\n  \"key\": " << json_quote(point_key(plan, point))
-    << ",\n  \"index\": " << point.index << ",\n  \"scenario\": " << json_quote(point.scenario.string())
-    << ",\n  \"params\": " << pairs_json(point.params) << ",\n  \"seed\": " << optional_json(point.seed)
-    << ",\n  \"frames\": " << optional_json(plan.spec.frames) << ",\n  \"sets\": " << pairs_json(plan.spec.sets)
-    << ",\n  \"exit_code\": " << exit_code << ",\n  \"seconds\": " << json_number(seconds) << "\n}\n";
+  const Json j{{"sweep", plan.id},
+                {"key", point_key(plan, point)},
+                {"index", point.index},
+                {"scenario", point.scenario.string()},
+                {"params", pairs_json(point.params)},
+                {"seed", optional_json(point.seed)},
+                {"frames", optional_json(plan.spec.frames)},
+                {"sets", pairs_json(plan.spec.sets)},
+                {"exit_code", exit_code},
+                {"seconds", seconds}};
   // point.json last: until it is there, the folder is not a finished point.
-  write_text_file(dir / (ran ? "point.json" : "failed.json"), j.str());
+  write_text_file(dir / (ran ? "point.json" : "failed.json"), j.dump(2) + "\n");
   return ran;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -133,36 +134,28 @@ TEST(MetricsJson, ExactTextForASmallRecord) {
   "scenario": "follow \"leader\"",
   "frames": 3,
   "seed": 12345678901234,
-  "grid": {
-    "dynamic_tpr": null,
-    "nees_mean": null
-  },
-  "objects": {
-    "leader": {
-      "speed_lag_frames": 10
-    },
-    "veh.1": {
-      "frames_visible": 300,
-      "speed_mae_kmh": 0.9
-    }
-  },
-  "timing_ms": {
-    "sim": 1.5,
-    "total": 40.1235
-  },
+  "grid": { "dynamic_tpr": null, "nees_mean": null },
+  "objects": { "leader": { "speed_lag_frames": 10 }, "veh.1": { "frames_visible": 300, "speed_mae_kmh": 0.9 } },
+  "timing_ms": { "sim": 1.5, "total": 40.1235 },
   "checks": [
-    {"metric": "objects.leader.speed_lag_frames", "value": 10, "max": 10, "pass": true},
-    {"metric": "grid.nees_mean", "value": null, "min": 0.5, "max": 2, "pass": false}
+    {"metric": "objects.leader.speed_lag_frames", "value": 10, "max": 10, "pass": true, "status": "pass"},
+    {"metric": "grid.nees_mean", "value": null, "min": 0.5, "max": 2, "pass": false, "status": "fail"}
   ]
-}
-)";
-  EXPECT_EQ(metrics_json_text(r), expected);
+})";
+  const auto written = nlohmann::ordered_json::parse(metrics_json_text(r));
+  EXPECT_EQ(written, nlohmann::ordered_json::parse(expected)) << written.dump(2);
+  // scenario, frames and seed first, checks last; integral values as integers.
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : written.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "frames", "seed", "grid", "objects", "timing_ms", "checks"}));
+  EXPECT_TRUE(written["objects"]["veh.1"]["frames_visible"].is_number_integer());
 }
 
 TEST(MetricsJson, NoChecksAndEmptyMetrics) {
   RunRecord r;
   r.scenario = "x";
-  EXPECT_EQ(metrics_json_text(r), "{\n  \"scenario\": \"x\",\n  \"frames\": 0,\n  \"seed\": 0,\n  \"checks\": []\n}\n");
+  EXPECT_EQ(nlohmann::ordered_json::parse(metrics_json_text(r)),
+            nlohmann::ordered_json::parse(R"({"scenario": "x", "frames": 0, "seed": 0, "checks": []})"));
 }
 
 TEST(MetricsJson, KeyThatIsBothValueAndPrefixIsAnError) {
@@ -176,12 +169,14 @@ TEST(MetricsJson, KeyThatIsBothValueAndPrefixIsAnError) {
 }
 
 TEST(MetricsJson, NumbersAndStrings) {
-  EXPECT_EQ(json_number(-0.0), "0");
-  EXPECT_EQ(json_number(-3.0), "-3");
-  EXPECT_EQ(json_number(0.000123456789), "0.000123457");
-  EXPECT_EQ(json_number(1e20), "1e+20");
-  EXPECT_EQ(json_number(-INFINITY), "null");
-  EXPECT_EQ(json_quote("a\\b\n\x01"), "\"a\\\\b\\n\\u0001\"");
+  EXPECT_EQ(json_value(-0.0).dump(), "0");
+  EXPECT_EQ(json_value(-3.0).dump(), "-3");
+  EXPECT_EQ(json_value(0.000123456789).dump(), "0.000123457");
+  EXPECT_EQ(json_value(1e20).dump(), "1e+20");
+  EXPECT_EQ(json_value(-INFINITY).dump(), "null");
+  RunRecord r;
+  r.scenario = "a\\b\n\x01";
+  EXPECT_NE(metrics_json_text(r).find(R"("a\\b\n\u0001")"), std::string::npos) << metrics_json_text(r);
 }
 
 TEST_F(ReportTest, MetricsJsonFileIsWrittenAtomically) {
@@ -307,7 +302,7 @@ TEST_F(ReportTest, ReportHtmlIsSelfContained) {
                       "<td class=\"pass\">pass</td>"),
             std::string::npos);
   EXPECT_NE(html.find("<td>objects.pole.1.speed_lag_frames</td><td class=\"num\">not computed</td>"
-                      "<td class=\"num\">&ge; 0</td><td class=\"fail\">FAIL</td>"),
+                      "<td class=\"num\">&ge; 0</td><td class=\"fail\">fail</td>"),
             std::string::npos);
   EXPECT_NE(html.find("1 of 2 checks fail"), std::string::npos);
   // Per-object columns from the objects.<id>.* keys, ids with dots kept whole.
