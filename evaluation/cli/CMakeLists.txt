@@ -1,6 +1,7 @@
 # The pgt command line: a thin main dispatching to one function per subcommand.
 add_library(eval_cli STATIC
   arguments.cpp
+  cmd_compare.cpp
   cmd_render.cpp
   cmd_run.cpp
   cmd_suite.cpp
@@ -8,7 +9,7 @@ add_library(eval_cli STATIC
   cmd_truth.cpp
 )
 target_include_directories(eval_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eval_cli PUBLIC eval_run eval_sweep eval_report eval_pipeline eval_io opencv_imgcodecs)
+target_link_libraries(eval_cli PUBLIC eval_compare eval_run eval_sweep eval_report eval_pipeline eval_io opencv_imgcodecs)
 pgt_set_compiler_options(eval_cli)
 
 add_executable(pgt main.cpp)

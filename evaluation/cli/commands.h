@@ -20,6 +20,10 @@ int suite_command(const std::vector<std::string>& args);
 // pgt sweep --plan FILE --point I | --count; pgt sweep --merge DIR
 int sweep_command(const std::vector<std::string>& args);
 
+// pgt compare BASE NEW [--out DIR] [--all]: two suite or sweep outputs metric by metric across seeds;
+// exit 1 when a checked metric regressed significantly.
+int compare_command(const std::vector<std::string>& args);
+
 // pgt render (SCENARIO_DIR | --sumocfg FILE [--ego ID]) --frame N --out DIR [--set K=V]...
 int render_command(const std::vector<std::string>& args);
 

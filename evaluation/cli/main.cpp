@@ -18,6 +18,7 @@ const Command kCommands[] = {
     {"run", pgt::eval::run_command, "run one scenario end to end: metrics.json, frames.csv, plots, panels, report.html"},
     {"suite", pgt::eval::suite_command, "run every scenario of a folder: table, summary.json, junit.xml"},
     {"sweep", pgt::eval::sweep_command, "parameter sweep: scenarios x values x seeds, sweep.csv and report.html (Slurm-ready)"},
+    {"compare", pgt::eval::compare_command, "compare two suite or sweep outputs across seeds: compare.json, compare.md, compare.html"},
     {"truth", pgt::eval::truth_command, "write a scenario's ground truth and odometry (truth.csv, odometry.csv)"},
     {"render", pgt::eval::render_command, "render one frame: left.png, right.png, depth.tiff, ids.png"},
 };

@@ -1,0 +1,327 @@
+#include "evaluation/compare/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluation/compare/welch.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CompareInputError(file.string() + ": cannot read");
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw CompareInputError(file.string() + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+void flatten(const json& node, const std::string& prefix, std::map<std::string, double>& out) {
+  for (const auto& [name, value] : node.items()) {
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (value.is_object()) flatten(value, key, out);
+    else if (value.is_number() && std::isfinite(value.get<double>())) out[key] = value.get<double>();
+  }
+}
+
+// The caller checks that root is an object.
+std::map<std::string, double> flatten_root(const json& root) {
+  std::map<std::string, double> out;
+  for (const auto& [name, value] : root.items()) {
+    if (name == "scenario" || name == "seed" || name == "checks") continue;
+    if (value.is_object()) flatten(value, name, out);
+    else if (value.is_number() && std::isfinite(value.get<double>())) out[name] = value.get<double>();
+  }
+  return out;
+}
+
+// A finite number, or nullopt for null, NaN or anything else.
+std::optional<double> finite(const json& v) {
+  if (!v.is_number()) return std::nullopt;
+  const double x = v.get<double>();
+  return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
+}
+
+void add_checks(const json& scenario_or_metrics, std::set<std::string>& checked) {
+  const auto checks = scenario_or_metrics.find("checks");
+  if (checks == scenario_or_metrics.end() || checks->is_null()) return;
+  for (const auto& c : checks->get_ref<const json::array_t&>()) checked.insert(c.at("metric").get<std::string>());
+}
+
+// DIR/<name>/metrics.json of a one-seed suite, or a sweep point's: appended as one more run.
+void add_run(const fs::path& file, ScenarioSamples& s) {
+  const json root = read_json(file);
+  if (!root.is_object()) throw CompareInputError(file.string() + ": not a metrics.json (not a JSON object)");
+  try {
+    for (const auto& [key, value] : flatten_root(root)) s.metrics[key].push_back(value);
+    if (root.contains("seed") && root["seed"].is_number_unsigned()) s.seeds.push_back(root["seed"].get<std::uint64_t>());
+    add_checks(root, s.checked);
+  } catch (const json::exception& e) {
+    throw CompareInputError(file.string() + ": not a metrics.json (" + e.what() + ")");
+  }
+}
+
+OutputSamples read_suite(const fs::path& dir) {
+  const fs::path file = dir / "summary.json";
+  const json root = read_json(file);
+  OutputSamples out;
+  out.kind = OutputSamples::Kind::suite;
+  out.dir = dir;
+  std::vector<bool> one_seed;  // scenarios whose values are in DIR/<name>/metrics.json
+  try {
+    std::vector<std::uint64_t> seeds;
+    if (root.contains("seeds")) seeds = root.at("seeds").get<std::vector<std::uint64_t>>();
+    for (const json& sc : root.at("scenarios").get_ref<const json::array_t&>()) {
+      ScenarioSamples s;
+      s.name = s.key = sc.at("name").get<std::string>();
+      add_checks(sc, s.checked);
+      bool runs_in_folder = false;
+      if (sc.contains("metrics") && sc["metrics"].is_object()) {
+        // Multi-seed: per metric "values", one per seed in `seeds` order, null where a run lacked it.
+        s.seeds = seeds;
+        for (const auto& [key, m] : sc["metrics"].items())
+          for (const json& v : m.at("values").get_ref<const json::array_t&>())
+            if (const auto x = finite(v)) s.metrics[key].push_back(*x);
+      } else if (sc.contains("runs") && sc["runs"].is_array()) {
+        // Multi-seed without the aggregate: each run's flattened metrics.
+        for (const json& run : sc["runs"].get_ref<const json::array_t&>()) {
+          if (run.contains("seed")) s.seeds.push_back(run["seed"].get<std::uint64_t>());
+          if (!run.contains("metrics") || run["metrics"].is_null()) continue;
+          for (const auto& [key, v] : run["metrics"].items())
+            if (const auto x = finite(v)) s.metrics[key].push_back(*x);
+        }
+      } else if (sc.value("status", "") != "error") {
+        // One-seed: the run's own metrics.json (a scenario that could not run has none).
+        runs_in_folder = true;
+      }
+      one_seed.push_back(runs_in_folder);
+      out.scenarios.push_back(std::move(s));
+    }
+  } catch (const json::exception& e) {
+    throw CompareInputError(file.string() + ": not a pgt suite summary (" + e.what() + ")");
+  }
+  // Read after the summary itself parsed whole, so its errors come first.
+  for (std::size_t i = 0; i < out.scenarios.size(); ++i)
+    if (one_seed[i]) add_run(dir / out.scenarios[i].name / "metrics.json", out.scenarios[i]);
+  return out;
+}
+
+OutputSamples read_sweep(const fs::path& dir) {
+  const fs::path file = dir / "sweep.json";
+  const json plan = read_json(file);
+  OutputSamples out;
+  out.kind = OutputSamples::Kind::sweep;
+  out.dir = dir;
+  std::map<std::string, ScenarioSamples> by_key;
+  try {
+    const std::string id = plan.at("id").get<std::string>();
+    for (const json& p : plan.at("points").get_ref<const json::array_t&>()) {
+      ScenarioSamples s;
+      s.name = p.at("scenario").get<std::string>();
+      s.params = p.at("params").get<std::vector<std::pair<std::string, std::string>>>();
+      s.key = s.name;
+      if (!s.params.empty()) {
+        s.key += " [";
+        for (std::size_t i = 0; i < s.params.size(); ++i)
+          s.key += (i ? ", " : "") + s.params[i].first + "=" + s.params[i].second;
+        s.key += "]";
+      }
+      auto& target = by_key.try_emplace(s.key, s).first->second;
+      // A point counts once its point.json names this sweep and a finished run (exit 0 or 1).
+      const fs::path point = dir / "points" / std::to_string(p.at("index").get<int>());
+      if (!fs::exists(point / "point.json")) continue;
+      const json done = read_json(point / "point.json");
+      const int code = done.value("exit_code", -1);
+      if (done.value("sweep", "") != id || (code != 0 && code != 1)) continue;
+      add_run(point / "metrics.json", target);
+    }
+  } catch (const json::exception& e) {
+    throw CompareInputError(file.string() + ": not a pgt sweep plan (" + e.what() + ")");
+  }
+  for (auto& [key, s] : by_key) out.scenarios.push_back(std::move(s));
+  return out;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
+  return out;
+}
+
+// |x - target| of each value: a target metric's distance from its target.
+std::vector<double> distances(const std::vector<double>& values, double target) {
+  std::vector<double> d;
+  for (double v : values) d.push_back(std::abs(v - target));
+  return d;
+}
+
+}  // namespace
+
+std::map<std::string, double> flatten_metrics(const std::string& json_text) {
+  try {
+    const json root = json::parse(json_text);
+    if (!root.is_object()) throw CompareInputError("metrics.json: not a JSON object");
+    return flatten_root(root);
+  } catch (const json::exception& e) {
+    throw CompareInputError(std::string("metrics.json: ") + e.what());
+  }
+}
+
+OutputSamples read_output(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw CompareInputError(dir.string() + ": no such folder");
+  OutputSamples out;
+  if (fs::exists(dir / "summary.json")) out = read_suite(dir);
+  else if (fs::exists(dir / "sweep.json")) out = read_sweep(dir);
+  else throw CompareInputError((dir / "summary.json").string() + ": missing (and no sweep.json: not a suite or sweep output)");
+  std::sort(out.scenarios.begin(), out.scenarios.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+  for (std::size_t i = 1; i < out.scenarios.size(); ++i)
+    if (out.scenarios[i].key == out.scenarios[i - 1].key)
+      throw CompareInputError(dir.string() + ": scenario '" + out.scenarios[i].key + "' appears twice");
+  return out;
+}
+
+std::string to_string(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::improved: return "improved";
+    case Verdict::regressed: return "regressed";
+    case Verdict::unchanged: return "unchanged";
+    case Verdict::changed: return "changed";
+    case Verdict::not_applicable: return "n/a";
+  }
+  return "n/a";
+}
+
+MetricComparison compare_metric(const std::vector<double>& base, const std::vector<double>& now,
+                                const std::optional<MetricDirection>& direction, double alpha) {
+  MetricComparison r;
+  r.direction = direction;
+  const SampleStats b = sample_stats(base), n = sample_stats(now);
+  r.n_base = b.n;
+  r.n_new = n.n;
+  r.base_mean = b.mean;
+  r.new_mean = n.mean;
+  if (b.n >= 2) r.base_std = std::sqrt(b.variance);
+  if (n.n >= 2) r.new_std = std::sqrt(n.variance);
+  r.difference = n.mean - b.mean;
+
+  const auto raw = welch_test(base, now, alpha);
+  if (raw) {
+    r.ci_low = raw->ci_low;
+    r.ci_high = raw->ci_high;
+    r.t = raw->t;
+    r.df = raw->df;
+    r.p = raw->p;
+    r.significant = raw->significant;
+  }
+  const Better better = direction ? direction->better : Better::none;
+  if (better == Better::target) {
+    const auto d = welch_test(distances(base, direction->target), distances(now, direction->target), alpha);
+    if (d) {
+      r.p_target = d->p;
+      r.significant = d->significant;
+    }
+  }
+  if (better == Better::none) {
+    r.verdict = Verdict::not_applicable;
+  } else if (!raw) {
+    // n < 2 on a side: no test; only identical values say anything.
+    const bool identical = b.min == b.max && n.min == n.max && b.min == n.min;
+    r.verdict = identical ? Verdict::unchanged : Verdict::changed;
+    r.significant = false;
+  } else if (!r.significant) {
+    r.verdict = Verdict::unchanged;
+  } else {
+    // Which way the change went: the raw difference, or the change in distance from the target.
+    const double worse_by = better == Better::higher ? -r.difference
+                            : better == Better::lower ? r.difference
+                                                      : sample_stats(distances(now, direction->target)).mean -
+                                                            sample_stats(distances(base, direction->target)).mean;
+    r.verdict = worse_by > 0 ? Verdict::regressed : Verdict::improved;
+  }
+  return r;
+}
+
+Comparison compare_outputs(const OutputSamples& base, const OutputSamples& now, double alpha) {
+  if (base.kind != now.kind)
+    throw CompareInputError(std::string("BASE is a ") + (base.kind == OutputSamples::Kind::suite ? "suite" : "sweep") +
+                            " output and NEW a " + (now.kind == OutputSamples::Kind::suite ? "suite" : "sweep") +
+                            " output: compare like with like");
+  std::vector<std::string> only_base, only_new;
+  std::map<std::string, const ScenarioSamples*> new_by_key;
+  for (const auto& s : now.scenarios) new_by_key[s.key] = &s;
+  std::set<std::string> base_keys;
+  for (const auto& s : base.scenarios) {
+    base_keys.insert(s.key);
+    if (!new_by_key.count(s.key)) only_base.push_back(s.key);
+  }
+  for (const auto& s : now.scenarios)
+    if (!base_keys.count(s.key)) only_new.push_back(s.key);
+  if (!only_base.empty() || !only_new.empty()) {
+    std::string message = "the two outputs hold different scenarios:";
+    if (!only_base.empty()) message += " only in BASE (" + base.dir.string() + "): " + join(only_base) + ";";
+    if (!only_new.empty()) message += " only in NEW (" + now.dir.string() + "): " + join(only_new) + ";";
+    message.pop_back();
+    throw CompareInputError(message);
+  }
+
+  Comparison c;
+  c.base_dir = base.dir;
+  c.new_dir = now.dir;
+  c.kind = base.kind;
+  c.alpha = alpha;
+  for (const auto& sb : base.scenarios) {
+    const ScenarioSamples& sn = *new_by_key.at(sb.key);
+    ScenarioComparison sc;
+    sc.key = sb.key;
+    for (const auto& [metric, values] : sb.metrics) {
+      const auto other = sn.metrics.find(metric);
+      if (values.empty()) continue;
+      if (other == sn.metrics.end() || other->second.empty()) {
+        sc.only_base.push_back(metric);
+        continue;
+      }
+      MetricComparison row = compare_metric(values, other->second, direction_of(metric), alpha);
+      row.scenario = sb.key;
+      row.metric = metric;
+      row.checked = sb.checked.count(metric) > 0 || sn.checked.count(metric) > 0;
+      c.rows.push_back(std::move(row));
+    }
+    for (const auto& [metric, values] : sn.metrics) {
+      const auto other = sb.metrics.find(metric);
+      if (!values.empty() && (other == sb.metrics.end() || other->second.empty())) sc.only_new.push_back(metric);
+    }
+    c.scenarios.push_back(std::move(sc));
+  }
+  return c;
+}
+
+VerdictCounts count_verdicts(const Comparison& comparison) {
+  VerdictCounts n;
+  for (const auto& r : comparison.rows) {
+    ++n.rows;
+    switch (r.verdict) {
+      case Verdict::improved: ++n.improved; break;
+      case Verdict::regressed:
+        ++n.regressed;
+        n.regressed_checked += r.checked;
+        break;
+      case Verdict::unchanged: ++n.unchanged; break;
+      case Verdict::changed: ++n.changed; break;
+      case Verdict::not_applicable: ++n.not_applicable; break;
+    }
+  }
+  return n;
+}
+
+int comparison_exit_code(const Comparison& comparison) { return count_verdicts(comparison).regressed_checked > 0 ? 1 : 0; }
+
+}  // namespace pgt::eval
