@@ -44,6 +44,9 @@ std::map<std::string, double> flatten_root(const json& root) {
   return out;
 }
 
+// A run's identity, not one of its metrics.
+bool is_metric_key(const std::string& key) { return key != "seed" && key != "scenario"; }
+
 // A finite number, or nullopt for null, NaN or anything else.
 std::optional<double> finite(const json& v) {
   if (!v.is_number()) return std::nullopt;
@@ -88,16 +91,18 @@ OutputSamples read_suite(const fs::path& dir) {
       if (sc.contains("metrics") && sc["metrics"].is_object()) {
         // Multi-seed: per metric "values", one per seed in `seeds` order, null where a run lacked it.
         s.seeds = seeds;
-        for (const auto& [key, m] : sc["metrics"].items())
+        for (const auto& [key, m] : sc["metrics"].items()) {
+          if (!is_metric_key(key)) continue;
           for (const json& v : m.at("values").get_ref<const json::array_t&>())
             if (const auto x = finite(v)) s.metrics[key].push_back(*x);
+        }
       } else if (sc.contains("runs") && sc["runs"].is_array()) {
         // Multi-seed without the aggregate: each run's flattened metrics.
         for (const json& run : sc["runs"].get_ref<const json::array_t&>()) {
           if (run.contains("seed")) s.seeds.push_back(run["seed"].get<std::uint64_t>());
           if (!run.contains("metrics") || run["metrics"].is_null()) continue;
           for (const auto& [key, v] : run["metrics"].items())
-            if (const auto x = finite(v)) s.metrics[key].push_back(*x);
+            if (const auto x = finite(v); x && is_metric_key(key)) s.metrics[key].push_back(*x);
         }
       } else if (sc.value("status", "") != "error") {
         // One-seed: the run's own metrics.json (a scenario that could not run has none).

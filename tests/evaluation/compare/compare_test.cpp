@@ -169,7 +169,9 @@ TEST(ReadOutput, MultiSeedSuite) {
   const fs::path dir = scratch("read_multi");
   testing::write_suite(dir, {1, 2, 3},
                        {{"follow_leader",
-                         {{"objects.leader.speed_mae_kmh", {1.63, 1.58, 1.65}}, {"grid.dynamic_fpr", {0.09, std::nullopt, 0.1}}},
+                         {{"objects.leader.speed_mae_kmh", {1.63, 1.58, 1.65}},
+                          {"grid.dynamic_fpr", {0.09, std::nullopt, 0.1}},
+                          {"seed", {1, 2, 3}}},  // a run's identity, not a metric
                          {"objects.leader.speed_mae_kmh"}}});
   const OutputSamples out = read_output(dir);
   EXPECT_EQ(out.kind, OutputSamples::Kind::suite);
@@ -179,6 +181,7 @@ TEST(ReadOutput, MultiSeedSuite) {
   EXPECT_EQ(s.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
   EXPECT_EQ(s.metrics.at("objects.leader.speed_mae_kmh"), (std::vector<double>{1.63, 1.58, 1.65}));
   EXPECT_EQ(s.metrics.at("grid.dynamic_fpr"), (std::vector<double>{0.09, 0.1}));  // null left out
+  EXPECT_FALSE(s.metrics.count("seed"));
   EXPECT_EQ(s.checked, (std::set<std::string>{"objects.leader.speed_mae_kmh"}));
 }
 
