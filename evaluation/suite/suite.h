@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "evaluation/metrics/statistics.h"
+#include "evaluation/stats/summary.h"
 #include "evaluation/pipeline/scenario.h"
 
 namespace pgt::eval {

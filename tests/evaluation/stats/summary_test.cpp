@@ -1,4 +1,6 @@
-#include "evaluation/metrics/statistics.h"
+#include "evaluation/stats/summary.h"
+
+#include "evaluation/stats/welch.h"
 
 #include <cmath>
 
