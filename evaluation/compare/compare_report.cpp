@@ -72,22 +72,6 @@ std::string verdict_cell(const MetricComparison& r) {
   return r.checked ? v + " (checked)" : v;
 }
 
-void write_atomically(const fs::path& file, const std::string& content) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error(file.string() + ": cannot write");
-    }
-  }
-  std::error_code error;
-  fs::rename(tmp, file, error);
-  if (error) throw std::runtime_error(file.string() + ": cannot write: " + error.message());
-}
 
 }  // namespace
 
@@ -215,9 +199,9 @@ void write_comparison(const Comparison& comparison, const fs::path& dir, bool al
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw std::runtime_error(dir.string() + ": cannot create: " + error.message());
-  write_atomically(dir / "compare.json", compare_json_text(comparison));
-  write_atomically(dir / "compare.md", compare_markdown(comparison, all_rows));
-  write_atomically(dir / "compare.html", compare_html(comparison));
+  write_text_file(dir / "compare.json", compare_json_text(comparison));
+  write_text_file(dir / "compare.md", compare_markdown(comparison, all_rows));
+  write_text_file(dir / "compare.html", compare_html(comparison));
 }
 
 }  // namespace pgt::eval

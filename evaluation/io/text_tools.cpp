@@ -105,4 +105,25 @@ std::string gnuplot_terminal(int width_px, int height_px) {
              : "png noenhanced" + size;
 }
 
+void write_text_file(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw std::runtime_error(file.string() + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error(file.string() + ": cannot write (" + ec.message() + ")");
+  }
+}
+
 }  // namespace pgt::eval

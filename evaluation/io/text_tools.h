@@ -14,6 +14,9 @@ std::string gp_quote(const std::string& text);      // a gnuplot single-quoted s
 std::string sh_quote(const std::string& text);      // a POSIX shell single-quoted word
 std::string html_escape(const std::string& text);   // also right for XML attributes and text
 std::string read_file(const std::filesystem::path& file);  // throws naming the file
+// Writes `text` to `file` through `file`.tmp and a rename (a reader never sees half a file); throws
+// std::runtime_error naming the file when it cannot be written.
+void write_text_file(const std::filesystem::path& file, const std::string& text);
 std::string base64(const std::string& bytes);
 
 // Removes the listed files when it goes out of scope (temporary scripts, data, logs).

@@ -252,26 +252,6 @@ void key_value_table(std::ostringstream& html, const std::vector<std::pair<std::
 
 }  // namespace
 
-void write_text_file(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error(file.string() + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error(file.string() + ": cannot write (" + ec.message() + ")");
-  }
-}
 
 std::string frames_csv_text(const RunRecord& record) {
   std::map<int, const FrameSummary*> summaries;

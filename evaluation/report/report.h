@@ -9,12 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/io/text_tools.h"  // write_text_file
 #include "evaluation/metrics/run_record.h"
 
 namespace pgt::eval {
-
-// Writes `text` to `file` through `file`.tmp and a rename.
-void write_text_file(const std::filesystem::path& file, const std::string& text);
 
 // frames.csv: one row per frame and object (frames in order, objects by id), columns
 //   frame,time_s,id,type,visible,truth_cells,x_m,z_m,truth_speed_kmh,truth_speed_mps,
