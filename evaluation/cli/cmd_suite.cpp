@@ -16,11 +16,12 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
     "usage: pgt suite [SCENARIOS_DIR] [--out DIR] [--seeds A-B|A,B,...] [-j N] [--frames N] [--seed S]\n"
-    "                 [--set KEY=VALUE]... [--no-report]\n"
+    "                 [--set KEY=VALUE]... [--no-report] [--markdown FILE]\n"
     "Runs every scenario (each folder of SCENARIOS_DIR, default scenarios/, with a scenario.yaml) at each\n"
     "seed, N runs at a time, into DIR/<name>/seed_<s> (DIR/<name> without --seeds; default DIR out/suite),\n"
     "judges each check over the seeds (its `over`: median, mean, worst or every), prints one row per\n"
-    "check and writes DIR/summary.json, DIR/junit.xml and DIR/report.html.\n"
+    "check and writes DIR/summary.json, DIR/junit.xml and DIR/report.html (and FILE: the checks and\n"
+    "headline metrics as Markdown, e.g. docs/results.md).\n"
     "Exit 0: every check passed or failed as expected (expect_fail); 1: a check failed unexpectedly;\n"
     "2: bad input or a run that could not finish.\n";
 
@@ -28,7 +29,7 @@ constexpr const char* kUsage =
 
 int suite_command(const std::vector<std::string>& args) {
   try {
-    const CommandLine line = parse_command_line(args, {"--seeds", "-j"}, false, false);
+    const CommandLine line = parse_command_line(args, {"--seeds", "-j", "--markdown"}, false, false);
     if (line.help) {
       std::cout << kUsage;
       return 0;
@@ -72,6 +73,7 @@ int suite_command(const std::vector<std::string>& args) {
     write_text_file(spec.out / "summary.json", summary_json_text(result));
     write_text_file(spec.out / "junit.xml", junit_xml_text(result));
     write_text_file(spec.out / "report.html", suite_report_html(result, spec.out));
+    if (line.extra.count("--markdown")) write_text_file(line.extra.at("--markdown"), suite_markdown(result));
     std::cout << "summary: " << (spec.out / "summary.json").string() << ", " << (spec.out / "junit.xml").string()
               << ", " << (spec.out / "report.html").string() << "\n";
     return result.errors() ? 2 : result.pass() ? 0 : 1;

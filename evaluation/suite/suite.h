@@ -87,5 +87,8 @@ std::string summary_json_text(const SuiteResult& result);
 std::string junit_xml_text(const SuiteResult& result);
 std::string suite_table(const SuiteResult& result);
 std::string suite_report_html(const SuiteResult& result, const std::filesystem::path& out);
+// A Markdown page of the checks and each scenario's headline metrics (median and range over the
+// seeds): docs/results.md is this page, so no figure is copied by hand.
+std::string suite_markdown(const SuiteResult& result);
 
 }  // namespace pgt::eval

@@ -185,4 +185,60 @@ std::string suite_report_html(const SuiteResult& result, const std::filesystem::
   return h.str();
 }
 
+namespace {
+
+// The metrics a results page shows for a scenario: what its checks name, the grid's headline
+// figures, each object's speed and orientation figures, and the tracker's and the frame's time.
+bool headline(const std::string& key) {
+  static const char* const kGrid[] = {"grid.dynamic_tpr", "grid.dynamic_fpr", "grid.nees_mean", "grid.occupancy_precision",
+                                      "grid.occupancy_recall", "timing_ms.tracking", "timing_ms.total", "particles.mean"};
+  static const char* const kObject[] = {".speed_lag_frames", ".speed_mae_kmh", ".speed_converge_frames",
+                                        ".speed_mae_all_kmh", ".orientation_motion_mean_deg",
+                                        ".orientation_motion_std_deg", ".orientation_motion_mae_deg"};
+  for (const char* k : kGrid)
+    if (key == k) return true;
+  if (key.rfind("objects.", 0) != 0) return false;
+  for (const char* suffix : kObject) {
+    const std::string sfx = suffix;
+    if (key.size() > sfx.size() && key.compare(key.size() - sfx.size(), sfx.size(), sfx) == 0) return true;
+  }
+  return false;
+}
+
+std::string spread(const SampleSummary& m) {
+  if (m.n == 0) return "-";
+  std::string text = number(m.median);
+  if (m.n > 1) text += " (" + number(m.min) + "–" + number(m.max) + ")";
+  return text;
+}
+
+}  // namespace
+
+std::string suite_markdown(const SuiteResult& result) {
+  std::ostringstream md;
+  std::string seeds = "each scenario's own seed";
+  if (!result.seeds.empty()) {
+    seeds = "seeds ";
+    for (std::size_t k = 0; k < result.seeds.size(); ++k) seeds += (k ? ", " : "") + std::to_string(result.seeds[k]);
+  }
+  md << "Figures: median over " << seeds << " (min–max in brackets).\n\n";
+  md << "## Checks\n\n| scenario | check | bound | over | value | seeds passing | result |\n|---|---|---|---|---|---|---|\n";
+  for (const SuiteScenario& s : result.scenarios)
+    for (const SuiteCheck& c : s.checks) {
+      md << "| " << s.name << " | `" << c.spec.metric << "` | " << bound_text(c.spec) << " | " << to_string(c.spec.over)
+         << " | " << number(c.value) << " | " << seeds_passing(c) << " | " << c.status();
+      if (c.spec.expect_fail) md << ": " << *c.spec.expect_fail;
+      md << " |\n";
+    }
+  md << "\n## Headline metrics\n";
+  for (const SuiteScenario& s : result.scenarios) {
+    md << "\n### " << s.name << "\n\n| metric | value |\n|---|---|\n";
+    for (const auto& [key, summary] : s.metrics) {
+      const bool checked = std::any_of(s.checks.begin(), s.checks.end(), [&](const SuiteCheck& c) { return c.spec.metric == key; });
+      if (checked || headline(key)) md << "| `" << key << "` | " << spread(summary) << " |\n";
+    }
+  }
+  return md.str();
+}
+
 }  // namespace pgt::eval
