@@ -26,6 +26,8 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
     };
     if (a == "--help" || a == "-h") o.help = true;
     else if (a == "--no-report") o.no_report = true;
+    else if (a == "--no-cache") o.no_cache = true;
+    else if (a == "--cache") o.cache_dir = value();
     else if (a == "--sumocfg") o.sumocfg = value();
     else if (a == "--ego") o.ego = value(), o.ego_given = true;
     else if (a == "--out") o.out = value();
@@ -47,6 +49,7 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
     throw UsageError("give either SCENARIO_DIR or --sumocfg FILE");
   if (o.ego_given && o.sumocfg.empty()) throw UsageError("--ego goes with --sumocfg (a scenario names its ego)");
   if (require_out && o.out.empty()) throw UsageError("--out DIR is required");
+  if (o.no_cache && o.cache_dir) throw UsageError("--cache DIR and --no-cache exclude each other");
   return o;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The command line shared by the subcommands that run a scenario: SCENARIO_DIR or
-// --sumocfg FILE [--ego ID], --out, --frames, --seed, --set KEY=VALUE, and a few extra flags.
+// --sumocfg FILE [--ego ID], --out, --frames, --seed, --set KEY=VALUE, --cache DIR, --no-cache,
+// and a few extra flags.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -27,6 +28,8 @@ struct CommandLine {
   std::map<std::string, std::string> extra;  // values of the extra flags given
   bool help = false;
   bool no_report = false;  // --no-report
+  std::optional<std::string> cache_dir;  // --cache DIR
+  bool no_cache = false;                 // --no-cache
 
   // The scenario the command line names (scenario.yaml, or a bare sumocfg with defaults).
   Scenario scenario() const;

@@ -12,12 +12,16 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: pgt run (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--out DIR] [--frames N] [--seed S]\n"
-    "               [--set KEY=VALUE]... [--no-report]\n"
+    "               [--set KEY=VALUE]... [--no-report] [--cache DIR | --no-cache]\n"
     "Runs SUMO -> render -> stereo (or ideal) -> tracker -> reconstruction -> evaluation and writes\n"
     "metrics.json, frames.csv, plots, panels, panels.mp4 and report.html into DIR (default\n"
     "out/<scenario>). Exit 0: every check passed; 1: a check failed; 2: bad input or a fault.\n"
     "--set takes tracker.*, stereo.*, reconstruction.*, evaluation.*, camera.*, odometry.*, sensor,\n"
-    "frames, dt, sumo.seed (e.g. --set tracker.particles_per_cell=25 --set sensor=ideal).\n";
+    "frames, dt, sumo.seed (e.g. --set tracker.particles_per_cell=25 --set sensor=ideal).\n"
+    "Sensor replay: what comes before the tracker is recorded once per key (SUMO files, world seed,\n"
+    "camera, odometry, stereo, grid geometry, build) in --cache DIR (default $PGT_CACHE_DIR, else\n"
+    "<parent of DIR>/.pgt-cache) and replayed when the key matches; --no-cache runs it live, writing\n"
+    "no cache. --seed moves the world and the tracker; --set tracker.seed=T the tracker alone.\n";
 
 }  // namespace
 
@@ -36,6 +40,9 @@ int run_command(const std::vector<std::string>& args) {
     options.sets = line.sets;
     options.progress = ::isatty(STDERR_FILENO) != 0;
     options.report = !line.no_report;
+    options.cache = !line.no_cache;
+    if (line.cache_dir) options.cache_dir = std::filesystem::path(*line.cache_dir);
+    options.note = [](const std::string& text) { std::cerr << "pgt run: " << text << "\n"; };
     const RunRecord record = run_scenario(scenario, options);
     std::cout << summary_table(record) << "outputs: " << (options.out / (options.report ? "report.html" : "metrics.json")).string()
               << "\n";

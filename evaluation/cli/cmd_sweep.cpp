@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
     "usage: pgt sweep SCENARIO_DIR... --param KEY=V1,V2,... [--param ...] [--seeds A-B|A,B,...] --out DIR\n"
-    "                 [--frames N] [--set KEY=VALUE]... [-j N] [--plan FILE]\n"
+    "                 [--frames N] [--set KEY=VALUE]... [-j N] [--plan FILE] [--cache DIR | --no-cache]\n"
     "       pgt sweep --plan FILE --point I [--out DIR]     run point I of a plan (a Slurm array task)\n"
     "       pgt sweep --plan FILE --count                   print the number of points\n"
     "       pgt sweep --merge DIR                           sweep.csv and report.html from the finished points\n"
@@ -27,9 +28,20 @@ constexpr const char* kUsage =
     "DIR/points/<i>, N at a time (-j, default 1), skipping points already finished in DIR, then writes\n"
     "DIR/sweep.csv and DIR/report.html. With --plan FILE and scenarios, writes the plan and runs nothing.\n"
     "Exit 0: every point ran and passed its checks; 1: every point ran, some check failed;\n"
-    "2: bad input, or a point could not run (rerun the same command to retry it).\n";
+    "2: bad input, or a point could not run (rerun the same command to retry it).\n"
+    "The points share one sensor cache (pgt run --cache): --cache DIR, else $PGT_CACHE_DIR, else\n"
+    "DIR/.pgt-cache; --no-cache runs every point's sensor stages live.\n";
 
 bool is_tty() { return ::isatty(STDERR_FILENO) != 0; }
+
+// The sensor cache flags every point's `pgt run` gets: the one given, else $PGT_CACHE_DIR (the
+// children inherit it), else the sweep folder's own cache, so the points share one.
+std::vector<std::string> cache_args(const std::optional<std::string>& cache, bool no_cache, const fs::path& sweep_out) {
+  if (no_cache) return {"--no-cache"};
+  if (cache) return {"--cache", fs::absolute(*cache).string()};
+  if (const char* env = std::getenv("PGT_CACHE_DIR"); env && *env) return {};
+  return {"--cache", (sweep_out / ".pgt-cache").string()};
+}
 
 std::string describe(const SweepPoint& p) {
   std::ostringstream s;
@@ -91,7 +103,8 @@ int sweep_command(const std::vector<std::string>& args) {
     SweepSpec spec;
     std::string plan_file, merge_dir, out;
     std::optional<int> point, jobs;
-    bool count = false;
+    std::optional<std::string> cache;
+    bool count = false, no_cache = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
       auto value = [&]() -> const std::string& {
@@ -116,6 +129,8 @@ int sweep_command(const std::vector<std::string>& args) {
       else if (a == "--plan") plan_file = value();
       else if (a == "--point") point = parse_int(a, value(), 0);
       else if (a == "--count") count = true;
+      else if (a == "--cache") cache = value();
+      else if (a == "--no-cache") no_cache = true;
       else if (a == "--merge") merge_dir = value();
       else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
       else spec.scenarios.emplace_back(a);
@@ -123,8 +138,9 @@ int sweep_command(const std::vector<std::string>& args) {
     const bool defines_sweep = !spec.scenarios.empty() || !spec.parameters.empty() || !spec.seeds.empty() ||
                                spec.frames || !spec.sets.empty();
 
+    if (cache && no_cache) throw UsageError("--cache DIR and --no-cache exclude each other");
     if (!merge_dir.empty()) {
-      if (defines_sweep || !plan_file.empty() || point || count || jobs || !out.empty())
+      if (defines_sweep || !plan_file.empty() || point || count || jobs || !out.empty() || cache || no_cache)
         throw UsageError("--merge DIR takes no other arguments");
       return merge_and_report(merge_dir, 0);
     }
@@ -143,6 +159,7 @@ int sweep_command(const std::vector<std::string>& args) {
                             std::to_string(plan.points.size() - 1));
       claim_sweep_folder(plan);
       SweepRunOptions options;
+      options.run_args = cache_args(cache, no_cache, plan.spec.out);
       Progress progress;
       options.on_event = [&](const PointEvent& e) { progress(e); };
       const SweepRunSummary s = run_sweep(plan, options, {*point});
@@ -171,6 +188,7 @@ int sweep_command(const std::vector<std::string>& args) {
     }
     SweepRunOptions options;
     options.jobs = jobs.value_or(1);
+    options.run_args = cache_args(cache, no_cache, plan.spec.out);
     Progress progress;
     progress.jobs = options.jobs;
     options.on_event = [&](const PointEvent& e) { progress(e); };

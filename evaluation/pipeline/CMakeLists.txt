@@ -1,12 +1,42 @@
-# The scenario file, the stage chain (sim -> render -> stereo -> tracker -> reconstruction) and the
-# conversions between the stages' plain data.
+# The scenario file, the stage chain (sim -> render -> stereo -> tracker -> reconstruction), the
+# conversions between the stages' plain data, and the sensor cache that records and replays the
+# stages before the tracker.
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PGT_OSMESA_INFO QUIET osmesa)
+find_program(PGT_SUMO_BINARY sumo)
+if(PGT_SUMO_BINARY)
+  execute_process(COMMAND ${PGT_SUMO_BINARY} --version OUTPUT_VARIABLE pgt_sumo_version ERROR_QUIET)
+  string(REGEX MATCH "Version [^ \n]+" pgt_sumo_version "${pgt_sumo_version}")
+endif()
+
+# The build part of the sensor cache's key (sensor_cache.h: stage_build), recomputed at every build:
+# the stages' sources, the compiler and its flags (they move floating-point results), the versions
+# of the libraries that compute the images and the simulation.
+set(pgt_stage_build_header ${CMAKE_CURRENT_BINARY_DIR}/generated/evaluation/pipeline/stage_build.h)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" pgt_build_type)
+set(pgt_stage_build_info
+    "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} | ${CMAKE_BUILD_TYPE} | ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${pgt_build_type}} | OpenCV ${OpenCV_VERSION} | SUMO ${pgt_sumo_version} | OSMesa ${PGT_OSMESA_INFO_VERSION}")
+add_custom_target(eval_pipeline_stage_build
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=sim,render,tracker/stereo,evaluation/pipeline
+          -DFILES=tracker/grid/grid_geometry.h,tracker/grid/measurement.h,cmake/CompilerOptions.cmake,scenarios/CMakeLists.txt
+          "-DINFO=${pgt_stage_build_info}" -DVERSION=${PROJECT_VERSION} -DOUT=${pgt_stage_build_header}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/stage_build_hash.cmake
+  BYPRODUCTS ${pgt_stage_build_header}
+  COMMENT "sensor cache: hash of the pre-tracker stages' code"
+  VERBATIM)
+
 add_library(eval_pipeline STATIC
   pipeline.cpp
   scenario.cpp
+  sensor_cache.cpp
+  sha256.cpp
   world_conversion.cpp
 )
+add_dependencies(eval_pipeline eval_pipeline_stage_build)
 target_include_directories(eval_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eval_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(eval_pipeline
   PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction opencv_core
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp opencv_imgcodecs ZLIB::ZLIB)
 pgt_set_compiler_options(eval_pipeline)

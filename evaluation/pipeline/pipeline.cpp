@@ -47,6 +47,10 @@ std::optional<std::string> set_evaluation_parameter(EvaluationConfig& c, const s
 
 StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   StageConfigs c;
+  // The run's seed drives the world (SUMO and its odometry noise, the road fit's RANSAC, the ideal
+  // sensor's per-frame noise: all part of the sensor cache's key) and the tracker. tracker.seed
+  // (applied below with the other tracker.* keys) moves the tracker alone, so a run that changes it
+  // replays the recorded sensor frames.
   c.seed = seed;
   Scenario seeded = scenario;
   seeded.sumo_seed = static_cast<int>(seed);
@@ -109,13 +113,59 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   return c;
 }
 
-Pipeline::Pipeline(const StageConfigs& configs)
-    : configs_(configs),
-      simulation_(configs.simulation),
-      renderer_(configs.rig, to_render_world(simulation_.road())),
-      front_end_(configs.camera, configs.stereo, configs.tracker.grid),
-      tracker_(configs.tracker),
-      no_motion_(configs.reconstruction) {
+namespace {
+
+// The stages before the tracker, run live: SUMO -> render -> stereo (or ideal) front end.
+class LiveSensors : public SensorSource {
+ public:
+  explicit LiveSensors(const StageConfigs& configs)
+      : seed_(configs.seed),
+        simulation_(configs.simulation),
+        renderer_(configs.rig, to_render_world(simulation_.road())),
+        front_end_(configs.camera, configs.stereo, configs.tracker.grid) {}
+
+  const SensorFrame& next() override {
+    SensorFrame& s = current_;
+    auto t0 = Clock::now();
+    s.frame = simulation_.next();
+    s.timings.sim = ms_since(t0);
+
+    t0 = Clock::now();
+    renderer_.render_into(to_rig_pose(s.frame.ego.rig), to_render_actors(s.frame.actors), s.images);
+    s.timings.render = ms_since(t0);
+
+    stereo::SensorImages sensor_images;
+    sensor_images.left = cv::Mat(s.images.height, s.images.width, CV_8UC1, s.images.left.data());
+    sensor_images.right = cv::Mat(s.images.height, s.images.width, CV_8UC1, s.images.right.data());
+    sensor_images.depth = cv::Mat(s.images.height, s.images.width, CV_32FC1, s.images.depth.data());
+    s.sensor = front_end_.process(sensor_images, sensor_noise_seed(seed_, index_));
+    s.timings.stereo = s.sensor.timings.disparity_ms + s.sensor.timings.points_ms + s.sensor.timings.road_ms;
+    s.timings.measurement = s.sensor.timings.elevation_ms + s.sensor.timings.grid_ms;
+    ++index_;
+    return s;
+  }
+
+ private:
+  std::uint64_t seed_;
+  sim::Simulation simulation_;
+  render::StereoRenderer renderer_;
+  stereo::StereoFrontEnd front_end_;
+  SensorFrame current_;
+  int index_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<SensorSource> live_sensors(const StageConfigs& configs) { return std::make_unique<LiveSensors>(configs); }
+
+std::uint64_t sensor_noise_seed(std::uint64_t seed, int index) {
+  return seed * 1000003ULL + static_cast<std::uint64_t>(index);
+}
+
+Pipeline::Pipeline(const StageConfigs& configs) : Pipeline(configs, live_sensors(configs)) {}
+
+Pipeline::Pipeline(const StageConfigs& configs, std::unique_ptr<SensorSource> sensors)
+    : configs_(configs), sensors_(std::move(sensors)), tracker_(configs.tracker), no_motion_(configs.reconstruction) {
   no_motion_.use_motion = false;
 }
 
@@ -123,43 +173,30 @@ Pipeline::~Pipeline() = default;
 
 FrameOutput Pipeline::step() {
   FrameOutput out;
+  const SensorFrame& s = sensors_->next();
+  out.timings = s.timings;
+  if (!s.images.left.empty())
+    out.left = cv::Mat(s.images.height, s.images.width, CV_8UC1, const_cast<std::uint8_t*>(s.images.left.data()));
+  out.depth = cv::Mat(s.images.height, s.images.width, CV_32FC1, const_cast<float*>(s.images.depth.data()));
+
   auto t0 = Clock::now();
-  frame_ = simulation_.next();
-  out.timings.sim = ms_since(t0);
-
-  t0 = Clock::now();
-  renderer_.render_into(to_rig_pose(frame_.ego.rig), to_render_actors(frame_.actors), images_);
-  out.timings.render = ms_since(t0);
-  out.left = cv::Mat(images_.height, images_.width, CV_8UC1, images_.left.data());
-  out.depth = cv::Mat(images_.height, images_.width, CV_32FC1, images_.depth.data());
-
-  stereo::SensorImages sensor_images;
-  sensor_images.left = out.left;
-  sensor_images.right = cv::Mat(images_.height, images_.width, CV_8UC1, images_.right.data());
-  sensor_images.depth = out.depth;
-  sensor_ = front_end_.process(sensor_images, configs_.seed * 1000003ULL + static_cast<std::uint64_t>(index_));
-  out.timings.stereo = sensor_.timings.disparity_ms + sensor_.timings.points_ms + sensor_.timings.road_ms;
-  out.timings.measurement = sensor_.timings.elevation_ms + sensor_.timings.grid_ms;
-
-  t0 = Clock::now();
-  const grid::Odometry odometry{frame_.odometry.speed_mps, frame_.odometry.yaw_rate_rps, configs_.simulation.dt_s};
-  const grid::CellEstimates& estimates = tracker_.step(sensor_.grid, odometry);
+  const grid::Odometry odometry{s.frame.odometry.speed_mps, s.frame.odometry.yaw_rate_rps, configs_.simulation.dt_s};
+  const grid::CellEstimates& estimates = tracker_.step(s.sensor.grid, odometry);
   out.timings.tracking = ms_since(t0);
 
   t0 = Clock::now();
-  const auto augmented = recon::augment_points(sensor_.points.positions, estimates, configs_.reconstruction);
+  const auto augmented = recon::augment_points(s.sensor.points.positions, estimates, configs_.reconstruction);
   objects_ = recon::reconstruct(augmented, configs_.reconstruction);
   out.timings.reconstruction = ms_since(t0);
   objects_no_motion_ = recon::reconstruct(augmented, no_motion_);  // the comparison run, not timed
 
-  out.frame = &frame_;
-  out.images = &images_;
-  out.sensor = &sensor_;
+  out.frame = &s.frame;
+  out.images = &s.images;
+  out.sensor = &s.sensor;
   out.estimates = &estimates;
   out.objects = &objects_;
   out.objects_no_motion = &objects_no_motion_;
   out.particles = tracker_.particles().size();
-  ++index_;
   return out;
 }
 

@@ -37,7 +37,7 @@ struct StageConfigs {
   grid::TrackerConfig tracker;
   recon::ReconstructionConfig reconstruction;
   EvaluationConfig evaluation;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  // the world's (SUMO, road fit, sensor noise) and, unless tracker.seed, the tracker's
   std::vector<std::pair<std::string, std::string>> settings;  // every parameter, for reports
 };
 
@@ -52,6 +52,31 @@ struct StageTimings {
   double total() const { return sim + render + stereo + measurement + tracking + reconstruction; }
 };
 
+// What the stages before the tracker give one frame: the truth, the images and the sensor's
+// result. This is what the sensor cache records and replays (sensor_cache.h); a replayed frame
+// holds what the later stages read: images.left (when asked for), depth and ids, not right;
+// sensor.sensor, grid, points and disparity, not road or elevation.
+struct SensorFrame {
+  sim::Frame frame;
+  render::StereoFrame images;
+  stereo::FrameResult sensor;
+  StageTimings timings;  // sim, render, stereo, measurement (replayed: as recorded)
+};
+
+// Where the pipeline's sensor frames come from: the live stages, or a recording.
+class SensorSource {
+ public:
+  virtual ~SensorSource() = default;
+  // Frame k on the k-th call; the reference stays valid until the next call.
+  virtual const SensorFrame& next() = 0;
+};
+
+// SUMO, the GL context and the stereo front end (throws on failure to start them).
+std::unique_ptr<SensorSource> live_sensors(const StageConfigs& configs);
+
+// The seed of the ideal sensor's disparity noise in frame `index` of a run seeded `seed`.
+std::uint64_t sensor_noise_seed(std::uint64_t seed, int index);
+
 // One frame through every stage; references stay valid until the next step.
 struct FrameOutput {
   const sim::Frame* frame = nullptr;
@@ -60,34 +85,28 @@ struct FrameOutput {
   const grid::CellEstimates* estimates = nullptr;
   const recon::ReconstructionResult* objects = nullptr;             // labelling with motion
   const recon::ReconstructionResult* objects_no_motion = nullptr;   // vicinity alone (Fig. 13)
-  cv::Mat left, depth;  // views of images->left and images->depth
+  cv::Mat left, depth;  // views of images->left (empty when not replayed) and images->depth
   StageTimings timings;
   std::size_t particles = 0;
 };
 
 class Pipeline {
  public:
-  Pipeline(const StageConfigs& configs);  // starts SUMO and the GL context; throws on failure
+  explicit Pipeline(const StageConfigs& configs);  // live sensors: starts SUMO and the GL context
+  Pipeline(const StageConfigs& configs, std::unique_ptr<SensorSource> sensors);
   ~Pipeline();
   Pipeline(const Pipeline&) = delete;
   Pipeline& operator=(const Pipeline&) = delete;
 
   FrameOutput step();
   const StageConfigs& configs() const { return configs_; }
-  stereo::StereoFrontEnd& front_end() { return front_end_; }
 
  private:
   StageConfigs configs_;
-  sim::Simulation simulation_;
-  render::StereoRenderer renderer_;
-  stereo::StereoFrontEnd front_end_;
+  std::unique_ptr<SensorSource> sensors_;
   grid::ParticleGrid tracker_;
   recon::ReconstructionConfig no_motion_;
-  sim::Frame frame_;
-  render::StereoFrame images_;
-  stereo::FrameResult sensor_;
   recon::ReconstructionResult objects_, objects_no_motion_;
-  int index_ = 0;
 };
 
 }  // namespace pgt::eval

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/report/panels.h"
 #include "evaluation/pipeline/pipeline.h"
+#include "evaluation/pipeline/sensor_cache.h"
 #include "evaluation/report/report.h"
 
 namespace pgt::eval {
@@ -69,6 +71,12 @@ bool all_checks_pass(const RunRecord& record) {
   return true;
 }
 
+fs::path sensor_cache_dir(const RunOptions& options) {
+  if (options.cache_dir) return *options.cache_dir;
+  if (const char* env = std::getenv("PGT_CACHE_DIR"); env && *env) return env;
+  return fs::absolute(options.out).lexically_normal().parent_path() / ".pgt-cache";
+}
+
 RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   for (const auto& [key, value] : options.sets) apply_override(scenario, key, value);
   if (options.frames) scenario.frames = *options.frames;
@@ -78,7 +86,23 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   check_writable(options.out);
   Staging staging(options.out);
 
-  Pipeline pipeline(configs);
+  // The stages before the tracker: replayed from the sensor cache when it holds this key, else run
+  // live (and recorded when the cache is on).
+  std::unique_ptr<SensorSource> sensors;
+  std::unique_ptr<SensorRecorder> recorder;
+  if (options.cache) {
+    const fs::path cache = sensor_cache_dir(options);
+    const SensorKeyInputs key_inputs = sensor_key_inputs(scenario, configs);
+    const std::string key = sensor_key(key_inputs);
+    if (const auto recording = find_recording(cache, key, scenario.frames)) {
+      sensors = replay_sensors(*recording, configs, options.report);
+      if (options.note) options.note("sensor cache: replaying " + key.substr(0, 12) + " from " + recording->string());
+    } else {
+      recorder = std::make_unique<SensorRecorder>(cache, key_inputs);
+      if (options.note) options.note("sensor cache: recording " + key.substr(0, 12) + " into " + (cache / key).string());
+    }
+  }
+  Pipeline pipeline(configs, sensors ? std::move(sensors) : live_sensors(configs));
   MetricsAccumulator metrics(configs, scenario.name);
   const std::set<int> panel_frames(scenario.panel_frames.begin(), scenario.panel_frames.end());
   std::vector<fs::path> panels;
@@ -90,6 +114,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < scenario.frames; ++k) {
     const FrameOutput frame = pipeline.step();
+    if (recorder) recorder->add(frame);
     metrics.add(frame);
     const bool panel = options.report && panel_frames.count(k);
     const bool video = video_every > 0 && k % video_every == 0;
@@ -123,6 +148,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
     }
   }
   if (options.progress) std::cerr << "\n";
+  if (recorder) recorder->commit();
 
   RunRecord record = metrics.finish(scenario.checks);
 

@@ -1,6 +1,7 @@
 #pragma once
 // One scenario end to end with every output of DESIGN.md section 5, shared by `pgt run` and
 // `pgt suite`.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -20,7 +21,17 @@ struct RunOptions {
   std::vector<std::pair<std::string, std::string>> sets;     // --set KEY=VALUE, in order
   bool progress = false;                                     // a progress line on stderr
   bool report = true;                                        // plots, panels, video, report.html
+  // Sensor replay (evaluation/pipeline/sensor_cache.h): record the stages before the tracker once
+  // per key and replay them. Folder: cache_dir (--cache), else $PGT_CACHE_DIR, else
+  // <parent of out>/.pgt-cache. cache false (--no-cache): run them live and write no cache.
+  bool cache = true;
+  std::optional<std::filesystem::path> cache_dir;
+  // One-line notes for the user (whether the run replayed or recorded, and the key); none when empty.
+  std::function<void(const std::string&)> note;
 };
+
+// The sensor cache folder a run with these options uses.
+std::filesystem::path sensor_cache_dir(const RunOptions& options);
 
 // Runs the pipeline and writes metrics.json, frames.csv, plots, panels, the video and
 // report.html into options.out. Files are written into a staging folder first and moved in at

@@ -420,7 +420,8 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
-Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path& exe) {
+Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path& exe,
+                  const std::vector<std::string>& run_args) {
   const fs::path dir = point_dir(plan, point.index);
   fs::create_directories(dir);
   // Nothing of an earlier try may look finished while this one runs.
@@ -431,6 +432,7 @@ Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path
   if (point.seed) args.insert(args.end(), {"--seed", std::to_string(*point.seed)});
   for (const auto& [k, v] : plan.spec.sets) args.insert(args.end(), {"--set", k + "=" + v});
   for (const auto& [k, v] : point.params) args.insert(args.end(), {"--set", k + "=" + v});
+  args.insert(args.end(), run_args.begin(), run_args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -511,7 +513,7 @@ SweepRunSummary run_sweep(const SweepPlan& plan, const SweepRunOptions& options,
   std::size_t next = 0;
   while (next < todo.size() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && next < todo.size()) {
-      running.push_back(start_point(plan, *todo[next++], options.exe));
+      running.push_back(start_point(plan, *todo[next++], options.exe, options.run_args));
       emit(PointEvent::Kind::started, running.back().point, 0, 0, static_cast<int>(running.size()));
     }
     bool reaped = false;

@@ -91,6 +91,7 @@ struct PointEvent {
 struct SweepRunOptions {
   std::filesystem::path exe = "/proc/self/exe";  // the pgt binary that runs `pgt run`
   int jobs = 1;                                  // children at a time
+  std::vector<std::string> run_args;             // appended to every point's `pgt run` (--cache DIR, --no-cache)
   std::function<void(const PointEvent&)> on_event;
 };
 
