@@ -134,19 +134,27 @@ std::string truth_bytes(const FrameOutput& out) {
 
 enum class Codec : std::uint8_t { kZlib = 1, kPng = 2 };
 
+// Raw deflate (no zlib header, no Adler-32: the frame's CRC-32 covers every byte), level 1:
+// decoding speed is the same at every level, and recording stays cheap.
+std::string deflate_bytes(const void* data, std::size_t size) {
+  z_stream z{};
+  if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw std::runtime_error("sensor cache: zlib cannot start");
+  std::string out(deflateBound(&z, static_cast<uLong>(size)), '\0');
+  z.next_in = static_cast<Bytef*>(const_cast<void*>(data));
+  z.avail_in = static_cast<uInt>(size);
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int status = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (status != Z_STREAM_END) throw std::runtime_error("sensor cache: zlib failed");
+  return out;
+}
+
 void put_section(ByteWriter& w, const std::string& name, Codec codec, const void* data, std::size_t size) {
-  std::string stored;
-  if (codec == Codec::kZlib) {
-    uLongf n = compressBound(static_cast<uLong>(size));
-    stored.resize(n);
-    // Level 1: decoding speed is the same at every level, and recording stays cheap.
-    if (compress2(reinterpret_cast<Bytef*>(stored.data()), &n, static_cast<const Bytef*>(data), static_cast<uLong>(size),
-                  Z_BEST_SPEED) != Z_OK)
-      throw std::runtime_error("sensor cache: zlib failed on " + name);
-    stored.resize(n);
-  } else {
-    stored.assign(static_cast<const char*>(data), size);  // already encoded
-  }
+  const std::string stored = codec == Codec::kZlib ? deflate_bytes(data, size)
+                                                   : std::string(static_cast<const char*>(data), size);  // already encoded
   w.put(static_cast<std::uint8_t>(name.size()));
   w.put_bytes(name.data(), name.size());
   w.put(static_cast<std::uint8_t>(codec));
@@ -162,13 +170,19 @@ struct Section {
   std::uint64_t size;
 };
 
-// Inflates a zlib section into exactly `size` bytes at `into`.
+// Inflates a raw-deflate section into exactly `size` bytes at `into`.
 void inflate_into(const Section& s, const std::string& name, void* into, std::size_t size) {
   if (s.codec != Codec::kZlib || s.raw_size != size) throw std::runtime_error("section " + name + " has the wrong size");
-  uLongf n = static_cast<uLongf>(size);
-  if (uncompress(static_cast<Bytef*>(into), &n, reinterpret_cast<const Bytef*>(s.data), static_cast<uLong>(s.size)) != Z_OK ||
-      n != size)
-    throw std::runtime_error("section " + name + " does not inflate");
+  z_stream z{};
+  if (inflateInit2(&z, -15) != Z_OK) throw std::runtime_error("zlib cannot start");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(s.data));
+  z.avail_in = static_cast<uInt>(s.size);
+  z.next_out = static_cast<Bytef*>(into);
+  z.avail_out = static_cast<uInt>(size);
+  const int status = inflate(&z, Z_FINISH);
+  const bool whole = status == Z_STREAM_END && z.total_out == size;
+  inflateEnd(&z);
+  if (!whole) throw std::runtime_error("section " + name + " does not inflate");
 }
 
 std::string hostname() {
@@ -181,10 +195,12 @@ std::string hostname() {
 }
 
 std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw std::runtime_error(file.string() + ": cannot read");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw std::runtime_error(file.string() + ": cannot read");
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw std::runtime_error(file.string() + ": cannot read");
   return bytes;
 }
 

@@ -43,8 +43,9 @@ const char* kYaml =
 TEST(RunCommand, SameSeedGivesIdenticalMetricsApartFromTimings) {
   const auto a = out_dir("repeat_a"), b = out_dir("repeat_b");
   const std::string scenario = (kScenarios / "follow_leader").string();
-  const int first = run_command({scenario, "--frames", "25", "--no-report", "--out", a.string()});
-  const int second = run_command({scenario, "--frames", "25", "--no-report", "--out", b.string()});
+  // Both fresh (no sensor replay): the pipeline itself must repeat.
+  const int first = run_command({scenario, "--frames", "25", "--no-report", "--no-cache", "--out", a.string()});
+  const int second = run_command({scenario, "--frames", "25", "--no-report", "--no-cache", "--out", b.string()});
   ASSERT_NE(first, 2);
   ASSERT_EQ(first, second);
   const std::string metrics = read(a / "metrics.json");

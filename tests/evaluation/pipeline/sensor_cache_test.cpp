@@ -1,0 +1,122 @@
+// The sensor cache's key (evaluation/pipeline/sensor_cache.h): every input of the stages before the
+// tracker moves it, nothing else does. The key function takes plain data, so each part is changed
+// alone here without running the pipeline.
+#include "evaluation/pipeline/sensor_cache.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <optional>
+#include <set>
+
+#include "evaluation/pipeline/sha256.h"
+#include "tests/evaluation/test_files.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
+
+// follow_leader's files (with its built net) in a scratch folder of their own.
+fs::path scenario_copy(const std::string& name) {
+  const fs::path dir = testing::scratch_dir("sensor_cache", name);
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(kScenarios / "follow_leader"))
+    if (entry.is_regular_file()) fs::copy_file(entry.path(), dir / entry.path().filename());
+  return dir;
+}
+
+// The run's seed defaults to the scenario's sumo.seed, as in run_scenario.
+std::string key_of(const Scenario& scenario, std::optional<std::uint64_t> seed = std::nullopt) {
+  const StageConfigs configs = make_stage_configs(scenario, seed.value_or(static_cast<std::uint64_t>(scenario.sumo_seed)));
+  return sensor_key(sensor_key_inputs(scenario, configs));
+}
+
+std::string key_with(const std::string& key, const std::string& value) {
+  Scenario s = load_scenario(kScenarios / "follow_leader");
+  apply_override(s, key, value);
+  return key_of(s);
+}
+
+TEST(Sha256, KnownDigests) {
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  // Two blocks, and a multi-part update.
+  EXPECT_EQ(Sha256().update("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq").hex(),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(Sha256().update("abcdbcdecdefdefgefghfghighij").update("hijkijkljklmklmnlmnomnopnopq").hex(),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+TEST(SensorKey, NamesEveryFileTheSumocfgReads) {
+  const auto files = sumo_input_files(kScenarios / "follow_leader" / "follow_leader.sumocfg");
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[1].filename(), "follow_leader.net.xml");
+  EXPECT_EQ(files[2].filename(), "follow_leader.rou.xml");
+}
+
+TEST(SensorKey, SameInputsSameKeyWhereverTheScenarioLies) {
+  const std::string base = key_of(load_scenario(kScenarios / "follow_leader"));
+  EXPECT_EQ(base.size(), 64u);
+  EXPECT_EQ(key_of(load_scenario(kScenarios / "follow_leader")), base);
+  EXPECT_EQ(key_of(load_scenario(scenario_copy("moved"))), base);
+}
+
+TEST(SensorKey, ChangesWithTheContentsOfEveryScenarioFile) {
+  const std::string base = key_of(load_scenario(kScenarios / "follow_leader"));
+  for (const char* file : {"follow_leader.rou.xml", "follow_leader.net.xml", "follow_leader.sumocfg"}) {
+    const fs::path dir = scenario_copy(std::string("edited_") + file);
+    std::ofstream(dir / file, std::ios::app) << "\n<!-- edited -->\n";
+    EXPECT_NE(key_of(load_scenario(dir)), base) << file;
+  }
+}
+
+TEST(SensorKey, ChangesWithEveryInputOfThePreTrackerStages) {
+  const std::string base = key_with("tracker.particles_per_cell", "50");
+  const std::vector<std::pair<std::string, std::string>> changes = {
+      {"camera.focal_px", "610"},          {"camera.baseline_m", "0.31"},        {"camera.pitch_deg", "1"},
+      {"camera.max_range_m", "35"},        {"odometry.speed_noise_mps", "0.1"},  {"odometry.yaw_rate_bias_dps", "0.5"},
+      {"stereo.block_size_px", "7"},       {"stereo.min_density_ratio", "0.2"},  {"stereo.road_ransac_seed", "9"},
+      {"sensor", "ideal"},                 {"dt", "0.04"},                       {"sim.range_of_interest_m", "60"},
+      {"sumo.seed", "2"},                  {"tracker.grid.rows", "300"},         {"tracker.grid.cell_size_m", "0.2"},
+  };
+  std::set<std::string> keys = {base};
+  for (const auto& [key, value] : changes) {
+    const std::string changed = key_with(key, value);
+    EXPECT_NE(changed, base) << key;
+    keys.insert(changed);
+  }
+  EXPECT_EQ(keys.size(), changes.size() + 1);  // and no two changes collide
+
+  // The world seed (--seed), given to make_stage_configs.
+  const Scenario s = load_scenario(kScenarios / "follow_leader");
+  EXPECT_NE(key_of(s, 2), key_of(s, 1));
+
+  // The build of those stages (injected as data).
+  SensorKeyInputs inputs = sensor_key_inputs(s, make_stage_configs(s, 1));
+  const std::string built = sensor_key(inputs);
+  EXPECT_EQ(inputs.build, stage_build());
+  inputs.build = "another build of sim/, render/, tracker/stereo/";
+  EXPECT_NE(sensor_key(inputs), built);
+}
+
+TEST(SensorKey, StaysForTrackerOnlyChanges) {
+  const std::string base = key_with("tracker.particles_per_cell", "50");
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"tracker.particles_per_cell", "25"}, {"tracker.seed", "7"},
+           {"tracker.model", "seed"}, {"reconstruction.use_motion", "false"},
+           {"evaluation.measurement_every", "3"}, {"frames", "100"}}) {
+    EXPECT_EQ(key_with(key, value), base) << key;
+  }
+  // tracker.seed moves the tracker's generator alone; the world keeps the run's seed.
+  Scenario s = load_scenario(kScenarios / "follow_leader");
+  apply_override(s, "tracker.seed", "7");
+  const StageConfigs c = make_stage_configs(s, 1);
+  EXPECT_EQ(c.tracker.seed, 7u);
+  EXPECT_EQ(c.seed, 1u);
+  EXPECT_EQ(c.simulation.seed, 1u);
+}
+
+}  // namespace
+}  // namespace pgt::eval
