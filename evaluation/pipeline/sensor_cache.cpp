@@ -6,14 +6,19 @@
 #include <zlib.h>
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <regex>
 #include <sstream>
+#include <thread>
 #include <stdexcept>
 #include <type_traits>
 
@@ -516,6 +521,75 @@ std::optional<fs::path> find_recording(const fs::path& cache, const std::string&
   return best;
 }
 
+// The recorder's thread: encodes and writes the frames add() queued, in order.
+struct SensorRecorder::Writer {
+  struct Frame {
+    SensorFrame data;  // an owned copy of what encode_sensor_frame reads
+    fs::path file;
+  };
+  static constexpr std::size_t kQueued = 3;  // frames waiting at most (each about 3.5 MB)
+
+  Writer() : thread([this] { run(); }) {}
+  ~Writer() { finish(); }
+
+  void push(std::unique_ptr<Frame> frame) {
+    std::unique_lock<std::mutex> lock(mutex);
+    changed.wait(lock, [&] { return queue.size() < kQueued || error; });
+    if (error) std::rethrow_exception(error);
+    queue.push_back(std::move(frame));
+    changed.notify_all();
+  }
+  // Waits until every queued frame is written; rethrows the first error.
+  std::uint64_t finish() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      closing = true;
+      changed.notify_all();
+    }
+    if (thread.joinable()) thread.join();
+    if (error) std::rethrow_exception(error);
+    return bytes;
+  }
+
+  void run() {
+    for (;;) {
+      std::unique_ptr<Frame> frame;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return !queue.empty() || closing; });
+        if (queue.empty()) return;
+        frame = std::move(queue.front());
+        queue.pop_front();
+        changed.notify_all();
+      }
+      try {
+        FrameOutput view;
+        view.frame = &frame->data.frame;
+        view.images = &frame->data.images;
+        view.sensor = &frame->data.sensor;
+        view.timings = frame->data.timings;
+        const std::string encoded = encode_sensor_frame(view);
+        write_file(frame->file, encoded);
+        bytes += encoded.size();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        error = std::current_exception();
+        queue.clear();
+        changed.notify_all();
+        return;
+      }
+    }
+  }
+
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<std::unique_ptr<Frame>> queue;
+  bool closing = false;
+  std::exception_ptr error;
+  std::uint64_t bytes = 0;
+  std::thread thread;  // last: starts once the rest is constructed
+};
+
 SensorRecorder::SensorRecorder(const fs::path& cache, const SensorKeyInputs& inputs)
     : cache_(cache), key_(sensor_key(inputs)), key_text_(sensor_key_text(inputs)) {
   const fs::path folder = cache_ / key_;
@@ -539,25 +613,44 @@ SensorRecorder::SensorRecorder(const fs::path& cache, const SensorKeyInputs& inp
   fs::create_directories(staging_, error);
   if (error) throw std::runtime_error("--cache " + cache_.string() + ": cannot write " + staging_.string() + ": " + error.message());
   write_file(staging_ / "key.txt", key_text_);
+  writer_ = std::make_unique<Writer>();
 }
 
 SensorRecorder::~SensorRecorder() {
+  if (writer_) {
+    try {
+      writer_->finish();
+    } catch (const std::exception&) {  // the run failed already, or the recording is dropped
+    }
+  }
   if (committed_) return;
   std::error_code ignored;
   fs::remove_all(staging_, ignored);
 }
 
 void SensorRecorder::add(const FrameOutput& frame) {
-  const std::string bytes = encode_sensor_frame(frame);
-  write_file(frame_file(staging_, frames_), bytes);
-  bytes_ += bytes.size();
+  auto copy = std::make_unique<Writer::Frame>();
+  SensorFrame& d = copy->data;
+  d.frame = *frame.frame;
+  d.images.width = frame.images->width;
+  d.images.height = frame.images->height;
+  d.images.left = frame.images->left;
+  d.images.depth = frame.images->depth;
+  d.images.ids = frame.images->ids;
+  d.sensor.sensor = frame.sensor->sensor;
+  d.sensor.grid = frame.sensor->grid;
+  d.sensor.disparity = frame.sensor->disparity.clone();
+  d.timings = frame.timings;
+  copy->file = frame_file(staging_, frames_);
+  writer_->push(std::move(copy));
   ++frames_;
 }
 
 fs::path SensorRecorder::commit() {
+  const std::uint64_t bytes = writer_->finish();
   std::ostringstream m;
   m << "{\n  \"format\": " << kFormat << ",\n  \"key\": \"" << key_ << "\",\n  \"frames\": " << frames_
-    << ",\n  \"bytes\": " << bytes_ << ",\n  \"pgt\": \"" << PGT_VERSION << "\"\n}\n";
+    << ",\n  \"bytes\": " << bytes << ",\n  \"pgt\": \"" << PGT_VERSION << "\"\n}\n";
   write_file(staging_ / "manifest.json", m.str());  // last: from here on the folder is complete
   const fs::path target = cache_ / key_ / ("n" + std::to_string(frames_));
   committed_ = true;

@@ -60,7 +60,8 @@ void decode_sensor_frame(const std::string& bytes, bool left_image, SensorFrame&
 std::optional<std::filesystem::path> find_recording(const std::filesystem::path& cache, const std::string& key,
                                                     int frames);
 
-// Writes one recording, frame by frame, into a staging folder of the cache.
+// Writes one recording, frame by frame, into a staging folder of the cache. Frames are copied
+// by add() and compressed and written by a thread of the recorder's own, beside the pipeline.
 class SensorRecorder {
  public:
   // Creates the staging folder (and removes this host's staging folders of runs that died).
@@ -70,19 +71,21 @@ class SensorRecorder {
   SensorRecorder(const SensorRecorder&) = delete;
   SensorRecorder& operator=(const SensorRecorder&) = delete;
 
+  // Throws std::runtime_error when an earlier frame could not be written.
   void add(const FrameOutput& frame);
-  // Writes manifest.json and renames the folder into place; when another run got there first,
-  // its recording stays and ours is dropped. Returns the recording's folder.
+  // Waits for the frames, writes manifest.json and renames the folder into place; when another
+  // run got there first, its recording stays and ours is dropped. Returns the recording's folder.
   std::filesystem::path commit();
 
   const std::string& key() const { return key_; }
 
  private:
+  struct Writer;
   std::filesystem::path cache_, staging_;
   std::string key_, key_text_;
   int frames_ = 0;
-  std::uint64_t bytes_ = 0;
   bool committed_ = false;
+  std::unique_ptr<Writer> writer_;
 };
 
 // Replays a recording: frame k on the k-th call, the points reprojected from the recorded
