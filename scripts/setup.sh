@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev                       # tracker/grid, tracker/reconstruction
   googletest libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   libyaml-cpp-dev                     # scenario.yaml
+  zlib1g-dev                          # the sensor cache's frames (evaluation/pipeline/sensor_cache.cpp)
   nlohmann-json3-dev                  # every JSON read and write
   ccache                              # optional: faster rebuilds (CMake uses it when present)
   sumo sumo-tools                     # libsumo, netconvert, SUMO_HOME data
