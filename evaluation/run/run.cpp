@@ -98,10 +98,24 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
       sensors = replay_sensors(*recording, configs, options.report);
       if (options.note) options.note("sensor cache: replaying " + key.substr(0, 12) + " from " + recording->string());
     } else {
-      recorder = std::make_unique<SensorRecorder>(cache, key_inputs);
-      if (options.note) options.note("sensor cache: recording " + key.substr(0, 12) + " into " + (cache / key).string());
+      try {
+        recorder = std::make_unique<SensorRecorder>(cache, key_inputs);
+        if (options.note) options.note("sensor cache: recording " + key.substr(0, 12) + " into " + (cache / key).string());
+      } catch (const std::exception& e) {  // a read-only cache still replays; this run goes without it
+        if (options.note) options.note(std::string("sensor cache: not recording: ") + e.what());
+      }
     }
   }
+  // A recording that cannot be written is dropped; the run goes on.
+  auto to_recorder = [&](auto&& write) {
+    if (!recorder) return;
+    try {
+      write(*recorder);
+    } catch (const std::exception& e) {
+      if (options.note) options.note(std::string("sensor cache: recording dropped: ") + e.what());
+      recorder.reset();
+    }
+  };
   Pipeline pipeline(configs, sensors ? std::move(sensors) : live_sensors(configs));
   MetricsAccumulator metrics(configs, scenario.name);
   const std::set<int> panel_frames(scenario.panel_frames.begin(), scenario.panel_frames.end());
@@ -114,7 +128,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < scenario.frames; ++k) {
     const FrameOutput frame = pipeline.step();
-    if (recorder) recorder->add(frame);
+    to_recorder([&](SensorRecorder& r) { r.add(frame); });
     metrics.add(frame);
     const bool panel = options.report && panel_frames.count(k);
     const bool video = video_every > 0 && k % video_every == 0;
@@ -148,7 +162,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
     }
   }
   if (options.progress) std::cerr << "\n";
-  if (recorder) recorder->commit();
+  to_recorder([](SensorRecorder& r) { r.commit(); });
 
   RunRecord record = metrics.finish(scenario.checks);
 

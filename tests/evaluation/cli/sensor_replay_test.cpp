@@ -165,6 +165,17 @@ TEST(SensorReplay, NoCacheWritesNoCache) {
   EXPECT_EQ(run({scenario, "--no-cache", "--cache", env_cache.string(), "--out", (root / "out").string()}).first, 2);
 }
 
+TEST(SensorReplay, UnwritableCacheRunsWithoutRecording) {
+  const fs::path root = testing::scratch_dir("sensor_replay", "unwritable");
+  const std::string scenario = short_scenario(root).string();
+  std::ofstream(root / "not_a_folder") << "x";
+  const auto result = run({scenario, "--frames", "3", "--no-report", "--cache", (root / "not_a_folder").string(),
+                           "--out", (root / "out").string()});
+  EXPECT_NE(result.first, 2) << result.second;
+  EXPECT_NE(result.second.find("sensor cache: not recording"), std::string::npos) << result.second;
+  EXPECT_TRUE(fs::exists(root / "out" / "metrics.json"));
+}
+
 TEST(SensorReplay, DefaultCacheLiesBesideTheOutputOrInPgtCacheDir) {
   const fs::path root = testing::scratch_dir("sensor_replay", "default");
   const std::string scenario = short_scenario(root).string();
