@@ -3,6 +3,7 @@
 # stages before the tracker.
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PGT_OSMESA_INFO QUIET osmesa)
 find_program(PGT_SUMO_BINARY sumo)
@@ -39,5 +40,5 @@ target_include_directories(eval_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(eval_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(eval_pipeline
   PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction opencv_core
-  PRIVATE yaml-cpp opencv_imgcodecs ZLIB::ZLIB Threads::Threads)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgcodecs ZLIB::ZLIB Threads::Threads)
 pgt_set_compiler_options(eval_pipeline)

@@ -2,7 +2,6 @@
 
 #include <signal.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 #include <zlib.h>
 
 #include <atomic>
@@ -22,6 +21,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "evaluation/pipeline/sha256.h"
@@ -226,9 +226,10 @@ fs::path frame_file(const fs::path& recording, int index) {
 // whole and names the key), else nullopt.
 std::optional<int> recorded_frames(const fs::path& recording, const std::string& key) {
   try {
-    const YAML::Node m = YAML::LoadFile((recording / "manifest.json").string());
-    if (m["format"].as<int>() != kFormat || m["key"].as<std::string>() != key) return std::nullopt;
-    const int frames = m["frames"].as<int>();
+    std::ifstream in(recording / "manifest.json");
+    const nlohmann::json m = nlohmann::json::parse(in);
+    if (m.at("format").get<int>() != kFormat || m.at("key").get<std::string>() != key) return std::nullopt;
+    const int frames = m.at("frames").get<int>();
     if (recording.filename().string() != "n" + std::to_string(frames)) return std::nullopt;
     return frames;
   } catch (const std::exception&) {
@@ -648,10 +649,8 @@ void SensorRecorder::add(const FrameOutput& frame) {
 
 fs::path SensorRecorder::commit() {
   const std::uint64_t bytes = writer_->finish();
-  std::ostringstream m;
-  m << "{\n  \"format\": " << kFormat << ",\n  \"key\": \"" << key_ << "\",\n  \"frames\": " << frames_
-    << ",\n  \"bytes\": " << bytes << ",\n  \"pgt\": \"" << PGT_VERSION << "\"\n}\n";
-  write_file(staging_ / "manifest.json", m.str());  // last: from here on the folder is complete
+  const nlohmann::json m = {{"format", kFormat}, {"key", key_}, {"frames", frames_}, {"bytes", bytes}, {"pgt", PGT_VERSION}};
+  write_file(staging_ / "manifest.json", m.dump(2) + "\n");  // last: from here on the folder is complete
   const fs::path target = cache_ / key_ / ("n" + std::to_string(frames_));
   committed_ = true;
   for (int attempt = 0; attempt < 2; ++attempt) {
