@@ -1,6 +1,7 @@
 // pgt suite: every scenario of a folder at each seed, checks judged over the seeds, summary.json,
 // junit.xml and report.html (evaluation/suite/).
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 
 #include "evaluation/cli/arguments.h"
@@ -16,12 +17,13 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
     "usage: pgt suite [SCENARIOS_DIR] [--out DIR] [--seeds A-B|A,B,...] [-j N] [--frames N] [--seed S]\n"
-    "                 [--set KEY=VALUE]... [--no-report] [--markdown FILE]\n"
+    "                 [--set KEY=VALUE]... [--no-report] [--markdown FILE] [--cache DIR | --no-cache]\n"
     "Runs every scenario (each folder of SCENARIOS_DIR, default scenarios/, with a scenario.yaml) at each\n"
     "seed, N runs at a time, into DIR/<name>/seed_<s> (DIR/<name> without --seeds; default DIR out/suite),\n"
     "judges each check over the seeds (its `over`: median, mean, worst or every), prints one row per\n"
     "check and writes DIR/summary.json, DIR/junit.xml and DIR/report.html (and FILE: the checks and\n"
-    "headline metrics as Markdown, e.g. docs/results.md).\n"
+    "headline metrics as Markdown, e.g. docs/results.md). The stages before the tracker are recorded\n"
+    "once per key in DIR/.pgt-cache (or --cache DIR, or $PGT_CACHE_DIR) and replayed (see pgt run --help).\n"
     "Exit 0: every check passed or failed as expected (expect_fail); 1: a check failed unexpectedly;\n"
     "2: bad input or a run that could not finish.\n";
 
@@ -53,6 +55,10 @@ int suite_command(const std::vector<std::string>& args) {
     spec.frames = line.frames;
     spec.sets = line.sets;
     spec.report = !line.no_report;
+    // Sensor replay: every run of the suite shares one cache, DIR/.pgt-cache unless told otherwise.
+    if (line.no_cache) spec.run_flags.push_back("--no-cache");
+    else if (line.cache_dir) spec.run_flags.insert(spec.run_flags.end(), {"--cache", *line.cache_dir});
+    else if (!std::getenv("PGT_CACHE_DIR")) spec.run_flags.insert(spec.run_flags.end(), {"--cache", (spec.out / ".pgt-cache").string()});
     std::error_code error;
     fs::create_directories(spec.out, error);
     if (error) throw UsageError("--out " + spec.out.string() + ": cannot create: " + error.message());
@@ -64,7 +70,7 @@ int suite_command(const std::vector<std::string>& args) {
     } else {
       const auto seeds = spec.seeds;
       spec.seeds.clear();
-      if (!seeds.empty()) spec.run_flags = {"--seed", std::to_string(seeds.front())};
+      if (!seeds.empty()) spec.run_flags.insert(spec.run_flags.end(), {"--seed", std::to_string(seeds.front())});
       result = run_suite(spec, [](const std::string& l) { std::cerr << "pgt suite: " << l << "\n"; });
       result.seeds = seeds;
     }
