@@ -1,7 +1,7 @@
 pgt_evaluation_tests(cli render_command_test.cpp run_command_test.cpp sensor_replay_test.cpp truth_command_test.cpp)
 add_dependencies(cli_tests pgt)
 
-# Every scenario end to end (about 4 minutes here): the suite must run and write its outputs.
+# Every scenario end to end at seeds 1-3 (about 7 minutes here): fails on an unexpected check failure.
 add_test(NAME pgt_suite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_smoke.sh $<TARGET_FILE:pgt> ${PROJECT_SOURCE_DIR}/scenarios
                  ${PROJECT_BINARY_DIR}/suite)

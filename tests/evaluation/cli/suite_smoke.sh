@@ -1,22 +1,26 @@
 #!/usr/bin/env bash
-# CTest's end-to-end run: `pgt suite` over every scenario, with reports. Fails when the suite
-# cannot run a scenario (exit 2) or an output is missing; check results (exit 0 or 1) are
-# printed for the log, and the JUnit file is there for CI systems to read.
+# CTest's end-to-end run: `pgt suite` over every scenario at seeds 1-3, two runs at a time, with
+# reports. Fails on an unexpected check failure (exit 1), a run that could not finish (exit 2), or
+# a missing output; expected failures (expect_fail in scenario.yaml) are listed, not fatal.
 set -uo pipefail
 pgt=$1 scenarios=$2 out=$3
+seeds=(1 2 3)
 rm -rf "$out"
-"$pgt" suite "$scenarios" --out "$out"
+"$pgt" suite "$scenarios" --seeds 1-3 -j 2 --out "$out" --cache "$out.cache"
 status=$?
 echo "pgt suite exit code: $status"
 if ((status == 2)); then echo "a scenario could not run"; exit 1; fi
-for f in "$out/summary.json" "$out/junit.xml"; do
+if ((status == 1)); then echo "a check failed unexpectedly (see the table above)"; exit 1; fi
+for f in "$out/summary.json" "$out/junit.xml" "$out/report.html"; do
   [[ -s $f ]] || { echo "missing $f"; exit 1; }
 done
 for dir in "$scenarios"/*/; do
   name=$(basename "$dir")
   [[ -f $dir/scenario.yaml ]] || continue
-  for f in metrics.json frames.csv report.html panels.mp4; do
-    [[ -s $out/$name/$f ]] || { echo "missing $out/$name/$f"; exit 1; }
+  for seed in "${seeds[@]}"; do
+    for f in metrics.json frames.csv report.html panels.mp4; do
+      [[ -s $out/$name/seed_$seed/$f ]] || { echo "missing $out/$name/seed_$seed/$f"; exit 1; }
+    done
   done
 done
 exit 0
