@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "judges each check over the seeds (its `over`: median, mean, worst or every), prints one row per\n"
     "check and writes DIR/summary.json, DIR/junit.xml and DIR/report.html (and FILE: the checks and\n"
     "headline metrics as Markdown, e.g. docs/results.md). The stages before the tracker are recorded\n"
-    "once per key in DIR/.pgt-cache (or --cache DIR, or $PGT_CACHE_DIR) and replayed (see pgt run --help).\n"
+    "once per key in .pgt-cache beside DIR (or --cache DIR, or $PGT_CACHE_DIR) and replayed (see pgt run --help).\n"
     "Exit 0: every check passed or failed as expected (expect_fail); 1: a check failed unexpectedly;\n"
     "2: bad input or a run that could not finish.\n";
 
@@ -55,10 +55,11 @@ int suite_command(const std::vector<std::string>& args) {
     spec.frames = line.frames;
     spec.sets = line.sets;
     spec.report = !line.no_report;
-    // Sensor replay: every run of the suite shares one cache, DIR/.pgt-cache unless told otherwise.
+    // Sensor replay: every run of the suite shares one cache, .pgt-cache beside DIR unless told
+    // otherwise, so two suites side by side (a base and a change) share it too.
     if (line.no_cache) spec.run_flags.push_back("--no-cache");
     else if (line.cache_dir) spec.run_flags.insert(spec.run_flags.end(), {"--cache", *line.cache_dir});
-    else if (!std::getenv("PGT_CACHE_DIR")) spec.run_flags.insert(spec.run_flags.end(), {"--cache", (spec.out / ".pgt-cache").string()});
+    else if (!std::getenv("PGT_CACHE_DIR")) spec.run_flags.insert(spec.run_flags.end(), {"--cache", (spec.out.parent_path() / ".pgt-cache").string()});
     std::error_code error;
     fs::create_directories(spec.out, error);
     if (error) throw UsageError("--out " + spec.out.string() + ": cannot create: " + error.message());
