@@ -9,6 +9,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   libyaml-cpp-dev                     # scenario.yaml
   zlib1g-dev                          # the sensor cache's frames (evaluation/pipeline/sensor_cache.cpp)
+  libssl-dev                          # SHA-256 of the sensor cache keys (libcrypto)
   nlohmann-json3-dev                  # every JSON read and write
   ccache                              # optional: faster rebuilds (CMake uses it when present)
   sumo sumo-tools                     # libsumo, netconvert, SUMO_HOME data

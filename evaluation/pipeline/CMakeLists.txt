@@ -1,3 +1,4 @@
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the sensor cache keys
 # The scenario file, the stage chain (sim -> render -> stereo -> tracker -> reconstruction), the
 # conversions between the stages' plain data, and the sensor cache that records and replays the
 # stages before the tracker.
@@ -40,5 +41,5 @@ target_include_directories(eval_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(eval_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(eval_pipeline
   PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction opencv_core
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgcodecs ZLIB::ZLIB Threads::Threads)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgcodecs ZLIB::ZLIB Threads::Threads OpenSSL::Crypto)
 pgt_set_compiler_options(eval_pipeline)
