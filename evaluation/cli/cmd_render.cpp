@@ -9,10 +9,10 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/report/panels.h"
 #include "evaluation/pipeline/scenario.h"
 #include "evaluation/pipeline/world_conversion.h"
 #include "render/stereo_renderer.h"
@@ -68,13 +68,7 @@ void write_images(const fs::path& out, const Images& im) {
       const fs::path final_path = out / name;
       const fs::path tmp = out / (std::string(".tmp-") + name);
       written.emplace_back(tmp, final_path);
-      bool ok = false;
-      try {
-        ok = cv::imwrite(tmp.string(), *image);
-      } catch (const cv::Exception&) {
-        ok = false;
-      }
-      if (!ok) throw std::runtime_error(final_path.string() + ": cannot write");
+      write_image(tmp, *image);
     }
     for (const auto& [tmp, final_path] : written) fs::rename(tmp, final_path);
   } catch (...) {

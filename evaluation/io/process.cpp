@@ -61,6 +61,8 @@ pid_t spawn_process(const ProcessSpec& spec) {
   } else {
     redirect(actions, STDERR_FILENO, spec.stderr_file);
   }
+  if (!spec.cwd.empty() && ::posix_spawn_file_actions_addchdir_np(actions.get(), spec.cwd.c_str()) != 0)
+    throw std::runtime_error(spec.cwd.string() + ": cannot change into it for a child process");
   std::vector<char*> argv;
   std::vector<std::string> args = spec.argv;  // posix_spawn takes char*, not const char*
   for (auto& a : args) argv.push_back(a.data());
@@ -88,11 +90,11 @@ std::optional<int> poll_process(pid_t pid) {
   return status_code(status);
 }
 
-void run_tool(const std::vector<std::string>& argv, const fs::path& log, const std::string& what) {
+void run_tool(const std::vector<std::string>& argv, const fs::path& log, const std::string& what, const fs::path& cwd) {
   const std::string tool = argv.empty() ? std::string("(nothing)") : argv[0];
   int code = 0;
   try {
-    code = wait_process(spawn_process({argv, {}, log}));
+    code = wait_process(spawn_process({argv, {}, log, cwd}));
   } catch (const std::exception& e) {
     throw std::runtime_error(what + ": " + e.what());
   }

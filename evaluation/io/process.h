@@ -15,6 +15,7 @@ struct ProcessSpec {
   std::vector<std::string> argv;         // argv[0] is the program: a path, or a name looked up on PATH
   std::filesystem::path stdout_file;     // empty: /dev/null
   std::filesystem::path stderr_file;     // empty: /dev/null; the same path as stdout_file: both into one file
+  std::filesystem::path cwd;             // empty: this process's; the log files are opened before the change
 };
 
 // Starts the program with stdin from /dev/null. Throws std::runtime_error naming the program when
@@ -29,7 +30,9 @@ std::optional<int> poll_process(pid_t pid);
 // Runs a tool to the end with stdout discarded and stderr in `log`; throws std::runtime_error
 // "<what>: <tool> failed (exit N): <first lines of its error output>" when it fails, or
 // "<what>: <tool> not found on PATH (install <tool>)" when it cannot be started.
-void run_tool(const std::vector<std::string>& argv, const std::filesystem::path& log, const std::string& what);
+// cwd: the folder it runs in (empty: this process's).
+void run_tool(const std::vector<std::string>& argv, const std::filesystem::path& log, const std::string& what,
+              const std::filesystem::path& cwd = {});
 
 // Whether `argv` runs and exits 0 (stdout and stderr discarded); false when it cannot start.
 bool succeeds(const std::vector<std::string>& argv);

@@ -31,13 +31,12 @@ std::string csv_field(const std::string& text) {
 
 std::string gp_quote(const std::string& text) {
   std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string sh_quote(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\'') out += "''";
+    else if (u < 0x20 || u == 0x7f) out += ' ';  // a newline would end the command: display text has none
+    else out += c;
+  }
   return out + "'";
 }
 

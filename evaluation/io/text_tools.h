@@ -10,8 +10,10 @@ namespace pgt::eval {
 
 std::string format(const char* fmt, double value);  // printf-style, one number
 std::string csv_field(const std::string& text);     // quoted when it holds , " or a newline
-std::string gp_quote(const std::string& text);      // a gnuplot single-quoted string
-std::string sh_quote(const std::string& text);      // a POSIX shell single-quoted word
+// A gnuplot single-quoted string of display text (titles, labels): quotes doubled, control
+// characters (a newline would end the command) as spaces. Never used for paths: gnuplot runs in
+// the plot folder and reads files by names of the bench's own making.
+std::string gp_quote(const std::string& text);
 std::string html_escape(const std::string& text);   // also right for XML attributes and text
 std::string read_file(const std::filesystem::path& file);  // throws naming the file
 // Writes `text` to `file` through `file`.tmp and a rename (a reader never sees half a file); throws

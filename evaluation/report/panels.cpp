@@ -7,8 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "evaluation/io/text_tools.h"
 #include "tracker/stereo/camera_model.h"
 
 namespace pgt::eval {
@@ -333,6 +335,18 @@ cv::Mat make_panel(const PanelInputs& in) {
   }
   draw_legend(canvas, {l.labels.x + l.labels.width + kGap + 4, l.labels.y + 4});
   return canvas;
+}
+
+void write_image(const std::filesystem::path& file, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  bool ok = false;
+  try {
+    ok = cv::imencode(file.extension().string(), image, bytes);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw std::runtime_error(file.string() + ": cannot encode the image as " + file.extension().string());
+  write_text_file(file, std::string(bytes.begin(), bytes.end()));
 }
 
 }  // namespace pgt::eval

@@ -3,6 +3,7 @@
 // cuboids drawn as projected 3-D boxes; bottom, three bird's-eye grid panels side by side (far
 // range at the top, x to the right): the raw measurement, the occupancy probability and the
 // speed labels (black static, red incoming, blue outgoing, yellow lateral).
+#include <filesystem>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -50,5 +51,10 @@ cv::Scalar label_colour(grid::SpeedLabel label);
 // The panel image, CV_8UC3 BGR of panel_layout(inputs).size. Deterministic. Throws
 // std::invalid_argument when the image or the grids have a type or size that does not fit.
 cv::Mat make_panel(const PanelInputs& inputs);
+
+// Writes an image (format from the file's extension: .png, .tiff, ...) through a temporary file
+// and a rename; encoded in memory first, so a full disk is one clear error (std::runtime_error
+// naming the file), never a library's message on stderr and a truncated file.
+void write_image(const std::filesystem::path& file, const cv::Mat& image);
 
 }  // namespace pgt::eval

@@ -341,14 +341,14 @@ std::vector<fs::path> write_plots(const RunRecord& record, const fs::path& dir) 
     const fs::path png_tmp = temp.add(figures[i].png.string() + ".tmp");
     script << "reset session\nset terminal " << terminal << "\n"
            << "set grid lc rgb '#dddddd'\nset key outside right top box opaque\n"
-           << "DATA = " << gp_quote(data.string()) << "\n"
-           << "set output " << gp_quote(png_tmp.string()) << "\n"
+           << "DATA = " << gp_quote(data.filename().string()) << "\n"
+           << "set output " << gp_quote(png_tmp.filename().string()) << "\n"
            << figures[i].commands << "unset output\n\n";
   }
   const fs::path script_file = temp.add(dir / ".pgt_plots.gp");
   const fs::path log = temp.add(dir / ".pgt_plots.log");
   write_text_file(script_file, script.str());
-  run_tool({"gnuplot", script_file.string()}, log, (dir / "plots").string());
+  run_tool({"gnuplot", script_file.filename().string()}, fs::absolute(log), (dir / "plots").string(), dir);
 
   std::vector<fs::path> written;
   for (const Figure& f : figures) {
@@ -490,16 +490,26 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
 
 fs::path write_video(const fs::path& frame_pattern, const fs::path& out_mp4, double fps, int start_number) {
   if (!(fps > 0) || !std::isfinite(fps)) throw std::runtime_error(out_mp4.string() + ": video frame rate must be > 0");
+  // ffmpeg reads '%' in a path as a frame pattern and 'name:' as a protocol, so it runs in the
+  // frames' folder and sees only names of the bench's own making; the user's path is ours to handle.
+  const fs::path frames_dir = frame_pattern.has_parent_path() ? frame_pattern.parent_path() : fs::path(".");
+  if (!fs::is_directory(frames_dir)) throw std::runtime_error(out_mp4.string() + ": no video frames in " + frames_dir.string());
   TempFiles temp;
-  const fs::path tmp = temp.add(out_mp4.string() + ".tmp");
-  const fs::path log = temp.add(out_mp4.string() + ".log");
+  const fs::path tmp = temp.add(frames_dir / ".pgt-video.mp4");
+  const fs::path log = temp.add(fs::absolute(frames_dir / ".pgt-video.log"));
   // yuv420p (what players accept) needs even sizes: pad by at most one pixel.
   run_tool({"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-framerate", format("%.6g", fps), "-start_number",
-            std::to_string(start_number), "-i", frame_pattern.string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-            "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", tmp.string()},
-           log, out_mp4.string());
+            std::to_string(start_number), "-i", frame_pattern.filename().string(), "-vf",
+            "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4",
+            tmp.filename().string()},
+           log, out_mp4.string(), frames_dir);
   if (!fs::exists(tmp) || fs::file_size(tmp) == 0) throw std::runtime_error(out_mp4.string() + ": ffmpeg wrote nothing");
-  fs::rename(tmp, out_mp4);
+  std::error_code error;
+  fs::rename(tmp, out_mp4, error);
+  if (error) {  // another file system: copy, then the temporary goes with `temp`
+    fs::copy_file(tmp, out_mp4, fs::copy_options::overwrite_existing, error);
+    if (error) throw std::runtime_error(out_mp4.string() + ": cannot write: " + error.message());
+  }
   return out_mp4;
 }
 

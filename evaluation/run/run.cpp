@@ -14,7 +14,6 @@
 #include <set>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/metrics/metrics.h"
@@ -146,13 +145,14 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
       const cv::Mat image = make_panel(inputs);
       if (panel) {
         const fs::path file = staging.path() / ("panel_" + std::to_string(k) + ".png");
-        if (!cv::imwrite(file.string(), image)) throw std::runtime_error(file.string() + ": cannot write");
+        write_image(file, image);
         panels.push_back(file.filename());
       }
       if (video) {
         char name[32];
         std::snprintf(name, sizeof name, "%05d.png", video_index++);
-        cv::imwrite((video_frames / name).string(), image);
+        const fs::path file = video_frames / name;
+        write_image(file, image);
       }
     }
     if (options.progress) {

@@ -665,12 +665,12 @@ std::vector<Figure> write_tradeoff_plots(const SweepPlan& plan, const std::vecto
       }
       if (f.data.empty()) continue;
       f.png = dir / "plots" / ("tradeoff_" + sanitize_id(scenarios[s]) + "_" + sanitize_id(metric) + ".png");
-      script << "set output " << gp_quote((work / f.png.filename()).string()) << "\n"
+      script << "set output " << gp_quote(f.png.filename().string()) << "\n"
              << "set title " << gp_quote(scenarios[s] + ": " + metric) << "\n"
              << "set xlabel " << gp_quote(std::string(kTimeAxis) + " (median ms per frame)") << "\n"
              << "set ylabel " << gp_quote(metric) << "\nplot ";
       for (std::size_t k = 0; k < f.data.size(); ++k) {
-        const std::string q = gp_quote(f.data[k].string());
+        const std::string q = gp_quote(f.data[k].filename().string());
         const int lc = static_cast<int>(k) + 1;
         script << (k ? ", \\\n     " : "") << q << " using 1:3:2:4 with xyerrorbars lc " << lc << " pt 7 title "
                << gp_quote(f.titles[k]) << ", " << q << " using 1:3 with lines lc " << lc << " notitle, " << q
@@ -685,7 +685,7 @@ std::vector<Figure> write_tradeoff_plots(const SweepPlan& plan, const std::vecto
     write_text_file(script_file, script.str());
     int code = 127;
     try {
-      code = wait_process(spawn_process({{"gnuplot", script_file.string()}, {}, log}));
+      code = wait_process(spawn_process({{"gnuplot", script_file.filename().string()}, {}, fs::absolute(log), work}));
     } catch (const std::exception&) {
       // not found on PATH: code stays 127
     }

@@ -1,4 +1,4 @@
-pgt_evaluation_tests(cli render_command_test.cpp run_command_test.cpp sensor_replay_test.cpp truth_command_test.cpp)
+pgt_evaluation_tests(cli hostile_paths_test.cpp render_command_test.cpp run_command_test.cpp sensor_replay_test.cpp truth_command_test.cpp)
 add_dependencies(cli_tests pgt)
 
 # Every scenario end to end at seeds 1-3 (about 7 minutes here): fails on an unexpected check failure.

@@ -53,7 +53,7 @@ TEST(Process, AMissingToolIsOneClearLine) {
 }
 
 TEST(Process, ALogThatCannotBeWrittenIsTheCallersError) {
-  EXPECT_THROW(spawn_process({{"true"}, "/proc/no/such/dir/log", {}}), std::runtime_error);
+  EXPECT_THROW(spawn_process({{"true"}, "/proc/no/such/dir/log", {}, {}}), std::runtime_error);
 }
 
 }  // namespace

@@ -349,6 +349,13 @@ TEST_F(ReportTest, VideoWithoutFramesIsAnError) {
     write_video(dir_ / "none" / "%05d.png", dir_ / "panels.mp4", 20.0);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no video frames"), std::string::npos) << e.what();
+  }
+  fs::create_directories(dir_ / "empty");  // a folder without frames: ffmpeg's own error
+  try {
+    write_video(dir_ / "empty" / "%05d.png", dir_ / "panels.mp4", 20.0);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("ffmpeg failed"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir_ / "panels.mp4"));

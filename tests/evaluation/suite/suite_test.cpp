@@ -90,7 +90,7 @@ fs::path scenario_copy(const std::string& name, const std::string& checks) {
       out << "checks:\n" << checks;
       continue;
     }
-    if (in_checks && line.rfind("  -", 0) == 0) continue;
+    if (in_checks && line.rfind(" ", 0) == 0) continue;  // the old checks and their continuation lines
     in_checks = false;
     out << line << "\n";
   }

@@ -1,0 +1,68 @@
+// Paths are user data: an --out that holds a newline and a gnuplot command, '%' (a printf and an
+// ffmpeg pattern), quotes and a backquote, or ':' must reach no interpreter, and the run must
+// write all of its outputs there (the hardening issue's first and third findings).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "evaluation/cli/commands.h"
+#include "evaluation/io/process.h"
+#include "tests/evaluation/test_files.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
+
+class HostilePath : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HostilePath, RunsToTheEndAndRunsNothingFromThePath) {
+  const fs::path root = testing::scratch_dir("hostile", std::to_string(std::hash<std::string>{}(GetParam())));
+  fs::create_directories(root);
+  const fs::path marker = root / "PWNED";
+  // What a gnuplot line break would run, and what a shell would expand.
+  std::string name = GetParam();
+  const std::string injected = "system(\"touch " + marker.string() + "\")";
+  const auto at = name.find("INJECT");
+  if (at != std::string::npos) name.replace(at, 6, injected);
+  const fs::path out = root / name;
+  const int code = run_command({(kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
+  EXPECT_TRUE(code == 0 || code == 1) << "exit " << code;
+  EXPECT_FALSE(fs::exists(marker)) << "the path ran as a command";
+  for (const char* f : {"metrics.json", "frames.csv", "report.html", "timing.png", "particles.png", "panels.mp4"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, HostilePath,
+                         ::testing::Values("x\nINJECT\n", "rate 50%", "run%d", "it''s `id` $(id)", "a:b", "x'\nINJECT\n'"));
+
+}  // namespace
+}  // namespace pgt::eval
+
+namespace pgt::eval {
+namespace {
+
+// A full disk is a fault (exit 2), not a failed check, and leaves nothing behind: every image is
+// encoded in memory and written with a checked write. Needs root to mount a 1 MiB tmpfs.
+TEST(FullDisk, IsAFaultAndLeavesNothing) {
+  const fs::path mount = testing::scratch_dir("hostile", "full_disk");
+  fs::create_directories(mount);
+  const std::string target = mount.string();
+  if (::geteuid() != 0 || !succeeds({"mount", "-t", "tmpfs", "-o", "size=1M", "tmpfs", target}))
+    GTEST_SKIP() << "needs root and tmpfs";
+  const fs::path out = mount / "out";
+  const int code = run_command({(kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(out)) left.push_back(entry.path().filename().string());
+  succeeds({"umount", target});
+  EXPECT_EQ(code, 2);
+  EXPECT_TRUE(left.empty()) << left.front();
+}
+
+}  // namespace
+}  // namespace pgt::eval
