@@ -26,6 +26,8 @@ const std::vector<MetricDirection>& metric_directions() {
         {"grid", "dynamic_fpr", B::lower, 0, "static cells labelled dynamic"},
         {"grid", "occupancy_precision", B::higher, 0, "occupied estimates that are occupied in truth"},
         {"grid", "occupancy_recall", B::higher, 0, "truth-occupied cells estimated occupied"},
+        {"grid", "occupancy_precision_visible", B::higher, 0, "occupied estimates on cells the camera sees occupied"},
+        {"grid", "occupancy_recall_visible", B::higher, 0, "cells the camera sees occupied estimated occupied"},
         // reconstruction.*: close pairs (paper Fig. 13-14)
         {"reconstruction", "close_pair_frames", B::none, 0, "frames with a close pair: set by the scenario's truth"},
         {"reconstruction", "close_pairs_separated", B::higher, 0, "close pairs given two cuboids"},

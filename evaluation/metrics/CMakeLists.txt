@@ -1,7 +1,9 @@
 # From pipeline frames to the bench's numbers: ground-truth cells, association, per-object series,
 # grid metrics and the scenario's checks, into a plain RunRecord.
 add_library(eval_metrics STATIC
+  footprint_truth.cpp
   metrics.cpp
+  object_metrics.cpp
   stereo_quality.cpp
 )
 target_include_directories(eval_metrics PUBLIC ${PROJECT_SOURCE_DIR})

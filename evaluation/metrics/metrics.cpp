@@ -5,13 +5,14 @@
 #include <limits>
 
 #include "tracker/stereo/camera_model.h"
+#include "evaluation/metrics/footprint_truth.h"
+#include "evaluation/metrics/object_metrics.h"
 #include "evaluation/metrics/stereo_quality.h"
 
 namespace pgt::eval {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kKmh = 3.6;
 
 double wrap360(double deg) {
   double d = std::fmod(deg, 360.0);
@@ -75,6 +76,9 @@ const std::set<std::string>& object_fields() {
   static const std::set<std::string> f = {"speed_lag_frames",
                                           "speed_mae_kmh",
                                           "speed_mae_cuboid_kmh",
+                                          "speed_converge_frames",
+                                          "speed_mae_all_kmh",
+                                          "orientation_motion_mae_deg",
                                           "orientation_truth_deg",
                                           "orientation_motion_mean_deg",
                                           "orientation_motion_std_deg",
@@ -89,7 +93,8 @@ const std::set<std::string>& object_fields() {
 const std::set<std::string>& global_metrics() {
   static const std::set<std::string> f = {
       "frames", "seed", "grid.velocity_rmse_mps", "grid.dynamic_tpr", "grid.dynamic_fpr",
-      "grid.occupancy_precision", "grid.occupancy_recall", "grid.nees_mean", "timing_ms.sim", "timing_ms.render",
+      "grid.occupancy_precision", "grid.occupancy_recall", "grid.occupancy_precision_visible",
+      "grid.occupancy_recall_visible", "grid.nees_mean", "timing_ms.sim", "timing_ms.render",
       "timing_ms.stereo", "timing_ms.measurement", "timing_ms.tracking", "timing_ms.reconstruction",
       "timing_ms.total", "particles.mean", "particles.max", "reconstruction.close_pair_frames",
       "reconstruction.close_pairs_separated", "reconstruction.close_pairs_separated_no_motion"};
@@ -192,6 +197,12 @@ void MetricsAccumulator::add(const FrameOutput& out) {
   const auto& in_view = out.sensor->grid.in_view;
   const float occupied = static_cast<float>(configs_.tracker.occupied_threshold);
 
+  // Footprint truth: the true boxes of the actors the camera sees (footprint_truth.h).
+  std::vector<int> seen_keys;
+  for (const auto& [key, count] : truth.cell_count)
+    if (count >= ev.visible_min_cells) seen_keys.push_back(key);
+  const std::vector<int> footprint = footprint_cells(frame.actors, seen_keys, g);
+
   // Grid metrics over the cells the camera can observe.
   std::map<int, std::pair<int, int>> static_cells;   // key -> (estimated occupied, labelled static)
   std::map<int, std::pair<int, int>> dynamic_cells;  // key -> (occupied cells, labelled dynamic)
@@ -200,6 +211,10 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     const bool est_occupied = e.occupancy[i] >= occupied;
     const int key = truth.key[i];
     counts_.estimated_occupied += est_occupied;
+    // Seen cells and the footprints of seen actors (a seen cell may lie just outside its box).
+    const bool footprint_occupied = footprint[i] != 0 || (key != 0 && by_key.count(key));
+    counts_.footprint_truth_occupied += footprint_occupied;
+    counts_.footprint_both_occupied += footprint_occupied && est_occupied;
     if (key == 0) continue;
     const auto it = by_key.find(key);
     if (it == by_key.end()) continue;
@@ -391,8 +406,10 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
   m["grid.nees_mean"] = ratio(c.nees, static_cast<double>(c.nees_cells));
   m["grid.dynamic_tpr"] = ratio(c.dynamic_hit, c.dynamic_truth);
   m["grid.dynamic_fpr"] = ratio(c.static_false, c.static_truth);
-  m["grid.occupancy_precision"] = ratio(c.both_occupied, c.estimated_occupied);
-  m["grid.occupancy_recall"] = ratio(c.both_occupied, c.truth_occupied);
+  m["grid.occupancy_precision"] = ratio(c.footprint_both_occupied, c.estimated_occupied);
+  m["grid.occupancy_recall"] = ratio(c.footprint_both_occupied, c.footprint_truth_occupied);
+  m["grid.occupancy_precision_visible"] = ratio(c.both_occupied, c.estimated_occupied);
+  m["grid.occupancy_recall_visible"] = ratio(c.both_occupied, c.truth_occupied);
   m["reconstruction.close_pair_frames"] = static_cast<double>(c.pair_frames);
   m["reconstruction.close_pairs_separated"] = ratio(c.pairs_separated, c.pair_frames);
   m["reconstruction.close_pairs_separated_no_motion"] = ratio(c.pairs_separated_no_motion, c.pair_frames);
@@ -410,24 +427,13 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
     for (const auto& f : series.frames)
       if (f.visible) vis.push_back(&f);
     m[p + "frames_visible"] = static_cast<double>(vis.size());
-    auto within = [&](const ObjectFrame* f) {
-      return f->grid_speed_mps && std::abs(*f->grid_speed_mps - f->truth_speed_mps) * kKmh < 2.0;
-    };
-    // Lag: frames from the first visible frame until within 2 km/h for 10 visible frames.
-    std::optional<std::size_t> converged;
-    for (std::size_t k = 0; k + 10 <= vis.size() && !converged; ++k) {
-      bool stays = true;
-      for (std::size_t j = k; j < k + 10 && stays; ++j) stays = within(vis[j]);
-      if (stays) converged = k;
-    }
-    m[p + "speed_lag_frames"] = converged ? static_cast<double>(vis[*converged]->frame - vis.front()->frame) : kNaN;
-    std::vector<double> err, err_cuboid;
-    for (std::size_t k = converged.value_or(0); k < vis.size(); ++k) {
-      if (vis[k]->grid_speed_mps) err.push_back(std::abs(*vis[k]->grid_speed_mps - vis[k]->truth_speed_mps) * kKmh);
-      if (vis[k]->cuboid_speed_mps) err_cuboid.push_back(std::abs(*vis[k]->cuboid_speed_mps - vis[k]->truth_speed_mps) * kKmh);
-    }
-    m[p + "speed_mae_kmh"] = err.empty() ? kNaN : mean_std(err).mean;
-    m[p + "speed_mae_cuboid_kmh"] = err_cuboid.empty() ? kNaN : mean_std(err_cuboid).mean;
+    const ObjectSpeedFigures speed = object_speed_figures(series, dynamic_speed);
+    m[p + "speed_lag_frames"] = speed.speed_lag_frames;
+    m[p + "speed_mae_kmh"] = speed.speed_mae_kmh;
+    m[p + "speed_mae_cuboid_kmh"] = speed.speed_mae_cuboid_kmh;
+    m[p + "speed_converge_frames"] = speed.speed_converge_frames;
+    m[p + "speed_mae_all_kmh"] = speed.speed_mae_all_kmh;
+    m[p + "orientation_motion_mae_deg"] = speed.orientation_motion_mae_deg;
     int associated = 0;
     std::vector<double> truth_deg, motion_diff, geometry_diff;
     for (const ObjectFrame* f : vis) {

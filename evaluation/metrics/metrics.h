@@ -43,7 +43,8 @@ class MetricsAccumulator {
     double velocity_sq_error = 0, nees = 0;
     long velocity_cells = 0, nees_cells = 0;
     long dynamic_truth = 0, dynamic_hit = 0, static_truth = 0, static_false = 0;
-    long truth_occupied = 0, estimated_occupied = 0, both_occupied = 0;
+    long truth_occupied = 0, estimated_occupied = 0, both_occupied = 0;  // visible-only truth
+    long footprint_truth_occupied = 0, footprint_both_occupied = 0;      // footprint truth
     long pair_frames = 0, pairs_separated = 0, pairs_separated_no_motion = 0;
   };
   StageConfigs configs_;

@@ -79,6 +79,8 @@ TEST(MetricDirections, EveryBenchMetricIsDeclared) {
                                    "grid.dynamic_fpr",
                                    "grid.occupancy_precision",
                                    "grid.occupancy_recall",
+                                   "grid.occupancy_precision_visible",
+                                   "grid.occupancy_recall_visible",
                                    "reconstruction.close_pair_frames",
                                    "reconstruction.close_pairs_separated",
                                    "reconstruction.close_pairs_separated_no_motion",

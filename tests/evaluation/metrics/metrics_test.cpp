@@ -118,5 +118,56 @@ TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
   EXPECT_THROW(metrics.finish({{"objects.nobody.speed_mae_kmh", std::nullopt, 1.0, 1}}), ScenarioError);
 }
 
+// The car of face_frame: its visible face is the 8 cells of row 100 (z 10.05 m), its true box
+// (0, 12), 4 x 1.8 m driving away, holds x -0.85..0.85 (18 columns) by z 10.05..13.95 (40 rows).
+// A tracker that fills the body is right by the footprint truth and wrong by the visible one; one
+// that marks only the face, the reverse.
+TEST(MetricsAccumulator, FootprintAndVisibleOccupancyTruth) {
+  auto run = [](bool whole_body) {
+    StageConfigs configs;
+    configs.stereo.sensor = stereo::Sensor::kIdeal;
+    configs.evaluation.measurement_every = 0;
+    MetricsAccumulator metrics(configs, "footprint");
+    const grid::GridGeometry& g = configs.tracker.grid;
+    const render::StereoFrame images = face_frame(7, 10.05f);
+    stereo::FrameResult sensor;
+    sensor.sensor = stereo::Sensor::kIdeal;
+    sensor.grid = grid::MeasurementGrid(g);
+    recon::ReconstructionResult none;
+    sim::Frame frame;
+    sim::Actor actor;
+    actor.id = "car";
+    actor.key = 7;
+    actor.centre_ego = {0.0, 12.0};
+    actor.heading_ego_rad = M_PI / 2;
+    actor.length_m = 4.0;
+    actor.width_m = 1.8;
+    frame.actors.push_back(actor);
+    grid::CellEstimates e;
+    e.resize(g);
+    for (int row = 100; row < (whole_body ? 140 : 101); ++row)
+      for (int col = whole_body ? 55 : 60; col <= (whole_body ? 72 : 67); ++col)
+        e.occupancy[static_cast<std::size_t>(row * g.cols + col)] = 1.0f;
+    FrameOutput out;
+    out.frame = &frame;
+    out.images = &images;
+    out.sensor = &sensor;
+    out.estimates = &e;
+    out.objects = &none;
+    out.objects_no_motion = &none;
+    metrics.add(out);
+    return metrics.finish({}).metrics;
+  };
+  const auto face = run(false), body = run(true);
+  EXPECT_EQ(face.at("grid.occupancy_precision_visible"), 1.0);
+  EXPECT_EQ(face.at("grid.occupancy_recall_visible"), 1.0);
+  EXPECT_EQ(face.at("grid.occupancy_precision"), 1.0);
+  EXPECT_DOUBLE_EQ(face.at("grid.occupancy_recall"), 8.0 / 720.0);
+  EXPECT_DOUBLE_EQ(body.at("grid.occupancy_precision_visible"), 8.0 / 720.0);
+  EXPECT_EQ(body.at("grid.occupancy_recall_visible"), 1.0);
+  EXPECT_EQ(body.at("grid.occupancy_precision"), 1.0);
+  EXPECT_EQ(body.at("grid.occupancy_recall"), 1.0);
+}
+
 }  // namespace
 }  // namespace pgt::eval
