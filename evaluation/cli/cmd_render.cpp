@@ -13,6 +13,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/pipeline/scenario.h"
 #include "evaluation/pipeline/world_conversion.h"
 #include "render/stereo_renderer.h"
@@ -98,8 +99,9 @@ int render_command(const std::vector<std::string>& args) {
     const int frame_index = parse_int("--frame", o.extra.at("--frame"), 0);
     Scenario scenario = o.scenario();
     for (const auto& [key, value] : o.sets) apply_override(scenario, key, value);
-    if (o.frames) scenario.frames = *o.frames;
+    if (o.frames) scenario.frames = *o.frames, scenario.frames_set = true;
     if (o.seed) scenario.sumo_seed = static_cast<int>(*o.seed);
+    const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
     if (frame_index >= scenario.frames)
       throw std::runtime_error("--frame " + std::to_string(frame_index) + " is beyond the scenario's " +
                                std::to_string(scenario.frames) + " frames (0.." + std::to_string(scenario.frames - 1) + ")");

@@ -8,6 +8,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/report/report.h"
 #include "evaluation/pipeline/scenario.h"
 #include "sim/simulation.h"
@@ -41,8 +42,9 @@ int truth_command(const std::vector<std::string>& args) {
     const CommandLine o = parse_command_line(args, {}, true);
     Scenario scenario = o.scenario();
     for (const auto& [key, value] : o.sets) apply_override(scenario, key, value);
-    if (o.frames) scenario.frames = *o.frames;
+    if (o.frames) scenario.frames = *o.frames, scenario.frames_set = true;
     if (o.seed) scenario.sumo_seed = static_cast<int>(*o.seed);
+    const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
 
     // Simulate everything first: an error on any frame leaves no output behind.
     std::ostringstream truth, odometry;

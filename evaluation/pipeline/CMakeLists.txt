@@ -3,10 +3,11 @@
 add_library(eval_pipeline STATIC
   pipeline.cpp
   scenario.cpp
+  scenario_generator.cpp
   world_conversion.cpp
 )
 target_include_directories(eval_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eval_pipeline
-  PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction opencv_core
+  PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction eval_io opencv_core
   PRIVATE yaml-cpp)
 pgt_set_compiler_options(eval_pipeline)

@@ -106,6 +106,7 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   for (const auto& [key, value] : grid::list_parameters(c.tracker)) c.settings.emplace_back("tracker." + key, value);
   for (const auto& [key, value] : scenario.params)
     if (key.rfind("tracker.", 0) != 0) c.settings.emplace_back(key, value);
+  for (const auto& [name, value] : scenario.parameters) c.settings.emplace_back("param." + name, value);
   return c;
 }
 

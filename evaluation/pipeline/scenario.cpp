@@ -8,6 +8,8 @@
 #include <functional>
 #include <set>
 
+#include "evaluation/pipeline/scenario_generator.h"
+
 namespace pgt::eval {
 
 const char* to_string(CheckOver over) {
@@ -69,7 +71,11 @@ using Setter = std::function<void(Scenario&, const std::string&)>;
 const std::map<std::string, Setter>& setters() {
   static const std::map<std::string, Setter> table = {
       {"name", [](Scenario& s, const std::string& v) { s.name = v; }},
-      {"frames", [](Scenario& s, const std::string& v) { s.frames = positive_int(parse_int(v)); }},
+      {"frames",
+       [](Scenario& s, const std::string& v) {
+         s.frames = positive_int(parse_int(v));
+         s.frames_set = true;
+       }},
       {"dt", [](Scenario& s, const std::string& v) { s.dt = positive(parse_double(v)); }},
       {"sensor",
        [](Scenario& s, const std::string& v) {
@@ -82,6 +88,11 @@ const std::map<std::string, Setter>& setters() {
          std::error_code ec;
          if (!std::filesystem::is_regular_file(path, ec)) throw std::invalid_argument("no such file: " + path.string());
          s.sumocfg = path;
+       }},
+      {"sumo.generator",
+       [](Scenario& s, const std::string& v) {
+         if (!find_generator(v)) throw std::invalid_argument("no generator '" + v + "' (straight_path, lane_change)");
+         s.generator = v;
        }},
       {"sumo.ego", [](Scenario& s, const std::string& v) { s.ego = v; }},
       {"sumo.seed",
@@ -157,6 +168,7 @@ class Reader {
 
   Scenario read(const YAML::Node& root, const std::filesystem::path& dir) const {
     Scenario s;
+    YAML::Node parameters;
     s.dir = dir;
     s.name = std::filesystem::weakly_canonical(std::filesystem::absolute(dir)).filename().string();
     if (!root.IsDefined() || root.IsNull()) throw ScenarioError(file_.string() + ":1: empty scenario file");
@@ -179,6 +191,9 @@ class Reader {
         }
       } else if (key == "static_obstacles") {
         read_static_obstacles(s, value);
+      } else if (key == "parameters") {
+        require_map(value, key);
+        parameters = value;
       } else if (key == "checks") {
         read_checks(s, value);
       } else if (key == "panel_frames") {
@@ -192,7 +207,10 @@ class Reader {
         set(s, entry.first, value, key);
       }
     }
-    if (s.sumocfg.empty()) fail(root, "sumo.config", "missing (the scenario's .sumocfg file)");
+    read_parameters(s, root, parameters);
+    if (s.sumocfg.empty() && s.generator.empty())
+      fail(root, "sumo.config", "missing (the scenario's .sumocfg file, or sumo.generator)");
+    if (!s.sumocfg.empty() && !s.generator.empty()) fail(root["sumo"], "sumo", "give config or generator, not both");
     for (const int f : s.panel_frames) {
       if (f >= s.frames) fail(root["panel_frames"], "panel_frames", "frame " + std::to_string(f) + " >= frames");
     }
@@ -200,6 +218,21 @@ class Reader {
   }
 
  private:
+  // parameters: { NAME: default, ... } of the scenario's generator (scenario_generator.h).
+  void read_parameters(Scenario& s, const YAML::Node& root, const YAML::Node& node) const {
+    if (node.IsDefined() && !node.IsNull() && s.generator.empty())
+      fail(root["parameters"], "parameters", "needs sumo.generator (the generator that reads them)");
+    for (const auto& p : node) {
+      const std::string name = p.first.as<std::string>();
+      try {
+        set_scenario_parameter(s, name, scalar(p.second, "parameters." + name));
+      } catch (const std::invalid_argument& e) {
+        fail(p.first, "parameters." + name, e.what());
+      }
+    }
+    fill_parameter_defaults(s);
+  }
+
   void read_speed_profiles(Scenario& s, const YAML::Node& node, const std::string& key) const {
     require_map(node, key);
     for (const auto& profile : node) {
@@ -328,6 +361,14 @@ void apply_override(Scenario& scenario, const std::string& dotted_key, const std
   const auto dot = dotted_key.find('.');
   if (dot != std::string::npos && kRawBlocks.count(dotted_key.substr(0, dot)) && dot + 1 < dotted_key.size()) {
     scenario.params[dotted_key] = value;
+    return;
+  }
+  if (dotted_key.rfind("param.", 0) == 0) {
+    try {
+      set_scenario_parameter(scenario, dotted_key.substr(6), value);
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError("--set " + dotted_key + ": " + (scenario.dir / "scenario.yaml").string() + ": " + e.what());
+    }
     return;
   }
   const auto& table = setters();

@@ -55,9 +55,15 @@ struct StaticObstacleSpec {
 struct Scenario {
   std::string name;
   std::filesystem::path dir, sumocfg;  // sumocfg: resolved against dir
+  // sumo.generator: SUMO inputs written from `parameters` at run time (scenario_generator.h).
+  std::string generator;
+  // The generator's parameters by name (`parameters:`, then --set param.NAME=V): every one, with
+  // defaults filled in at load; resolved ("auto" replaced) once the inputs are generated.
+  std::map<std::string, std::string> parameters;
   std::string ego;                     // empty: the first vehicle to depart
   int sumo_seed = 1;
   int frames = 400;
+  bool frames_set = false;             // frames given (file, --set, --frames); else a generator chooses
   double dt = 0.05;                    // s
   std::string sensor = "stereo";       // stereo | ideal
   CameraSpec camera;
@@ -80,7 +86,7 @@ Scenario load_scenario(const std::filesystem::path& dir_or_yaml);
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego);
 
 // --set KEY=VALUE. Throws ScenarioError("--set KEY: what") on unknown keys and invalid values
-// outside the raw blocks (those are stored as given).
+// outside the raw blocks (those are stored as given); param.NAME sets a generator parameter.
 void apply_override(Scenario& scenario, const std::string& dotted_key, const std::string& value);
 
 // The simulation stage's configuration for this scenario (rig offset from the camera baseline,

@@ -19,6 +19,7 @@
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/report/panels.h"
 #include "evaluation/pipeline/pipeline.h"
+#include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/report/report.h"
 
 namespace pgt::eval {
@@ -73,12 +74,19 @@ bool all_checks_pass(const RunRecord& record) {
 
 RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   for (const auto& [key, value] : options.sets) apply_override(scenario, key, value);
-  if (options.frames) scenario.frames = *options.frames;
+  if (options.frames) scenario.frames = *options.frames, scenario.frames_set = true;
   const std::uint64_t seed = options.seed.value_or(static_cast<std::uint64_t>(scenario.sumo_seed));
   validate_check_metrics(scenario.checks);
-  const StageConfigs configs = make_stage_configs(scenario, seed);
+  StageConfigs configs = make_stage_configs(scenario, seed);
+  // A generated scenario: its parameters checked before anything is written, its SUMO inputs kept
+  // with the outputs (OUT/sumo/).
+  const std::optional<GeneratedWorld> world = plan_generated_world(scenario, configs.tracker.grid);
   check_writable(options.out);
   Staging staging(options.out);
+  if (world) {
+    scenario = with_generated_inputs(scenario, *world, staging.path() / "sumo");
+    configs = make_stage_configs(scenario, seed);
+  }
 
   Pipeline pipeline(configs);
   MetricsAccumulator metrics(configs, scenario.name);
@@ -149,6 +157,10 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   write_metrics_json(record, staging.path() / "metrics.json");
   outputs.push_back("metrics.json");
   fs::remove(options.out / "metrics.json");  // the old run no longer looks complete while files move
+  if (world) {
+    fs::remove_all(options.out / "sumo");
+    fs::rename(staging.path() / "sumo", options.out / "sumo");
+  }
   for (const auto& name : outputs) fs::rename(staging.path() / name, options.out / name);
   return record;
 }

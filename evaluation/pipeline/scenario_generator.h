@@ -1,0 +1,104 @@
+#pragma once
+// Scenario families: a scenario.yaml with `sumo: { generator: NAME }` and `parameters: {...}` has no
+// SUMO files of its own; its world is laid out from the parameters at run time (pure geometry,
+// below), written as SUMO plain XML into a per-run folder and built with netconvert there.
+//
+//   straight_path  one car on a straight road, placed by its heading in the ego frame and one point
+//                  of its path (crossing, oncoming, moving away, ...); the ego stands or drives north.
+//   lane_change    the ego drives north in its lane; a car in the adjacent lane changes into it ahead.
+//
+// Each generator declares its parameters once (name, default, range, unit, one line of doc); the
+// scenario's `parameters:` block sets that scenario's defaults and `--set param.NAME=V` overrides
+// them. The world: the ego's front bumper at SUMO (0, 0) facing north at frame 0, so ego-frame x is
+// east and z north (DESIGN.md §3); the target is vehicle "target", the ego "ego", both 4.5 x 1.8 x
+// 1.5 m with scripted constant speeds (sumo.speed_profiles).
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "evaluation/pipeline/scenario.h"
+#include "tracker/grid/grid_geometry.h"
+
+namespace pgt::eval {
+
+struct ParameterSpec {
+  std::string name;
+  std::string default_value;
+  double min = 0, max = 0;   // inclusive range of the value
+  std::string unit, doc;
+  bool allows_auto = false;  // the value "auto" lets the generator choose (said in doc)
+};
+
+struct GeneratorSpec {
+  std::string name, doc;
+  std::vector<ParameterSpec> parameters;
+};
+
+const std::vector<GeneratorSpec>& scenario_generators();
+const GeneratorSpec* find_generator(const std::string& name);  // nullptr: no such generator
+
+// scenario.parameters[name] = value, after checking the name against the scenario's generator and
+// the value against its range. Throws std::invalid_argument saying what is wrong (the caller adds
+// the file and key).
+void set_scenario_parameter(Scenario& scenario, const std::string& name, const std::string& value);
+// Every parameter of the scenario's generator that is not set yet gets the generator's default.
+void fill_parameter_defaults(Scenario& scenario);
+
+// Where the camera observes the ground, ego frame: the grid, and the left camera's horizontal field
+// of view (the wedge x/z in [tan_left, tan_right]).
+struct GroundView {
+  double x_min_m = -6.4, x_max_m = 6.4, z_min_m = 0, z_max_m = 40;
+  double tan_left = -0.5325, tan_right = 0.5342;
+  bool contains(const Eigen::Vector2d& p) const;
+};
+GroundView ground_view(const grid::GridGeometry& grid, const CameraSpec& camera);
+
+// The times s (seconds) at which p + u s lies in the view, as [s_in, s_out]; nullopt when never.
+// u = 0: (-inf, +inf) when p is in view.
+std::optional<std::pair<double, double>> time_in_view(const GroundView& view, const Eigen::Vector2d& p,
+                                                      const Eigen::Vector2d& u);
+
+// One generated vehicle: its road (a polyline, SUMO world m), where its front bumper departs on it
+// (m along the road) and its constant speed.
+struct GeneratedVehicle {
+  std::vector<Eigen::Vector2d> road;
+  double depart_pos_m = 0, speed_mps = 0;
+};
+
+struct GeneratedWorld {
+  std::map<std::string, std::string> parameters;  // every parameter, resolved ("auto" replaced)
+  int frames = 0;                                 // the run: the target's time in view plus margins
+  std::vector<int> panel_frames;                  // moments worth a panel (the target well in view)
+  GeneratedVehicle ego, target;
+};
+
+// Lays the world out (pure). nullopt for a scenario without a generator; throws ScenarioError
+// "<scenario.yaml>: param.NAME: what" for parameters that cannot make a run (a path never in view).
+std::optional<GeneratedWorld> plan_generated_world(const Scenario& scenario, const grid::GridGeometry& grid);
+
+// Writes the world's nodes, edges, routes and .sumocfg into `dir` (created), runs netconvert there
+// (evaluation/io/process.h, no shell) and returns the scenario that runs them: sumocfg, ego, speed
+// profiles, the resolved parameters, frames unless the scenario or --frames set them, and panel
+// frames unless the scenario lists its own.
+Scenario with_generated_inputs(Scenario scenario, const GeneratedWorld& world, const std::filesystem::path& dir);
+
+// For commands without an output folder of their own to keep the inputs in: plans and writes a
+// generated scenario's inputs into a fresh temporary folder, removed again by the destructor.
+// A scenario without a generator is left as it is.
+class GeneratedInputs {
+ public:
+  explicit GeneratedInputs(Scenario& scenario);
+  ~GeneratedInputs();
+  GeneratedInputs(const GeneratedInputs&) = delete;
+  GeneratedInputs& operator=(const GeneratedInputs&) = delete;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace pgt::eval
