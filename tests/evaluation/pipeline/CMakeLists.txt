@@ -1,1 +1,1 @@
-pgt_evaluation_tests(pipeline scenario_test.cpp)
+pgt_evaluation_tests(pipeline scenario_generator_test.cpp scenario_test.cpp)

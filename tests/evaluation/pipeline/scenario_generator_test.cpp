@@ -1,0 +1,202 @@
+#include "evaluation/pipeline/scenario_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "tests/evaluation/test_files.h"
+
+namespace pgt::eval {
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(PGT_SOURCE_DIR) / "scenarios";
+constexpr double kTan = 320.0 / 600.0;  // the default camera's half field of view: 320 px at f 600 px
+
+Scenario generated(const std::string& generator, const std::map<std::string, std::string>& parameters = {}) {
+  Scenario s;
+  s.dir = "/nowhere/family";
+  s.generator = generator;
+  for (const auto& [name, value] : parameters) set_scenario_parameter(s, name, value);
+  fill_parameter_defaults(s);
+  return s;
+}
+
+TEST(GroundView, DefaultCameraAndGrid) {
+  const GroundView v = ground_view(grid::GridGeometry{}, CameraSpec{});
+  EXPECT_DOUBLE_EQ(v.tan_left, -kTan);
+  EXPECT_DOUBLE_EQ(v.tan_right, kTan);
+  EXPECT_EQ(v.x_min_m, -6.4);
+  EXPECT_EQ(v.z_max_m, 40);
+  EXPECT_TRUE(v.contains({0, 15}));
+  EXPECT_FALSE(v.contains({3, 5}));  // outside the wedge: 3 > 5 tan
+}
+
+TEST(GroundView, TimeInViewAlongALine) {
+  const GroundView v = ground_view(grid::GridGeometry{}, CameraSpec{});
+  // Crossing 15 m ahead at 1 m/s: the grid's sides (the wedge is 8 m wide there).
+  auto t = time_in_view(v, {0, 15}, {1, 0});
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(t->first, -6.4, 1e-12);
+  EXPECT_NEAR(t->second, 6.4, 1e-12);
+  // Approaching in the adjacent lane at 2 m/s: from the grid's far end to the wedge's edge.
+  t = time_in_view(v, {3.5, 15}, {0, -2});
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(t->first, -12.5, 1e-12);
+  EXPECT_NEAR(t->second, (15 - 3.5 / kTan) / 2, 1e-12);
+  // Standing still: always or never.
+  t = time_in_view(v, {0, 15}, {0, 0});
+  ASSERT_TRUE(t);
+  EXPECT_TRUE(std::isinf(t->first) && std::isinf(t->second));
+  EXPECT_FALSE(time_in_view(v, {9, 15}, {0, 0}));
+  EXPECT_FALSE(time_in_view(v, {0, 50}, {1, 0}));  // beyond the grid's range
+}
+
+TEST(ScenarioGenerator, AutoOffsetKeepsPathsNearTheAxisOffTheEgo) {
+  const std::map<std::string, std::string> expected = {{"0", "0"},     {"45", "0"},  {"69", "0"},   {"71", "-3.5"},
+                                                       {"80", "-3.5"}, {"90", "3.5"}, {"100", "3.5"}, {"135", "0"},
+                                                       {"260", "-3.5"}, {"270", "3.5"}, {"280", "3.5"}, {"315", "0"}};
+  for (const auto& [heading, offset] : expected) {
+    const auto w = plan_generated_world(generated("straight_path", {{"heading_deg", heading}}), grid::GridGeometry{});
+    ASSERT_TRUE(w) << heading;
+    EXPECT_EQ(w->parameters.at("offset_m"), offset) << heading;
+    EXPECT_EQ(w->parameters.at("heading_deg"), heading);
+  }
+  const auto given = plan_generated_world(generated("straight_path", {{"heading_deg", "90"}, {"offset_m", "-2"}}),
+                                          grid::GridGeometry{});
+  EXPECT_EQ(given->parameters.at("offset_m"), "-2");
+}
+
+TEST(ScenarioGenerator, StraightPathRunsWhileTheTargetIsInView) {
+  // Heading 0 at 36 km/h through (0, 15): in view for x -6.4..6.4 (1.28 s), plus half its length
+  // (2.25 m, 0.225 s) at each end: 1.73 s, 36 frames at 0.05 s.
+  Scenario s = generated("straight_path", {{"heading_deg", "0"}, {"speed_kmh", "36"}});
+  auto w = plan_generated_world(s, grid::GridGeometry{});
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->frames, 36);
+  // Frame 0: its centre 8.65 m left of the path point, in the world 0.15 m further (the rig is
+  // baseline/2 left of the ego's front bumper at (0, 0)); its road starts 60 m before.
+  EXPECT_NEAR(w->target.road.front().x(), -8.65 - 0.15 - 60, 1e-9);
+  EXPECT_NEAR(w->target.road.front().y(), 15, 1e-9);
+  EXPECT_NEAR(w->target.depart_pos_m, 62.25, 1e-12);
+  EXPECT_NEAR(w->target.speed_mps, 10, 1e-12);
+  EXPECT_EQ(w->ego.speed_mps, 0);
+  EXPECT_EQ(w->ego.road.front(), Eigen::Vector2d(0, -60));
+  EXPECT_EQ(w->ego.depart_pos_m, 60);
+  // Moving with the ego at its speed: never leaves the view; the run is capped at 20 s (+1 s each end).
+  s = generated("straight_path", {{"heading_deg", "90"}, {"speed_kmh", "40"}, {"ego_speed_kmh", "40"}});
+  w = plan_generated_world(s, grid::GridGeometry{});
+  EXPECT_EQ(w->frames, 441);
+  EXPECT_NEAR(w->ego.road.back().y(), 40 / 3.6 * 440 * 0.05 + 60, 1e-9);
+}
+
+TEST(ScenarioGenerator, PathsOutOfViewAreErrorsNamingTheParameters) {
+  try {
+    plan_generated_world(generated("straight_path", {{"heading_deg", "0"}, {"distance_m", "60"}}), grid::GridGeometry{});
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nowhere/family/scenario.yaml: param.distance_m, param.offset_m: "),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(plan_generated_world(generated("lane_change", {{"gap_m", "2"}}), grid::GridGeometry{}), ScenarioError);
+}
+
+TEST(ScenarioGenerator, LaneChangeHalfwayAtTheGap) {
+  const auto w = plan_generated_world(generated("lane_change"), grid::GridGeometry{});
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->frames, 141);  // 1.5 s + 3 s + 2.5 s
+  // Halfway (t = 3 s) the ego's front is 33.3 m north and the target's centre 15 m ahead of it,
+  // halfway between the lanes: on the road's middle vertex.
+  const Eigen::Vector2d mid(-1.75, 40 / 3.6 * 3 + 15);
+  double best = 1e9;
+  for (const auto& p : w->target.road) best = std::min(best, (p - mid).norm());
+  EXPECT_LT(best, 1e-9);
+  EXPECT_EQ(w->panel_frames, (std::vector<int>{30, 60, 90}));
+}
+
+TEST(ScenarioParameters, NamesAndValuesAreChecked) {
+  Scenario s = generated("straight_path");
+  EXPECT_EQ(s.parameters.size(), 5u);
+  EXPECT_EQ(s.parameters.at("offset_m"), "auto");
+  EXPECT_THROW(set_scenario_parameter(s, "speed", "40"), std::invalid_argument);
+  EXPECT_THROW(set_scenario_parameter(s, "speed_kmh", "fast"), std::invalid_argument);
+  EXPECT_THROW(set_scenario_parameter(s, "speed_kmh", "151"), std::invalid_argument);
+  EXPECT_THROW(set_scenario_parameter(s, "speed_kmh", "auto"), std::invalid_argument);
+  EXPECT_NO_THROW(set_scenario_parameter(s, "offset_m", "auto"));
+  Scenario plain;
+  EXPECT_THROW(set_scenario_parameter(plain, "speed_kmh", "40"), std::invalid_argument);
+}
+
+TEST(ScenarioParameters, ShippedFamiliesLoadAndOverride) {
+  for (const char* name : {"crossing", "oncoming", "cut_in"}) {
+    const Scenario s = load_scenario(kScenarios / name);
+    EXPECT_FALSE(s.generator.empty()) << name;
+    EXPECT_TRUE(s.sumocfg.empty());
+    EXPECT_EQ(s.parameters.size(), 5u) << name;
+    EXPECT_FALSE(s.frames_set);
+    EXPECT_FALSE(s.checks.empty());
+  }
+  Scenario s = load_scenario(kScenarios / "crossing");
+  EXPECT_EQ(s.parameters.at("heading_deg"), "135");
+  apply_override(s, "param.heading_deg", "45");
+  EXPECT_EQ(s.parameters.at("heading_deg"), "45");
+  try {
+    apply_override(s, "param.speed_kmh", "500");
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--set param.speed_kmh: "), std::string::npos) << what;
+    EXPECT_NE(what.find("crossing/scenario.yaml: 500 is outside [0, 150] km/h"), std::string::npos) << what;
+  }
+  EXPECT_THROW(apply_override(s, "param.spead_kmh", "50"), ScenarioError);
+  Scenario fixed = load_scenario(kScenarios / "follow_leader");
+  EXPECT_THROW(apply_override(fixed, "param.speed_kmh", "50"), ScenarioError);
+}
+
+std::string load_error(const std::string& name, const std::string& yaml) {
+  const auto dir = testing::scratch_dir("scenario_generator", name);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "scenario.yaml") << yaml;
+  try {
+    load_scenario(dir);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(ScenarioParameters, FileErrorsNameTheLineAndKey) {
+  EXPECT_NE(load_error("unknown", "sumo: { generator: straight_path }\nparameters: { spead_kmh: 3 }\n")
+                .find("scenario.yaml:2: parameters.spead_kmh: generator straight_path has no parameter 'spead_kmh'"),
+            std::string::npos);
+  EXPECT_NE(load_error("range", "parameters:\n  heading_deg: 400\nsumo: { generator: straight_path }\n")
+                .find("scenario.yaml:2: parameters.heading_deg: 400 is outside [0, 360] deg"),
+            std::string::npos);
+  EXPECT_NE(load_error("no_generator", "sumo: { config: x.sumocfg }\nparameters: { a: 1 }\n").find(": sumo.config: "),
+            std::string::npos);  // the missing file comes first
+  EXPECT_NE(load_error("bad_generator", "sumo: { generator: spiral }\n").find("sumo.generator: no generator 'spiral'"),
+            std::string::npos);
+  EXPECT_NE(load_error("none", "frames: 10\nparameters: { a: 1 }\n").find("parameters: needs sumo.generator"),
+            std::string::npos);
+}
+
+TEST(ScenarioGenerator, WritesTheInputsAndBuildsTheNet) {
+  const auto dir = testing::scratch_dir("scenario_generator", "inputs");
+  Scenario s = generated("straight_path", {{"heading_deg", "0"}, {"speed_kmh", "36"}});
+  const auto w = plan_generated_world(s, grid::GridGeometry{});
+  const Scenario out = with_generated_inputs(s, *w, dir / "sumo");
+  EXPECT_EQ(out.sumocfg, dir / "sumo" / "generated.sumocfg");
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "sumo" / "generated.net.xml"));
+  EXPECT_EQ(out.ego, "ego");
+  EXPECT_EQ(out.frames, 36);
+  EXPECT_EQ(out.parameters.at("offset_m"), "0");
+  EXPECT_EQ(out.speed_profiles.at("target").front().second, 10);
+  Scenario given = s;
+  given.frames = 7;
+  given.frames_set = true;
+  EXPECT_EQ(with_generated_inputs(given, *w, dir / "sumo2").frames, 7);
+}
+
+}  // namespace
+}  // namespace pgt::eval
