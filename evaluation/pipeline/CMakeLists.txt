@@ -32,6 +32,7 @@ add_custom_target(eval_pipeline_stage_build
 add_library(eval_pipeline STATIC
   pipeline.cpp
   scenario.cpp
+  scenario_generator.cpp
   sensor_cache.cpp
   sha256.cpp
   world_conversion.cpp
@@ -40,6 +41,6 @@ add_dependencies(eval_pipeline eval_pipeline_stage_build)
 target_include_directories(eval_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(eval_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(eval_pipeline
-  PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction opencv_core
+  PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction eval_io opencv_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgcodecs ZLIB::ZLIB Threads::Threads OpenSSL::Crypto)
 pgt_set_compiler_options(eval_pipeline)
