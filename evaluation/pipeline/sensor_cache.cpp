@@ -301,10 +301,17 @@ SensorKeyInputs sensor_key_inputs(const Scenario& scenario, const StageConfigs& 
   SensorKeyInputs in;
   in.build = stage_build();
 
-  // Files by the name the sumocfg gives them, so a copied or moved scenario keeps its key.
-  const fs::path base = c.simulation.sumocfg.parent_path();
-  for (const fs::path& file : sumo_input_files(c.simulation.sumocfg))
-    in.files.emplace_back(file.lexically_relative(base).string(), sha256_file(file));
+  if (scenario.generator.empty()) {
+    // Files by the name the sumocfg gives them, so a copied or moved scenario keeps its key.
+    const fs::path base = c.simulation.sumocfg.parent_path();
+    for (const fs::path& file : sumo_input_files(c.simulation.sumocfg))
+      in.files.emplace_back(file.lexically_relative(base).string(), sha256_file(file));
+  } else {
+    // A generated world is its generator (whose code is in the build hash) and its resolved
+    // parameters: the files it writes carry netconvert's date and would never match.
+    in.files.emplace_back("generator", scenario.generator);
+    for (const auto& [name, value] : scenario.parameters) in.files.emplace_back("param." + name, value);
+  }
 
   auto& p = in.parameters;
   auto add = [&](const std::string& key, const std::string& value) { p.emplace_back(key, value); };

@@ -118,5 +118,17 @@ TEST(SensorKey, StaysForTrackerOnlyChanges) {
   EXPECT_EQ(c.simulation.seed, 1u);
 }
 
+// A generated world (scenarios/crossing) is keyed by its generator and resolved parameters, not by
+// the files it writes (netconvert dates them): the same parameters replay, another value records.
+TEST(SensorKey, AGeneratedWorldIsItsGeneratorAndParameters) {
+  auto key = [](const std::string& speed) {
+    Scenario s = load_scenario(kScenarios / "crossing");
+    apply_override(s, "param.speed_kmh", speed);
+    return key_of(s);
+  };
+  EXPECT_EQ(key("40"), key("40"));
+  EXPECT_NE(key("40"), key("30"));
+}
+
 }  // namespace
 }  // namespace pgt::eval
