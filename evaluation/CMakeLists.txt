@@ -2,7 +2,7 @@
 #   cli -> suite, sweep, run -> report -> metrics -> pipeline -> (sim, render, tracker_*);
 #   cli -> compare -> stats, io (compare reads outputs from disk, never the pipeline); suite -> stats;
 #   io and stats below them all.
-# The pgt executable is cli/main.cpp alone.
+# The pgt executable is cli/pgt.cpp alone, calling cli/main.cpp's dispatcher.
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 

@@ -92,6 +92,13 @@ class StderrCapture {
   int saved_ = -1;
 };
 
+// SUMO's --seed is a 32-bit int: seeds up to 2^31 - 1 go to SUMO as they are, larger ones are
+// folded into that range (the odometry generator and the tracker keep all 64 bits).
+std::uint64_t sumo_seed(std::uint64_t seed) {
+  constexpr std::uint64_t kMax = 2147483647u;
+  return seed <= kMax ? seed : (seed ^ (seed >> 31)) % kMax;
+}
+
 }  // namespace
 
 double SpeedProfile::at(double time_s) const {
@@ -361,7 +368,7 @@ Simulation::Simulation(const SimulationConfig& config) {
     std::filesystem::remove(state_->error_log);
     std::vector<std::string> args = {"-c", config.sumocfg.string(),
                                      "--step-length", std::to_string(config.dt_s),
-                                     "--seed", std::to_string(config.seed),
+                                     "--seed", std::to_string(sumo_seed(config.seed)),
                                      "--error-log", state_->error_log.string(),
                                      "--no-step-log", "true", "--no-warnings", "true",
                                      "--duration-log.disable", "true"};

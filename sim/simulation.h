@@ -41,7 +41,7 @@ struct SpeedProfile {
 struct SimulationConfig {
   std::filesystem::path sumocfg;   // the .sumocfg file
   std::string ego_id;              // empty: the first vehicle to depart becomes the ego
-  std::uint64_t seed = 1;          // SUMO --seed and the odometry noise generator
+  std::uint64_t seed = 1;          // SUMO --seed (folded to 31 bits above 2^31 - 1) and the odometry noise generator
   double dt_s = 0.05;              // SUMO step length
   OdometryNoise odometry;
   double baseline_m = 0.30;        // stereo baseline: the rig origin is baseline/2 left of the front bumper

@@ -1,18 +1,28 @@
 #include "evaluation/cli/arguments.h"
 
+#include "tracker/grid/parameter_table.h"
+
 namespace pgt::eval {
 
 int parse_int(const std::string& flag, const std::string& text, int minimum) {
-  std::size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || value < minimum)
-    throw UsageError(flag + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
-  return value;
+  std::string why;
+  const auto value = params::parse_value<int>(text, why);
+  if (!value) throw UsageError(flag + ": " + why);
+  if (*value < minimum) throw UsageError(flag + ": must be >= " + std::to_string(minimum) + ", got " + text);
+  return *value;
+}
+
+std::uint64_t parse_seed(const std::string& flag, const std::string& text) {
+  std::string why;
+  const auto value = params::parse_value<std::uint64_t>(text, why);
+  if (!value) throw UsageError(flag + ": " + why);
+  return *value;
+}
+
+Setting parse_set(const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0) throw UsageError("--set expects KEY=VALUE, got '" + kv + "'");
+  return {kv.substr(0, eq), kv.substr(eq + 1)};
 }
 
 CommandLine parse_command_line(const std::vector<std::string>& args, const std::set<std::string>& extra_flags,
@@ -30,13 +40,10 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
     else if (a == "--ego") o.ego = value(), o.ego_given = true;
     else if (a == "--out") o.out = value();
     else if (a == "--frames") o.frames = parse_int(a, value(), 1);
-    else if (a == "--seed") o.seed = static_cast<std::uint64_t>(parse_int(a, value(), 0));
-    else if (a == "--set") {
-      const std::string& kv = value();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw UsageError("--set expects KEY=VALUE, got '" + kv + "'");
-      o.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (extra_flags.count(a)) o.extra[a] = value();
+    else if (a == "--seed") o.seed = parse_seed(a, value());
+    else if (a == "--params") o.params_files.push_back(value());
+    else if (a == "--set") o.sets.push_back(parse_set(value()));
+    else if (extra_flags.count(a)) o.extra[a] = value();
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
     else if (o.scenario_dir.empty()) o.scenario_dir = a;
     else throw UsageError("unexpected argument '" + a + "'");
@@ -52,6 +59,14 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
 
 Scenario CommandLine::scenario() const {
   return sumocfg.empty() ? load_scenario(scenario_dir) : scenario_from_sumocfg(sumocfg, ego);
+}
+
+std::vector<Setting> CommandLine::overrides() const {
+  std::vector<Setting> all;
+  for (const auto& file : params_files)
+    for (auto& setting : read_params_file(file)) all.push_back(std::move(setting));
+  all.insert(all.end(), sets.begin(), sets.end());
+  return all;
 }
 
 }  // namespace pgt::eval

@@ -1,6 +1,12 @@
 #pragma once
 // The command line shared by the subcommands that run a scenario: SCENARIO_DIR or
-// --sumocfg FILE [--ego ID], --out, --frames, --seed, --set KEY=VALUE, and a few extra flags.
+// --sumocfg FILE [--ego ID], --out, --frames, --seed, --params FILE, --set KEY=VALUE, and a few
+// extra flags. Bad command lines throw UsageError; main (cli/main.cpp) prints it with the
+// command's usage and exits 2.
+//
+// CLI11 (packaged) was weighed and not taken: our flags are few, their values must go through the
+// parameter table's one parser (64-bit seeds, sign checks), and CLI11's own help and error formats
+// would have to be overridden to keep `pgt CMD: error: ...` on one line with exit 2.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -14,6 +20,7 @@
 
 namespace pgt::eval {
 
+// A command line that cannot be read: main prints "pgt CMD: error: what" and the usage text.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -23,13 +30,16 @@ struct CommandLine {
   bool ego_given = false;
   std::optional<int> frames;
   std::optional<std::uint64_t> seed;
-  std::vector<std::pair<std::string, std::string>> sets;
+  std::vector<std::string> params_files;     // --params FILE, in order
+  std::vector<Setting> sets;                 // --set KEY=VALUE, in order
   std::map<std::string, std::string> extra;  // values of the extra flags given
   bool help = false;
   bool no_report = false;  // --no-report
 
   // The scenario the command line names (scenario.yaml, or a bare sumocfg with defaults).
   Scenario scenario() const;
+  // Every override in the order it applies: each --params file's entries, then the --set ones.
+  std::vector<Setting> overrides() const;
 };
 
 // extra_flags: further "--name" flags that take a value. require_out: --out is mandatory.
@@ -39,6 +49,10 @@ struct CommandLine {
 CommandLine parse_command_line(const std::vector<std::string>& args, const std::set<std::string>& extra_flags,
                                bool require_out, bool scenario_required = true);
 
+// A flag's value through the parameter table's parser. Throws UsageError naming the flag.
 int parse_int(const std::string& flag, const std::string& text, int minimum);
+std::uint64_t parse_seed(const std::string& flag, const std::string& text);
+// --set KEY=VALUE.
+Setting parse_set(const std::string& key_value);
 
 }  // namespace pgt::eval

@@ -7,11 +7,9 @@
 #include "evaluation/compare/compare_report.h"
 
 namespace pgt::eval {
-namespace {
-
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
+const char* const kCompareUsage =
     "usage: pgt compare BASE NEW [--out DIR] [--all]\n"
     "Compares two `pgt suite` (summary.json) or two `pgt sweep` (sweep.json) output folders metric by\n"
     "metric: per scenario (a sweep's scenario and parameter values) the difference of the means over the\n"
@@ -20,6 +18,8 @@ constexpr const char* kUsage =
     "or n/a (no direction). Writes DIR/compare.json, compare.md (checked metrics and significant\n"
     "changes; --all: every metric) and compare.html; DIR defaults to NEW/compare.\n"
     "Exit 0: no checked metric regressed; 1: a checked metric regressed; 2: bad input.\n";
+
+namespace {
 
 struct CompareLine {
   fs::path base, now, out;
@@ -55,27 +55,19 @@ CompareLine parse(const std::vector<std::string>& args) {
 }  // namespace
 
 int compare_command(const std::vector<std::string>& args) {
-  try {
-    const CompareLine line = parse(args);
-    if (line.help) {
-      std::cout << kUsage;
-      return 0;
-    }
-    // Everything is read and compared before anything is written.
-    const OutputSamples base = read_output(line.base);  // BASE's errors first
-    const OutputSamples now = read_output(line.now);
-    const Comparison comparison = compare_outputs(base, now);
-    write_comparison(comparison, line.out, line.all);
-    std::cout << "pgt compare: " << summary_line(comparison) << "\n"
-              << "pgt compare: " << (line.out / "compare.md").string() << ", compare.json, compare.html\n";
-    return comparison_exit_code(comparison);
-  } catch (const UsageError& e) {
-    std::cerr << "pgt compare: error: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "pgt compare: error: " << e.what() << "\n";
-    return 2;
+  const CompareLine line = parse(args);
+  if (line.help) {
+    std::cout << kCompareUsage;
+    return 0;
   }
+  // Everything is read and compared before anything is written.
+  const OutputSamples base = read_output(line.base);  // BASE's errors first
+  const OutputSamples now = read_output(line.now);
+  const Comparison comparison = compare_outputs(base, now);
+  write_comparison(comparison, line.out, line.all);
+  std::cout << "pgt compare: " << summary_line(comparison) << "\n"
+            << "pgt compare: " << (line.out / "compare.md").string() << ", compare.json, compare.html\n";
+  return comparison_exit_code(comparison);
 }
 
 }  // namespace pgt::eval

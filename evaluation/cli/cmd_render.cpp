@@ -19,16 +19,17 @@
 #include "sim/simulation.h"
 
 namespace pgt::eval {
-namespace {
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
+const char* const kRenderUsage =
     "usage: pgt render (SCENARIO_DIR | --sumocfg FILE [--ego ID]) --frame N [--seed S]\n"
-    "                  [--frames N] [--set KEY=VALUE]... --out DIR\n"
+    "                  [--frames N] [--params FILE]... [--set KEY=VALUE]... --out DIR\n"
     "Simulates the scenario up to frame N (0 = the first frame) and writes what the stereo rig\n"
     "sees then into DIR: left.png and right.png (8-bit grey), depth.tiff (32-bit float, metres\n"
     "along the left optical axis, inf where sky) and ids.png (16-bit actor keys as in truth.csv,\n"
     "0 = road, ground, sky).\n";
+
+namespace {
 
 // The four images of one rendered frame, as OpenCV writes them.
 struct Images {
@@ -88,44 +89,36 @@ void write_images(const fs::path& out, const Images& im) {
 int render_command(const std::vector<std::string>& args) {
   for (const auto& a : args) {
     if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::cout << kRenderUsage;
       return 0;
     }
   }
-  try {
-    const CommandLine o = parse_command_line(args, {"--frame"}, true);
-    if (!o.extra.count("--frame")) throw UsageError("--frame N is required");
-    const int frame_index = parse_int("--frame", o.extra.at("--frame"), 0);
-    Scenario scenario = o.scenario();
-    for (const auto& [key, value] : o.sets) apply_override(scenario, key, value);
-    if (o.frames) scenario.frames = *o.frames;
-    if (o.seed) scenario.sumo_seed = static_cast<int>(*o.seed);
-    if (frame_index >= scenario.frames)
-      throw std::runtime_error("--frame " + std::to_string(frame_index) + " is beyond the scenario's " +
-                               std::to_string(scenario.frames) + " frames (0.." + std::to_string(scenario.frames - 1) + ")");
+  const CommandLine o = parse_command_line(args, {"--frame"}, true);
+  if (!o.extra.count("--frame")) throw UsageError("--frame N is required");
+  const int frame_index = parse_int("--frame", o.extra.at("--frame"), 0);
+  Scenario scenario = o.scenario();
+  for (const auto& setting : o.overrides()) apply_override(scenario, setting);
+  if (o.frames) scenario.frames = *o.frames;
+  if (o.seed) scenario.sumo_seed = *o.seed;
+  if (frame_index >= scenario.frames)
+    throw std::runtime_error("--frame " + std::to_string(frame_index) + " is beyond the scenario's " +
+                             std::to_string(scenario.frames) + " frames (0.." + std::to_string(scenario.frames - 1) + ")");
 
-    // Simulate and render before touching the output directory: errors leave nothing behind.
-    Images images;
-    {
-      sim::Simulation simulation(simulation_config(scenario));
-      sim::Frame frame;
-      for (int i = 0; i <= frame_index; ++i) frame = simulation.next();
-      render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road()));
-      images = to_images(renderer.render(to_rig_pose(frame.ego.rig), to_render_actors(frame.actors)));
-    }
-    const fs::path out(o.out);
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out)) throw std::runtime_error(out.string() + ": cannot create the output directory");
-    write_images(out, images);
-    return 0;
-  } catch (const UsageError& e) {
-    std::cerr << "pgt render: error: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "pgt render: error: " << e.what() << "\n";
-    return 2;
+  // Simulate and render before touching the output directory: errors leave nothing behind.
+  Images images;
+  {
+    sim::Simulation simulation(simulation_config(scenario));
+    sim::Frame frame;
+    for (int i = 0; i <= frame_index; ++i) frame = simulation.next();
+    render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road()));
+    images = to_images(renderer.render(to_rig_pose(frame.ego.rig), to_render_actors(frame.actors)));
   }
+  const fs::path out(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) throw std::runtime_error(out.string() + ": cannot create the output directory");
+  write_images(out, images);
+  return 0;
 }
 
 }  // namespace pgt::eval

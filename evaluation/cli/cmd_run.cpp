@@ -8,46 +8,35 @@
 #include "evaluation/run/run.h"
 
 namespace pgt::eval {
-namespace {
 
-constexpr const char* kUsage =
+const char* const kRunUsage =
     "usage: pgt run (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--out DIR] [--frames N] [--seed S]\n"
-    "               [--set KEY=VALUE]... [--no-report]\n"
+    "               [--params FILE]... [--set KEY=VALUE]... [--no-report]\n"
     "Runs SUMO -> render -> stereo (or ideal) -> tracker -> reconstruction -> evaluation and writes\n"
     "metrics.json, frames.csv, plots, panels, panels.mp4 and report.html into DIR (default\n"
     "out/<scenario>). Exit 0: every check passed; 1: a check failed; 2: bad input or a fault.\n"
     "--set takes tracker.*, stereo.*, reconstruction.*, evaluation.*, camera.*, odometry.*, sensor,\n"
-    "frames, dt, sumo.seed (e.g. --set tracker.particles_per_cell=25 --set sensor=ideal).\n";
-
-}  // namespace
+    "frames, dt, sumo.seed, param.* (e.g. --set tracker.particles_per_cell=25 --set sensor=ideal);\n"
+    "--params FILE a YAML file of such keys, applied before --set (`pgt params` lists every key).\n";
 
 int run_command(const std::vector<std::string>& args) {
-  try {
-    const CommandLine line = parse_command_line(args, {}, false);
-    if (line.help) {
-      std::cout << kUsage;
-      return 0;
-    }
-    const Scenario scenario = line.scenario();
-    RunOptions options;
-    options.out = line.out.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(line.out);
-    options.frames = line.frames;
-    options.seed = line.seed;
-    options.sets = line.sets;
-    options.progress = ::isatty(STDERR_FILENO) != 0;
-    options.report = !line.no_report;
-    const RunRecord record = run_scenario(scenario, options);
-    std::cout << summary_table(record) << "outputs: " << (options.out / (options.report ? "report.html" : "metrics.json")).string()
-              << "\n";
-    return all_checks_pass(record) ? 0 : 1;
-  } catch (const UsageError& e) {
-    std::cerr << "pgt run: error: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    if (::isatty(STDERR_FILENO)) std::cerr << "\n";  // end the progress line
-    std::cerr << "pgt run: error: " << e.what() << "\n";
-    return 2;
+  const CommandLine line = parse_command_line(args, {}, false);
+  if (line.help) {
+    std::cout << kRunUsage;
+    return 0;
   }
+  const Scenario scenario = line.scenario();
+  RunOptions options;
+  options.out = line.out.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(line.out);
+  options.frames = line.frames;
+  options.seed = line.seed;
+  options.sets = line.overrides();
+  options.progress = ::isatty(STDERR_FILENO) != 0;
+  options.report = !line.no_report;
+  const RunRecord record = run_scenario(scenario, options);
+  std::cout << summary_table(record) << "outputs: " << (options.out / (options.report ? "report.html" : "metrics.json")).string()
+            << "\n";
+  return all_checks_pass(record) ? 0 : 1;
 }
 
 }  // namespace pgt::eval

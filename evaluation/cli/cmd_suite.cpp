@@ -10,13 +10,11 @@
 #include "evaluation/sweep/sweep.h"
 
 namespace pgt::eval {
-namespace {
-
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
+const char* const kSuiteUsage =
     "usage: pgt suite [SCENARIOS_DIR] [--out DIR] [--seeds A-B|A,B,...] [-j N] [--frames N] [--seed S]\n"
-    "                 [--set KEY=VALUE]... [--no-report]\n"
+    "                 [--params FILE]... [--set KEY=VALUE]... [--no-report]\n"
     "Runs every scenario (each folder of SCENARIOS_DIR, default scenarios/, with a scenario.yaml) at each\n"
     "seed, N runs at a time, into DIR/<name>/seed_<s> (DIR/<name> without --seeds; default DIR out/suite),\n"
     "judges each check over the seeds (its `over`: median, mean, worst or every), prints one row per\n"
@@ -24,64 +22,54 @@ constexpr const char* kUsage =
     "Exit 0: every check passed or failed as expected (expect_fail); 1: a check failed unexpectedly;\n"
     "2: bad input or a run that could not finish.\n";
 
-}  // namespace
-
 int suite_command(const std::vector<std::string>& args) {
-  try {
-    const CommandLine line = parse_command_line(args, {"--seeds", "-j"}, false, false);
-    if (line.help) {
-      std::cout << kUsage;
-      return 0;
-    }
-    SuiteSpec spec;
-    const std::string dir = line.scenario_dir.empty() ? "scenarios" : line.scenario_dir;
-    spec.out = fs::absolute(line.out.empty() ? fs::path("out") / "suite" : fs::path(line.out));
-    if (!fs::is_directory(dir)) throw UsageError(dir + ": not a folder of scenarios");
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.is_directory() && fs::exists(entry.path() / "scenario.yaml")) spec.scenarios.push_back(fs::absolute(entry.path()));
-    std::sort(spec.scenarios.begin(), spec.scenarios.end());
-    if (spec.scenarios.empty()) throw UsageError(dir + ": no scenario.yaml in any of its folders");
-    if (line.extra.count("--seeds")) {
-      if (line.seed) throw UsageError("give --seed or --seeds, not both");
-      spec.seeds = parse_seeds(line.extra.at("--seeds"));
-    } else if (line.seed) {
-      spec.seeds = {*line.seed};
-    }
-    const bool per_seed_folders = line.extra.count("--seeds") > 0;
-    if (line.extra.count("-j")) spec.jobs = parse_int("-j", line.extra.at("-j"), 1);
-    spec.frames = line.frames;
-    spec.sets = line.sets;
-    spec.report = !line.no_report;
-    std::error_code error;
-    fs::create_directories(spec.out, error);
-    if (error) throw UsageError("--out " + spec.out.string() + ": cannot create: " + error.message());
-
-    // Without --seeds the runs keep the one-seed layout, DIR/<name>.
-    SuiteResult result;
-    if (per_seed_folders) {
-      result = run_suite(spec, [](const std::string& l) { std::cerr << "pgt suite: " << l << "\n"; });
-    } else {
-      const auto seeds = spec.seeds;
-      spec.seeds.clear();
-      if (!seeds.empty()) spec.run_flags = {"--seed", std::to_string(seeds.front())};
-      result = run_suite(spec, [](const std::string& l) { std::cerr << "pgt suite: " << l << "\n"; });
-      result.seeds = seeds;
-    }
-
-    std::cout << suite_table(result);
-    write_text_file(spec.out / "summary.json", summary_json_text(result));
-    write_text_file(spec.out / "junit.xml", junit_xml_text(result));
-    write_text_file(spec.out / "report.html", suite_report_html(result, spec.out));
-    std::cout << "summary: " << (spec.out / "summary.json").string() << ", " << (spec.out / "junit.xml").string()
-              << ", " << (spec.out / "report.html").string() << "\n";
-    return result.errors() ? 2 : result.pass() ? 0 : 1;
-  } catch (const UsageError& e) {
-    std::cerr << "pgt suite: error: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "pgt suite: error: " << e.what() << "\n";
-    return 2;
+  const CommandLine line = parse_command_line(args, {"--seeds", "-j"}, false, false);
+  if (line.help) {
+    std::cout << kSuiteUsage;
+    return 0;
   }
+  SuiteSpec spec;
+  const std::string dir = line.scenario_dir.empty() ? "scenarios" : line.scenario_dir;
+  spec.out = fs::absolute(line.out.empty() ? fs::path("out") / "suite" : fs::path(line.out));
+  if (!fs::is_directory(dir)) throw UsageError(dir + ": not a folder of scenarios");
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_directory() && fs::exists(entry.path() / "scenario.yaml")) spec.scenarios.push_back(fs::absolute(entry.path()));
+  std::sort(spec.scenarios.begin(), spec.scenarios.end());
+  if (spec.scenarios.empty()) throw UsageError(dir + ": no scenario.yaml in any of its folders");
+  if (line.extra.count("--seeds")) {
+    if (line.seed) throw UsageError("give --seed or --seeds, not both");
+    spec.seeds = parse_seeds(line.extra.at("--seeds"));
+  } else if (line.seed) {
+    spec.seeds = {*line.seed};
+  }
+  const bool per_seed_folders = line.extra.count("--seeds") > 0;
+  if (line.extra.count("-j")) spec.jobs = parse_int("-j", line.extra.at("-j"), 1);
+  spec.frames = line.frames;
+  spec.sets = line.overrides();
+  spec.report = !line.no_report;
+  std::error_code error;
+  fs::create_directories(spec.out, error);
+  if (error) throw UsageError("--out " + spec.out.string() + ": cannot create: " + error.message());
+
+  // Without --seeds the runs keep the one-seed layout, DIR/<name>.
+  SuiteResult result;
+  if (per_seed_folders) {
+    result = run_suite(spec, [](const std::string& l) { std::cerr << "pgt suite: " << l << "\n"; });
+  } else {
+    const auto seeds = spec.seeds;
+    spec.seeds.clear();
+    if (!seeds.empty()) spec.run_flags = {"--seed", std::to_string(seeds.front())};
+    result = run_suite(spec, [](const std::string& l) { std::cerr << "pgt suite: " << l << "\n"; });
+    result.seeds = seeds;
+  }
+
+  std::cout << suite_table(result);
+  write_text_file(spec.out / "summary.json", summary_json_text(result));
+  write_text_file(spec.out / "junit.xml", junit_xml_text(result));
+  write_text_file(spec.out / "report.html", suite_report_html(result, spec.out));
+  std::cout << "summary: " << (spec.out / "summary.json").string() << ", " << (spec.out / "junit.xml").string()
+            << ", " << (spec.out / "report.html").string() << "\n";
+  return result.errors() ? 2 : result.pass() ? 0 : 1;
 }
 
 }  // namespace pgt::eval

@@ -13,13 +13,11 @@
 #include "evaluation/sweep/sweep.h"
 
 namespace pgt::eval {
-namespace {
-
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
+const char* const kSweepUsage =
     "usage: pgt sweep SCENARIO_DIR... --param KEY=V1,V2,... [--param ...] [--seeds A-B|A,B,...] --out DIR\n"
-    "                 [--frames N] [--set KEY=VALUE]... [-j N] [--plan FILE]\n"
+    "                 [--frames N] [--params FILE]... [--set KEY=VALUE]... [-j N] [--plan FILE]\n"
     "       pgt sweep --plan FILE --point I [--out DIR]     run point I of a plan (a Slurm array task)\n"
     "       pgt sweep --plan FILE --count                   print the number of points\n"
     "       pgt sweep --merge DIR                           sweep.csv and report.html from the finished points\n"
@@ -28,6 +26,8 @@ constexpr const char* kUsage =
     "DIR/sweep.csv and DIR/report.html. With --plan FILE and scenarios, writes the plan and runs nothing.\n"
     "Exit 0: every point ran and passed its checks; 1: every point ran, some check failed;\n"
     "2: bad input, or a point could not run (rerun the same command to retry it).\n";
+
+namespace {
 
 bool is_tty() { return ::isatty(STDERR_FILENO) != 0; }
 
@@ -87,105 +87,100 @@ int merge_and_report(const fs::path& dir, int failed_to_run) {
 }  // namespace
 
 int sweep_command(const std::vector<std::string>& args) {
-  try {
-    SweepSpec spec;
-    std::string plan_file, merge_dir, out;
-    std::optional<int> point, jobs;
-    bool count = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&]() -> const std::string& {
-        if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-        return args[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else if (a == "--param") spec.parameters.push_back(parse_sweep_parameter(value()));
-      else if (a == "--seeds") {
-        if (!spec.seeds.empty()) throw UsageError("--seeds given twice");
-        spec.seeds = parse_seeds(value());
-      } else if (a == "--frames") spec.frames = parse_int(a, value(), 1);
-      else if (a == "--set") {
-        const std::string& kv = value();
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0) throw UsageError("--set expects KEY=VALUE, got '" + kv + "'");
-        spec.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-      } else if (a == "--out") out = value();
-      else if (a == "-j" || a == "--jobs") jobs = parse_int(a, value(), 1);
-      else if (a == "--plan") plan_file = value();
-      else if (a == "--point") point = parse_int(a, value(), 0);
-      else if (a == "--count") count = true;
-      else if (a == "--merge") merge_dir = value();
-      else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
-      else spec.scenarios.emplace_back(a);
-    }
-    const bool defines_sweep = !spec.scenarios.empty() || !spec.parameters.empty() || !spec.seeds.empty() ||
-                               spec.frames || !spec.sets.empty();
+  SweepSpec spec;
+  std::string plan_file, merge_dir, out;
+  std::optional<int> point, jobs;
+  std::vector<std::string> params_files;
+  std::vector<Setting> sets;
+  bool count = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kSweepUsage;
+      return 0;
+    } else if (a == "--param") spec.parameters.push_back(parse_sweep_parameter(value()));
+    else if (a == "--seeds") {
+      if (!spec.seeds.empty()) throw UsageError("--seeds given twice");
+      spec.seeds = parse_seeds(value());
+    } else if (a == "--frames") spec.frames = parse_int(a, value(), 1);
+    else if (a == "--params") params_files.push_back(value());
+    else if (a == "--set") sets.push_back(parse_set(value()));
+    else if (a == "--out") out = value();
+    else if (a == "-j" || a == "--jobs") jobs = parse_int(a, value(), 1);
+    else if (a == "--plan") plan_file = value();
+    else if (a == "--point") point = parse_int(a, value(), 0);
+    else if (a == "--count") count = true;
+    else if (a == "--merge") merge_dir = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+    else spec.scenarios.emplace_back(a);
+  }
+  // --params files first, each in file order, then --set in command-line order.
+  for (const auto& file : params_files)
+    for (auto& setting : read_params_file(file)) spec.sets.push_back(std::move(setting));
+  spec.sets.insert(spec.sets.end(), sets.begin(), sets.end());
+  const bool defines_sweep = !spec.scenarios.empty() || !spec.parameters.empty() || !spec.seeds.empty() ||
+                             spec.frames || !spec.sets.empty();
 
-    if (!merge_dir.empty()) {
-      if (defines_sweep || !plan_file.empty() || point || count || jobs || !out.empty())
-        throw UsageError("--merge DIR takes no other arguments");
-      return merge_and_report(merge_dir, 0);
-    }
+  if (!merge_dir.empty()) {
+    if (defines_sweep || !plan_file.empty() || point || count || jobs || !out.empty())
+      throw UsageError("--merge DIR takes no other arguments");
+    return merge_and_report(merge_dir, 0);
+  }
 
-    if (!plan_file.empty() && !defines_sweep) {
-      // A plan written before: run one of its points, or count them.
-      if (jobs) throw UsageError("-j goes with a whole sweep, not with --point");
-      if (point.has_value() == count) throw UsageError("--plan FILE alone needs --point I or --count");
-      const SweepPlan plan = read_plan(plan_file, out.empty() ? fs::path() : fs::absolute(out));
-      if (count) {
-        std::cout << plan.points.size() << "\n";
-        return 0;
-      }
-      if (*point >= static_cast<int>(plan.points.size()))
-        throw ScenarioError("--point " + std::to_string(*point) + ": out of range, the plan has points 0-" +
-                            std::to_string(plan.points.size() - 1));
-      claim_sweep_folder(plan);
-      SweepRunOptions options;
-      Progress progress;
-      options.on_event = [&](const PointEvent& e) { progress(e); };
-      const SweepRunSummary s = run_sweep(plan, options, {*point});
-      progress.end();
-      const SweepPoint& p = plan.points[*point];
-      std::cout << describe(p) << ": " << (s.skipped ? "already finished" : s.failed ? "failed" : "finished") << " in "
-                << point_dir(plan, *point).string() << "\n";
-      // The point's own exit code (1: one of its checks failed); 2 when it could not run.
-      return point_exit_code(plan, p).value_or(2);
-    }
-
-    if (point || count) throw UsageError("--point and --count go with --plan FILE alone (no scenarios)");
-    if (spec.scenarios.empty()) throw UsageError("give at least one SCENARIO_DIR");
-    if (out.empty()) throw UsageError("--out DIR is required");
-    spec.out = out;
-    const SweepPlan plan = make_plan(spec);
-    claim_sweep_folder(plan);
-    if (!plan_file.empty()) {
-      if (jobs) throw UsageError("-j goes with a local sweep; --plan only writes the plan");
-      write_text_file(plan_file, plan_json(plan));
-      std::cout << plan_file << ": " << plan.points.size() << " points, sweep " << plan.id << " into "
-                << plan.spec.out.string() << "\nrun them with: sbatch --array=0-" << plan.points.size() - 1
-                << " scripts/slurm/sweep_array.sbatch " << plan_file << "\nthen: pgt sweep --merge "
-                << plan.spec.out.string() << "\n";
+  if (!plan_file.empty() && !defines_sweep) {
+    // A plan written before: run one of its points, or count them.
+    if (jobs) throw UsageError("-j goes with a whole sweep, not with --point");
+    if (point.has_value() == count) throw UsageError("--plan FILE alone needs --point I or --count");
+    const SweepPlan plan = read_plan(plan_file, out.empty() ? fs::path() : fs::absolute(out));
+    if (count) {
+      std::cout << plan.points.size() << "\n";
       return 0;
     }
+    if (*point >= static_cast<int>(plan.points.size()))
+      throw ScenarioError("--point " + std::to_string(*point) + ": out of range, the plan has points 0-" +
+                          std::to_string(plan.points.size() - 1));
+    claim_sweep_folder(plan);
     SweepRunOptions options;
-    options.jobs = jobs.value_or(1);
     Progress progress;
-    progress.jobs = options.jobs;
     options.on_event = [&](const PointEvent& e) { progress(e); };
-    const SweepRunSummary s = run_sweep(plan, options);
+    const SweepRunSummary s = run_sweep(plan, options, {*point});
     progress.end();
-    std::cout << "sweep " << plan.id << ": " << s.ran << " points run, " << s.skipped << " already finished, "
-              << s.failed << " failed\n";
-    return merge_and_report(plan.spec.out, s.failed);
-  } catch (const UsageError& e) {
-    std::cerr << "pgt sweep: error: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "pgt sweep: error: " << e.what() << "\n";
-    return 2;
+    const SweepPoint& p = plan.points[*point];
+    std::cout << describe(p) << ": " << (s.skipped ? "already finished" : s.failed ? "failed" : "finished") << " in "
+              << point_dir(plan, *point).string() << "\n";
+    // The point's own exit code (1: one of its checks failed); 2 when it could not run.
+    return point_exit_code(plan, p).value_or(2);
   }
+
+  if (point || count) throw UsageError("--point and --count go with --plan FILE alone (no scenarios)");
+  if (spec.scenarios.empty()) throw UsageError("give at least one SCENARIO_DIR");
+  if (out.empty()) throw UsageError("--out DIR is required");
+  spec.out = out;
+  const SweepPlan plan = make_plan(spec);
+  claim_sweep_folder(plan);
+  if (!plan_file.empty()) {
+    if (jobs) throw UsageError("-j goes with a local sweep; --plan only writes the plan");
+    write_text_file(plan_file, plan_json(plan));
+    std::cout << plan_file << ": " << plan.points.size() << " points, sweep " << plan.id << " into "
+              << plan.spec.out.string() << "\nrun them with: sbatch --array=0-" << plan.points.size() - 1
+              << " scripts/slurm/sweep_array.sbatch " << plan_file << "\nthen: pgt sweep --merge "
+              << plan.spec.out.string() << "\n";
+    return 0;
+  }
+  SweepRunOptions options;
+  options.jobs = jobs.value_or(1);
+  Progress progress;
+  progress.jobs = options.jobs;
+  options.on_event = [&](const PointEvent& e) { progress(e); };
+  const SweepRunSummary s = run_sweep(plan, options);
+  progress.end();
+  std::cout << "sweep " << plan.id << ": " << s.ran << " points run, " << s.skipped << " already finished, "
+            << s.failed << " failed\n";
+  return merge_and_report(plan.spec.out, s.failed);
 }
 
 }  // namespace pgt::eval

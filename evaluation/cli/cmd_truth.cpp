@@ -13,14 +13,14 @@
 #include "sim/simulation.h"
 
 namespace pgt::eval {
-namespace {
-
-constexpr const char* kUsage =
+const char* const kTruthUsage =
     "usage: pgt truth (SCENARIO_DIR | --sumocfg FILE [--ego ID]) [--frames N] [--seed S]\n"
-    "                 [--set KEY=VALUE]... --out DIR\n"
+    "                 [--params FILE]... [--set KEY=VALUE]... --out DIR\n"
     "Writes DIR/truth.csv (one row per frame and actor near the ego, ego frame: x right, z forward,\n"
     "origin below the left camera; heading_deg = atan2(dir_z, dir_x) in [0, 360)) and\n"
     "DIR/odometry.csv (true and noisy ego speed and yaw rate).\n";
+
+namespace {
 
 double degrees_0_360(double radians) {
   double d = std::fmod(radians * 180.0 / M_PI, 360.0);
@@ -33,54 +33,46 @@ double degrees_0_360(double radians) {
 int truth_command(const std::vector<std::string>& args) {
   for (const auto& a : args) {
     if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::cout << kTruthUsage;
       return 0;
     }
   }
-  try {
-    const CommandLine o = parse_command_line(args, {}, true);
-    Scenario scenario = o.scenario();
-    for (const auto& [key, value] : o.sets) apply_override(scenario, key, value);
-    if (o.frames) scenario.frames = *o.frames;
-    if (o.seed) scenario.sumo_seed = static_cast<int>(*o.seed);
+  const CommandLine o = parse_command_line(args, {}, true);
+  Scenario scenario = o.scenario();
+  for (const auto& setting : o.overrides()) apply_override(scenario, setting);
+  if (o.frames) scenario.frames = *o.frames;
+  if (o.seed) scenario.sumo_seed = *o.seed;
 
-    // Simulate everything first: an error on any frame leaves no output behind.
-    std::ostringstream truth, odometry;
-    truth.setf(std::ios::fixed);
-    truth.precision(6);
-    odometry.setf(std::ios::fixed);
-    odometry.precision(6);
-    truth << "frame,time,id,type,x,z,heading_deg,speed_mps,vx,vz,length,width,height,key,subtype,world_x,world_y\n";
-    odometry << "frame,time,true_speed_mps,true_yaw_rate_rps,odometry_speed_mps,odometry_yaw_rate_rps,"
-                "ego_x,ego_y,ego_heading_deg\n";
-    {
-      sim::Simulation simulation(simulation_config(scenario));
-      for (int i = 0; i < scenario.frames; ++i) {
-        const sim::Frame f = simulation.next();
-        odometry << f.index << ',' << f.time_s << ',' << f.ego.speed_mps << ',' << f.ego.yaw_rate_rps << ','
-                 << f.odometry.speed_mps << ',' << f.odometry.yaw_rate_rps << ',' << f.ego.rig.x << ','
-                 << f.ego.rig.y << ',' << degrees_0_360(f.ego.rig.heading_rad) << '\n';
-        for (const auto& a : f.actors) {
-          truth << f.index << ',' << f.time_s << ',' << a.id << ',' << sim::to_string(a.type) << ','
-                << a.centre_ego.x() << ',' << a.centre_ego.y() << ',' << degrees_0_360(a.heading_ego_rad) << ','
-                << a.speed_mps << ',' << a.velocity_ego.x() << ',' << a.velocity_ego.y() << ',' << a.length_m << ','
-                << a.width_m << ',' << a.height_m << ',' << a.key << ',' << a.subtype << ',' << a.centre_world.x()
-                << ',' << a.centre_world.y() << '\n';
-        }
+  // Simulate everything first: an error on any frame leaves no output behind.
+  std::ostringstream truth, odometry;
+  truth.setf(std::ios::fixed);
+  truth.precision(6);
+  odometry.setf(std::ios::fixed);
+  odometry.precision(6);
+  truth << "frame,time,id,type,x,z,heading_deg,speed_mps,vx,vz,length,width,height,key,subtype,world_x,world_y\n";
+  odometry << "frame,time,true_speed_mps,true_yaw_rate_rps,odometry_speed_mps,odometry_yaw_rate_rps,"
+              "ego_x,ego_y,ego_heading_deg\n";
+  {
+    sim::Simulation simulation(simulation_config(scenario));
+    for (int i = 0; i < scenario.frames; ++i) {
+      const sim::Frame f = simulation.next();
+      odometry << f.index << ',' << f.time_s << ',' << f.ego.speed_mps << ',' << f.ego.yaw_rate_rps << ','
+               << f.odometry.speed_mps << ',' << f.odometry.yaw_rate_rps << ',' << f.ego.rig.x << ','
+               << f.ego.rig.y << ',' << degrees_0_360(f.ego.rig.heading_rad) << '\n';
+      for (const auto& a : f.actors) {
+        truth << f.index << ',' << f.time_s << ',' << a.id << ',' << sim::to_string(a.type) << ','
+              << a.centre_ego.x() << ',' << a.centre_ego.y() << ',' << degrees_0_360(a.heading_ego_rad) << ','
+              << a.speed_mps << ',' << a.velocity_ego.x() << ',' << a.velocity_ego.y() << ',' << a.length_m << ','
+              << a.width_m << ',' << a.height_m << ',' << a.key << ',' << a.subtype << ',' << a.centre_world.x()
+              << ',' << a.centre_world.y() << '\n';
       }
     }
-    const std::filesystem::path out(o.out);
-    std::filesystem::create_directories(out);
-    write_text_file(out / "truth.csv", truth.str());
-    write_text_file(out / "odometry.csv", odometry.str());
-    return 0;
-  } catch (const UsageError& e) {
-    std::cerr << "pgt truth: error: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "pgt truth: error: " << e.what() << "\n";
-    return 2;
   }
+  const std::filesystem::path out(o.out);
+  std::filesystem::create_directories(out);
+  write_text_file(out / "truth.csv", truth.str());
+  write_text_file(out / "odometry.csv", odometry.str());
+  return 0;
 }
 
 }  // namespace pgt::eval

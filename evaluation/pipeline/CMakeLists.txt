@@ -1,6 +1,7 @@
 # The scenario file, the stage chain (sim -> render -> stereo -> tracker -> reconstruction) and the
 # conversions between the stages' plain data.
 add_library(eval_pipeline STATIC
+  parameters.cpp
   pipeline.cpp
   scenario.cpp
   world_conversion.cpp

@@ -18,29 +18,17 @@ std::string text(T value) {
   return out.str();
 }
 
-std::optional<std::string> set_evaluation_parameter(EvaluationConfig& c, const std::string& key, const std::string& value) {
-  auto number = [&](auto& field) -> std::optional<std::string> {
-    std::istringstream in(value);
-    std::remove_reference_t<decltype(field)> parsed{};
-    in >> parsed;
-    if (in.fail() || !(in >> std::ws).eof()) return "evaluation." + key + ": cannot read '" + value + "'";
-    field = parsed;
-    return std::nullopt;
-  };
-  std::optional<std::string> error;
-  if (key == "visible_min_cells") error = number(c.visible_min_cells);
-  else if (key == "dynamic_speed_mps") error = number(c.dynamic_speed_mps);
-  else if (key == "measurement_every") error = number(c.measurement_every);
-  else if (key == "video_every") error = number(c.video_every);
-  else if (key == "close_pair_m") error = number(c.close_pair_m);
-  else return "evaluation." + key + ": unknown evaluation parameter";
-  if (error) return error;
-  if (c.visible_min_cells < 1) return std::string("evaluation.visible_min_cells: must be at least 1");
-  if (!(c.dynamic_speed_mps >= 0)) return std::string("evaluation.dynamic_speed_mps: must not be negative");
-  if (c.measurement_every < 0) return std::string("evaluation.measurement_every: must not be negative");
-  if (c.video_every < 0) return std::string("evaluation.video_every: must not be negative");
-  if (!(c.close_pair_m > 0)) return std::string("evaluation.close_pair_m: must be positive");
-  return std::nullopt;
+template <class Config>
+void list(std::vector<std::pair<std::string, std::string>>& out, const params::ParameterTable<Config>& table,
+          const Config& config) {
+  for (auto& entry : table.values(config)) out.push_back(std::move(entry));
+}
+
+// A rule broken across fields names the key: the last setting of that key says where it came from.
+[[noreturn]] void fail(const Scenario& scenario, const params::ParameterError& error) {
+  for (auto it = scenario.settings.rbegin(); it != scenario.settings.rend(); ++it)
+    if (it->key == error.key) throw ScenarioError(it->error(error.message));
+  throw ScenarioError(error.text());
 }
 
 }  // namespace
@@ -49,63 +37,35 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   StageConfigs c;
   c.seed = seed;
   Scenario seeded = scenario;
-  seeded.sumo_seed = static_cast<int>(seed);
+  seeded.sumo_seed = seed;
   c.simulation = simulation_config(seeded);
 
-  const CameraSpec& cam = scenario.camera;
-  c.rig = to_camera_rig(cam);
-  c.camera.width = cam.width;
-  c.camera.height = cam.height;
-  c.camera.focal_px = cam.focal_px;
-  if (cam.cx >= 0) c.camera.cx = cam.cx;
-  if (cam.cy >= 0) c.camera.cy = cam.cy;
-  c.camera.baseline_m = cam.baseline_m;
-  c.camera.height_m = cam.height_m;
-  c.camera.pitch_deg = cam.pitch_deg;
-  c.camera.max_range_m = cam.max_range_m;
-
+  c.camera = scenario.camera;
+  c.rig = to_camera_rig(scenario.camera);
   // The tracker's stereo uncertainty (eq. 15-17) is the camera's, unless the tracker block says otherwise.
-  c.tracker.baseline_m = cam.baseline_m;
-  c.tracker.focal_px = cam.focal_px;
+  c.tracker.baseline_m = scenario.camera.baseline_m;
+  c.tracker.focal_px = scenario.camera.focal_px;
   c.tracker.seed = seed;
   c.stereo.sensor = scenario.sensor == "ideal" ? stereo::Sensor::kIdeal : stereo::Sensor::kStereo;
   c.stereo.road_ransac_seed = static_cast<int>(seed % 2147483647);
 
-  for (const auto& [key, value] : scenario.params) {
-    const auto dot = key.find('.');
-    const std::string block = key.substr(0, dot), field = dot == std::string::npos ? "" : key.substr(dot + 1);
-    std::optional<std::string> error;
-    if (block == "tracker") {
-      error = grid::set_parameter(c.tracker, field, value);
-    } else if (block == "stereo") {
-      try {
-        stereo::apply_setting(c.stereo, key, value);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    } else if (block == "reconstruction") {
-      error = recon::apply_setting(c.reconstruction, key, value);
-    } else if (block == "evaluation") {
-      error = set_evaluation_parameter(c.evaluation, field, value);
-    } else {
-      error = key + ": unknown parameter block";
-    }
-    if (error) throw ScenarioError(scenario.dir.string() + ": " + *error);
-  }
-  if (auto error = grid::validate(c.tracker)) throw ScenarioError(*error);
-  if (auto error = recon::validate(c.reconstruction)) throw ScenarioError("reconstruction." + *error);
+  const StageParameters stages{c.tracker, c.stereo, c.reconstruction, c.evaluation};
+  for (const Setting& setting : scenario.settings)
+    if (auto error = set_stage_parameter(stages, setting.key, setting.value)) throw ScenarioError(setting.error(error->message));
+  if (auto error = stereo::validate(c.camera)) fail(scenario, *error);
+  if (auto error = validate(stages)) fail(scenario, *error);
 
   c.settings.emplace_back("scenario", scenario.name);
   c.settings.emplace_back("seed", text(seed));
   c.settings.emplace_back("frames", text(scenario.frames));
   c.settings.emplace_back("dt", text(scenario.dt));
   c.settings.emplace_back("sensor", stereo::to_string(c.stereo.sensor));
-  c.settings.emplace_back("camera", text(cam.width) + "x" + text(cam.height) + ", f " + text(cam.focal_px) + " px, b " +
-                                        text(cam.baseline_m) + " m, h " + text(cam.height_m) + " m, pitch " +
-                                        text(cam.pitch_deg) + " deg");
-  for (const auto& [key, value] : grid::list_parameters(c.tracker)) c.settings.emplace_back("tracker." + key, value);
-  for (const auto& [key, value] : scenario.params)
-    if (key.rfind("tracker.", 0) != 0) c.settings.emplace_back(key, value);
+  list(c.settings, stereo::camera_parameters(), c.camera);
+  list(c.settings, grid::tracker_parameters(), c.tracker);
+  list(c.settings, stereo::stereo_parameters(), c.stereo);
+  list(c.settings, recon::reconstruction_parameters(), c.reconstruction);
+  list(c.settings, evaluation_parameters(), c.evaluation);
+  for (const Setting& p : scenario.parameters) c.settings.emplace_back(p.key, p.value);
   return c;
 }
 

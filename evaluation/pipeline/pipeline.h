@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "evaluation/pipeline/parameters.h"
 #include "evaluation/pipeline/scenario.h"
 #include "render/stereo_renderer.h"
 #include "sim/simulation.h"
@@ -19,15 +20,6 @@
 #include "tracker/stereo/front_end.h"
 
 namespace pgt::eval {
-
-// The evaluation's own parameters (`evaluation.<field>` in the scenario or --set).
-struct EvaluationConfig {
-  int visible_min_cells = 5;          // ground-truth cells an object needs to count as visible
-  double dynamic_speed_mps = 0.5;     // truth: a cell is dynamic when its actor moves faster
-  int measurement_every = 5;          // frames between stereo-versus-ideal quality samples
-  int video_every = 2;                // frames between video panels (0: no video)
-  double close_pair_m = 2.0;          // objects closer than this form a pair for separation
-};
 
 struct StageConfigs {
   sim::SimulationConfig simulation;
@@ -41,9 +33,10 @@ struct StageConfigs {
   std::vector<std::pair<std::string, std::string>> settings;  // every parameter, for reports
 };
 
-// Builds every stage's configuration from the scenario (camera, odometry, the tracker.*,
-// stereo.*, reconstruction.* and evaluation.* blocks) with one seed for all generators.
-// Throws ScenarioError naming the key on unknown keys or invalid values.
+// Builds every stage's configuration from the scenario (camera, odometry, then the tracker.*,
+// stereo.*, reconstruction.* and evaluation.* settings in order) with one seed for all generators.
+// Throws ScenarioError naming the key, and the file and line or flag that set it, on unknown keys
+// or invalid values.
 StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed);
 
 // Wall time of each stage of one frame, ms.

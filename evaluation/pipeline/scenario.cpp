@@ -8,6 +8,8 @@
 #include <functional>
 #include <set>
 
+#include "evaluation/pipeline/parameters.h"
+
 namespace pgt::eval {
 
 const char* to_string(CheckOver over) {
@@ -19,98 +21,103 @@ const char* to_string(CheckOver over) {
   }
   return "median";
 }
+std::string Setting::error(const std::string& what) const {
+  if (line > 0) return origin + ":" + std::to_string(line) + ": " + key + ": " + what;
+  return origin + " " + key + ": " + what;
+}
+
 namespace {
 
-const std::set<std::string> kRawBlocks = {"tracker", "stereo", "reconstruction", "evaluation"};
+using params::number;
 
-// Strict conversions: the whole text must be the number.
-double parse_double(const std::string& text) {
-  size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    throw std::invalid_argument("expected a number, got '" + text + "'");
-  }
-  if (used != text.size() || !std::isfinite(value)) throw std::invalid_argument("expected a number, got '" + text + "'");
-  return value;
-}
+bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
 
-int parse_int(const std::string& text) {
-  size_t used = 0;
-  long value = 0;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    throw std::invalid_argument("expected an integer, got '" + text + "'");
-  }
-  if (used != text.size() || value < INT32_MIN || value > INT32_MAX)
-    throw std::invalid_argument("expected an integer, got '" + text + "'");
-  return static_cast<int>(value);
-}
-
-double positive(double v) {
-  if (!(v > 0)) throw std::invalid_argument("must be > 0");
-  return v;
-}
-double non_negative(double v) {
-  if (!(v >= 0)) throw std::invalid_argument("must be >= 0");
-  return v;
-}
-int positive_int(int v) {
-  if (v <= 0) throw std::invalid_argument("must be > 0");
-  return v;
-}
-
-using Setter = std::function<void(Scenario&, const std::string&)>;
-
-// Every scalar key outside the raw blocks, shared by the YAML reader and --set, so both
-// validate the same way.
-const std::map<std::string, Setter>& setters() {
-  static const std::map<std::string, Setter> table = {
-      {"name", [](Scenario& s, const std::string& v) { s.name = v; }},
-      {"frames", [](Scenario& s, const std::string& v) { s.frames = positive_int(parse_int(v)); }},
-      {"dt", [](Scenario& s, const std::string& v) { s.dt = positive(parse_double(v)); }},
-      {"sensor",
-       [](Scenario& s, const std::string& v) {
-         if (v != "stereo" && v != "ideal") throw std::invalid_argument("expected stereo or ideal, got '" + v + "'");
-         s.sensor = v;
-       }},
-      {"sumo.config",
-       [](Scenario& s, const std::string& v) {
-         const std::filesystem::path path = s.dir / v;
-         std::error_code ec;
-         if (!std::filesystem::is_regular_file(path, ec)) throw std::invalid_argument("no such file: " + path.string());
-         s.sumocfg = path;
-       }},
-      {"sumo.ego", [](Scenario& s, const std::string& v) { s.ego = v; }},
-      {"sumo.seed",
-       [](Scenario& s, const std::string& v) { s.sumo_seed = static_cast<int>(non_negative(parse_int(v))); }},
-      {"camera.width", [](Scenario& s, const std::string& v) { s.camera.width = positive_int(parse_int(v)); }},
-      {"camera.height", [](Scenario& s, const std::string& v) { s.camera.height = positive_int(parse_int(v)); }},
-      {"camera.focal_px", [](Scenario& s, const std::string& v) { s.camera.focal_px = positive(parse_double(v)); }},
-      {"camera.baseline_m", [](Scenario& s, const std::string& v) { s.camera.baseline_m = positive(parse_double(v)); }},
-      {"camera.height_m", [](Scenario& s, const std::string& v) { s.camera.height_m = positive(parse_double(v)); }},
-      {"camera.pitch_deg",
-       [](Scenario& s, const std::string& v) {
-         const double pitch = parse_double(v);
-         if (!(std::abs(pitch) < 90)) throw std::invalid_argument("must be within (-90, 90)");
-         s.camera.pitch_deg = pitch;
-       }},
-      {"camera.cx", [](Scenario& s, const std::string& v) { s.camera.cx = parse_double(v); }},
-      {"camera.cy", [](Scenario& s, const std::string& v) { s.camera.cy = parse_double(v); }},
-      {"camera.max_range_m", [](Scenario& s, const std::string& v) { s.camera.max_range_m = positive(parse_double(v)); }},
-      {"odometry.speed_noise_mps",
-       [](Scenario& s, const std::string& v) { s.odometry.speed_noise_mps = non_negative(parse_double(v)); }},
-      {"odometry.yaw_rate_noise_dps",
-       [](Scenario& s, const std::string& v) { s.odometry.yaw_rate_noise_dps = non_negative(parse_double(v)); }},
-      {"odometry.speed_bias_mps", [](Scenario& s, const std::string& v) { s.odometry.speed_bias_mps = parse_double(v); }},
-      {"odometry.yaw_rate_bias_dps",
-       [](Scenario& s, const std::string& v) { s.odometry.yaw_rate_bias_dps = parse_double(v); }},
-      {"sim.range_of_interest_m",
-       [](Scenario& s, const std::string& v) { s.range_of_interest_m = positive(parse_double(v)); }},
+// The scenario's own keys (camera.* is the stereo camera's table, the stages' keys their tables).
+const params::ParameterTable<Scenario>& scenario_parameters() {
+  using S = Scenario;
+  using O = OdometrySpec;
+  auto text = [](std::string S::*member) {
+    return std::make_pair(
+        [member](S& s, std::string_view v) -> std::optional<std::string> {
+          s.*member = std::string(v);
+          return std::nullopt;
+        },
+        [member](const S& s) { return s.*member; });
   };
+  const auto name = text(&S::name);
+  const auto ego = text(&S::ego);
+  static const params::ParameterTable<S> table({
+      params::custom<S>("name", "text", "", "-", "the scenario's name in outputs; default: its folder's", name.first,
+                        name.second),
+      number("frames", &S::frames, "(0, inf)", "frames", "frames simulated at dt"),
+      number("dt", &S::dt, "(0, inf)", "s", "frame period"),
+      params::choice<S, std::string>("sensor", &S::sensor, {{"stereo", "stereo"}, {"ideal", "ideal"}},
+                                     "stereo: SGBM on the rendered pair; ideal: the rendered depth (stereo.sensor)"),
+      params::custom<S>(
+          "sumo.config", "file", "", "-", "the scenario's .sumocfg, relative to its folder",
+          [](S& s, std::string_view v) -> std::optional<std::string> {
+            const std::filesystem::path path = s.dir / std::string(v);
+            std::error_code ec;
+            if (!std::filesystem::is_regular_file(path, ec)) return "no such file: " + path.string();
+            s.sumocfg = path;
+            return std::nullopt;
+          },
+          [](const S& s) { return s.sumocfg.string(); }),
+      params::custom<S>("sumo.ego", "text", "", "-", "the ego vehicle's SUMO id; empty: the first vehicle to depart",
+                        ego.first, ego.second),
+      number("sumo.seed", &S::sumo_seed, "[0, inf)", "-", "the run's seed (SUMO, odometry, stereo, tracker) unless --seed"),
+      number("odometry.speed_noise_mps", &S::odometry, &O::speed_noise_mps, "[0, inf)", "m/s", "Gaussian std of the ego speed"),
+      number("odometry.yaw_rate_noise_dps", &S::odometry, &O::yaw_rate_noise_dps, "[0, inf)", "deg/s",
+             "Gaussian std of the ego yaw rate"),
+      number("odometry.speed_bias_mps", &S::odometry, &O::speed_bias_mps, "(-inf, inf)", "m/s", "constant offset of the ego speed"),
+      number("odometry.yaw_rate_bias_dps", &S::odometry, &O::yaw_rate_bias_dps, "(-inf, inf)", "deg/s",
+             "constant offset of the ego yaw rate"),
+      number("sim.range_of_interest_m", &S::range_of_interest_m, "(0, inf)", "m",
+             "actors within this distance of the rig are simulated in detail and reported"),
+  });
   return table;
+}
+
+// Throws ScenarioError(setting.error(what)) unless the key's table takes the value.
+void apply_scenario_key(Scenario& s, const Setting& setting) {
+  std::optional<params::ParameterError> error;
+  if (starts_with(setting.key, "camera.")) error = stereo::camera_parameters().set(s.camera, setting.key, setting.value);
+  else error = scenario_parameters().set(s, setting.key, setting.value);
+  if (error) throw ScenarioError(setting.error(error->message));
+}
+
+// The line of a YAML node (1-based; 0 when yaml-cpp has none).
+int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+// yaml-cpp keeps both entries of a key given twice in one mapping (and `node[key]` finds one of
+// them): every mapping of the file is checked here, so a repeated key is an error naming its line.
+void check_unique_keys(const YAML::Node& node, const std::filesystem::path& file, const std::string& prefix) {
+  if (node.IsSequence()) {
+    for (const auto& item : node) check_unique_keys(item, file, prefix);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> seen;
+  for (const auto& entry : node) {
+    const std::string key = prefix + (entry.first.IsScalar() ? entry.first.Scalar() : std::string("?"));
+    const int line = line_of(entry.first);
+    const auto [it, fresh] = seen.emplace(key, line);
+    if (!fresh)
+      throw ScenarioError(file.string() + ":" + std::to_string(line) + ": " + key + ": given twice (first on line " +
+                          std::to_string(it->second) + ")");
+    check_unique_keys(entry.second, file, key + ".");
+  }
+}
+
+YAML::Node load_yaml(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  check_unique_keys(root, file, "");
+  return root;
 }
 
 // Reads one scenario.yaml; every message is prefixed "file:line: key: ".
@@ -119,8 +126,7 @@ class Reader {
   explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& what) const {
-    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw ScenarioError(file_.string() + ":" + std::to_string(line) + ": " + key + ": " + what);
+    throw ScenarioError(file_.string() + ":" + std::to_string(line_of(node)) + ": " + key + ": " + what);
   }
 
   std::string scalar(const YAML::Node& node, const std::string& key) const {
@@ -129,11 +135,10 @@ class Reader {
   }
 
   double number(const YAML::Node& node, const std::string& key) const {
-    try {
-      return parse_double(scalar(node, key));
-    } catch (const std::invalid_argument& e) {
-      fail(node, key, e.what());
-    }
+    std::string why;
+    const auto value = params::parse_value<double>(scalar(node, key), why);
+    if (!value) fail(node, key, why);
+    return *value;
   }
 
   void require_map(const YAML::Node& node, const std::string& key) const {
@@ -143,19 +148,14 @@ class Reader {
     if (!node.IsSequence()) fail(node, key, "expected a list");
   }
 
-  // key_node for an unknown key's line, value_node for a bad value's line.
+  // One `key: value` of the file, on the key's line.
   void set(Scenario& s, const YAML::Node& key_node, const YAML::Node& value_node, const std::string& key) const {
-    const auto& table = setters();
-    const auto it = table.find(key);
-    if (it == table.end()) fail(key_node, key, "unknown key");
-    try {
-      it->second(s, scalar(value_node, key));
-    } catch (const std::invalid_argument& e) {
-      fail(value_node, key, e.what());
-    }
+    apply_override(s, Setting{key, scalar(value_node, key), file_.string(), line_of(key_node)});
   }
 
   Scenario read(const YAML::Node& root, const std::filesystem::path& dir) const {
+    static const std::set<std::string> kBlocks = {"sumo",           "camera",     "odometry", "sim",       "tracker",
+                                                  "stereo",         "reconstruction", "evaluation", "parameters"};
     Scenario s;
     s.dir = dir;
     s.name = std::filesystem::weakly_canonical(std::filesystem::absolute(dir)).filename().string();
@@ -164,18 +164,14 @@ class Reader {
     for (const auto& entry : root) {
       const std::string key = entry.first.as<std::string>();
       const YAML::Node& value = entry.second;
-      if (key == "sumo" || key == "camera" || key == "odometry" || key == "sim") {
+      if (kBlocks.count(key)) {
+        // A block's keys are its dotted keys: `tracker: { seed: 3 }` is tracker.seed.
         require_map(value, key);
+        const std::string prefix = key == "parameters" ? "param." : key + ".";
         for (const auto& sub : value) {
-          const std::string sub_key = key + "." + sub.first.as<std::string>();
+          const std::string sub_key = prefix + sub.first.as<std::string>();
           if (sub_key == "sumo.speed_profiles") read_speed_profiles(s, sub.second, sub_key);
           else set(s, sub.first, sub.second, sub_key);
-        }
-      } else if (kRawBlocks.count(key)) {
-        require_map(value, key);
-        for (const auto& sub : value) {
-          const std::string sub_key = key + "." + sub.first.as<std::string>();
-          s.params[sub_key] = scalar(sub.second, sub_key);
         }
       } else if (key == "static_obstacles") {
         read_static_obstacles(s, value);
@@ -303,12 +299,7 @@ Scenario load_scenario(const std::filesystem::path& dir_or_yaml) {
   const bool is_yaml = (ext == ".yaml" || ext == ".yml") && !std::filesystem::is_directory(dir_or_yaml, ec);
   const std::filesystem::path file = is_yaml ? dir_or_yaml : dir_or_yaml / "scenario.yaml";
   if (!std::filesystem::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": no such file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = load_yaml(file);
   const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
   return Reader(file).read(root, dir);
 }
@@ -324,20 +315,61 @@ Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::stri
   return s;
 }
 
-void apply_override(Scenario& scenario, const std::string& dotted_key, const std::string& value) {
-  const auto dot = dotted_key.find('.');
-  if (dot != std::string::npos && kRawBlocks.count(dotted_key.substr(0, dot)) && dot + 1 < dotted_key.size()) {
-    scenario.params[dotted_key] = value;
-    return;
+void apply_override(Scenario& scenario, const Setting& setting) {
+  if (starts_with(setting.key, "param.") && setting.key.size() > 6) {
+    scenario.parameters.push_back(setting);  // the scenario's own parameters: theirs to check
+  } else if (is_stage_key(setting.key)) {
+    // Checked now against a default stage (known key, readable, in range), so the error names this
+    // setting's origin; applied in order, and checked across fields, by make_stage_configs.
+    grid::TrackerConfig tracker;
+    stereo::StereoConfig stereo;
+    recon::ReconstructionConfig reconstruction;
+    EvaluationConfig evaluation;
+    if (auto e = set_stage_parameter({tracker, stereo, reconstruction, evaluation}, setting.key, setting.value))
+      throw ScenarioError(setting.error(e->message));
+    scenario.settings.push_back(setting);
+  } else {
+    apply_scenario_key(scenario, setting);
   }
-  const auto& table = setters();
-  const auto it = table.find(dotted_key);
-  if (it == table.end()) throw ScenarioError("--set " + dotted_key + ": unknown key");
-  try {
-    it->second(scenario, value);
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError("--set " + dotted_key + ": " + e.what());
+}
+
+std::vector<Setting> read_params_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": no such file");
+  const YAML::Node root = load_yaml(file);
+  std::vector<Setting> out;
+  if (!root.IsDefined() || root.IsNull()) return out;  // an empty file overrides nothing
+  if (!root.IsMap()) throw ScenarioError(file.string() + ":" + std::to_string(line_of(root)) + ": expected key: value lines");
+  // Blocks flatten to dotted keys, so a file may read like scenario.yaml or like `--set` lines.
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& map, const std::string& prefix) {
+    for (const auto& entry : map) {
+      const std::string key = prefix + entry.first.as<std::string>();
+      const int line = line_of(entry.first);
+      if (entry.second.IsMap()) {
+        walk(entry.second, key + ".");
+      } else if (entry.second.IsScalar()) {
+        out.push_back({key, entry.second.Scalar(), file.string(), line});
+      } else {
+        throw ScenarioError(file.string() + ":" + std::to_string(line) + ": " + key + ": expected a scalar value");
+      }
+    }
+  };
+  walk(root, "");
+  // Keys given twice through different spellings (a block and a dotted key) are refused as well.
+  std::map<std::string, int> seen;
+  for (const auto& s : out) {
+    const auto [it, fresh] = seen.emplace(s.key, s.line);
+    if (!fresh) throw ScenarioError(s.error("given twice (first on line " + std::to_string(it->second) + ")"));
   }
+  return out;
+}
+
+std::vector<params::ParameterInfo> settable_parameters() {
+  std::vector<params::ParameterInfo> out = scenario_parameters().describe();
+  for (auto& info : stereo::camera_parameters().describe()) out.push_back(std::move(info));
+  for (auto& info : stage_parameter_infos()) out.push_back(std::move(info));
+  out.push_back({"param.NAME", "scenario", "-", "-", "-", "a parameter of the scenario's `parameters:` block"});
+  return out;
 }
 
 sim::SimulationConfig simulation_config(const Scenario& s) {

@@ -1,6 +1,11 @@
 #pragma once
 // The scenario.yaml contract (DESIGN.md §5), parsed into plain data. yaml-cpp stays in
-// scenario.cpp; every error is a ScenarioError whose message reads "file:line: key: what".
+// scenario.cpp; every error is a ScenarioError whose message reads "FILE:LINE: KEY: what" for
+// scenario.yaml and --params files, "--set KEY: what" for the command line.
+//
+// Overrides apply in order: the scenario file's keys in file order, then each --params file in
+// its order, then --set in command-line order; a later value of a key wins.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -10,6 +15,8 @@
 #include <vector>
 
 #include "sim/simulation.h"
+#include "tracker/grid/parameter_table.h"
+#include "tracker/stereo/stereo_config.h"
 
 namespace pgt::eval {
 
@@ -18,14 +25,13 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct CameraSpec {
-  int width = 640, height = 480;   // px
-  double focal_px = 600;
-  double baseline_m = 0.30;
-  double height_m = 1.3;           // above the road
-  double pitch_deg = 0.0;          // positive: optical axis tilted down
-  double cx = -1, cy = -1;         // principal point, px; < 0: image centre
-  double max_range_m = 40;
+// One `key: value` override and where it came from, so its errors can say so.
+struct Setting {
+  std::string key, value;
+  std::string origin = "--set";  // a file (scenario.yaml, a --params file) or a flag (--set, --param)
+  int line = 0;                  // > 0: origin is a file and this its line
+  // "FILE:LINE: KEY: what", or "--set KEY: what".
+  std::string error(const std::string& what) const;
 };
 
 struct OdometrySpec {
@@ -56,19 +62,22 @@ struct Scenario {
   std::string name;
   std::filesystem::path dir, sumocfg;  // sumocfg: resolved against dir
   std::string ego;                     // empty: the first vehicle to depart
-  int sumo_seed = 1;
+  std::uint64_t sumo_seed = 1;         // the run's seed unless --seed; SUMO gets it folded to 31 bits
   int frames = 400;
   double dt = 0.05;                    // s
   std::string sensor = "stereo";       // stereo | ideal
-  CameraSpec camera;
+  stereo::StereoCamera camera;         // camera.*
   OdometrySpec odometry;
   std::vector<StaticObstacleSpec> static_obstacles;
   // sumo.speed_profiles: vehicle id -> (time_s, speed_mps) knots, scripted exactly by the sim.
   std::map<std::string, std::vector<std::pair<double, double>>> speed_profiles;
   double range_of_interest_m = 80;     // sim.range_of_interest_m
-  // Raw "tracker.X", "stereo.X", "reconstruction.X", "evaluation.X" scalars, validated by each
-  // module's own key table.
-  std::map<std::string, std::string> params;
+  // tracker.*, stereo.*, reconstruction.*, evaluation.* in the order given (each checked against
+  // its stage's table when given); make_stage_configs applies them in this order.
+  std::vector<Setting> settings;
+  // param.NAME (the scenario's `parameters:` block, --set param.NAME=V), in order: the scenario's
+  // own parameters, which this layer passes on unchecked.
+  std::vector<Setting> parameters;
   std::vector<CheckSpec> checks;
   std::vector<int> panel_frames;
 };
@@ -79,9 +88,18 @@ Scenario load_scenario(const std::filesystem::path& dir_or_yaml);
 // A bare SUMO configuration with built-in defaults; ego empty: the first vehicle to depart.
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego);
 
-// --set KEY=VALUE. Throws ScenarioError("--set KEY: what") on unknown keys and invalid values
-// outside the raw blocks (those are stored as given).
-void apply_override(Scenario& scenario, const std::string& dotted_key, const std::string& value);
+// One override (a scenario key, --params entry or --set). Throws ScenarioError(setting.error(what))
+// on an unknown key or a value its table refuses; the scenario is unchanged then.
+void apply_override(Scenario& scenario, const Setting& setting);
+
+// A --params FILE: a YAML mapping of `key: value` (dotted keys, or blocks as in scenario.yaml),
+// in file order, each with its line. Throws ScenarioError "FILE:LINE: KEY: what" on a file that
+// cannot be read, a value that is not a scalar or a key given twice.
+std::vector<Setting> read_params_file(const std::filesystem::path& file);
+
+// Every key a user can set (scenario, camera, odometry, sim and the stages' tables), with type,
+// default, range, unit and one line of doc.
+std::vector<params::ParameterInfo> settable_parameters();
 
 // The simulation stage's configuration for this scenario (rig offset from the camera baseline,
 // odometry noise in SI units, static obstacles in radians).

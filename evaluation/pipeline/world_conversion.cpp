@@ -46,7 +46,7 @@ std::vector<render::ActorBox> to_render_actors(const std::vector<sim::Actor>& ac
   return boxes;
 }
 
-render::CameraRig to_camera_rig(const CameraSpec& camera) {
+render::CameraRig to_camera_rig(const stereo::StereoCamera& camera) {
   render::CameraRig rig;
   rig.width = camera.width;
   rig.height = camera.height;
@@ -54,8 +54,8 @@ render::CameraRig to_camera_rig(const CameraSpec& camera) {
   rig.baseline_m = camera.baseline_m;
   rig.height_m = camera.height_m;
   rig.pitch_deg = camera.pitch_deg;
-  rig.cx = camera.cx;  // both use < 0 for the image centre
-  rig.cy = camera.cy;
+  rig.cx = camera.cx.value_or(-1.0);  // the renderer's < 0: the image centre
+  rig.cy = camera.cy.value_or(-1.0);
   return rig;
 }
 

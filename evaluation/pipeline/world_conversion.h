@@ -17,8 +17,8 @@ render::World to_render_world(const sim::RoadGeometry& road);
 // kVehicle. Throws std::invalid_argument for an actor key <= 0 (the id image reserves 0).
 std::vector<render::ActorBox> to_render_actors(const std::vector<sim::Actor>& actors);
 
-// The renderer's rig for the scenario's camera (principal point < 0: image centre).
-render::CameraRig to_camera_rig(const CameraSpec& camera);
+// The renderer's rig for the scenario's camera (principal point unset: image centre).
+render::CameraRig to_camera_rig(const stereo::StereoCamera& camera);
 
 // The renderer's pose of the ego-frame origin (the road below the left camera).
 render::RigPose to_rig_pose(const sim::Pose2& rig);

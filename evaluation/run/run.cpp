@@ -72,7 +72,7 @@ bool all_checks_pass(const RunRecord& record) {
 }
 
 RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
-  for (const auto& [key, value] : options.sets) apply_override(scenario, key, value);
+  for (const auto& setting : options.sets) apply_override(scenario, setting);
   if (options.frames) scenario.frames = *options.frames;
   const std::uint64_t seed = options.seed.value_or(static_cast<std::uint64_t>(scenario.sumo_seed));
   validate_check_metrics(scenario.checks);

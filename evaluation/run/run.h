@@ -17,7 +17,7 @@ struct RunOptions {
   std::filesystem::path out;
   std::optional<int> frames;                                 // --frames
   std::optional<std::uint64_t> seed;                         // --seed (default: the scenario's sumo.seed)
-  std::vector<std::pair<std::string, std::string>> sets;     // --set KEY=VALUE, in order
+  std::vector<Setting> sets;                                 // --params entries, then --set, in order
   bool progress = false;                                     // a progress line on stderr
   bool report = true;                                        // plots, panels, video, report.html
 };

@@ -134,6 +134,8 @@ SuiteResult run_suite(const SuiteSpec& spec, const std::function<void(const std:
   for (const auto& path : spec.scenarios) {
     loaded.push_back(load_scenario(path));  // bad scenario files stop the suite before anything runs
     validate_check_metrics(loaded.back().checks);
+    Scenario overridden = loaded.back();  // and so do bad overrides, named by their file and line
+    for (const auto& set : spec.sets) apply_override(overridden, set);
     SuiteScenario s;
     s.name = path.filename().string();
     for (const auto& check : loaded.back().checks) s.checks.push_back({check, {}, {}, std::nullopt, false});
@@ -170,7 +172,7 @@ SuiteResult run_suite(const SuiteSpec& spec, const std::function<void(const std:
       std::vector<std::string> args = {spec.exe.string(), "run", spec.scenarios[j.scenario].string(), "--out", dir.string()};
       if (r.seed) args.insert(args.end(), {"--seed", std::to_string(*r.seed)});
       if (spec.frames) args.insert(args.end(), {"--frames", std::to_string(*spec.frames)});
-      for (const auto& [k, v] : spec.sets) args.insert(args.end(), {"--set", k + "=" + v});
+      for (const auto& set : spec.sets) args.insert(args.end(), {"--set", set.key + "=" + set.value});
       if (!spec.report) args.push_back("--no-report");
       args.insert(args.end(), spec.run_flags.begin(), spec.run_flags.end());
       running.push_back({spawn_process({args, dir / "run.log", dir / "run.log"}), j, std::chrono::steady_clock::now()});

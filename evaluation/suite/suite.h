@@ -25,7 +25,7 @@ struct SuiteSpec {
   std::vector<std::filesystem::path> scenarios;             // scenario folders
   std::vector<std::uint64_t> seeds;                          // empty: one run at each scenario's own seed
   std::optional<int> frames;                                 // --frames for every run
-  std::vector<std::pair<std::string, std::string>> sets;     // --set KEY=VALUE for every run, in order
+  std::vector<Setting> sets;                                 // --params and --set for every run, in order
   std::vector<std::string> run_flags;                        // further flags for every `pgt run` (e.g. --no-cache)
   std::filesystem::path out;                                 // OUT/<name>/ (one seed) or OUT/<name>/seed_<s>/
   int jobs = 1;

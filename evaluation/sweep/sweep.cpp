@@ -67,6 +67,13 @@ Json pairs_json(const Pairs& pairs) {
   return out;
 }
 
+// The fixed settings as [key, value] pairs: where each came from mattered only while planning.
+Json settings_json(const std::vector<Setting>& settings) {
+  Json out = Json::array();
+  for (const auto& s : settings) out.push_back(Json::array({s.key, s.value}));
+  return out;
+}
+
 template <typename T>
 Json optional_json(const std::optional<T>& v) {
   return v ? Json(*v) : Json(nullptr);
@@ -83,9 +90,10 @@ Json read_json(const fs::path& file) {
 }
 
 std::uint64_t parse_u64(const std::string& text, const std::string& what) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
-    throw ScenarioError(what + ": expected a non-negative integer, got '" + text + "'");
-  return std::stoull(text);
+  std::string why;
+  const auto value = params::parse_value<std::uint64_t>(text, why);
+  if (!value) throw ScenarioError(what + ": " + why);
+  return *value;
 }
 
 std::vector<std::string> split(const std::string& text, char sep) {
@@ -111,7 +119,7 @@ std::string spec_text(const SweepSpec& spec) {
   }
   for (auto seed : spec.seeds) s << "seed\t" << seed << "\n";
   s << "frames\t" << (spec.frames ? std::to_string(*spec.frames) : "-") << "\n";
-  for (const auto& [k, v] : spec.sets) s << "set\t" << k << "\t" << v << "\n";
+  for (const auto& set : spec.sets) s << "set\t" << set.key << "\t" << set.value << "\n";
   return s.str();
 }
 
@@ -121,7 +129,7 @@ std::string point_key(const SweepPlan& plan, const SweepPoint& p) {
   s << plan.id << "\n" << p.index << "\n" << p.scenario.string() << "\n";
   for (const auto& [k, v] : p.params) s << k << "\t" << v << "\n";
   s << "seed\t" << optional_text(p.seed) << "\nframes\t" << optional_text(plan.spec.frames) << "\n";
-  for (const auto& [k, v] : plan.spec.sets) s << "set\t" << k << "\t" << v << "\n";
+  for (const auto& set : plan.spec.sets) s << "set\t" << set.key << "\t" << set.value << "\n";
   return hash_hex(s.str());
 }
 
@@ -257,7 +265,7 @@ SweepPlan make_plan(SweepSpec spec) {
     path = fs::absolute(path).lexically_normal();
     if (path.filename().empty()) path = path.parent_path();
     Scenario base = load_scenario(path);
-    for (const auto& [k, v] : spec.sets) apply_override(base, k, v);
+    for (const auto& set : spec.sets) apply_override(base, set);
     if (spec.frames) base.frames = *spec.frames;
     validate_check_metrics(base.checks);
     const std::uint64_t seed = spec.seeds.empty() ? static_cast<std::uint64_t>(base.sumo_seed) : spec.seeds.front();
@@ -265,8 +273,8 @@ SweepPlan make_plan(SweepSpec spec) {
     for (const auto& p : spec.parameters) {
       for (const auto& v : p.values) {
         Scenario s = base;
+        apply_override(s, Setting{p.key, v, "--param"});
         try {
-          apply_override(s, p.key, v);
           make_stage_configs(s, seed);
         } catch (const ScenarioError& e) {
           throw ScenarioError("--param " + p.key + "=" + v + ": " + e.what());
@@ -321,7 +329,7 @@ std::string plan_json(const SweepPlan& plan) {
   for (const auto& p : s.parameters) j["parameters"].push_back({{"key", p.key}, {"values", p.values}});
   j["seeds"] = s.seeds;
   j["frames"] = optional_json(s.frames);
-  j["sets"] = pairs_json(s.sets);
+  j["sets"] = settings_json(s.sets);
   j["count"] = plan.points.size();
   j["points"] = Json::array();
   for (const auto& p : plan.points)
@@ -350,7 +358,7 @@ SweepPlan read_plan(const fs::path& file, const fs::path& out) {
       spec.parameters.push_back({p.at("key").get<std::string>(), p.at("values").get<std::vector<std::string>>()});
     spec.seeds = root.at("seeds").get<std::vector<std::uint64_t>>();
     if (!root.at("frames").is_null()) spec.frames = root.at("frames").get<int>();
-    for (const auto& kv : root.at("sets")) spec.sets.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+    for (const auto& kv : root.at("sets")) spec.sets.push_back({kv.at(0).get<std::string>(), kv.at(1).get<std::string>()});
   } catch (const Json::exception& e) {
     throw ScenarioError(file.string() + ": not a pgt sweep plan (" + e.what() + ")");
   }
@@ -425,7 +433,7 @@ Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path
   std::vector<std::string> args = {exe.string(), "run", point.scenario.string(), "--no-report", "--out", dir.string()};
   if (plan.spec.frames) args.insert(args.end(), {"--frames", std::to_string(*plan.spec.frames)});
   if (point.seed) args.insert(args.end(), {"--seed", std::to_string(*point.seed)});
-  for (const auto& [k, v] : plan.spec.sets) args.insert(args.end(), {"--set", k + "=" + v});
+  for (const auto& set : plan.spec.sets) args.insert(args.end(), {"--set", set.key + "=" + set.value});
   for (const auto& [k, v] : point.params) args.insert(args.end(), {"--set", k + "=" + v});
   const pid_t pid = spawn_process({args, dir / "run.log", dir / "run.log"});
   return {pid, &point, std::chrono::steady_clock::now()};
@@ -442,7 +450,7 @@ bool finish_point(const SweepPlan& plan, const SweepPoint& point, int exit_code,
                 {"params", pairs_json(point.params)},
                 {"seed", optional_json(point.seed)},
                 {"frames", optional_json(plan.spec.frames)},
-                {"sets", pairs_json(plan.spec.sets)},
+                {"sets", settings_json(plan.spec.sets)},
                 {"exit_code", exit_code},
                 {"seconds", seconds}};
   // point.json last: until it is there, the folder is not a finished point.
@@ -747,8 +755,8 @@ std::string report_html(const SweepPlan& plan, const std::vector<Row>& rows, con
   for (std::size_t i = 0; i < plan.spec.seeds.size(); ++i) h << (i ? ", " : "") << plan.spec.seeds[i];
   h << "</td></tr>\n<tr><th class=\"l\">frames</th><td class=\"l\">"
     << (plan.spec.frames ? std::to_string(*plan.spec.frames) : std::string("each scenario's")) << "</td></tr>\n";
-  for (const auto& [k, v] : plan.spec.sets)
-    h << "<tr><th class=\"l\">--set</th><td class=\"l\">" << html_escape(k + "=" + v) << "</td></tr>\n";
+  for (const auto& set : plan.spec.sets)
+    h << "<tr><th class=\"l\">--set</th><td class=\"l\">" << html_escape(set.key + "=" + set.value) << "</td></tr>\n";
   h << "</table>\n<p>Every row of the data is in <a href=\"sweep.csv\">sweep.csv</a>; each point's own outputs are in "
        "points/&lt;index&gt;/.</p>\n";
 

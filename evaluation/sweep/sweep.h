@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "evaluation/pipeline/scenario.h"
+
 namespace pgt::eval {
 
 struct SweepParameter {
@@ -28,7 +30,7 @@ struct SweepSpec {
   std::vector<SweepParameter> parameters;
   std::vector<std::uint64_t> seeds;                            // empty: each scenario's sumo.seed
   std::optional<int> frames;                                   // --frames for every point
-  std::vector<std::pair<std::string, std::string>> sets;       // fixed --set KEY=VALUE, before the parameters
+  std::vector<Setting> sets;                                   // fixed --params and --set, before the parameters
   std::filesystem::path out;                                   // the sweep folder, absolute
 };
 

@@ -529,7 +529,7 @@ void nearest_obstacle_transform(const MeasurementGrid& m, std::vector<std::int16
 }
 
 MeasurementModel::MeasurementModel(const TrackerConfig& config) : config_(config) {
-  if (auto error = validate(config)) throw std::invalid_argument(*error);
+  if (auto error = validate(config)) throw std::invalid_argument(error->text());
   const GridGeometry& g = config.grid;
   const auto n = static_cast<std::size_t>(g.cell_count());
   sigma_row_.resize(n);

@@ -1,173 +1,100 @@
 #include "tracker/grid/tracker_config.h"
 
-#include <cmath>
-#include <functional>
-#include <sstream>
-
 namespace pgt::grid {
 namespace {
 
-// One entry per settable field: how to read it as text and how to parse it back.
-struct Field {
-  std::string name;
-  std::function<std::string(const TrackerConfig&)> get;
-  std::function<bool(TrackerConfig&, const std::string&)> set;
-};
+using C = TrackerConfig;
+using G = GridGeometry;
+using params::number;
 
-template <typename T>
-bool parse_number(const std::string& text, T& out) {
-  std::istringstream in(text);
-  T value{};
-  in >> value;
-  if (in.fail() || !(in >> std::ws).eof()) return false;
-  out = value;
-  return true;
-}
-
-bool parse_bool(const std::string& text, bool& out) {
-  if (text == "true" || text == "1" || text == "on" || text == "yes") return out = true, true;
-  if (text == "false" || text == "0" || text == "off" || text == "no") return out = false, true;
-  return false;
-}
-
-template <typename T>
-std::string to_text(T value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-template <typename T>
-Field number(std::string name, T TrackerConfig::*member) {
-  return {std::move(name), [member](const TrackerConfig& c) { return to_text(c.*member); },
-          [member](TrackerConfig& c, const std::string& v) { return parse_number(v, c.*member); }};
-}
-
-template <typename T>
-Field grid_number(std::string name, T GridGeometry::*member) {
-  return {std::move(name), [member](const TrackerConfig& c) { return to_text(c.grid.*member); },
-          [member](TrackerConfig& c, const std::string& v) { return parse_number(v, c.grid.*member); }};
-}
-
-Field flag(std::string name, bool TrackerConfig::*member) {
-  return {std::move(name), [member](const TrackerConfig& c) { return std::string(c.*member ? "true" : "false"); },
-          [member](TrackerConfig& c, const std::string& v) { return parse_bool(v, c.*member); }};
-}
-
-const std::vector<Field>& fields() {
-  static const std::vector<Field> table = {
-      grid_number("grid.rows", &GridGeometry::rows),
-      grid_number("grid.cols", &GridGeometry::cols),
-      grid_number("grid.cell_size_m", &GridGeometry::cell_size_m),
-      grid_number("grid.z_min_m", &GridGeometry::z_min_m),
-      grid_number("grid.x_min_m", &GridGeometry::x_min_m),
-      number("particles_per_cell", &TrackerConfig::particles_per_cell),
-      number("position_diffusion_m_per_sqrt_s", &TrackerConfig::position_diffusion_m_per_sqrt_s),
-      number("velocity_diffusion_mps_per_sqrt_s", &TrackerConfig::velocity_diffusion_mps_per_sqrt_s),
-      number("baseline_m", &TrackerConfig::baseline_m),
-      number("focal_px", &TrackerConfig::focal_px),
-      number("disparity_sigma_px", &TrackerConfig::disparity_sigma_px),
-      number("camera_x_m", &TrackerConfig::camera_x_m),
-      number("min_window_half_rows", &TrackerConfig::min_window_half_rows),
-      number("min_window_half_cols", &TrackerConfig::min_window_half_cols),
-      number("likelihood_floor", &TrackerConfig::likelihood_floor),
-      flag("use_visibility", &TrackerConfig::use_visibility),
-      number("occlusion_bin_deg", &TrackerConfig::occlusion_bin_deg),
-      number("occlusion_margin_m", &TrackerConfig::occlusion_margin_m),
-      number("occlusion_margin_sigmas", &TrackerConfig::occlusion_margin_sigmas),
-      flag("use_distance_cue", &TrackerConfig::use_distance_cue),
-      number("distance_cue_sigma_scale", &TrackerConfig::distance_cue_sigma_scale),
-      flag("use_particle_age", &TrackerConfig::use_particle_age),
-      number("min_particle_age", &TrackerConfig::min_particle_age),
-      number("init_particles_per_cell", &TrackerConfig::init_particles_per_cell),
-      number("init_min_p_occupied", &TrackerConfig::init_min_p_occupied),
-      number("init_vx_min_mps", &TrackerConfig::init_vx_min_mps),
-      number("init_vx_max_mps", &TrackerConfig::init_vx_max_mps),
-      number("init_vz_min_mps", &TrackerConfig::init_vz_min_mps),
-      number("init_vz_max_mps", &TrackerConfig::init_vz_max_mps),
-      number("occupied_threshold", &TrackerConfig::occupied_threshold),
-      number("dynamic_sigma_factor", &TrackerConfig::dynamic_sigma_factor),
-      number("min_dynamic_speed_mps", &TrackerConfig::min_dynamic_speed_mps),
-      number("min_particles_for_velocity", &TrackerConfig::min_particles_for_velocity),
-      number("seed", &TrackerConfig::seed),
-  };
-  return table;
-}
-
-std::string model_name(const TrackerConfig& c) {
+std::string model_name(const C& c) {
   if (c.use_visibility && c.use_distance_cue && c.use_particle_age) return "journal";
   if (!c.use_visibility && !c.use_distance_cue && !c.use_particle_age) return "seed";
   return "custom";
 }
 
-bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
-bool finite_non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
-
-}  // namespace
-
-std::optional<std::string> validate(const TrackerConfig& c) {
-  auto fail = [](const std::string& field, const std::string& why) {
-    return std::optional<std::string>("tracker." + field + ": " + why);
-  };
-  if (c.grid.rows <= 0) return fail("grid.rows", "must be positive");
-  if (c.grid.cols <= 0) return fail("grid.cols", "must be positive");
-  if (!finite_positive(c.grid.cell_size_m)) return fail("grid.cell_size_m", "must be a positive number");
-  if (!std::isfinite(c.grid.z_min_m)) return fail("grid.z_min_m", "must be finite");
-  if (!std::isfinite(c.grid.x_min_m)) return fail("grid.x_min_m", "must be finite");
-  if (c.particles_per_cell <= 0) return fail("particles_per_cell", "N_C must be positive");
-  if (c.particles_per_cell > 65535) return fail("particles_per_cell", "N_C must be at most 65535");
-  if (!finite_non_negative(c.position_diffusion_m_per_sqrt_s))
-    return fail("position_diffusion_m_per_sqrt_s", "must be a non-negative number");
-  if (!finite_non_negative(c.velocity_diffusion_mps_per_sqrt_s))
-    return fail("velocity_diffusion_mps_per_sqrt_s", "must be a non-negative number");
-  if (!finite_positive(c.baseline_m)) return fail("baseline_m", "must be a positive number");
-  if (!finite_positive(c.focal_px)) return fail("focal_px", "must be a positive number");
-  if (!finite_non_negative(c.disparity_sigma_px)) return fail("disparity_sigma_px", "must be a non-negative number");
-  if (!std::isfinite(c.camera_x_m)) return fail("camera_x_m", "must be finite");
-  if (c.min_window_half_rows < 0) return fail("min_window_half_rows", "must not be negative");
-  if (c.min_window_half_cols < 0) return fail("min_window_half_cols", "must not be negative");
-  if (!(c.likelihood_floor >= 0.0 && c.likelihood_floor < 0.5)) return fail("likelihood_floor", "must be in [0, 0.5)");
-  if (!(c.occlusion_bin_deg > 0.0 && c.occlusion_bin_deg <= 10.0)) return fail("occlusion_bin_deg", "must be in (0, 10]");
-  if (!finite_non_negative(c.occlusion_margin_m)) return fail("occlusion_margin_m", "must be a non-negative number");
-  if (!finite_non_negative(c.occlusion_margin_sigmas)) return fail("occlusion_margin_sigmas", "must be a non-negative number");
-  if (!finite_positive(c.distance_cue_sigma_scale)) return fail("distance_cue_sigma_scale", "must be a positive number");
-  if (c.min_particle_age < 0) return fail("min_particle_age", "must not be negative");
-  if (c.init_particles_per_cell <= 0 || c.init_particles_per_cell > c.particles_per_cell)
-    return fail("init_particles_per_cell", "must be in [1, particles_per_cell]");
-  if (!(c.init_min_p_occupied >= 0.0 && c.init_min_p_occupied <= 1.0)) return fail("init_min_p_occupied", "must be in [0, 1]");
-  if (!std::isfinite(c.init_vx_min_mps) || !std::isfinite(c.init_vx_max_mps) || c.init_vx_min_mps > c.init_vx_max_mps)
-    return fail("init_vx_min_mps", "must be finite and not above init_vx_max_mps");
-  if (!std::isfinite(c.init_vz_min_mps) || !std::isfinite(c.init_vz_max_mps) || c.init_vz_min_mps > c.init_vz_max_mps)
-    return fail("init_vz_min_mps", "must be finite and not above init_vz_max_mps");
-  if (!(c.occupied_threshold >= 0.0 && c.occupied_threshold <= 1.0)) return fail("occupied_threshold", "must be in [0, 1]");
-  if (!finite_non_negative(c.dynamic_sigma_factor)) return fail("dynamic_sigma_factor", "must be a non-negative number");
-  if (!finite_non_negative(c.min_dynamic_speed_mps)) return fail("min_dynamic_speed_mps", "must be a non-negative number");
-  if (c.min_particles_for_velocity < 1) return fail("min_particles_for_velocity", "must be at least 1");
+std::optional<std::string> set_model(C& c, std::string_view value) {
+  const bool journal = value == "journal";
+  if (!journal && value != "seed") return "expected seed or journal, got '" + std::string(value) + "'";
+  c.use_visibility = c.use_distance_cue = c.use_particle_age = journal;
   return std::nullopt;
 }
 
-std::optional<std::string> set_parameter(TrackerConfig& config, const std::string& key, const std::string& value) {
-  if (key == "model") {
-    const bool journal = value == "journal";
-    if (!journal && value != "seed") return "tracker.model: expected seed or journal, got '" + value + "'";
-    config.use_visibility = config.use_distance_cue = config.use_particle_age = journal;
-    return std::nullopt;
-  }
-  for (const auto& field : fields()) {
-    if (field.name != key) continue;
-    TrackerConfig candidate = config;
-    if (!field.set(candidate, value)) return "tracker." + key + ": cannot read '" + value + "'";
-    config = candidate;
-    return std::nullopt;
-  }
-  return "tracker." + key + ": unknown tracker parameter";
+}  // namespace
+
+const params::ParameterTable<TrackerConfig>& tracker_parameters() {
+  static const params::ParameterTable<C> table({
+      params::custom<C>("tracker.model", "choice", "seed|journal", "-",
+                        "seed: the seed paper's model; journal: occlusion, distance cue and particle age on "
+                        "(custom when the switches differ)",
+                        set_model, model_name),
+      number("tracker.grid.rows", &C::grid, &G::rows, "(0, inf)", "cells", "rows along z, row 0 nearest the camera"),
+      number("tracker.grid.cols", &C::grid, &G::cols, "(0, inf)", "cells", "columns along x, column 0 leftmost"),
+      number("tracker.grid.cell_size_m", &C::grid, &G::cell_size_m, "(0, inf)", "m", "cell side (DX = DZ)"),
+      number("tracker.grid.z_min_m", &C::grid, &G::z_min_m, "(-inf, inf)", "m", "z of the near edge of row 0"),
+      number("tracker.grid.x_min_m", &C::grid, &G::x_min_m, "(-inf, inf)", "m", "x of the left edge of column 0"),
+      number("tracker.particles_per_cell", &C::particles_per_cell, "[1, 65535]", "particles",
+             "N_C, the particles a fully occupied cell holds (eq. 1, 12)"),
+      number("tracker.position_diffusion_m_per_sqrt_s", &C::position_diffusion_m_per_sqrt_s, "[0, inf)", "m/sqrt(s)",
+             "process noise Q (eq. 8) on position, as a random-walk density: per-frame sigma = this * sqrt(dt)"),
+      number("tracker.velocity_diffusion_mps_per_sqrt_s", &C::velocity_diffusion_mps_per_sqrt_s, "[0, inf)",
+             "m/s/sqrt(s)", "process noise Q (eq. 8) on velocity, as a random-walk density"),
+      number("tracker.baseline_m", &C::baseline_m, "(0, inf)", "m",
+             "stereo baseline b of the measurement model (eq. 15); the run sets the camera's"),
+      number("tracker.focal_px", &C::focal_px, "(0, inf)", "px",
+             "focal length f of the measurement model (eq. 15); the run sets the camera's"),
+      number("tracker.disparity_sigma_px", &C::disparity_sigma_px, "[0, inf)", "px", "disparity noise sigma_d (eq. 15)"),
+      number("tracker.camera_x_m", &C::camera_x_m, "(-inf, inf)", "m", "lateral position of the left camera in the grid"),
+      number("tracker.min_window_half_rows", &C::min_window_half_rows, "[0, inf)", "cells",
+             "lower bound on the eq. 18 window half-height"),
+      number("tracker.min_window_half_cols", &C::min_window_half_cols, "[0, inf)", "cells",
+             "lower bound on the eq. 18 window half-width"),
+      number("tracker.likelihood_floor", &C::likelihood_floor, "[0, 0.5)", "-",
+             "w_occ and w_free are clamped to [floor, 1 - floor]"),
+      params::flag("tracker.use_visibility", &C::use_visibility,
+                   "journal: unobservable or obstructed cells get w_occ = w_free = 0.5"),
+      number("tracker.occlusion_bin_deg", &C::occlusion_bin_deg, "(0, 10]", "deg",
+             "angular resolution of the polar occlusion scan"),
+      number("tracker.occlusion_margin_m", &C::occlusion_margin_m, "[0, inf)", "m",
+             "a cell is obstructed this far behind the first raw-occupied cell ..."),
+      number("tracker.occlusion_margin_sigmas", &C::occlusion_margin_sigmas, "[0, inf)", "sigma_z",
+             "... plus this many sigma_z at its range"),
+      params::flag("tracker.use_distance_cue", &C::use_distance_cue,
+                   "journal: second cue, distance to the nearest raw-occupied cell"),
+      number("tracker.distance_cue_sigma_scale", &C::distance_cue_sigma_scale, "(0, inf)", "sigma",
+             "width of the distance cue's Gaussian in units of the cell's sigma"),
+      params::flag("tracker.use_particle_age", &C::use_particle_age,
+                   "journal: only particles older than min_particle_age give the cell speed"),
+      number("tracker.min_particle_age", &C::min_particle_age, "[0, inf)", "cycles", "cycles a particle must survive"),
+      number("tracker.init_particles_per_cell", &C::init_particles_per_cell, "[1, 65535]", "particles",
+             "particles seeded in an empty measured cell (section VII); at most particles_per_cell"),
+      number("tracker.init_min_p_occupied", &C::init_min_p_occupied, "[0, 1]", "-",
+             "p(m|occ) an empty measured cell needs to be seeded"),
+      number("tracker.init_vx_min_mps", &C::init_vx_min_mps, "(-inf, inf)", "m/s", "lowest lateral speed of new particles"),
+      number("tracker.init_vx_max_mps", &C::init_vx_max_mps, "(-inf, inf)", "m/s", "highest lateral speed of new particles"),
+      number("tracker.init_vz_min_mps", &C::init_vz_min_mps, "(-inf, inf)", "m/s", "lowest forward speed of new particles"),
+      number("tracker.init_vz_max_mps", &C::init_vz_max_mps, "(-inf, inf)", "m/s", "highest forward speed of new particles"),
+      number("tracker.occupied_threshold", &C::occupied_threshold, "[0, 1]", "-",
+             "occupancy (eq. 1) above which a cell gets a speed label"),
+      number("tracker.dynamic_sigma_factor", &C::dynamic_sigma_factor, "[0, inf)", "sigma",
+             "a cell is static when |v| < factor * std on both axes"),
+      number("tracker.min_dynamic_speed_mps", &C::min_dynamic_speed_mps, "[0, inf)", "m/s",
+             "a cell slower than this is static as well"),
+      number("tracker.min_particles_for_velocity", &C::min_particles_for_velocity, "[1, inf)", "particles",
+             "particles a cell needs for a speed estimate"),
+      number("tracker.seed", &C::seed, "[0, inf)", "-", "seed of the tracker's random generator; the run sets --seed"),
+  });
+  return table;
 }
 
-std::vector<std::pair<std::string, std::string>> list_parameters(const TrackerConfig& config) {
-  std::vector<std::pair<std::string, std::string>> out;
-  out.emplace_back("model", model_name(config));
-  for (const auto& field : fields()) out.emplace_back(field.name, field.get(config));
-  return out;
+std::optional<params::ParameterError> validate(const TrackerConfig& c) {
+  if (auto error = tracker_parameters().check(c)) return error;
+  auto fail = [](const char* key, const char* why) { return params::ParameterError{key, why}; };
+  if (c.init_particles_per_cell > c.particles_per_cell)
+    return fail("tracker.init_particles_per_cell", "must be in [1, particles_per_cell]");
+  if (c.init_vx_min_mps > c.init_vx_max_mps) return fail("tracker.init_vx_min_mps", "must not be above init_vx_max_mps");
+  if (c.init_vz_min_mps > c.init_vz_max_mps) return fail("tracker.init_vz_min_mps", "must not be above init_vz_max_mps");
+  return std::nullopt;
 }
 
 }  // namespace pgt::grid

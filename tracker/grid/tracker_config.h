@@ -1,14 +1,14 @@
 #pragma once
 // One configuration for the particle grid tracker, a default on every field (the paper's and
-// the journal version's values), a validity check naming the field, and dotted-key access for
-// the scenario file and `--set tracker.<field>=value`.
+// the journal version's values). Each field is declared once more, with its key, range, unit and
+// doc, in tracker_parameters() (tracker_config.cpp): `--set tracker.<field>=value`, the scenario's
+// tracker: block, validation and `pgt params tracker.` all read that table. A new field is its
+// member here plus one line there.
 #include <cstdint>
 #include <optional>
-#include <string>
-#include <utility>
-#include <vector>
 
 #include "tracker/grid/grid_geometry.h"
+#include "tracker/grid/parameter_table.h"
 
 namespace pgt::grid {
 
@@ -58,15 +58,11 @@ struct TrackerConfig {
   std::uint64_t seed = 1;
 };
 
-// nullopt when valid, else "tracker.<field>: <why>".
-std::optional<std::string> validate(const TrackerConfig& config);
+// Every settable key, "tracker.<field>" ("tracker.grid.rows"), plus "tracker.model" = seed|journal,
+// which sets the three journal switches at once.
+const params::ParameterTable<TrackerConfig>& tracker_parameters();
 
-// Sets one field from its dotted name without the "tracker." prefix ("particles_per_cell",
-// "grid.rows", "model" = seed|journal). Returns an error message for unknown keys or bad values.
-std::optional<std::string> set_parameter(TrackerConfig& config, const std::string& key,
-                                         const std::string& value);
-
-// Every settable key with its current value, for reports and sweeps.
-std::vector<std::pair<std::string, std::string>> list_parameters(const TrackerConfig& config);
+// nullopt when valid: every field in its declared range, then the rules between fields.
+std::optional<params::ParameterError> validate(const TrackerConfig& config);
 
 }  // namespace pgt::grid

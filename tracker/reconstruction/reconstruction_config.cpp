@@ -1,93 +1,65 @@
 #include "tracker/reconstruction/reconstruction_config.h"
 
-#include <charconv>
 #include <cmath>
-#include <variant>
 
 namespace pgt::recon {
-namespace {
 
-using FieldPointer = std::variant<float ReconstructionConfig::*, int ReconstructionConfig::*,
-                                  bool ReconstructionConfig::*>;
+using params::flag;
+using params::number;
 
-struct Field {
-  std::string_view name;
-  FieldPointer pointer;
-};
-
-// The one list of settable fields: apply_setting and its error messages read it.
-constexpr Field kFields[] = {
-    {"min_height_m", &ReconstructionConfig::min_height_m},
-    {"max_height_m", &ReconstructionConfig::max_height_m},
-    {"static_speed_mps", &ReconstructionConfig::static_speed_mps},
-    {"require_dynamic_flag", &ReconstructionConfig::require_dynamic_flag},
-    {"polar_angle_step_deg", &ReconstructionConfig::polar_angle_step_deg},
-    {"polar_half_fov_deg", &ReconstructionConfig::polar_half_fov_deg},
-    {"polar_min_range_m", &ReconstructionConfig::polar_min_range_m},
-    {"polar_max_range_m", &ReconstructionConfig::polar_max_range_m},
-    {"polar_range_cell_fraction", &ReconstructionConfig::polar_range_cell_fraction},
-    {"min_points_per_cell", &ReconstructionConfig::min_points_per_cell},
-    {"histogram_bin_deg", &ReconstructionConfig::histogram_bin_deg},
-    {"cell_moving_fraction", &ReconstructionConfig::cell_moving_fraction},
-    {"use_motion", &ReconstructionConfig::use_motion},
-    {"neighbour_reach_cells", &ReconstructionConfig::neighbour_reach_cells},
-    {"max_depth_gap_m", &ReconstructionConfig::max_depth_gap_m},
-    {"max_depth_gap_fraction", &ReconstructionConfig::max_depth_gap_fraction},
-    {"max_orientation_difference_deg", &ReconstructionConfig::max_orientation_difference_deg},
-    {"max_speed_difference_fraction", &ReconstructionConfig::max_speed_difference_fraction},
-    {"join_unknown_with_moving", &ReconstructionConfig::join_unknown_with_moving},
-    {"join_static_with_moving", &ReconstructionConfig::join_static_with_moving},
-    {"min_object_points", &ReconstructionConfig::min_object_points},
-    {"min_motion_peak_points", &ReconstructionConfig::min_motion_peak_points},
-    {"min_motion_peak_fraction", &ReconstructionConfig::min_motion_peak_fraction},
-    {"min_moving_point_fraction", &ReconstructionConfig::min_moving_point_fraction},
-};
-
-constexpr std::string_view kPrefix = "reconstruction.";
-
-std::string bad(std::string_view field, std::string_view why) {
-  return std::string(kPrefix) + std::string(field) + ": " + std::string(why);
+const params::ParameterTable<ReconstructionConfig>& reconstruction_parameters() {
+  using C = ReconstructionConfig;
+  static const params::ParameterTable<C> table({
+      number("reconstruction.min_height_m", &C::min_height_m, "(-inf, inf)", "m", "points lower above the road are road points"),
+      number("reconstruction.max_height_m", &C::max_height_m, "(-inf, inf)", "m",
+             "points higher are overhanging structures; above min_height_m"),
+      number("reconstruction.static_speed_mps", &C::static_speed_mps, "[0, inf)", "m/s", "a cell slower than this is static"),
+      flag("reconstruction.require_dynamic_flag", &C::require_dynamic_flag,
+           "a moving cell must also carry the tracker's 2-sigma dynamic flag"),
+      number("reconstruction.polar_angle_step_deg", &C::polar_angle_step_deg, "(0, 10]", "deg", "angular width of a polar cell"),
+      number("reconstruction.polar_half_fov_deg", &C::polar_half_fov_deg, "(0, 90)", "deg",
+             "sectors cover azimuth atan2(x, z) in [-this, +this]"),
+      number("reconstruction.polar_min_range_m", &C::polar_min_range_m, "(0, inf)", "m", "nearer points are ignored"),
+      number("reconstruction.polar_max_range_m", &C::polar_max_range_m, "(-inf, inf)", "m",
+             "farther points are ignored; above polar_min_range_m"),
+      number("reconstruction.polar_range_cell_fraction", &C::polar_range_cell_fraction, "(0.001, 1]", "-",
+             "radial depth of a polar cell over its inner range"),
+      number("reconstruction.min_points_per_cell", &C::min_points_per_cell, "[1, inf)", "points", "sparser polar cells are not labelled"),
+      number("reconstruction.histogram_bin_deg", &C::histogram_bin_deg, "[0.5, 90]", "deg",
+             "orientation histogram bin (eq. 20-21); must divide 360"),
+      number("reconstruction.cell_moving_fraction", &C::cell_moving_fraction, "[0, 1]", "-",
+             "a polar cell moves when this share of its points move"),
+      flag("reconstruction.use_motion", &C::use_motion, "label by vicinity and motion (Fig. 14); false: vicinity alone (Fig. 13)"),
+      number("reconstruction.neighbour_reach_cells", &C::neighbour_reach_cells, "[1, 10]", "cells",
+             "neighbours within this grid distance in angle and range"),
+      number("reconstruction.max_depth_gap_m", &C::max_depth_gap_m, "[0, inf)", "m", "depth coherency: absolute gap allowed ..."),
+      number("reconstruction.max_depth_gap_fraction", &C::max_depth_gap_fraction, "[0, inf)", "-", "... or this share of the range"),
+      number("reconstruction.max_orientation_difference_deg", &C::max_orientation_difference_deg, "(0, 180]", "deg",
+             "two moving cells join when their orientations differ by less"),
+      number("reconstruction.max_speed_difference_fraction", &C::max_speed_difference_fraction, "(0, 1]", "-",
+             "... and their speeds by less than this share of the larger"),
+      flag("reconstruction.join_unknown_with_moving", &C::join_unknown_with_moving,
+           "a cell without velocity may join a moving one"),
+      flag("reconstruction.join_static_with_moving", &C::join_static_with_moving,
+           "a measured static cell may join a moving one"),
+      number("reconstruction.min_object_points", &C::min_object_points, "[1, inf)", "points", "smaller groups are clutter"),
+      number("reconstruction.min_motion_peak_points", &C::min_motion_peak_points, "[1, inf)", "points",
+             "votes the largest orientation peak needs (eq. 21) ..."),
+      number("reconstruction.min_motion_peak_fraction", &C::min_motion_peak_fraction, "[0, 1]", "-",
+             "... and this share of all motion votes"),
+      number("reconstruction.min_moving_point_fraction", &C::min_moving_point_fraction, "[0, 1]", "-",
+             "... and this share of the object's points must move"),
+  });
+  return table;
 }
 
-bool is_fraction(float v) { return std::isfinite(v) && v >= 0.0f && v <= 1.0f; }
-
-std::optional<float> parse_float(std::string_view text) {
-  float value = 0.0f;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
-std::optional<int> parse_int(std::string_view text) {
-  int value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-std::optional<bool> parse_bool(std::string_view text) {
-  if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
-  if (text == "false" || text == "0" || text == "no" || text == "off") return false;
-  return std::nullopt;
-}
-
-}  // namespace
-
-std::optional<std::string> validate(const ReconstructionConfig& c) {
-  if (!std::isfinite(c.min_height_m)) return bad("min_height_m", "must be finite");
-  if (!std::isfinite(c.max_height_m) || c.max_height_m <= c.min_height_m)
-    return bad("max_height_m", "must be greater than min_height_m");
-  if (!std::isfinite(c.static_speed_mps) || c.static_speed_mps < 0.0f)
-    return bad("static_speed_mps", "must be >= 0");
-  if (!(c.polar_angle_step_deg > 0.0f && c.polar_angle_step_deg <= 10.0f))
-    return bad("polar_angle_step_deg", "must be in (0, 10]");
-  if (!(c.polar_half_fov_deg > 0.0f && c.polar_half_fov_deg < 90.0f))
-    return bad("polar_half_fov_deg", "must be in (0, 90)");
-  if (!(c.polar_min_range_m > 0.0f)) return bad("polar_min_range_m", "must be > 0");
-  if (!(c.polar_max_range_m > c.polar_min_range_m))
-    return bad("polar_max_range_m", "must be greater than polar_min_range_m");
-  if (!(c.polar_range_cell_fraction > 0.001f && c.polar_range_cell_fraction <= 1.0f))
-    return bad("polar_range_cell_fraction", "must be in (0.001, 1]");
+std::optional<params::ParameterError> validate(const ReconstructionConfig& c) {
+  if (auto error = reconstruction_parameters().check(c)) return error;
+  auto bad = [](const char* field, const char* why) {
+    return params::ParameterError{std::string("reconstruction.") + field, why};
+  };
+  if (c.max_height_m <= c.min_height_m) return bad("max_height_m", "must be greater than min_height_m");
+  if (!(c.polar_max_range_m > c.polar_min_range_m)) return bad("polar_max_range_m", "must be greater than polar_min_range_m");
   {
     // The grid's per-cell tables are allocated every frame: keep them to a few million cells.
     const double sectors = std::ceil(2.0 * c.polar_half_fov_deg / c.polar_angle_step_deg);
@@ -96,60 +68,11 @@ std::optional<std::string> validate(const ReconstructionConfig& c) {
     if (sectors * rings > 4.0e6)
       return bad("polar_range_cell_fraction", "with polar_angle_step_deg gives more than 4 million polar cells");
   }
-  if (c.min_points_per_cell < 1) return bad("min_points_per_cell", "must be >= 1");
-  if (!(c.histogram_bin_deg >= 0.5f && c.histogram_bin_deg <= 90.0f))
-    return bad("histogram_bin_deg", "must be in [0.5, 90]");
   {
     const float bins = 360.0f / c.histogram_bin_deg;
     if (std::fabs(bins - std::round(bins)) > 1e-3f) return bad("histogram_bin_deg", "must divide 360");
   }
-  if (!is_fraction(c.cell_moving_fraction)) return bad("cell_moving_fraction", "must be in [0, 1]");
-  if (c.neighbour_reach_cells < 1 || c.neighbour_reach_cells > 10)
-    return bad("neighbour_reach_cells", "must be in [1, 10]");
-  if (!std::isfinite(c.max_depth_gap_m) || c.max_depth_gap_m < 0.0f) return bad("max_depth_gap_m", "must be >= 0");
-  if (!std::isfinite(c.max_depth_gap_fraction) || c.max_depth_gap_fraction < 0.0f)
-    return bad("max_depth_gap_fraction", "must be >= 0");
-  if (!(c.max_orientation_difference_deg > 0.0f && c.max_orientation_difference_deg <= 180.0f))
-    return bad("max_orientation_difference_deg", "must be in (0, 180]");
-  if (!(c.max_speed_difference_fraction > 0.0f && c.max_speed_difference_fraction <= 1.0f))
-    return bad("max_speed_difference_fraction", "must be in (0, 1]");
-  if (c.min_object_points < 1) return bad("min_object_points", "must be >= 1");
-  if (c.min_motion_peak_points < 1) return bad("min_motion_peak_points", "must be >= 1");
-  if (!is_fraction(c.min_motion_peak_fraction)) return bad("min_motion_peak_fraction", "must be in [0, 1]");
-  if (!is_fraction(c.min_moving_point_fraction)) return bad("min_moving_point_fraction", "must be in [0, 1]");
   return std::nullopt;
-}
-
-std::optional<std::string> apply_setting(ReconstructionConfig& config, std::string_view key,
-                                         std::string_view value) {
-  if (key.substr(0, kPrefix.size()) != kPrefix)
-    return std::string(key) + ": not a reconstruction key (expected reconstruction.<field>)";
-  const std::string_view name = key.substr(kPrefix.size());
-  for (const Field& field : kFields) {
-    if (field.name != name) continue;
-    ReconstructionConfig candidate = config;
-    std::optional<std::string> error;
-    std::visit(
-        [&](auto pointer) {
-          using T = std::remove_reference_t<decltype(candidate.*pointer)>;
-          if constexpr (std::is_same_v<T, float>) {
-            const auto v = parse_float(value);
-            if (v) candidate.*pointer = *v; else error = bad(name, "'" + std::string(value) + "' is not a number");
-          } else if constexpr (std::is_same_v<T, int>) {
-            const auto v = parse_int(value);
-            if (v) candidate.*pointer = *v; else error = bad(name, "'" + std::string(value) + "' is not an integer");
-          } else {
-            const auto v = parse_bool(value);
-            if (v) candidate.*pointer = *v; else error = bad(name, "'" + std::string(value) + "' is not true/false");
-          }
-        },
-        field.pointer);
-    if (error) return error;
-    if (auto invalid = validate(candidate)) return invalid;
-    config = candidate;
-    return std::nullopt;
-  }
-  return std::string(key) + ": unknown key";
 }
 
 }  // namespace pgt::recon

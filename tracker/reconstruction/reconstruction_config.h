@@ -1,10 +1,11 @@
 #pragma once
 // Parameters of the object reconstruction stage (paper section VIII). Every field has a
-// default; units are in the names. Dotted keys `reconstruction.<field>` set them from the
-// command line (`--set`) and the scenario file.
+// default; units are in the names. Each field is declared once more, with key, range, unit and
+// doc, in reconstruction_parameters(): `--set reconstruction.<field>`, the scenario's block,
+// validation and `pgt params` read it.
 #include <optional>
-#include <string>
-#include <string_view>
+
+#include "tracker/grid/parameter_table.h"
 
 namespace pgt::recon {
 
@@ -56,13 +57,10 @@ struct ReconstructionConfig {
   float min_moving_point_fraction = 0.3f;  // ... and this share of the points in the bounds move
 };
 
-// Nullopt when every field is in range, else a message naming the first bad field.
-std::optional<std::string> validate(const ReconstructionConfig& config);
+// Every settable key, "reconstruction.<field>".
+const params::ParameterTable<ReconstructionConfig>& reconstruction_parameters();
 
-// Applies `reconstruction.<field>=value`. Nullopt on success; otherwise a message naming
-// the key (unknown key, unparsable value, or a value that fails validate), and the
-// config is left unchanged.
-std::optional<std::string> apply_setting(ReconstructionConfig& config, std::string_view key,
-                                         std::string_view value);
+// nullopt when valid: every field in its declared range, then the rules between fields.
+std::optional<params::ParameterError> validate(const ReconstructionConfig& config);
 
 }  // namespace pgt::recon

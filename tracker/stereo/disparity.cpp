@@ -157,8 +157,7 @@ cv::Mat discontinuity_mask(const cv::Mat& disparity16, int radius_px, double max
 
 DisparityMatcher::DisparityMatcher(const StereoCamera& camera, const StereoConfig& config)
     : camera_(camera), config_(config) {
-  validate(camera);
-  validate(config);
+  require_valid(camera, config);
   const int area = config.block_size_px * config.block_size_px;  // grey images: one channel
   sgbm_ = cv::StereoSGBM::create(config.min_disparity_px, config.num_disparities, config.block_size_px,
                                  config.p1_penalty ? config.p1_penalty : 8 * area,

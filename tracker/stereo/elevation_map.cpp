@@ -55,8 +55,7 @@ double ground_visible_from_m(const StereoCamera& camera) {
 
 std::vector<std::uint8_t> field_of_view(const StereoCamera& camera, const grid::GridGeometry& geometry,
                                         const StereoConfig& config) {
-  validate(camera);
-  validate(config);
+  require_valid(camera, config);
   const Eigen::Isometry3d camera_from_ego = ego_from_left_camera(camera).cast<double>().inverse();
   const ValidColumns columns = valid_disparity_columns(camera, config);
   const double min_disparity = std::max(config.min_disparity_px, 0);

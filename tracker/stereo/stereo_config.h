@@ -1,11 +1,14 @@
 #pragma once
 // Configuration of the stereo front end (paper section VI and its reference [16]): the camera
 // rig, the SGBM matcher, the road fit and the elevation-map thresholds. Plain data with a
-// default on every field; validated on entry; set by dotted key from `--set` and the scenario.
+// default on every field; each field declared once more, with key, range, unit and doc, in
+// stereo_parameters() and camera_parameters() (stereo_config.cpp), which `--set`, the scenario's
+// blocks, validation and `pgt params` read; validated on entry.
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
+
+#include "tracker/grid/parameter_table.h"
 
 namespace pgt::stereo {
 
@@ -117,24 +120,15 @@ struct StereoConfig {
 
 };
 
-// nullopt when valid, else a message naming the first offending field.
-std::optional<std::string> validation_error(const StereoConfig& config);
-std::optional<std::string> validation_error(const StereoCamera& camera);
-// Throw StereoError with validation_error's message.
-void validate(const StereoConfig& config);
-void validate(const StereoCamera& camera);
+// Every settable key: "stereo.<field>" and "camera.<field>".
+const params::ParameterTable<StereoConfig>& stereo_parameters();
+const params::ParameterTable<StereoCamera>& camera_parameters();
 
-// Apply one `key=value` setting. Keys: `stereo.<field>` for every StereoConfig field, and
-// `sensor` (the scenario's top-level key and `--set sensor=ideal|stereo`) as an alias of
-// `stereo.sensor`. Enum values: sensor stereo|ideal; sgbm_mode sgbm|hh|3way|hh4. Throws
-// StereoError on an unknown key, an unparsable value or a value that fails validation; the
-// config is unchanged then.
-void apply_setting(StereoConfig& config, const std::string& key, const std::string& value);
-// Same for `camera.<field>` (width, height, focal_px, cx, cy, baseline_m, height_m, pitch_deg,
-// max_range_m).
-void apply_setting(StereoCamera& camera, const std::string& key, const std::string& value);
-// Every key apply_setting(StereoConfig&, ...) accepts, for help texts and sweeps.
-std::vector<std::string> setting_keys();
+// nullopt when valid: every field in its declared range, then the rules between fields.
+std::optional<params::ParameterError> validate(const StereoConfig& config);
+std::optional<params::ParameterError> validate(const StereoCamera& camera);
+// The stage's entry check: throws StereoError with validate's message.
+void require_valid(const StereoCamera& camera, const StereoConfig& config);
 
 std::string to_string(Sensor sensor);
 std::string to_string(SgbmMode mode);
