@@ -57,7 +57,7 @@ std::optional<T> parse_value(std::string_view text, std::string& why) {
     T value{};
     const auto [stop, ec] = std::from_chars(begin, end, value);
     if (ec == std::errc::result_out_of_range && stop == end) {
-      why = quoted + " does not fit a " + kind;
+      why = quoted + (std::is_signed_v<T> ? " does not fit a " : " does not fit an ") + kind;
       return std::nullopt;
     }
     if (text.empty() || ec != std::errc() || stop != end) {
