@@ -1,4 +1,5 @@
-pgt_evaluation_tests(cli render_command_test.cpp run_command_test.cpp truth_command_test.cpp)
+pgt_evaluation_tests(cli params_command_test.cpp render_command_test.cpp run_command_test.cpp truth_command_test.cpp)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests pgt)
 
 # Every scenario end to end (about 4 minutes here): the suite must run and write its outputs.

@@ -31,7 +31,7 @@ class RenderCommandTest : public ::testing::Test {
 
 TEST_F(RenderCommandTest, WritesTheFourImages) {
   const fs::path out = dir_ / "frame5";
-  ASSERT_EQ(render_command({(kScenarios / "follow_leader").string(), "--frame", "5", "--out", out.string()}), 0);
+  ASSERT_EQ(pgt_main({"render", (kScenarios / "follow_leader").string(), "--frame", "5", "--out", out.string()}), 0);
   const cv::Mat left = cv::imread((out / "left.png").string(), cv::IMREAD_UNCHANGED);
   const cv::Mat right = cv::imread((out / "right.png").string(), cv::IMREAD_UNCHANGED);
   const cv::Mat depth = cv::imread((out / "depth.tiff").string(), cv::IMREAD_UNCHANGED);
@@ -68,7 +68,7 @@ TEST_F(RenderCommandTest, WritesTheFourImages) {
 TEST_F(RenderCommandTest, FrameBeyondTheScenarioExits2AndWritesNothing) {
   const fs::path out = dir_ / "late";
   testing::internal::CaptureStderr();
-  EXPECT_EQ(render_command({(kScenarios / "follow_leader").string(), "--frame", "320", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"render", (kScenarios / "follow_leader").string(), "--frame", "320", "--out", out.string()}), 2);
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_EQ(err.rfind("pgt render: error: --frame 320 is beyond the scenario's 320 frames", 0), 0u) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
@@ -79,12 +79,12 @@ TEST_F(RenderCommandTest, BadInputExits2) {
   const std::string scenario = (kScenarios / "follow_leader").string();
   const fs::path out = dir_ / "bad";
   testing::internal::CaptureStderr();
-  EXPECT_EQ(render_command({scenario, "--out", out.string()}), 2);  // no --frame
-  EXPECT_EQ(render_command({scenario, "--frame", "-1", "--out", out.string()}), 2);
-  EXPECT_EQ(render_command({scenario, "--frame", "x", "--out", out.string()}), 2);
-  EXPECT_EQ(render_command({scenario, "--frame", "5"}), 2);  // no --out
-  EXPECT_EQ(render_command({(dir_ / "no_such_scenario").string(), "--frame", "5", "--out", out.string()}), 2);
-  EXPECT_EQ(render_command({scenario, "--frame", "5", "--set", "camera.focal_px=-1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"render", scenario, "--out", out.string()}), 2);  // no --frame
+  EXPECT_EQ(pgt_main({"render", scenario, "--frame", "-1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"render", scenario, "--frame", "x", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"render", scenario, "--frame", "5"}), 2);  // no --out
+  EXPECT_EQ(pgt_main({"render", (dir_ / "no_such_scenario").string(), "--frame", "5", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"render", scenario, "--frame", "5", "--set", "camera.focal_px=-1", "--out", out.string()}), 2);
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("pgt render: error: --frame N is required"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
@@ -94,7 +94,7 @@ TEST_F(RenderCommandTest, UnwritableOutputExits2) {
   fs::create_directories(dir_);
   std::ofstream(dir_ / "a_file") << "x";
   testing::internal::CaptureStderr();
-  EXPECT_EQ(render_command({(kScenarios / "follow_leader").string(), "--frame", "0", "--out",
+  EXPECT_EQ(pgt_main({"render", (kScenarios / "follow_leader").string(), "--frame", "0", "--out",
                             (dir_ / "a_file" / "sub").string()}),
             2);
   const std::string err = testing::internal::GetCapturedStderr();
@@ -148,14 +148,14 @@ TEST(WorldConversion, RoadAndCamera) {
   EXPECT_EQ(world.junctions, road.junctions);
   EXPECT_TRUE(world.bounds.isApprox(road.bounds));
 
-  CameraSpec spec;
+  stereo::StereoCamera spec;
   spec.width = 800, spec.focal_px = 700, spec.pitch_deg = 2, spec.cx = 400.5;
   const render::CameraRig rig = to_camera_rig(spec);
   EXPECT_EQ(rig.width, 800);
   EXPECT_DOUBLE_EQ(rig.focal_px, 700);
   EXPECT_DOUBLE_EQ(rig.pitch_deg, 2);
   EXPECT_DOUBLE_EQ(rig.principal_u(), 400.5);
-  EXPECT_DOUBLE_EQ(rig.principal_v(), 0.5 * (480 - 1));  // cy < 0: the centre
+  EXPECT_DOUBLE_EQ(rig.principal_v(), 0.5 * (480 - 1));  // cy unset: the centre
   EXPECT_TRUE(rig.validate().empty());
 }
 

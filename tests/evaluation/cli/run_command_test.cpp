@@ -43,8 +43,8 @@ const char* kYaml =
 TEST(RunCommand, SameSeedGivesIdenticalMetricsApartFromTimings) {
   const auto a = out_dir("repeat_a"), b = out_dir("repeat_b");
   const std::string scenario = (kScenarios / "follow_leader").string();
-  const int first = run_command({scenario, "--frames", "25", "--no-report", "--out", a.string()});
-  const int second = run_command({scenario, "--frames", "25", "--no-report", "--out", b.string()});
+  const int first = pgt_main({"run", scenario, "--frames", "25", "--no-report", "--out", a.string()});
+  const int second = pgt_main({"run", scenario, "--frames", "25", "--no-report", "--out", b.string()});
   ASSERT_NE(first, 2);
   ASSERT_EQ(first, second);
   const std::string metrics = read(a / "metrics.json");
@@ -63,20 +63,20 @@ TEST(RunCommand, BadInputExitsTwoAndWritesNothing) {
   // An unknown metric in a check.
   const fs::path unknown_metric = scenario_copy(
       "metric", std::string(kYaml) + "checks:\n  - { metric: objects.leader.speed_mea_kmh, max: 1.0 }\n");
-  EXPECT_EQ(run_command({unknown_metric.string(), "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", unknown_metric.string(), "--out", out.string()}), 2);
   // An unknown --set key, in each block.
-  EXPECT_EQ(run_command({scenario, "--set", "tracker.particles_per_cel=25", "--out", out.string()}), 2);
-  EXPECT_EQ(run_command({scenario, "--set", "reconstruction.nonsense=1", "--out", out.string()}), 2);
-  EXPECT_EQ(run_command({scenario, "--set", "stereo.nonsense=1", "--out", out.string()}), 2);
-  EXPECT_EQ(run_command({scenario, "--set", "evaluation.nonsense=1", "--out", out.string()}), 2);
-  EXPECT_EQ(run_command({scenario, "--set", "nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "tracker.particles_per_cel=25", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "reconstruction.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "stereo.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "evaluation.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "nonsense=1", "--out", out.string()}), 2);
   // An impossible parameter.
-  EXPECT_EQ(run_command({scenario, "--set", "tracker.particles_per_cell=0", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "tracker.particles_per_cell=0", "--out", out.string()}), 2);
   // A scenario without frames.
   const fs::path no_frames = scenario_copy("frames", "name: copy\nsumo: { config: follow_leader.sumocfg, ego: ego }\nframes: 0\n");
-  EXPECT_EQ(run_command({no_frames.string(), "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", no_frames.string(), "--out", out.string()}), 2);
   // An ego that does not exist.
-  EXPECT_EQ(run_command({"--sumocfg", (kScenarios / "follow_leader" / "follow_leader.sumocfg").string(), "--ego",
+  EXPECT_EQ(pgt_main({"run", "--sumocfg", (kScenarios / "follow_leader" / "follow_leader.sumocfg").string(), "--ego",
                          "nobody", "--frames", "5", "--out", out.string()}),
             2);
   EXPECT_FALSE(fs::exists(out / "metrics.json"));
@@ -84,17 +84,17 @@ TEST(RunCommand, BadInputExitsTwoAndWritesNothing) {
   const fs::path file = out_dir("not_a_folder");
   fs::create_directories(file.parent_path());
   std::ofstream(file) << "x";
-  EXPECT_EQ(run_command({scenario, "--frames", "3", "--out", (file / "sub").string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--frames", "3", "--out", (file / "sub").string()}), 2);
 }
 
 TEST(RunCommand, ChecksDecideTheExitCode) {
   const auto out = out_dir("checks");
   const fs::path passing =
       scenario_copy("pass", std::string(kYaml) + "checks:\n  - { metric: particles.max, min: 1 }\n");
-  EXPECT_EQ(run_command({passing.string(), "--no-report", "--out", out.string()}), 0);
+  EXPECT_EQ(pgt_main({"run", passing.string(), "--no-report", "--out", out.string()}), 0);
   const fs::path failing =
       scenario_copy("fail", std::string(kYaml) + "checks:\n  - { metric: particles.max, max: 1 }\n");
-  EXPECT_EQ(run_command({failing.string(), "--no-report", "--out", out.string()}), 1);
+  EXPECT_EQ(pgt_main({"run", failing.string(), "--no-report", "--out", out.string()}), 1);
   EXPECT_NE(read(out / "metrics.json").find("\"pass\": false"), std::string::npos);
 }
 

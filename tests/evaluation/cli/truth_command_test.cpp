@@ -20,8 +20,8 @@ std::string read(const std::filesystem::path& p) { return testing::read_text(p);
 TEST(TruthCommand, WritesCsvsAndRepeatsExactly) {
   const auto a = out_dir("a"), b = out_dir("b");
   const std::string scenario = (kScenarios / "urban_mixed").string();
-  ASSERT_EQ(truth_command({scenario, "--frames", "40", "--set", "odometry.speed_noise_mps=0.2", "--out", a.string()}), 0);
-  ASSERT_EQ(truth_command({scenario, "--frames", "40", "--set", "odometry.speed_noise_mps=0.2", "--out", b.string()}), 0);
+  ASSERT_EQ(pgt_main({"truth", scenario, "--frames", "40", "--set", "odometry.speed_noise_mps=0.2", "--out", a.string()}), 0);
+  ASSERT_EQ(pgt_main({"truth", scenario, "--frames", "40", "--set", "odometry.speed_noise_mps=0.2", "--out", b.string()}), 0);
   const std::string truth = read(a / "truth.csv");
   EXPECT_EQ(truth, read(b / "truth.csv"));
   EXPECT_EQ(read(a / "odometry.csv"), read(b / "odometry.csv"));
@@ -35,7 +35,7 @@ TEST(TruthCommand, WritesCsvsAndRepeatsExactly) {
   EXPECT_EQ(std::count(odometry.begin(), odometry.end(), '\n'), 41);  // header + 40 frames
   // A different seed changes the noisy odometry only.
   const auto c = out_dir("c");
-  ASSERT_EQ(truth_command({scenario, "--frames", "40", "--seed", "9", "--set", "odometry.speed_noise_mps=0.2", "--out",
+  ASSERT_EQ(pgt_main({"truth", scenario, "--frames", "40", "--seed", "9", "--set", "odometry.speed_noise_mps=0.2", "--out",
                            c.string()}),
             0);
   EXPECT_NE(read(c / "odometry.csv"), odometry);
@@ -43,14 +43,16 @@ TEST(TruthCommand, WritesCsvsAndRepeatsExactly) {
 
 TEST(TruthCommand, BareSumocfg) {
   const auto out = out_dir("bare");
-  ASSERT_EQ(truth_command({"--sumocfg", (kScenarios / "crossing_135" / "crossing_135.sumocfg").string(), "--frames",
+  ASSERT_EQ(pgt_main({"truth", "--sumocfg", (kScenarios / "crossing_135" / "crossing_135.sumocfg").string(), "--frames",
                            "5", "--out", out.string()}),
             0);
   EXPECT_NE(read(out / "truth.csv").find(",crosser,vehicle,"), std::string::npos);  // ego: first to depart
 }
 
 void expect_failure(const std::vector<std::string>& args, const std::filesystem::path& out) {
-  EXPECT_EQ(truth_command(args), 2);
+  std::vector<std::string> argv = {"truth"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  EXPECT_EQ(pgt_main(argv), 2);
   EXPECT_FALSE(std::filesystem::exists(out / "truth.csv"));
   EXPECT_FALSE(std::filesystem::exists(out / "odometry.csv"));
 }
@@ -69,7 +71,7 @@ TEST(TruthCommand, BadInputExitsTwoAndWritesNothing) {
   expect_failure({(kScenarios / "follow_leader").string(), "--ego", "x", "--out", out.string()}, out);
 }
 
-TEST(TruthCommand, Help) { EXPECT_EQ(truth_command({"--help"}), 0); }
+TEST(TruthCommand, Help) { EXPECT_EQ(pgt_main({"truth", "--help"}), 0); }
 
 }  // namespace
 }  // namespace pgt::eval

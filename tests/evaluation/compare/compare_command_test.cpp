@@ -45,7 +45,7 @@ void expect_outputs(const fs::path& out) {
 TEST(CompareCommand, SuiteAgainstItselfIsUnchanged) {
   const fs::path dir = scratch("self") / "suite";
   testing::write_suite(dir, {1, 2, 3}, baseline());
-  ASSERT_EQ(compare_command({dir.string(), dir.string()}), 0);
+  ASSERT_EQ(pgt_main({"compare", dir.string(), dir.string()}), 0);
   const fs::path out = dir / "compare";  // the default: NEW/compare
   expect_outputs(out);
   const json j = read_json(out / "compare.json");
@@ -76,7 +76,7 @@ TEST(CompareCommand, CheckedRegressionExitsOne) {
   worse[1].metrics["objects.crosser.speed_mae_kmh"] = {1.1, 1.3, 1.2};    // better, not checked
   testing::write_suite(root / "new", {1, 2, 3}, worse);
   const fs::path out = root / "cmp";
-  ASSERT_EQ(compare_command({(root / "base").string(), (root / "new").string(), "--out", out.string()}), 1);
+  ASSERT_EQ(pgt_main({"compare", (root / "base").string(), (root / "new").string(), "--out", out.string()}), 1);
   expect_outputs(out);
   const json j = read_json(out / "compare.json");
   EXPECT_EQ(j["exit_code"], 1);
@@ -114,7 +114,7 @@ TEST(CompareCommand, UncheckedRegressionsAndTimingExitZero) {
   slower[0].metrics["timing_ms.total"] = {80.1, 79.5, 81.0};
   slower[0].metrics["grid.dynamic_fpr"] = {0.19, 0.21, 0.20};
   testing::write_suite(root / "new", {1, 2, 3}, slower);
-  ASSERT_EQ(compare_command({(root / "base").string(), (root / "new").string()}), 0);
+  ASSERT_EQ(pgt_main({"compare", (root / "base").string(), (root / "new").string()}), 0);
   const json j = read_json(root / "new" / "compare" / "compare.json");
   EXPECT_EQ(j["summary"]["regressed"], 2);
   EXPECT_EQ(j["summary"]["regressed_checked"], 0);
@@ -127,7 +127,7 @@ TEST(CompareCommand, DifferentScenarioSetsExitTwoAndWriteNothing) {
   fewer[1].name = "urban_mixed";
   testing::write_suite(root / "new", {1, 2, 3}, fewer);
   ::testing::internal::CaptureStderr();
-  EXPECT_EQ(compare_command({(root / "base").string(), (root / "new").string()}), 2);
+  EXPECT_EQ(pgt_main({"compare", (root / "base").string(), (root / "new").string()}), 2);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("only in BASE (" + (root / "base").string() + "): crossing_135"), std::string::npos) << err;
   EXPECT_NE(err.find("only in NEW (" + (root / "new").string() + "): urban_mixed"), std::string::npos) << err;
@@ -142,7 +142,9 @@ TEST(CompareCommand, BadInputExitsTwoAndWritesNothing) {
   const fs::path out = root / "cmp";
   auto run = [&](const std::vector<std::string>& args) {
     ::testing::internal::CaptureStderr();
-    const int code = compare_command(args);
+    std::vector<std::string> argv = {"compare"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const int code = pgt_main(argv);
     const std::string err = ::testing::internal::GetCapturedStderr();
     EXPECT_FALSE(fs::exists(out));
     return std::make_pair(code, err);
@@ -166,13 +168,13 @@ TEST(CompareCommand, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(run({(root / "good").string()}).first, 2);
   EXPECT_EQ(run({(root / "good").string(), (root / "good").string(), "--out"}).first, 2);
   EXPECT_EQ(run({(root / "good").string(), (root / "good").string(), "--bogus", out.string()}).first, 2);
-  EXPECT_EQ(compare_command({"--help"}), 0);
+  EXPECT_EQ(pgt_main({"compare", "--help"}), 0);
 }
 
 TEST(CompareCommand, CurrentOneSeedSuites) {
   const fs::path root = scratch("one_seed");
   testing::write_one_seed_suite(root / "base", 1, baseline());
-  ASSERT_EQ(compare_command({(root / "base").string(), (root / "base").string(), "--out", (root / "self").string()}), 0);
+  ASSERT_EQ(pgt_main({"compare", (root / "base").string(), (root / "base").string(), "--out", (root / "self").string()}), 0);
   const json self = read_json(root / "self" / "compare.json");
   EXPECT_EQ(self["summary"]["rows"], 10);  // baseline's 8 metrics, plus each scenario's frames
   EXPECT_EQ(self["summary"]["unchanged"], 7);
@@ -181,7 +183,7 @@ TEST(CompareCommand, CurrentOneSeedSuites) {
   auto worse = baseline();
   worse[0].metrics["objects.leader.speed_mae_kmh"] = {3.0};
   testing::write_one_seed_suite(root / "new", 1, worse);
-  ASSERT_EQ(compare_command({(root / "base").string(), (root / "new").string()}), 0);
+  ASSERT_EQ(pgt_main({"compare", (root / "base").string(), (root / "new").string()}), 0);
   const json j = read_json(root / "new" / "compare" / "compare.json");
   EXPECT_EQ(j["summary"]["changed"], 1);
   for (const auto& r : j["rows"]) {
@@ -210,7 +212,7 @@ TEST(CompareCommand, Sweeps) {
   };
   sweep(root / "base", 0.0);
   sweep(root / "new", 0.2);  // worse at 50 particles per cell only
-  ASSERT_EQ(compare_command({(root / "base").string(), (root / "new").string()}), 1);
+  ASSERT_EQ(pgt_main({"compare", (root / "base").string(), (root / "new").string()}), 1);
   const json j = read_json(root / "new" / "compare" / "compare.json");
   EXPECT_EQ(j["kind"], "sweep");
   ASSERT_EQ(j["rows"].size(), 4u);  // two (scenario, parameters) pairs x (dynamic_fpr, frames)
@@ -227,7 +229,7 @@ TEST(CompareCommand, UserTextIsEscaped) {
   std::vector<SyntheticScenario> s = {{"<b>a&b|c</b>", {{"objects.<img src=x>.speed_mae_kmh", {1, 1.1, 1.2}}},
                                        {"objects.<img src=x>.speed_mae_kmh"}}};
   testing::write_suite(root / "base", {1, 2, 3}, s);
-  ASSERT_EQ(compare_command({(root / "base").string(), (root / "base").string()}), 0);
+  ASSERT_EQ(pgt_main({"compare", (root / "base").string(), (root / "base").string()}), 0);
   const std::string html = testing::read_text(root / "base" / "compare" / "compare.html");
   EXPECT_EQ(html.find("<b>a&b"), std::string::npos);
   EXPECT_EQ(html.find("<img"), std::string::npos);

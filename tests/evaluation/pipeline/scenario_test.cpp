@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
+#include <set>
 
 namespace pgt::eval {
 namespace {
@@ -17,6 +19,14 @@ std::filesystem::path write_yaml(const std::string& name, const std::string& tex
                              std::filesystem::copy_options::overwrite_existing);
   std::ofstream(dir / "scenario.yaml") << text;
   return dir;
+}
+
+// The value a setting of `key` was last given, or "" when none.
+std::string setting(const Scenario& s, const std::string& key) {
+  std::string value;
+  for (const auto& entry : s.settings)
+    if (entry.key == key) value = entry.value;
+  return value;
 }
 
 std::string error_of(const std::filesystem::path& dir) {
@@ -38,7 +48,7 @@ TEST(Scenario, AllShippedScenariosLoad) {
     EXPECT_LE(s.frames, 320);
     EXPECT_DOUBLE_EQ(s.dt, 0.05);
     EXPECT_FALSE(s.checks.empty()) << name;
-    EXPECT_EQ(s.params.at("tracker.particles_per_cell"), "50");
+    EXPECT_EQ(setting(s, "tracker.particles_per_cell"), "50");
     EXPECT_TRUE(s.speed_profiles.count("ego")) << name;
   }
   const Scenario f = load_scenario(kScenarios / "follow_leader");
@@ -64,7 +74,7 @@ odometry: { speed_noise_mps: 0.1, yaw_rate_noise_dps: 0.2, speed_bias_mps: 0.3, 
 sim: { range_of_interest_m: 50 }
 static_obstacles:
   - { id: s1, type: sign, x: 1, y: 2, heading_deg: 90 }
-stereo: { disparities: 64 }
+stereo: { num_disparities: 64 }
 evaluation: { dynamic_speed_mps: 0.5 }
 checks:
   - { metric: grid.dynamic_tpr, min: 0.9, max: 1.0 }
@@ -73,18 +83,18 @@ panel_frames: [0, 11]
   const Scenario s = load_scenario(dir / "scenario.yaml");
   EXPECT_EQ(s.name, "full");
   EXPECT_EQ(s.ego, "leader");
-  EXPECT_EQ(s.sumo_seed, 7);
+  EXPECT_EQ(s.sumo_seed, 7u);
   EXPECT_EQ(s.frames, 12);
   EXPECT_DOUBLE_EQ(s.dt, 0.1);
   EXPECT_EQ(s.sensor, "ideal");
   EXPECT_EQ(s.camera.width, 320);
-  EXPECT_DOUBLE_EQ(s.camera.cy, 120);
+  EXPECT_EQ(s.camera.cy, std::optional<double>(120));
   EXPECT_DOUBLE_EQ(s.odometry.yaw_rate_bias_dps, -0.4);
   EXPECT_DOUBLE_EQ(s.range_of_interest_m, 50);
   ASSERT_EQ(s.static_obstacles.size(), 1u);
   EXPECT_DOUBLE_EQ(s.static_obstacles[0].width_m, 0.7);  // sign default
-  EXPECT_EQ(s.params.at("stereo.disparities"), "64");
-  EXPECT_EQ(s.params.at("evaluation.dynamic_speed_mps"), "0.5");
+  EXPECT_EQ(setting(s, "stereo.num_disparities"), "64");
+  EXPECT_EQ(setting(s, "evaluation.dynamic_speed_mps"), "0.5");
   EXPECT_EQ(s.panel_frames, (std::vector<int>{0, 11}));
   ASSERT_EQ(s.speed_profiles.at("leader").size(), 2u);
   EXPECT_DOUBLE_EQ(s.speed_profiles.at("leader")[1].second, 3.5);
@@ -118,6 +128,18 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
        "sumo.speed_profiles.ego: times must increase"},
       {"malformed", base + "camera: { width: 3\n", "scenario.yaml:"},
       {"block_not_map", base + "tracker: 5\n", "scenario.yaml:2: tracker: expected a mapping"},
+      // Keys of the stages' blocks are checked against their tables at load, with their line.
+      {"tracker_key", base + "tracker:\n  particles_per_cell: 50\n  particles_per_cel: 5\n",
+       "scenario.yaml:4: tracker.particles_per_cel: unknown key"},
+      {"tracker_value", base + "tracker: { seed: -1 }\n", "scenario.yaml:2: tracker.seed: must not be negative"},
+      {"stereo_value", base + "\nstereo:\n  sgbm_mode: fast\n", "scenario.yaml:4: stereo.sgbm_mode: expected sgbm, hh, 3way or hh4"},
+      {"evaluation_value", base + "evaluation: { video_every: -2 }\n", "scenario.yaml:2: evaluation.video_every: must be >= 0"},
+      {"seed_overflow", "sumo: { config: follow_leader.sumocfg, seed: 18446744073709551616 }\n",
+       "scenario.yaml:1: sumo.seed: '18446744073709551616' does not fit an unsigned 64-bit integer"},
+      // yaml-cpp keeps both entries of a repeated key: refused, naming the second line.
+      {"duplicate_top", base + "frames: 3\nframes: 4\n", "scenario.yaml:3: frames: given twice (first on line 2)"},
+      {"duplicate_block", base + "tracker:\n  seed: 3\n  seed: 4\n", "scenario.yaml:4: tracker.seed: given twice (first on line 3)"},
+      {"duplicate_flow", base + "camera: { width: 640, width: 320 }\n", "scenario.yaml:2: camera.width: given twice"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(write_yaml(c.name, c.yaml));
@@ -129,22 +151,118 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
 
 TEST(Scenario, Overrides) {
   Scenario s = load_scenario(kScenarios / "follow_leader");
-  apply_override(s, "tracker.particles_per_cell", "25");
-  EXPECT_EQ(s.params.at("tracker.particles_per_cell"), "25");
-  apply_override(s, "camera.focal_px", "800");
+  apply_override(s, {"tracker.particles_per_cell", "25"});
+  EXPECT_EQ(setting(s, "tracker.particles_per_cell"), "25");
+  apply_override(s, {"camera.focal_px", "800"});
   EXPECT_DOUBLE_EQ(s.camera.focal_px, 800);
-  apply_override(s, "frames", "10");
+  apply_override(s, {"frames", "10"});
   EXPECT_EQ(s.frames, 10);
-  EXPECT_THROW(apply_override(s, "camera.fokal", "1"), ScenarioError);
-  EXPECT_THROW(apply_override(s, "camera.focal_px", "-1"), ScenarioError);
-  EXPECT_THROW(apply_override(s, "frames", "1.5"), ScenarioError);
-  EXPECT_THROW(apply_override(s, "tracker", "1"), ScenarioError);
-  try {
-    apply_override(s, "odometry.speed_noise_mps", "x");
-    FAIL();
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("--set odometry.speed_noise_mps"), std::string::npos);
+  apply_override(s, {"sumo.seed", "1099511627776"});
+  EXPECT_EQ(s.sumo_seed, 1099511627776ull);
+  EXPECT_THROW(apply_override(s, {"camera.fokal", "1"}), ScenarioError);
+  EXPECT_THROW(apply_override(s, {"camera.focal_px", "-1"}), ScenarioError);
+  EXPECT_THROW(apply_override(s, {"frames", "1.5"}), ScenarioError);
+  EXPECT_THROW(apply_override(s, {"tracker", "1"}), ScenarioError);
+  EXPECT_THROW(apply_override(s, {"tracker.nonsense", "1"}), ScenarioError);
+  auto message = [&](const Setting& setting) {
+    try {
+      apply_override(s, setting);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message({"odometry.speed_noise_mps", "x"}), "--set odometry.speed_noise_mps: expected a number, got 'x'");
+  EXPECT_EQ(message({"tracker.seed", "-1"}),
+            "--set tracker.seed: must not be negative (an unsigned 64-bit integer), got '-1'");
+  EXPECT_EQ(message({"tracker.seed", "-1", "best.yaml", 7}),
+            "best.yaml:7: tracker.seed: must not be negative (an unsigned 64-bit integer), got '-1'");
+  EXPECT_EQ(message({"stereo.nonsense", "1", "--param"}), "--param stereo.nonsense: unknown key");
+}
+
+TEST(Scenario, SettingsKeepTheirOrderAndParametersGoToTheScenario) {
+  const auto dir = write_yaml("order", R"(sumo: { config: follow_leader.sumocfg }
+tracker: { seed: 3, particles_per_cell: 20 }
+parameters: { speed_kmh: 30 }
+stereo: { sensor: ideal }
+tracker: { }
+)");
+  // (an empty second tracker: block is a repeated key as well)
+  EXPECT_NE(error_of(dir).find("scenario.yaml:5: tracker: given twice"), std::string::npos) << error_of(dir);
+  const auto ok = write_yaml("order_ok", R"(sumo: { config: follow_leader.sumocfg }
+tracker: { seed: 3, particles_per_cell: 20 }
+parameters: { speed_kmh: 30 }
+stereo: { sensor: ideal }
+)");
+  Scenario s = load_scenario(ok);
+  apply_override(s, {"tracker.seed", "9"});
+  apply_override(s, {"param.speed_kmh", "50"});  // the scenario's own: passed on, not checked here
+  ASSERT_EQ(s.settings.size(), 4u);
+  EXPECT_EQ(s.settings[0].key, "tracker.seed");
+  EXPECT_EQ(s.settings[0].line, 2);
+  EXPECT_EQ(s.settings[1].key, "tracker.particles_per_cell");
+  EXPECT_EQ(s.settings[2].key, "stereo.sensor");
+  EXPECT_EQ(s.settings[2].line, 4);
+  EXPECT_EQ(s.settings[3].value, "9");
+  EXPECT_EQ(s.settings[3].origin, "--set");
+  ASSERT_EQ(s.parameters.size(), 2u);
+  EXPECT_EQ(s.parameters[0].key, "param.speed_kmh");
+  EXPECT_EQ(s.parameters[0].line, 3);
+  EXPECT_EQ(s.parameters[1].value, "50");
+}
+
+TEST(Scenario, ParamsFileIsReadInOrderWithLines) {
+  const auto dir = std::filesystem::path(PGT_BINARY_DIR) / "test_tmp" / "scenario" / "params_file";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "best.yaml") << "# a tuner's best point\n"
+                                       "tracker.particles_per_cell: 25\n"
+                                       "stereo: { sensor: ideal }\n"
+                                       "tracker.seed: 4\n"
+                                       "camera:\n"
+                                       "  focal_px: 650\n";
+  const auto settings = read_params_file(dir / "best.yaml");
+  ASSERT_EQ(settings.size(), 4u);
+  EXPECT_EQ(settings[0].key, "tracker.particles_per_cell");
+  EXPECT_EQ(settings[0].line, 2);
+  EXPECT_EQ(settings[1].key, "stereo.sensor");
+  EXPECT_EQ(settings[1].line, 3);
+  EXPECT_EQ(settings[2].key, "tracker.seed");
+  EXPECT_EQ(settings[3].key, "camera.focal_px");
+  EXPECT_EQ(settings[3].line, 6);
+  EXPECT_EQ(settings[3].origin, (dir / "best.yaml").string());
+
+  auto error = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    try {
+      Scenario s = load_scenario(kScenarios / "follow_leader");
+      for (const auto& setting : read_params_file(dir / name)) apply_override(s, setting);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("bad_value.yaml", "frames: 10\ntracker.particles_per_cell: 0\n"),
+            (dir / "bad_value.yaml").string() + ":2: tracker.particles_per_cell: must be in [1, 65535], got 0");
+  EXPECT_EQ(error("bad_key.yaml", "tracker:\n  particles: 3\n"), (dir / "bad_key.yaml").string() + ":2: tracker.particles: unknown key");
+  EXPECT_EQ(error("twice.yaml", "tracker.seed: 1\ntracker: { seed: 2 }\n"),
+            (dir / "twice.yaml").string() + ":2: tracker.seed: given twice (first on line 1)");
+  EXPECT_EQ(error("list.yaml", "tracker.seed: [1, 2]\n"), (dir / "list.yaml").string() + ":1: tracker.seed: expected a scalar value");
+  EXPECT_THROW(read_params_file(dir / "no_such.yaml"), ScenarioError);
+  std::ofstream(dir / "empty.yaml") << "# nothing to override\n";
+  EXPECT_TRUE(read_params_file(dir / "empty.yaml").empty());
+}
+
+TEST(Scenario, EverySettableKeyIsDocumented) {
+  std::set<std::string> keys;
+  for (const auto& info : settable_parameters()) {
+    EXPECT_TRUE(keys.insert(info.key).second) << info.key << " listed twice";
+    EXPECT_FALSE(info.doc.empty()) << info.key;
+    EXPECT_FALSE(info.unit.empty()) << info.key;
+    EXPECT_FALSE(info.type.empty()) << info.key;
   }
+  for (const char* key : {"frames", "sumo.seed", "camera.focal_px", "odometry.speed_noise_mps", "tracker.particles_per_cell",
+                          "tracker.model", "stereo.sensor", "reconstruction.use_motion", "evaluation.video_every"})
+    EXPECT_TRUE(keys.count(key)) << key;
 }
 
 TEST(Scenario, FromSumocfg) {

@@ -110,35 +110,35 @@ TEST(SweepPlan, ProductOrderAndStableId) {
 TEST(SweepCommand, BadInputIsOneLineAndExitTwo) {
   const std::string scenario = (kScenarios / "follow_leader").string();
   const fs::path out = out_dir("bad");
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cel=10,25", "--out", out.string()}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "stereo.nonsense=1", "--out", out.string()}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=", "--out", out.string()}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10,0", "--out", out.string()}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.model=seed,paper", "--out", out.string()}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10", "--seeds", "5-1", "--out", out.string()}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10"}), 2);  // no --out
-  EXPECT_EQ(sweep_command({(kScenarios / "nowhere").string(), "--param", "tracker.particles_per_cell=10", "--out",
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cel=10,25", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "stereo.nonsense=1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cell=", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cell=10,0", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.model=seed,paper", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cell=10", "--seeds", "5-1", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cell=10"}), 2);  // no --out
+  EXPECT_EQ(pgt_main({"sweep", (kScenarios / "nowhere").string(), "--param", "tracker.particles_per_cell=10", "--out",
                            out.string()}),
             2);
   EXPECT_FALSE(fs::exists(out)) << "nothing may be written before the sweep is valid";
 
   // A plan, then its points out of range, and a plan used against another sweep's folder.
   const fs::path plan_a = out_dir("plan_a.json"), plan_b = out_dir("plan_b.json");
-  ASSERT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=10,25", "--frames", "5", "--out",
+  ASSERT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cell=10,25", "--frames", "5", "--out",
                            out.string(), "--plan", plan_a.string()}),
             0);
   EXPECT_TRUE(fs::exists(out / "sweep.json"));
-  EXPECT_EQ(sweep_command({"--plan", plan_a.string(), "--count"}), 0);
-  EXPECT_EQ(sweep_command({"--plan", plan_a.string(), "--point", "2"}), 2);
-  EXPECT_EQ(sweep_command({"--plan", plan_a.string(), "--point", "-1"}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=50", "--out", out_dir("other").string(),
+  EXPECT_EQ(pgt_main({"sweep", "--plan", plan_a.string(), "--count"}), 0);
+  EXPECT_EQ(pgt_main({"sweep", "--plan", plan_a.string(), "--point", "2"}), 2);
+  EXPECT_EQ(pgt_main({"sweep", "--plan", plan_a.string(), "--point", "-1"}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cell=50", "--out", out_dir("other").string(),
                            "--plan", plan_b.string()}),
             0);
-  EXPECT_EQ(sweep_command({"--plan", plan_b.string(), "--point", "0", "--out", out.string()}), 2);
-  EXPECT_EQ(sweep_command({scenario, "--param", "tracker.particles_per_cell=50", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", "--plan", plan_b.string(), "--point", "0", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", scenario, "--param", "tracker.particles_per_cell=50", "--out", out.string()}), 2);
   EXPECT_FALSE(fs::exists(out / "points" / "0"));
-  EXPECT_EQ(sweep_command({"--plan", (out / "missing.json").string(), "--point", "0"}), 2);
-  EXPECT_EQ(sweep_command({"--merge", out_dir("not_a_sweep").string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", "--plan", (out / "missing.json").string(), "--point", "0"}), 2);
+  EXPECT_EQ(pgt_main({"sweep", "--merge", out_dir("not_a_sweep").string()}), 2);
 }
 
 TEST(SweepRun, RunsMergesAndResumes) {
@@ -228,7 +228,7 @@ TEST(SweepRun, FailedAndKilledPointsAreRecordedAndRerun) {
   const MergeSummary partial = merge_sweep(out);
   EXPECT_EQ(partial.finished, 0);
   EXPECT_EQ(partial.unfinished, (std::vector<int>{0, 1}));
-  EXPECT_EQ(sweep_command({"--merge", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"sweep", "--merge", out.string()}), 2);
 
   // The real binary reruns both; exit 1 (a check failed) is a finished point.
   options.exe = kPgt;
@@ -239,7 +239,7 @@ TEST(SweepRun, FailedAndKilledPointsAreRecordedAndRerun) {
     ASSERT_TRUE(point_exit_code(plan, p).has_value());
     EXPECT_LE(*point_exit_code(plan, p), 1);
   }
-  const int merge_code = sweep_command({"--merge", out.string()});
+  const int merge_code = pgt_main({"sweep", "--merge", out.string()});
   EXPECT_TRUE(merge_code == 0 || merge_code == 1) << merge_code;
 }
 

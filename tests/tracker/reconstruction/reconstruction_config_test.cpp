@@ -2,8 +2,22 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <string>
+
+#include "tests/tracker/grid/field_count.h"
+
 namespace pgt::recon {
 namespace {
+
+// One key through the table, then the rules between fields (as make_stage_configs applies them).
+std::optional<std::string> apply_setting(ReconstructionConfig& c, const std::string& key, const std::string& value) {
+  ReconstructionConfig candidate = c;
+  if (auto e = reconstruction_parameters().set(candidate, key, value)) return e->text();
+  if (auto e = validate(candidate)) return e->text();
+  c = candidate;
+  return std::nullopt;
+}
 
 TEST(ReconstructionConfig, DefaultsAreValid) { EXPECT_FALSE(validate(ReconstructionConfig{}).has_value()); }
 
@@ -47,16 +61,30 @@ TEST(ReconstructionConfig, ValidateNamesTheField) {
   c.max_height_m = 0.1f;  // below min_height_m
   const auto error = validate(c);
   ASSERT_TRUE(error.has_value());
-  EXPECT_NE(error->find("max_height_m"), std::string::npos);
+  EXPECT_NE(error->text().find("max_height_m"), std::string::npos);
   c = ReconstructionConfig{};
   c.polar_angle_step_deg = 0.01f;
   c.polar_range_cell_fraction = 0.002f;  // 12000 sectors x 2000 rings
   ASSERT_TRUE(validate(c).has_value());
-  EXPECT_NE(validate(c)->find("polar_range_cell_fraction"), std::string::npos);
+  EXPECT_NE(validate(c)->text().find("polar_range_cell_fraction"), std::string::npos);
   c = ReconstructionConfig{};
   c.polar_max_range_m = 0.5f;
   ASSERT_TRUE(validate(c).has_value());
-  EXPECT_NE(validate(c)->find("polar_max_range_m"), std::string::npos);
+  EXPECT_NE(validate(c)->text().find("polar_max_range_m"), std::string::npos);
+}
+
+TEST(ReconstructionConfig, EveryFieldIsDeclaredWithUnitAndDoc) {
+  EXPECT_EQ(reconstruction_parameters().parameters().size(), testing::field_count<ReconstructionConfig>())
+      << "a field added to ReconstructionConfig needs its line in reconstruction_parameters()";
+  for (const auto& info : reconstruction_parameters().describe()) {
+    EXPECT_EQ(info.key.rfind("reconstruction.", 0), 0u) << info.key;
+    EXPECT_FALSE(info.doc.empty()) << info.key;
+    EXPECT_FALSE(info.unit.empty()) << info.key;
+  }
+  for (const auto& [key, value] : reconstruction_parameters().values(ReconstructionConfig{})) {
+    ReconstructionConfig c;
+    EXPECT_FALSE(apply_setting(c, key, value).has_value()) << key << "=" << value;
+  }
 }
 
 }  // namespace
