@@ -10,7 +10,7 @@ using params::number;
 const params::ParameterTable<ReconstructionConfig>& reconstruction_parameters() {
   using C = ReconstructionConfig;
   static const params::ParameterTable<C> table({
-      number("reconstruction.min_height_m", &C::min_height_m, "(-inf, inf)", "m", "points lower above the road are road points"),
+      number("reconstruction.min_height_m", &C::min_height_m, "(-inf, inf)", "m", "points lower than this above the road are road points"),
       number("reconstruction.max_height_m", &C::max_height_m, "(-inf, inf)", "m",
              "points higher are overhanging structures; above min_height_m"),
       number("reconstruction.static_speed_mps", &C::static_speed_mps, "[0, inf)", "m/s", "a cell slower than this is static"),
