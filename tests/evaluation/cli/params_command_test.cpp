@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluation/cli/commands.h"
+#include "tracker/grid/tracker_config.h"
 #include "tests/evaluation/test_files.h"
 
 namespace pgt::eval {
@@ -73,7 +74,7 @@ TEST(ParamsCommand, ListsEveryKeyWithTypeDefaultRangeUnitAndDoc) {
   const Result tracker = run({"params", "tracker."});
   ASSERT_EQ(tracker.code, 0);
   const auto tracker_rows = lines(tracker.out);
-  EXPECT_EQ(tracker_rows.size(), 1 + 35u);  // the header and every tracker key
+  EXPECT_EQ(tracker_rows.size(), 1 + grid::tracker_parameters().parameters().size());  // the header and every tracker key
   for (std::size_t i = 1; i < tracker_rows.size(); ++i) EXPECT_EQ(tracker_rows[i].rfind("tracker.", 0), 0u) << tracker_rows[i];
 
   const Result none = run({"params", "trakcer."});
