@@ -30,6 +30,7 @@ add_custom_target(eval_pipeline_stage_build
   VERBATIM)
 
 add_library(eval_pipeline STATIC
+  parameters.cpp
   pipeline.cpp
   scenario.cpp
   scenario_generator.cpp

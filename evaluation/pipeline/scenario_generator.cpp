@@ -254,13 +254,13 @@ bool GroundView::contains(const Vector2d& p) const {
          p.x() <= tan_right * p.y();
 }
 
-GroundView ground_view(const grid::GridGeometry& grid, const CameraSpec& camera) {
+GroundView ground_view(const grid::GridGeometry& grid, const stereo::StereoCamera& camera) {
   GroundView v;
   v.x_min_m = grid.x_min_m;
   v.x_max_m = grid.x_max_m();
   v.z_min_m = grid.z_min_m;
   v.z_max_m = std::min(grid.z_max_m(), camera.max_range_m);
-  const double cx = camera.cx >= 0 ? camera.cx : 0.5 * (camera.width - 1);
+  const double cx = camera.principal_u();
   v.tan_left = -(cx + 0.5) / camera.focal_px;
   v.tan_right = (camera.width - 0.5 - cx) / camera.focal_px;
   return v;

@@ -56,7 +56,7 @@ struct GroundView {
   double tan_left = -0.5325, tan_right = 0.5342;
   bool contains(const Eigen::Vector2d& p) const;
 };
-GroundView ground_view(const grid::GridGeometry& grid, const CameraSpec& camera);
+GroundView ground_view(const grid::GridGeometry& grid, const stereo::StereoCamera& camera);
 
 // The times s (seconds) at which p + u s lies in the view, as [s_in, s_out]; nullopt when never.
 // u = 0: (-inf, +inf) when p is in view.

@@ -371,8 +371,7 @@ SensorKeyInputs sensor_key_inputs(const Scenario& scenario, const StageConfigs& 
   add("stereo.sensor (resolved)", stereo::to_string(c.stereo.sensor));
   add("stereo.road_ransac_seed (resolved)", std::to_string(c.stereo.road_ransac_seed));
   num("stereo.ideal_sigma_d_px (resolved)", c.stereo.ideal_sigma_d_px);
-  for (const auto& [key, value] : scenario.params)
-    if (key.rfind("stereo.", 0) == 0) add(key, value);
+  for (const auto& [key, value] : stereo::stereo_parameters().values(c.stereo)) add(key, value);  // every stereo.* key
   const grid::GridGeometry& g = c.tracker.grid;
   add("grid.size", std::to_string(g.rows) + "x" + std::to_string(g.cols));
   num("grid.cell_size_m", g.cell_size_m);

@@ -80,7 +80,7 @@ fs::path sensor_cache_dir(const RunOptions& options) {
 }
 
 RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
-  for (const auto& [key, value] : options.sets) apply_override(scenario, key, value);
+  for (const auto& setting : options.sets) apply_override(scenario, setting);
   if (options.frames) scenario.frames = *options.frames, scenario.frames_set = true;
   const std::uint64_t seed = options.seed.value_or(static_cast<std::uint64_t>(scenario.sumo_seed));
   validate_check_metrics(scenario.checks);

@@ -31,7 +31,7 @@ TEST_P(HostilePath, RunsToTheEndAndRunsNothingFromThePath) {
   const auto at = name.find("INJECT");
   if (at != std::string::npos) name.replace(at, 6, injected);
   const fs::path out = root / name;
-  const int code = run_command({(kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
+  const int code = pgt_main({"run", (kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
   EXPECT_TRUE(code == 0 || code == 1) << "exit " << code;
   EXPECT_FALSE(fs::exists(marker)) << "the path ran as a command";
   for (const char* f : {"metrics.json", "frames.csv", "report.html", "timing.png", "particles.png", "panels.mp4"})
@@ -56,7 +56,7 @@ TEST(FullDisk, IsAFaultAndLeavesNothing) {
   if (::geteuid() != 0 || !succeeds({"mount", "-t", "tmpfs", "-o", "size=1M", "tmpfs", target}))
     GTEST_SKIP() << "needs root and tmpfs";
   const fs::path out = mount / "out";
-  const int code = run_command({(kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
+  const int code = pgt_main({"run", (kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
   std::vector<std::string> left;
   for (const auto& entry : fs::directory_iterator(out)) left.push_back(entry.path().filename().string());
   succeeds({"umount", target});

@@ -42,7 +42,8 @@ fs::path short_scenario(const fs::path& root) {
 // One `pgt run`; returns its exit code and what it printed on stderr.
 std::pair<int, std::string> run(std::vector<std::string> args) {
   ::testing::internal::CaptureStderr();
-  const int code = run_command(args);
+  args.insert(args.begin(), "run");
+  const int code = pgt_main(args);
   return {code, ::testing::internal::GetCapturedStderr()};
 }
 

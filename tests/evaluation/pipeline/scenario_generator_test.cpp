@@ -23,7 +23,7 @@ Scenario generated(const std::string& generator, const std::map<std::string, std
 }
 
 TEST(GroundView, DefaultCameraAndGrid) {
-  const GroundView v = ground_view(grid::GridGeometry{}, CameraSpec{});
+  const GroundView v = ground_view(grid::GridGeometry{}, stereo::StereoCamera{});
   EXPECT_DOUBLE_EQ(v.tan_left, -kTan);
   EXPECT_DOUBLE_EQ(v.tan_right, kTan);
   EXPECT_EQ(v.x_min_m, -6.4);
@@ -33,7 +33,7 @@ TEST(GroundView, DefaultCameraAndGrid) {
 }
 
 TEST(GroundView, TimeInViewAlongALine) {
-  const GroundView v = ground_view(grid::GridGeometry{}, CameraSpec{});
+  const GroundView v = ground_view(grid::GridGeometry{}, stereo::StereoCamera{});
   // Crossing 15 m ahead at 1 m/s: the grid's sides (the wedge is 8 m wide there).
   auto t = time_in_view(v, {0, 15}, {1, 0});
   ASSERT_TRUE(t);
@@ -139,19 +139,19 @@ TEST(ScenarioParameters, ShippedFamiliesLoadAndOverride) {
   }
   Scenario s = load_scenario(kScenarios / "crossing");
   EXPECT_EQ(s.parameters.at("heading_deg"), "135");
-  apply_override(s, "param.heading_deg", "45");
+  apply_override(s, Setting{"param.heading_deg", "45"});
   EXPECT_EQ(s.parameters.at("heading_deg"), "45");
   try {
-    apply_override(s, "param.speed_kmh", "500");
+    apply_override(s, Setting{"param.speed_kmh", "500"});
     FAIL() << "expected a ScenarioError";
   } catch (const ScenarioError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("--set param.speed_kmh: "), std::string::npos) << what;
-    EXPECT_NE(what.find("crossing/scenario.yaml: 500 is outside [0, 150] km/h"), std::string::npos) << what;
+    EXPECT_NE(what.find("--set param.speed_kmh: 500 is outside [0, 150] km/h"), std::string::npos) << what;
   }
-  EXPECT_THROW(apply_override(s, "param.spead_kmh", "50"), ScenarioError);
+  EXPECT_THROW(apply_override(s, Setting{"param.spead_kmh", "50"}), ScenarioError);
   Scenario fixed = load_scenario(kScenarios / "follow_leader");
-  EXPECT_THROW(apply_override(fixed, "param.speed_kmh", "50"), ScenarioError);
+  EXPECT_THROW(apply_override(fixed, Setting{"param.speed_kmh", "50"}), ScenarioError);
 }
 
 std::string load_error(const std::string& name, const std::string& yaml) {

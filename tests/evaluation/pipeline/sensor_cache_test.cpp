@@ -35,7 +35,7 @@ std::string key_of(const Scenario& scenario, std::optional<std::uint64_t> seed =
 
 std::string key_with(const std::string& key, const std::string& value) {
   Scenario s = load_scenario(kScenarios / "follow_leader");
-  apply_override(s, key, value);
+  apply_override(s, Setting{key, value});
   return key_of(s);
 }
 
@@ -111,7 +111,7 @@ TEST(SensorKey, StaysForTrackerOnlyChanges) {
   }
   // tracker.seed moves the tracker's generator alone; the world keeps the run's seed.
   Scenario s = load_scenario(kScenarios / "follow_leader");
-  apply_override(s, "tracker.seed", "7");
+  apply_override(s, Setting{"tracker.seed", "7"});
   const StageConfigs c = make_stage_configs(s, 1);
   EXPECT_EQ(c.tracker.seed, 7u);
   EXPECT_EQ(c.seed, 1u);
@@ -123,7 +123,7 @@ TEST(SensorKey, StaysForTrackerOnlyChanges) {
 TEST(SensorKey, AGeneratedWorldIsItsGeneratorAndParameters) {
   auto key = [](const std::string& speed) {
     Scenario s = load_scenario(kScenarios / "crossing");
-    apply_override(s, "param.speed_kmh", speed);
+    apply_override(s, Setting{"param.speed_kmh", speed});
     return key_of(s);
   };
   EXPECT_EQ(key("40"), key("40"));
