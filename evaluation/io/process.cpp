@@ -1,11 +1,16 @@
 #include "evaluation/io/process.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <thread>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -112,6 +117,82 @@ void run_tool(const std::vector<std::string>& argv, const fs::path& log, const s
   }
   throw std::runtime_error(what + ": " + tool + " failed (exit " + std::to_string(code) + ")" +
                            (detail.empty() ? std::string() : ": " + detail));
+}
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void note_signal(int signal) { g_signal = signal; }
+
+// SIGINT and SIGTERM noted (not fatal) while it lives; the previous handlers restored after.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = note_signal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &old_int_);
+    ::sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~SignalGuard() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+}  // namespace
+
+void run_parallel(std::size_t count, int parallel, const std::function<pid_t(std::size_t)>& start,
+                  const std::function<void(std::size_t, int, double, int)>& finished) {
+  using Clock = std::chrono::steady_clock;
+  struct Running {
+    pid_t pid;
+    std::size_t job;
+    Clock::time_point start;
+  };
+  const SignalGuard guard;
+  std::vector<Running> running;
+  auto stop_all = [&] {
+    for (const Running& r : running) ::kill(r.pid, SIGTERM);
+    for (const Running& r : running) wait_process(r.pid);
+    running.clear();
+  };
+  std::size_t next = 0;
+  try {
+    while (next < count || !running.empty()) {
+      while (static_cast<int>(running.size()) < std::max(1, parallel) && next < count && !g_signal) {
+        const std::size_t job = next++;
+        running.push_back({start(job), job, Clock::now()});
+      }
+      if (g_signal) {
+        const int signal = g_signal;
+        stop_all();
+        throw std::runtime_error("interrupted by signal " + std::to_string(signal) + "; running jobs were stopped");
+      }
+      bool reaped = false;
+      for (std::size_t k = 0; k < running.size();) {
+        const std::optional<int> code = poll_process(running[k].pid);
+        if (!code) {
+          ++k;
+          continue;
+        }
+        const Running r = running[k];
+        running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+        reaped = true;
+        finished(r.job, *code, std::chrono::duration<double>(Clock::now() - r.start).count(), static_cast<int>(running.size()));
+      }
+      if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (...) {
+    stop_all();  // a start or a callback that throws leaves no child behind either
+    throw;
+  }
 }
 
 bool succeeds(const std::vector<std::string>& argv) {

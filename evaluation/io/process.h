@@ -5,13 +5,18 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pgt::eval {
 
 struct ProcessSpec {
+  ProcessSpec(std::vector<std::string> args, std::filesystem::path out = {}, std::filesystem::path err = {},
+              std::filesystem::path dir = {})
+      : argv(std::move(args)), stdout_file(std::move(out)), stderr_file(std::move(err)), cwd(std::move(dir)) {}
   std::vector<std::string> argv;         // argv[0] is the program: a path, or a name looked up on PATH
   std::filesystem::path stdout_file;     // empty: /dev/null
   std::filesystem::path stderr_file;     // empty: /dev/null; the same path as stdout_file: both into one file
@@ -33,6 +38,13 @@ std::optional<int> poll_process(pid_t pid);
 // cwd: the folder it runs in (empty: this process's).
 void run_tool(const std::vector<std::string>& argv, const std::filesystem::path& log, const std::string& what,
               const std::filesystem::path& cwd = {});
+
+// Runs `count` jobs, at most `parallel` at a time: start(i) spawns job i and returns its pid;
+// finished(i, exit status, seconds, jobs still running) is called as each one ends. SIGINT and
+// SIGTERM received meanwhile end every running job (SIGTERM, then reaped) and throw
+// std::runtime_error("interrupted by signal N"): no child outlives an interrupted bench.
+void run_parallel(std::size_t count, int parallel, const std::function<pid_t(std::size_t)>& start,
+                  const std::function<void(std::size_t, int, double, int)>& finished);
 
 // Whether `argv` runs and exits 0 (stdout and stderr discarded); false when it cannot start.
 bool succeeds(const std::vector<std::string>& argv);

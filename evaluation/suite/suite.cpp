@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -152,57 +151,40 @@ SuiteResult run_suite(const SuiteSpec& spec, const std::function<void(const std:
   for (std::size_t i = 0; i < result.scenarios.size(); ++i)
     for (std::size_t k = 0; k < result.scenarios[i].runs.size(); ++k) jobs.push_back({i, k});
 
-  struct Running {
-    pid_t pid;
-    Job job;
-    std::chrono::steady_clock::time_point start;
-  };
-  std::vector<Running> running;
-  std::size_t next = 0, done = 0;
+  std::size_t done = 0;
   auto label = [&](const Job& j) {
     const SuiteRun& r = result.scenarios[j.scenario].runs[j.run];
     return result.scenarios[j.scenario].name + (r.seed ? " seed " + std::to_string(*r.seed) : std::string());
   };
-  while (next < jobs.size() || !running.empty()) {
-    while (static_cast<int>(running.size()) < std::max(1, spec.jobs) && next < jobs.size()) {
-      const Job j = jobs[next++];
-      SuiteRun& r = result.scenarios[j.scenario].runs[j.run];
-      const fs::path dir = spec.out / r.dir;
-      fs::create_directories(dir);
-      std::vector<std::string> args = {spec.exe.string(), "run", spec.scenarios[j.scenario].string(), "--out", dir.string()};
-      if (r.seed) args.insert(args.end(), {"--seed", std::to_string(*r.seed)});
-      if (spec.frames) args.insert(args.end(), {"--frames", std::to_string(*spec.frames)});
-      for (const auto& set : spec.sets) args.insert(args.end(), {"--set", set.key + "=" + set.value});
-      if (!spec.report) args.push_back("--no-report");
-      args.insert(args.end(), spec.run_flags.begin(), spec.run_flags.end());
-      running.push_back({spawn_process({args, dir / "run.log", dir / "run.log"}), j, std::chrono::steady_clock::now()});
-    }
-    bool reaped = false;
-    for (std::size_t k = 0; k < running.size();) {
-      const std::optional<int> code = poll_process(running[k].pid);
-      if (!code) {
-        ++k;
-        continue;
-      }
-      const Job j = running[k].job;
-      SuiteScenario& s = result.scenarios[j.scenario];
-      SuiteRun& r = s.runs[j.run];
-      r.exit_code = *code;
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].start).count();
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-      reaped = true;
-      ++done;
-      const fs::path dir = spec.out / r.dir;
-      if (r.finished()) read_run(dir, s.checks.size(), r);
-      else r.error = last_line(dir / "run.log");
-      std::ostringstream line;
-      line << "[" << done << "/" << jobs.size() << "] " << label(j) << ": "
-           << (!r.error.empty() ? "error: " + r.error : r.exit_code == 0 ? std::string("checks pass") : std::string("a check failed"))
-           << " (" << format("%.1f", r.seconds) << " s)";
-      say(line.str());
-    }
-    if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  auto start = [&](std::size_t i) {
+    const Job j = jobs[i];
+    const SuiteRun& r = result.scenarios[j.scenario].runs[j.run];
+    const fs::path dir = spec.out / r.dir;
+    fs::create_directories(dir);
+    std::vector<std::string> args = {spec.exe.string(), "run", spec.scenarios[j.scenario].string(), "--out", dir.string()};
+    if (r.seed) args.insert(args.end(), {"--seed", std::to_string(*r.seed)});
+    if (spec.frames) args.insert(args.end(), {"--frames", std::to_string(*spec.frames)});
+    for (const auto& set : spec.sets) args.insert(args.end(), {"--set", set.key + "=" + set.value});
+    if (!spec.report) args.push_back("--no-report");
+    args.insert(args.end(), spec.run_flags.begin(), spec.run_flags.end());
+    return spawn_process({args, dir / "run.log", dir / "run.log"});
+  };
+  auto finished = [&](std::size_t i, int code, double seconds, int /*running*/) {
+    const Job j = jobs[i];
+    SuiteScenario& s = result.scenarios[j.scenario];
+    SuiteRun& r = s.runs[j.run];
+    r.exit_code = code;
+    r.seconds = seconds;
+    const fs::path dir = spec.out / r.dir;
+    if (r.finished()) read_run(dir, s.checks.size(), r);
+    else r.error = last_line(dir / "run.log");
+    std::ostringstream line;
+    line << "[" << ++done << "/" << jobs.size() << "] " << label(j) << ": "
+         << (!r.error.empty() ? "error: " + r.error : r.exit_code == 0 ? std::string("checks pass") : std::string("a check failed"))
+         << " (" << format("%.1f", r.seconds) << " s)";
+    say(line.str());
+  };
+  run_parallel(jobs.size(), spec.jobs, start, finished);
 
   for (SuiteScenario& s : result.scenarios) {
     std::map<std::string, std::vector<double>> samples;

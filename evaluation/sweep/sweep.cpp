@@ -418,13 +418,7 @@ bool point_finished(const SweepPlan& plan, const SweepPoint& point) { return poi
 
 namespace {
 
-struct Child {
-  pid_t pid = 0;
-  const SweepPoint* point = nullptr;
-  std::chrono::steady_clock::time_point start;
-};
-
-Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path& exe,
+pid_t start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path& exe,
                   const std::vector<std::string>& run_args) {
   const fs::path dir = point_dir(plan, point.index);
   fs::create_directories(dir);
@@ -438,7 +432,7 @@ Child start_point(const SweepPlan& plan, const SweepPoint& point, const fs::path
   for (const auto& [k, v] : point.params) args.insert(args.end(), {"--set", k + "=" + v});
   args.insert(args.end(), run_args.begin(), run_args.end());
   const pid_t pid = spawn_process({args, dir / "run.log", dir / "run.log"});
-  return {pid, &point, std::chrono::steady_clock::now()};
+  return pid;
 }
 
 // Records how the child ended; true when the point finished (exit 0 or 1 with its metrics).
@@ -499,39 +493,26 @@ SweepRunSummary run_sweep(const SweepPlan& plan, const SweepRunOptions& options,
       consider(plan.points[i]);
     }
 
-  const int jobs = std::max(1, options.jobs);
-  std::vector<Child> running;
-  std::size_t next = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (static_cast<int>(running.size()) < jobs && next < todo.size()) {
-      running.push_back(start_point(plan, *todo[next++], options.exe, options.run_args));
-      emit(PointEvent::Kind::started, running.back().point, 0, 0, static_cast<int>(running.size()));
+  int running = 0;
+  auto start = [&](std::size_t i) {
+    const pid_t pid = start_point(plan, *todo[i], options.exe, options.run_args);
+    emit(PointEvent::Kind::started, todo[i], 0, 0, ++running);
+    return pid;
+  };
+  auto finished = [&](std::size_t i, int code, double seconds, int still_running) {
+    running = still_running;
+    ++done;
+    const SweepPoint* p = todo[i];
+    if (finish_point(plan, *p, code, seconds)) {
+      ++summary.ran;
+      emit(PointEvent::Kind::finished, p, code, seconds, running);
+    } else {
+      ++summary.failed;
+      summary.failed_points.push_back(p->index);
+      emit(PointEvent::Kind::failed, p, code, seconds, running);
     }
-    bool reaped = false;
-    for (std::size_t k = 0; k < running.size();) {
-      const std::optional<int> ended = poll_process(running[k].pid);
-      if (!ended) {
-        ++k;
-        continue;
-      }
-      const int code = *ended;
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].start).count();
-      const SweepPoint* p = running[k].point;
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-      reaped = true;
-      ++done;
-      if (finish_point(plan, *p, code, seconds)) {
-        ++summary.ran;
-        emit(PointEvent::Kind::finished, p, code, seconds, static_cast<int>(running.size()));
-      } else {
-        ++summary.failed;
-        summary.failed_points.push_back(p->index);
-        emit(PointEvent::Kind::failed, p, code, seconds, static_cast<int>(running.size()));
-      }
-    }
-    if (!reaped && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  };
+  run_parallel(todo.size(), options.jobs, start, finished);
   return summary;
 }
 
