@@ -210,14 +210,10 @@ std::uint64_t bernoulli_threshold(double p) {
 
 // The algorithm Resample for one cell; next() gives the 32-bit uniform words, one per particle
 // when f_C != 1 (see resample_cell), and copy(k, i) writes particle i as output k. Both the public
-// resample_cell and the tracking cycle use it.
+// resample_cell and the tracking cycle use it. resample_with_factor is its loop for a given f_C
+// (the third model's births choose f_C themselves).
 template <typename Uniform32, typename Copy>
-int resample_run(int n_oc, float w_occupied, float w_free, int particles_per_cell, Uniform32&& next, Copy&& copy) {
-  // f_C = N_RC / N_OC with N_RC = P_OC N_C and P_OC of eq. 13, in one division:
-  // f_C = w_occ N_C / (w_occ N_OC + w_free (N_C - N_OC)); without weight P_OC = N_OC / N_C, f_C = 1.
-  const double occ = static_cast<double>(w_occupied) * n_oc;
-  const double all = occ + static_cast<double>(w_free) * (particles_per_cell - n_oc);
-  const double f_c = all > 0.0 ? static_cast<double>(w_occupied) * particles_per_cell / all : 1.0;
+int resample_with_factor(int n_oc, double f_c, Uniform32&& next, Copy&& copy) {
   int written = 0;
   if (f_c > 1.0) {  // duplication: Int(f_C) certain copies (the particle itself among them) ...
     const int f_n = static_cast<int>(f_c);
@@ -245,6 +241,17 @@ int resample_run(int n_oc, float w_occupied, float w_free, int particles_per_cel
     written = n_oc;
   }
   return written;
+}
+
+// f_C from eq. 13, then the loop.
+template <typename Uniform32, typename Copy>
+int resample_run(int n_oc, float w_occupied, float w_free, int particles_per_cell, Uniform32&& next, Copy&& copy) {
+  // f_C = N_RC / N_OC with N_RC = P_OC N_C and P_OC of eq. 13, in one division:
+  // f_C = w_occ N_C / (w_occ N_OC + w_free (N_C - N_OC)); without weight P_OC = N_OC / N_C, f_C = 1.
+  const double occ = static_cast<double>(w_occupied) * n_oc;
+  const double all = occ + static_cast<double>(w_free) * (particles_per_cell - n_oc);
+  const double f_c = all > 0.0 ? static_cast<double>(w_occupied) * particles_per_cell / all : 1.0;
+  return resample_with_factor(n_oc, f_c, next, copy);
 }
 
 // Two 32-bit uniform words from each 64-bit word of the SIMD lanes, drawn a chunk at a time when
@@ -306,6 +313,7 @@ void ParticleGrid::set_particles(std::vector<Particle> particles) {
 const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, const Odometry& odometry) {
   check_odometry(odometry);
   stats_ = {};
+  dt_s_ = odometry.dt_s;
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point from, Clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
@@ -489,6 +497,64 @@ int resample(const Particle* population, const std::uint32_t* births, const std:
   return written;
 }
 
+// The same for a given f_C (the third model's births), with the same removal beyond N_C.
+int resample_by_factor(const Particle* population, const std::uint32_t* births, const std::uint32_t* in, int n,
+                       double f_c, int particles_per_cell, BufferedUniform32& uniform, Rng& rng, CellOutput out,
+                       std::size_t& over_capacity) {
+  auto copy = [&](int k, int i) {
+    prefetch_ahead(population, births, in + i);
+    out.particles[k] = population[in[i]];
+    out.births[k] = births[in[i]];
+  };
+  int written = resample_with_factor(n, f_c, uniform, copy);
+  if (written > particles_per_cell) {
+    choose_random_subset(out.particles, out.births, written, particles_per_cell, rng);
+    over_capacity += static_cast<std::size_t>(written - particles_per_cell);
+    written = particles_per_cell;
+  }
+  return written;
+}
+
+// The third model's split of a measured cell's posterior between its persistent particles and
+// births (DOGM, Nuss et al.): the prior occupancy m = N_OC / N_C gains the birth mass
+// p_B (1 - m); eq. 13 with that prior gives the posterior P, so N_C P particles, of which the
+// share p_B (1 - m) / m_B (m_B = m + p_B (1 - m)) are new. A cell the particles explain (m = 1)
+// gets none; an empty one only new ones.
+struct BirthSplit {
+  double f_c;     // resampling factor of the persistent particles
+  double births;  // expected number of new particles
+};
+BirthSplit split_births(int n_oc, int particles_per_cell, double w_occupied, double w_free, double p_birth) {
+  const double m = static_cast<double>(n_oc) / particles_per_cell;
+  const double m_b = m + p_birth * (1.0 - m);
+  const double occ = w_occupied * m_b, all = occ + w_free * (1.0 - m_b);
+  const double total = all > 0.0 ? particles_per_cell * occ / all : 0.0;
+  const double births = m_b > 0.0 ? total * (m_b - m) / m_b : 0.0;
+  return {n_oc > 0 ? (total - births) / n_oc : 1.0, births};
+}
+
+// The third model's births in the cell at (row, col): n new particles at uniform positions in the
+// cell, with speeds uniform in [0, birth_speed_max] and uniform headings (every road speed as
+// likely as any other, so more density at low speeds, where most of a scene is), age 0.
+int give_birth(const TrackerConfig& config, int row, int col, int n, std::uint32_t cycle, Rng& rng, CellOutput out) {
+  const GridGeometry& g = config.grid;
+  const float cell_size = static_cast<float>(g.cell_size_m);
+  const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;
+  const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
+  const float speed_max = static_cast<float>(config.birth_speed_max_mps);
+  constexpr float kTwoPi = 6.28318530717958647692f;
+  for (int k = 0; k < n; ++k) {
+    Particle& p = out.particles[k];
+    p.x_m = x0 + cell_size * rng.uniform01();
+    p.z_m = z0 + cell_size * rng.uniform01();
+    const float speed = speed_max * rng.uniform01(), heading = kTwoPi * rng.uniform01();
+    p.vx_mps = speed * std::cos(heading);
+    p.vz_mps = speed * std::sin(heading);
+    out.births[k] = cycle;
+  }
+  return n;
+}
+
 // Continuous initialisation (section VII) of the cell at (row, col): init_particles_per_cell new
 // particles at uniform positions in the cell and uniform velocities in the configured ranges,
 // born in this cycle (age 0). Returns how many were written.
@@ -557,6 +623,9 @@ void ParticleGrid::resample_and_initialise(const MeasurementGrid& measurement) {
   const int cols = config_.grid.cols;
   const bool check_view = config_.use_visibility;
   const float init_min_p = static_cast<float>(config_.init_min_p_occupied);
+  const bool births_on = config_.birth_probability > 0.0;  // the third model's births and survival
+  const double survive = config_.survival_probability;
+  const std::uint64_t survival_threshold = bernoulli_threshold(survive);
   const std::uint32_t cycle = ++cycle_;  // this cycle's births; ages are counted from it
   auto reserve_output = [&](std::size_t n) {  // the next population and its births, side by side
     grow(next_population_, n);
@@ -586,14 +655,40 @@ void ParticleGrid::resample_and_initialise(const MeasurementGrid& measurement) {
       stats_.over_capacity += static_cast<std::size_t>(count - n_c);
       count = n_c;
     }
-    int written = resample(population, births, in, count, weights_.w_occupied[ci], weights_.w_free[ci], n_c, uniform,
-                           rng_, out, stats_.over_capacity);
-    stats_.resampled += static_cast<std::size_t>(written);
-    // A measured obstacle cell with a high p(m|occ) and no particles gets a few new ones.
-    if (written == 0 && seedable) {
-      written = initialise(config_, static_cast<int>(ci) / cols, static_cast<int>(ci) % cols, cycle, rng_, out);
-      stats_.initialised += static_cast<std::size_t>(written);
-      first = out.particles;
+    const float w_occupied = weights_.w_occupied[ci], w_free = weights_.w_free[ci];
+    // Third model: a cell without information keeps each particle with probability p_S.
+    if (survive < 1.0 && w_occupied == w_free && count > 0) {
+      int kept = 0;
+      for (int i = 0; i < count; ++i)
+        if (uniform() < survival_threshold) in[kept++] = in[i];
+      stats_.not_surviving += static_cast<std::size_t>(count - kept);
+      count = kept;
+    }
+    int written = 0;
+    if (births_on && seedable) {
+      // Third model: births in proportion to the occupancy the persistent particles do not explain.
+      const BirthSplit split = split_births(count, n_c, w_occupied, w_free, config_.birth_probability);
+      written = resample_by_factor(population, births, in, count, split.f_c, n_c, uniform, rng_, out, stats_.over_capacity);
+      stats_.resampled += static_cast<std::size_t>(written);
+      const double whole = std::floor(split.births);
+      int n_birth = static_cast<int>(whole) + (rng_.uniform01() < split.births - whole ? 1 : 0);
+      n_birth = std::min(n_birth, n_c - written);
+      if (n_birth > 0) {
+        const CellOutput born{out.particles + written, out.births + written};
+        give_birth(config_, static_cast<int>(ci) / cols, static_cast<int>(ci) % cols, n_birth, cycle, rng_, born);
+        if (written == 0) first = born.particles;
+        written += n_birth;
+        stats_.initialised += static_cast<std::size_t>(n_birth);
+      }
+    } else {
+      written = resample(population, births, in, count, w_occupied, w_free, n_c, uniform, rng_, out, stats_.over_capacity);
+      stats_.resampled += static_cast<std::size_t>(written);
+      // A measured obstacle cell with a high p(m|occ) and no particles gets a few new ones.
+      if (written == 0 && seedable) {
+        written = initialise(config_, static_cast<int>(ci) / cols, static_cast<int>(ci) % cols, cycle, rng_, out);
+        stats_.initialised += static_cast<std::size_t>(written);
+        first = out.particles;
+      }
     }
     const float ref_vx = first != nullptr ? first->vx_mps : 0.0f, ref_vz = first != nullptr ? first->vz_mps : 0.0f;
     cell_runs_.push_back({ci, static_cast<std::uint32_t>(n_out), static_cast<std::uint32_t>(written), ref_vx, ref_vz});
@@ -605,13 +700,39 @@ void ParticleGrid::resample_and_initialise(const MeasurementGrid& measurement) {
   stats_.total = n_out;
 }
 
+bool ParticleGrid::stands_out_of_stereo_noise(std::uint32_t cell, double duration_s) const {
+  // The least-squares slope of N = T / dt positions with noise sigma has the standard deviation
+  // sigma sqrt(12 / N) / T (for N >> 1); sigma along the ray is eq. 15's sigma_z, across it eq.
+  // 16's sigma_x, each at least the cell's own quantisation (size / sqrt(12)).
+  const GridGeometry& g = config_.grid;
+  const double n = std::max(2.0, duration_s / dt_s_);
+  const double per_sigma = std::sqrt(12.0 / n) / duration_s;
+  const double quantisation = g.cell_size_m / std::sqrt(12.0);
+  const double sigma_along = std::max(quantisation, model_.sigma_row(static_cast<int>(cell)) * g.cell_size_m) * per_sigma;
+  const double sigma_across = std::max(quantisation, model_.sigma_col(static_cast<int>(cell)) * g.cell_size_m) * per_sigma;
+  const int cols = g.cols;
+  const double x = g.col_centre_x(static_cast<int>(cell) % cols) - config_.camera_x_m;
+  const double z = g.row_centre_z(static_cast<int>(cell) / cols);
+  const double range = std::max(1e-6, std::hypot(x, z));
+  const double ux = x / range, uz = z / range;  // along the camera's ray
+  const double vx = estimates_.vx[cell], vz = estimates_.vz[cell];
+  const double along = (vx * ux + vz * uz) / sigma_along, across = (vz * ux - vx * uz) / sigma_across;
+  const double k = config_.dynamic_sigma_factor;
+  return along * along + across * across >= k * k;
+}
+
 void ParticleGrid::estimate_cells() {
+  const double resolution_s = config_.dynamic_resolution_s;  // the third model's stereo-noise test
   // Eq. 2 with the journal's refinement: only particles that survived a few cycles vote.
   const std::uint32_t min_age = config_.use_particle_age ? static_cast<std::uint32_t>(config_.min_particle_age) : 0u;
   for (const CellRun& run : cell_runs_) {
     const VelocitySums sums = sum_voting_velocities(population_.data() + run.begin, births_.data() + run.begin,
                                                     static_cast<int>(run.count), cycle_, min_age, run.ref_vx_mps, run.ref_vz_mps);
     estimate_cell(config_, run.cell, static_cast<int>(run.count), sums, estimates_);
+    if (resolution_s > 0.0 && estimates_.dynamic[run.cell] && !stands_out_of_stereo_noise(run.cell, resolution_s)) {
+      estimates_.dynamic[run.cell] = 0;
+      estimates_.label[run.cell] = SpeedLabel::kStatic;
+    }
     estimate_stamp_[run.cell] = cycle_;
   }
   // The cells estimated last cycle and not in this one are free now.

@@ -42,7 +42,8 @@ struct CycleStats {
   std::size_t left_grid = 0;        // removed by prediction (outside the grid)
   std::size_t over_capacity = 0;    // administrative removal: cells over N_C
   std::size_t resampled = 0;        // after resampling
-  std::size_t initialised = 0;      // created by continuous initialisation
+  std::size_t initialised = 0;      // created by continuous initialisation (or births)
+  std::size_t not_surviving = 0;    // third model: removed from cells without information (p_S)
   std::size_t total = 0;            // at the end of the cycle
   // Wall time of the cycle's phases (steady clock), ms: the prediction with the per-cell counts,
   // the sort by cell, the measurement model's weights, and resampling with the initialisation
@@ -78,6 +79,9 @@ class ParticleGrid {
   // continuous initialisation (section VII), cell by cell into the next population.
   void resample_and_initialise(const MeasurementGrid& measurement);
   void estimate_cells();  // eq. 1-2 for the cells resample_and_initialise wrote, and the clearing of the rest
+  // Third model: whether a cell's estimated velocity exceeds dynamic_sigma_factor standard
+  // deviations of what stereo noise alone gives a track of duration_s (tracker_config.h).
+  bool stands_out_of_stereo_noise(std::uint32_t cell, double duration_s) const;
 
   // One cell's particles in the population after resampling and initialisation.
   struct CellRun {
@@ -111,6 +115,7 @@ class ParticleGrid {
   std::vector<CellRun> previous_cell_runs_;  // the last cycle's, whose other cells are cleared
   std::vector<std::uint32_t> estimate_stamp_;  // per cell: the cycle that last wrote its estimates
   std::uint32_t cycle_ = 0;  // (wraps after 2^32 cycles, as ages do)
+  double dt_s_ = 0.05;       // the last frame's period
   MeasurementWeights weights_;
   CellEstimates estimates_;
   CycleStats stats_;

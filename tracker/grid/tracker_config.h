@@ -55,6 +55,24 @@ struct TrackerConfig {
   double min_dynamic_speed_mps = 0.0;    // and, optionally, when the mean speed is below this
   int min_particles_for_velocity = 2;    // particles needed for a cell speed
 
+  // The third model, "dogm" (model=dogm sets these, seed and journal turn them off): departures
+  // from both papers, each switchable and measured on its own (tests/tracker/grid, the suite).
+  // Births in proportion to measured occupancy the persistent particles do not explain (Nuss et
+  // al.'s DOGM): a cell's prior occupancy N_OC / N_C gains the birth mass p_B (1 - N_OC / N_C), and
+  // eq. 13's posterior with that prior is split between persistent particles and new ones; 0 = the
+  // paper's continuous initialisation (section VII) instead.
+  double birth_probability = 0.0;
+  double birth_speed_max_mps = 20.0;  // new particles: speed uniform in [0, max], heading uniform
+  // Cells that carry no information (w_occ = w_free: out of view, obstructed) keep each particle
+  // with this probability per cycle (DOGM's survival p_S), so their population decays instead of
+  // staying; 1 = kept, as the papers do.
+  double survival_probability = 1.0;
+  // A cell is dynamic only when its velocity also stands out of what the stereo noise alone gives
+  // a track of this duration: |v| along the ray >= dynamic_sigma_factor * sqrt(12 / N) sigma_z / T
+  // (the least-squares slope of N = T / dt positions, each with eq. 15's sigma_z), and likewise
+  // across the ray with sigma_x; 0 = off.
+  double dynamic_resolution_s = 0.0;
+
   std::uint64_t seed = 1;
 };
 
@@ -62,7 +80,7 @@ struct TrackerConfig {
 std::optional<std::string> validate(const TrackerConfig& config);
 
 // Sets one field from its dotted name without the "tracker." prefix ("particles_per_cell",
-// "grid.rows", "model" = seed|journal). Returns an error message for unknown keys or bad values.
+// "grid.rows", "model" = seed|journal|dogm). Returns an error message for unknown keys or bad values.
 std::optional<std::string> set_parameter(TrackerConfig& config, const std::string& key,
                                          const std::string& value);
 
