@@ -385,9 +385,36 @@ void ParticleGrid::predict(const Odometry& odometry) {
     // dependency from one particle to the next there.
     for (std::size_t k = 0; k < n; ++k) rank[b + k] = counts[slots[k]]++;
   }
+  if (config_.along_track_diffusion_mps_per_sqrt_s > 0.0) diffuse_along_track(odometry.dt_s);
   const std::size_t kept = count_ - counts[cells];
   stats_.predicted = kept;
   stats_.left_grid = count_ - kept;
+}
+
+void ParticleGrid::diffuse_along_track(double dt_s) {
+  // Third model: extra velocity diffusion along each particle's own direction of motion, weighted
+  // by |v|^2 / (|v|^2 + v0^2) with v0 = 2 m/s (tracker_config.h). Positions are not touched, so
+  // the cells (slots) of the prediction stay valid.
+  const float sigma = static_cast<float>(config_.along_track_diffusion_mps_per_sqrt_s * std::sqrt(dt_s));
+  constexpr float kWalkingSpeedSq = 4.0f;  // (2 m/s)^2
+  const NormalSlices& t = normal_slices();
+  constexpr std::size_t kBlock = 256;
+  alignas(64) std::uint64_t words[kBlock];
+  Particle* particles = population_.data();
+  for (std::size_t b = 0; b < count_; b += kBlock) {
+    const std::size_t n = std::min(kBlock, count_ - b);
+    lanes_.fill(words, RngLanes::padded(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      Particle& p = particles[b + i];
+      const float speed_sq = p.vx_mps * p.vx_mps + p.vz_mps * p.vz_mps;
+      if (speed_sq <= 0.0f) continue;
+      // sigma * |v|^2 / (|v|^2 + v0^2) along the unit vector v / |v|.
+      const float scale = sigma * normal_from_bits(t, static_cast<std::uint32_t>(words[i])) * std::sqrt(speed_sq) /
+                          (speed_sq + kWalkingSpeedSq);
+      p.vx_mps += scale * p.vx_mps;
+      p.vz_mps += scale * p.vz_mps;
+    }
+  }
 }
 
 void ParticleGrid::sort_by_cell(const MeasurementGrid& measurement) {

@@ -74,6 +74,7 @@ class ParticleGrid {
 
  private:
   void predict(const Odometry& odometry);
+  void diffuse_along_track(double dt_s);  // third model: manoeuvre-aware process noise
   void sort_by_cell(const MeasurementGrid& measurement);  // groups the particles' indices by cell
   // Resampling (eq. 9-14, the algorithm Resample) with the administrative removal, and the
   // continuous initialisation (section VII), cell by cell into the next population.

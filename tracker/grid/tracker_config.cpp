@@ -93,6 +93,7 @@ const std::vector<Field>& fields() {
       number("birth_speed_max_mps", &TrackerConfig::birth_speed_max_mps),
       number("survival_probability", &TrackerConfig::survival_probability),
       number("dynamic_resolution_s", &TrackerConfig::dynamic_resolution_s),
+      number("along_track_diffusion_mps_per_sqrt_s", &TrackerConfig::along_track_diffusion_mps_per_sqrt_s),
       number("seed", &TrackerConfig::seed),
   };
   return table;
@@ -101,26 +102,29 @@ const std::vector<Field>& fields() {
 // The third model's departures from the journal version (tracker_config.h), at the values the
 // suite measured; seed and journal set them to "off".
 struct Departures {
-  double birth_probability, birth_speed_max_mps, survival_probability, dynamic_resolution_s;
+  double birth_probability, birth_speed_max_mps, survival_probability, dynamic_resolution_s,
+      along_track_diffusion_mps_per_sqrt_s;
 };
-constexpr Departures kDogm{0.1, 20.0, 0.98, 1.0};
-constexpr Departures kOff{0.0, 20.0, 1.0, 0.0};
+constexpr Departures kNoiseAware{0.0, 20.0, 1.0, 0.4, 1.5};
+constexpr Departures kOff{0.0, 20.0, 1.0, 0.0, 0.0};
 
 void set_departures(TrackerConfig& c, const Departures& d) {
   c.birth_probability = d.birth_probability;
   c.birth_speed_max_mps = d.birth_speed_max_mps;
   c.survival_probability = d.survival_probability;
   c.dynamic_resolution_s = d.dynamic_resolution_s;
+  c.along_track_diffusion_mps_per_sqrt_s = d.along_track_diffusion_mps_per_sqrt_s;
 }
 bool has_departures(const TrackerConfig& c, const Departures& d) {
   return c.birth_probability == d.birth_probability && c.birth_speed_max_mps == d.birth_speed_max_mps &&
-         c.survival_probability == d.survival_probability && c.dynamic_resolution_s == d.dynamic_resolution_s;
+         c.survival_probability == d.survival_probability && c.dynamic_resolution_s == d.dynamic_resolution_s &&
+         c.along_track_diffusion_mps_per_sqrt_s == d.along_track_diffusion_mps_per_sqrt_s;
 }
 
 std::string model_name(const TrackerConfig& c) {
   const bool journal = c.use_visibility && c.use_distance_cue && c.use_particle_age;
   if (journal && has_departures(c, kOff)) return "journal";
-  if (journal && has_departures(c, kDogm)) return "dogm";
+  if (journal && has_departures(c, kNoiseAware)) return "noise_aware";
   if (!c.use_visibility && !c.use_distance_cue && !c.use_particle_age && has_departures(c, kOff)) return "seed";
   return "custom";
 }
@@ -172,15 +176,17 @@ std::optional<std::string> validate(const TrackerConfig& c) {
   if (!finite_non_negative(c.birth_speed_max_mps)) return fail("birth_speed_max_mps", "must be a non-negative number");
   if (!(c.survival_probability > 0.0 && c.survival_probability <= 1.0)) return fail("survival_probability", "must be in (0, 1]");
   if (!finite_non_negative(c.dynamic_resolution_s)) return fail("dynamic_resolution_s", "must be a non-negative number");
+  if (!finite_non_negative(c.along_track_diffusion_mps_per_sqrt_s))
+    return fail("along_track_diffusion_mps_per_sqrt_s", "must be a non-negative number");
   return std::nullopt;
 }
 
 std::optional<std::string> set_parameter(TrackerConfig& config, const std::string& key, const std::string& value) {
   if (key == "model") {
-    if (value != "seed" && value != "journal" && value != "dogm")
+    if (value != "seed" && value != "journal" && value != "noise_aware")
       return "tracker.model: expected seed, journal or dogm, got '" + value + "'";
     config.use_visibility = config.use_distance_cue = config.use_particle_age = value != "seed";
-    set_departures(config, value == "dogm" ? kDogm : kOff);
+    set_departures(config, value == "noise_aware" ? kNoiseAware : kOff);
     return std::nullopt;
   }
   for (const auto& field : fields()) {

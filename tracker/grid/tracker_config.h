@@ -55,7 +55,7 @@ struct TrackerConfig {
   double min_dynamic_speed_mps = 0.0;    // and, optionally, when the mean speed is below this
   int min_particles_for_velocity = 2;    // particles needed for a cell speed
 
-  // The third model, "dogm" (model=dogm sets these, seed and journal turn them off): departures
+  // The third model, "noise_aware" (model=noise_aware sets these, seed and journal turn them off): departures
   // from both papers, each switchable and measured on its own (tests/tracker/grid, the suite).
   // Births in proportion to measured occupancy the persistent particles do not explain (Nuss et
   // al.'s DOGM): a cell's prior occupancy N_OC / N_C gains the birth mass p_B (1 - N_OC / N_C), and
@@ -72,6 +72,11 @@ struct TrackerConfig {
   // (the least-squares slope of N = T / dt positions, each with eq. 15's sigma_z), and likewise
   // across the ray with sigma_x; 0 = off.
   double dynamic_resolution_s = 0.0;
+  // Manoeuvre-aware process noise: a road user changes its speed along its heading far more than
+  // it slips sideways, so moving particles get this much more velocity diffusion along their own
+  // direction of motion, weighted by |v|^2 / (|v|^2 + (2 m/s)^2) (none for static cells, most of
+  // it above walking speed); 0 = eq. 8's isotropic Q alone.
+  double along_track_diffusion_mps_per_sqrt_s = 0.0;
 
   std::uint64_t seed = 1;
 };
@@ -80,7 +85,7 @@ struct TrackerConfig {
 std::optional<std::string> validate(const TrackerConfig& config);
 
 // Sets one field from its dotted name without the "tracker." prefix ("particles_per_cell",
-// "grid.rows", "model" = seed|journal|dogm). Returns an error message for unknown keys or bad values.
+// "grid.rows", "model" = seed|journal|noise_aware). Returns an error message for unknown keys or bad values.
 std::optional<std::string> set_parameter(TrackerConfig& config, const std::string& key,
                                          const std::string& value);
 

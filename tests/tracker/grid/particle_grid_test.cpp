@@ -476,3 +476,134 @@ TEST(ParticleGrid, RejectsBadOdometryAndConfiguration) {
 
 }  // namespace
 }  // namespace pgt::grid
+
+namespace pgt::grid {
+namespace {
+
+// The third model (tracker.model=noise_aware) and its switches, each on its own against the
+// journal model it departs from.
+TrackerConfig noise_aware_config() {
+  TrackerConfig config;
+  EXPECT_FALSE(set_parameter(config, "model", "noise_aware").has_value());
+  return config;
+}
+
+// Survival p_S: cells without information (here: none in view) lose each particle with 1 - p_S
+// per cycle, so a population there decays as p_S^k; the journal keeps it whole.
+TEST(NoiseAwareModel, CellsWithoutInformationKeepParticlesWithTheSurvivalProbability) {
+  auto survivors = [](double p_s) {
+    TrackerConfig config;
+    config.survival_probability = p_s;
+    ParticleGrid grid(config);
+    std::vector<Particle> particles(2000);
+    std::mt19937 place(5);
+    std::uniform_real_distribution<float> x(-3.0f, 3.0f), z(10.0f, 30.0f);
+    for (Particle& p : particles) p = {x(place), z(place), 0.0f, 0.0f};
+    grid.set_particles(particles);
+    MeasurementGrid m(config.grid);
+    m.in_view.assign(m.occupied.size(), 0);
+    for (int k = 0; k < 10; ++k) grid.step(m, {0.0, 0.0, kDt});
+    return grid.particles().size();
+  };
+  EXPECT_EQ(survivors(1.0), 2000u);
+  const double expected = 2000 * std::pow(0.9, 10);  // 697, binomial sd about 21
+  EXPECT_NEAR(static_cast<double>(survivors(0.9)), expected, 80.0);
+}
+
+// Births (DOGM): an empty measured cell gets new particles in proportion to p_B, with speeds up to
+// birth_speed_max, beyond the journal's initial |vx| <= 10 m/s; a cell the particles explain gets
+// next to none.
+TEST(NoiseAwareModel, BirthsFollowTheOccupancyTheParticlesDoNotExplain) {
+  TrackerConfig config;
+  config.birth_probability = 0.2;
+  config.birth_speed_max_mps = 20.0;
+  ParticleGrid grid(config);
+  const auto m = testing::ideal_measurement(config.grid, {{0.0, 15.0, 2.0, 2.0}});  // 400 cells
+  grid.step(m, {0.0, 0.0, kDt});
+  const std::size_t first = grid.stats().initialised;
+  EXPECT_GT(first, 400u * 5);  // more than the journal's 5 per cell: p_B N_C w / (...) ~ 10
+  float fastest_vx = 0.0f;
+  for (const Particle& p : grid.particles()) fastest_vx = std::max(fastest_vx, std::abs(p.vx_mps));
+  EXPECT_GT(fastest_vx, 15.0f);
+  for (int k = 0; k < 15; ++k) grid.step(m, {0.0, 0.0, kDt});
+  EXPECT_LT(grid.stats().initialised, first / 10);  // the cells are full now: few births
+}
+
+// The stereo-noise test: a thin static post at 30 m, seen with eq. 15's depth noise, shows fewer
+// dynamic cells with it; a pedestrian crossing at 10 m keeps its dynamic label.
+TEST(NoiseAwareModel, DynamicLabelMustStandOutOfStereoNoise) {
+  auto dynamic_fraction = [](double resolution_s, const Box& start, double vx) {
+    TrackerConfig config;
+    config.dynamic_resolution_s = resolution_s;
+    ParticleGrid grid(config);
+    std::mt19937 rng(12);
+    int dynamic = 0, occupied = 0;
+    Box b = start;
+    for (int k = 0; k < 60; ++k, b.x_m += vx * kDt) {
+      const CellEstimates& e = grid.step(testing::stereo_measurement(config.grid, {b}, {}, rng), {0.0, 0.0, kDt});
+      if (k < 20) continue;
+      for (std::size_t i = 0; i < e.dynamic.size(); ++i) {
+        if (e.label[i] == SpeedLabel::kFree) continue;
+        ++occupied;
+        dynamic += e.dynamic[i];
+      }
+    }
+    return occupied > 0 ? static_cast<double>(dynamic) / occupied : 0.0;
+  };
+  const Box post{1.0, 30.0, 0.3, 0.3};
+  const double post_journal = dynamic_fraction(0.0, post, 0.0), post_aware = dynamic_fraction(0.4, post, 0.0);
+  EXPECT_GT(post_journal, 0.1);  // the journal's 2-sigma rule alone: 23 % of the post's cells
+  EXPECT_LT(post_aware, 0.65 * post_journal) << "journal " << post_journal;  // 13 %
+  const Box pedestrian{-4.0, 10.0, 0.6, 0.6};
+  EXPECT_GT(dynamic_fraction(0.4, pedestrian, 1.5), 0.8);
+}
+
+// Manoeuvre-aware process noise: an object driving away and accelerating at 2 m/s^2 is tracked
+// with a smaller lag; a static pole stays static (moving particles alone get the extra noise).
+double mean_ramp_error_kmh(double along_track, std::uint64_t seed) {
+  TrackerConfig config;
+  config.seed = seed;
+  config.along_track_diffusion_mps_per_sqrt_s = along_track;
+  ParticleGrid grid(config);
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  double z = 8.0, vz = 4.0, error = 0.0;
+  int n = 0;
+  for (int k = 0; k < 60; ++k, z += vz * kDt, vz += (k >= 20 ? 2.0 : 0.0) * kDt) {
+    const Box object{0.5, z, 1.8, 4.2};
+    const CellEstimates& e = grid.step(testing::stereo_measurement(config.grid, {object}, {}, rng), {0.0, 0.0, kDt});
+    testing::StereoSpread exact;
+    exact.disparity_sigma_px = 0.0;
+    const RegionSpeed s = cells_speed(e, testing::stereo_measurement(config.grid, {object}, exact, rng).occupied);
+    if (k < 30 || s.weight <= 0) continue;
+    error += 3.6 * (s.vz - vz);
+    ++n;
+  }
+  return n > 0 ? error / n : 1e9;
+}
+
+TEST(NoiseAwareModel, ManoeuvreAwareNoiseShortensTheLagOfASpeedRamp) {
+  double journal = 0, aware = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    journal += mean_ramp_error_kmh(0.0, seed) / 5;
+    aware += mean_ramp_error_kmh(1.5, seed) / 5;
+  }
+  EXPECT_LT(journal, -1.0) << "the constant-velocity model lags the ramp";
+  EXPECT_GT(aware, journal + 0.3) << "journal " << journal << " km/h, noise_aware " << aware;
+}
+
+TEST(NoiseAwareModel, TrackerConfigSelectsAndNamesTheModel) {
+  const TrackerConfig aware = noise_aware_config();
+  EXPECT_GT(aware.dynamic_resolution_s, 0.0);
+  EXPECT_GT(aware.along_track_diffusion_mps_per_sqrt_s, 0.0);
+  EXPECT_TRUE(aware.use_visibility && aware.use_distance_cue && aware.use_particle_age);
+  EXPECT_EQ(list_parameters(aware).front(), (std::pair<std::string, std::string>{"model", "noise_aware"}));
+  TrackerConfig back = aware;
+  EXPECT_FALSE(set_parameter(back, "model", "journal").has_value());
+  EXPECT_EQ(back.dynamic_resolution_s, 0.0);
+  EXPECT_EQ(back.along_track_diffusion_mps_per_sqrt_s, 0.0);
+  EXPECT_EQ(list_parameters(back).front().second, "journal");
+  EXPECT_EQ(list_parameters(TrackerConfig{}).front().second, "journal");  // the default stays the journal's
+}
+
+}  // namespace
+}  // namespace pgt::grid
