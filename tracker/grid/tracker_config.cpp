@@ -100,7 +100,12 @@ const std::vector<Field>& fields() {
 }
 
 // The third model's departures from the journal version (tracker_config.h), at the values the
-// suite measured; seed and journal set them to "off".
+// suite measured; seed and journal set them to "off". Medians over seeds 1-5, stereo, journal ->
+// this switch alone: dynamic_resolution_s 0.4: urban_mixed dynamic FPR 0.093 -> 0.066 (TPR 0.959 ->
+// 0.943); along-track 1.5: follow_leader speed MAE 1.64 -> 1.33 km/h, NEES 6.5 -> 3.9 (pedestrians'
+// speed MAE 0.33 -> 0.42); both: FPR 0.048 at TPR 0.942. Off here, measured worse or mixed: births
+// p_B 0.1 (FPR 0.039 but TPR 0.79, crossing_135 std up to 11.5 deg, lag 4 -> 9 frames) and
+// survival 0.98 (particles -15 %, tracking time -18 %, accuracy unchanged, crossing mean up to 136.8).
 struct Departures {
   double birth_probability, birth_speed_max_mps, survival_probability, dynamic_resolution_s,
       along_track_diffusion_mps_per_sqrt_s;
