@@ -7,16 +7,46 @@ using C = TrackerConfig;
 using G = GridGeometry;
 using params::number;
 
+// The third model's departures from the journal version (tracker_config.h), at the values the
+// suite measured; seed and journal set them to "off". Medians over seeds 1-5, stereo, journal ->
+// this switch alone: dynamic_resolution_s 0.4: urban_mixed dynamic FPR 0.093 -> 0.066 (TPR 0.959 ->
+// 0.943); along-track 1.5: follow_leader speed MAE 1.64 -> 1.33 km/h, NEES 6.5 -> 3.9 (pedestrians'
+// speed MAE 0.33 -> 0.42); both: FPR 0.048 at TPR 0.942. Off here, measured worse or mixed: births
+// p_B 0.1 (FPR 0.039 but TPR 0.79, crossing_135 std up to 11.5 deg, lag 4 -> 9 frames) and
+// survival 0.98 (particles -15 %, tracking time -18 %, accuracy unchanged, crossing mean up to 136.8).
+struct Departures {
+  double birth_probability, birth_speed_max_mps, survival_probability, dynamic_resolution_s,
+      along_track_diffusion_mps_per_sqrt_s;
+};
+constexpr Departures kNoiseAware{0.0, 20.0, 1.0, 0.4, 1.5};
+constexpr Departures kOff{0.0, 20.0, 1.0, 0.0, 0.0};
+
+void set_departures(C& c, const Departures& d) {
+  c.birth_probability = d.birth_probability;
+  c.birth_speed_max_mps = d.birth_speed_max_mps;
+  c.survival_probability = d.survival_probability;
+  c.dynamic_resolution_s = d.dynamic_resolution_s;
+  c.along_track_diffusion_mps_per_sqrt_s = d.along_track_diffusion_mps_per_sqrt_s;
+}
+bool has_departures(const C& c, const Departures& d) {
+  return c.birth_probability == d.birth_probability && c.birth_speed_max_mps == d.birth_speed_max_mps &&
+         c.survival_probability == d.survival_probability && c.dynamic_resolution_s == d.dynamic_resolution_s &&
+         c.along_track_diffusion_mps_per_sqrt_s == d.along_track_diffusion_mps_per_sqrt_s;
+}
+
 std::string model_name(const C& c) {
-  if (c.use_visibility && c.use_distance_cue && c.use_particle_age) return "journal";
-  if (!c.use_visibility && !c.use_distance_cue && !c.use_particle_age) return "seed";
+  const bool journal = c.use_visibility && c.use_distance_cue && c.use_particle_age;
+  if (journal && has_departures(c, kOff)) return "journal";
+  if (journal && has_departures(c, kNoiseAware)) return "noise_aware";
+  if (!c.use_visibility && !c.use_distance_cue && !c.use_particle_age && has_departures(c, kOff)) return "seed";
   return "custom";
 }
 
 std::optional<std::string> set_model(C& c, std::string_view value) {
-  const bool journal = value == "journal";
-  if (!journal && value != "seed") return "expected seed or journal, got '" + std::string(value) + "'";
-  c.use_visibility = c.use_distance_cue = c.use_particle_age = journal;
+  if (value != "seed" && value != "journal" && value != "noise_aware")
+    return "expected seed, journal or noise_aware, got '" + std::string(value) + "'";
+  c.use_visibility = c.use_distance_cue = c.use_particle_age = value != "seed";
+  set_departures(c, value == "noise_aware" ? kNoiseAware : kOff);
   return std::nullopt;
 }
 
@@ -24,8 +54,9 @@ std::optional<std::string> set_model(C& c, std::string_view value) {
 
 const params::ParameterTable<TrackerConfig>& tracker_parameters() {
   static const params::ParameterTable<C> table({
-      params::custom<C>("tracker.model", "choice", "seed|journal", "-",
-                        "seed: the seed paper's model; journal: occlusion, distance cue and particle age on "
+      params::custom<C>("tracker.model", "choice", "seed|journal|noise_aware", "-",
+                        "seed: the seed paper's model; journal: occlusion, distance cue and particle age on; "
+                        "noise_aware: journal plus the stereo-noise dynamic test and along-track process noise "
                         "(custom when the switches differ)",
                         set_model, model_name),
       number("tracker.grid.rows", &C::grid, &G::rows, "(0, inf)", "cells", "rows along z, row 0 nearest the camera"),
@@ -82,6 +113,16 @@ const params::ParameterTable<TrackerConfig>& tracker_parameters() {
              "a cell slower than this is static as well"),
       number("tracker.min_particles_for_velocity", &C::min_particles_for_velocity, "[1, inf)", "particles",
              "particles a cell needs for a speed estimate"),
+      number("tracker.birth_probability", &C::birth_probability, "[0, 1)", "-",
+             "DOGM births: p_B of the unexplained measured occupancy (0: section VII's initialisation)"),
+      number("tracker.birth_speed_max_mps", &C::birth_speed_max_mps, "[0, inf)", "m/s",
+             "new particles' speed, uniform in [0, this], heading uniform"),
+      number("tracker.survival_probability", &C::survival_probability, "(0, 1]", "-",
+             "particles kept per cycle in cells without information (DOGM's p_S; 1: all)"),
+      number("tracker.dynamic_resolution_s", &C::dynamic_resolution_s, "[0, inf)", "s",
+             "dynamic only when the speed stands out of a track this long's stereo noise (0: off)"),
+      number("tracker.along_track_diffusion_mps_per_sqrt_s", &C::along_track_diffusion_mps_per_sqrt_s, "[0, inf)",
+             "m/s/sqrt(s)", "extra velocity diffusion along a moving particle's heading (0: off)"),
       number("tracker.seed", &C::seed, "[0, inf)", "-", "seed of the tracker's random generator; the run sets --seed"),
   });
   return table;
