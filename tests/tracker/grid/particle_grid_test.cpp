@@ -484,7 +484,7 @@ namespace {
 // journal model it departs from.
 TrackerConfig noise_aware_config() {
   TrackerConfig config;
-  EXPECT_FALSE(set_parameter(config, "model", "noise_aware").has_value());
+  EXPECT_FALSE(tracker_parameters().set(config, "tracker.model", "noise_aware").has_value());
   return config;
 }
 
@@ -596,13 +596,13 @@ TEST(NoiseAwareModel, TrackerConfigSelectsAndNamesTheModel) {
   EXPECT_GT(aware.dynamic_resolution_s, 0.0);
   EXPECT_GT(aware.along_track_diffusion_mps_per_sqrt_s, 0.0);
   EXPECT_TRUE(aware.use_visibility && aware.use_distance_cue && aware.use_particle_age);
-  EXPECT_EQ(list_parameters(aware).front(), (std::pair<std::string, std::string>{"model", "noise_aware"}));
+  EXPECT_EQ(tracker_parameters().values(aware).front(), (std::pair<std::string, std::string>{"tracker.model", "noise_aware"}));
   TrackerConfig back = aware;
-  EXPECT_FALSE(set_parameter(back, "model", "journal").has_value());
+  EXPECT_FALSE(tracker_parameters().set(back, "tracker.model", "journal").has_value());
   EXPECT_EQ(back.dynamic_resolution_s, 0.0);
   EXPECT_EQ(back.along_track_diffusion_mps_per_sqrt_s, 0.0);
-  EXPECT_EQ(list_parameters(back).front().second, "journal");
-  EXPECT_EQ(list_parameters(TrackerConfig{}).front().second, "journal");  // the default stays the journal's
+  EXPECT_EQ(tracker_parameters().values(back).front().second, "journal");
+  EXPECT_EQ(tracker_parameters().values(TrackerConfig{}).front().second, "journal");  // the default stays the journal's
 }
 
 }  // namespace
