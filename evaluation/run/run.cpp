@@ -1,8 +1,10 @@
 #include "evaluation/run/run.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -29,9 +31,44 @@ namespace {
 namespace fs = std::filesystem;
 
 // A fresh staging folder inside the output folder; removed on every exit path.
+constexpr const char* kStagingPrefix = ".pgt-partial-";
+
+// Staging folders of runs that died (killed, power lost): their pid no longer runs.
+void remove_stale_staging(const fs::path& out) {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(out, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(kStagingPrefix, 0) != 0) continue;
+    const std::string pid_text = name.substr(std::char_traits<char>::length(kStagingPrefix));
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      fs::remove_all(entry.path(), ignored);
+    }
+  }
+}
+
+// What an earlier run left in `out`: every file of the kinds a run writes (a shorter rerun must not
+// keep an older run's speed_<id>.png beside its own), metrics.json first, so that from here on the
+// folder does not look complete until the new metrics.json is moved in last.
+void remove_previous_outputs(const fs::path& out) {
+  std::error_code error;
+  fs::remove(out / "metrics.json", error);
+  for (const auto& entry : fs::directory_iterator(out, error)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string name = entry.path().filename().string();
+    const bool plot = name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0 &&
+                      (name.rfind("speed_", 0) == 0 || name.rfind("orientation_", 0) == 0 ||
+                       name.rfind("panel_", 0) == 0 || name == "timing.png" || name == "particles.png");
+    if (plot || name == "frames.csv" || name == "report.html" || name == "panels.mp4") fs::remove(entry.path(), error);
+  }
+}
+
 class Staging {
  public:
-  explicit Staging(const fs::path& out) : path_(out / (".pgt-partial-" + std::to_string(::getpid()))) {
+  explicit Staging(const fs::path& out) : path_(out / (kStagingPrefix + std::to_string(::getpid()))) {
+    remove_stale_staging(out);
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -196,7 +233,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   }
   write_metrics_json(record, staging.path() / "metrics.json");
   outputs.push_back("metrics.json");
-  fs::remove(options.out / "metrics.json");  // the old run no longer looks complete while files move
+  remove_previous_outputs(options.out);  // metrics.json first: the folder is incomplete until its new one
   if (world) {
     fs::remove_all(options.out / "sumo");
     fs::rename(staging.path() / "sumo", options.out / "sumo");

@@ -99,5 +99,20 @@ TEST(RunCommand, ChecksDecideTheExitCode) {
   EXPECT_NE(read(out / "metrics.json").find("\"pass\": false"), std::string::npos);
 }
 
+// What a dead run left (its staging folder) and what an earlier, longer run wrote (a plot of an
+// object this run does not have) are gone after a run; metrics.json, written last, marks it whole.
+TEST(RunCommand, LeavesNoStaleStagingOrOutputs) {
+  const auto out = out_dir("stale");
+  fs::create_directories(out / ".pgt-partial-999999999" / "video_frames");
+  std::ofstream(out / "speed_ghost.png") << "old";
+  std::ofstream(out / "notes.txt") << "the user's";
+  const int code = pgt_main({"run", (kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
+  ASSERT_NE(code, 2);
+  EXPECT_FALSE(fs::exists(out / ".pgt-partial-999999999"));
+  EXPECT_FALSE(fs::exists(out / "speed_ghost.png"));
+  EXPECT_TRUE(fs::exists(out / "notes.txt")) << "files a run does not write stay";
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+}
+
 }  // namespace
 }  // namespace pgt::eval
