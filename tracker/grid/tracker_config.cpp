@@ -59,8 +59,8 @@ const params::ParameterTable<TrackerConfig>& tracker_parameters() {
                         "noise_aware: journal plus the stereo-noise dynamic test and along-track process noise "
                         "(custom when the switches differ)",
                         set_model, model_name),
-      number("tracker.grid.rows", &C::grid, &G::rows, "(0, inf)", "cells", "rows along z, row 0 nearest the camera"),
-      number("tracker.grid.cols", &C::grid, &G::cols, "(0, inf)", "cells", "columns along x, column 0 leftmost"),
+      number("tracker.grid.rows", &C::grid, &G::rows, "[1, 20000]", "cells", "rows along z, row 0 nearest the camera"),
+      number("tracker.grid.cols", &C::grid, &G::cols, "[1, 20000]", "cells", "columns along x, column 0 leftmost"),
       number("tracker.grid.cell_size_m", &C::grid, &G::cell_size_m, "(0, inf)", "m", "cell side (DX = DZ)"),
       number("tracker.grid.z_min_m", &C::grid, &G::z_min_m, "(-inf, inf)", "m", "z of the near edge of row 0"),
       number("tracker.grid.x_min_m", &C::grid, &G::x_min_m, "(-inf, inf)", "m", "x of the left edge of column 0"),
@@ -131,6 +131,9 @@ const params::ParameterTable<TrackerConfig>& tracker_parameters() {
 std::optional<params::ParameterError> validate(const TrackerConfig& c) {
   if (auto error = tracker_parameters().check(c)) return error;
   auto fail = [](const char* key, const char* why) { return params::ParameterError{key, why}; };
+  // 16 M cells (a 400 m x 400 m grid at 0.1 m) already holds 800 M particles at N_C = 50.
+  if (static_cast<long long>(c.grid.rows) * c.grid.cols > 16'000'000LL)
+    return fail("tracker.grid.rows", "rows x cols must be at most 16 000 000 cells");
   if (c.init_particles_per_cell > c.particles_per_cell)
     return fail("tracker.init_particles_per_cell", "must be in [1, particles_per_cell]");
   if (c.init_vx_min_mps > c.init_vx_max_mps) return fail("tracker.init_vx_min_mps", "must not be above init_vx_max_mps");

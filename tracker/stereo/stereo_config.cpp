@@ -65,8 +65,9 @@ const params::ParameterTable<StereoConfig>& stereo_parameters() {
 const params::ParameterTable<StereoCamera>& camera_parameters() {
   using C = StereoCamera;
   static const params::ParameterTable<C> table({
-      number("camera.width", &C::width, "[16, inf)", "px", "image width"),
-      number("camera.height", &C::height, "[16, inf)", "px", "image height"),
+      // 8192: the renderer's frame buffers and SGBM's cost volume must fit (16384 fails inside GL).
+      number("camera.width", &C::width, "[16, 8192]", "px", "image width"),
+      number("camera.height", &C::height, "[16, 8192]", "px", "image height"),
       number("camera.focal_px", &C::focal_px, "(0, inf)", "px", "focal length f (square pixels)"),
       params::optional_number("camera.cx", &C::cx, "[0, inf)", "px", "principal point column, inside the image; auto: (width - 1) / 2"),
       params::optional_number("camera.cy", &C::cy, "[0, inf)", "px", "principal point row, inside the image; auto: (height - 1) / 2"),

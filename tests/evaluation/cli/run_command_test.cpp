@@ -71,8 +71,16 @@ TEST(RunCommand, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(pgt_main({"run", scenario, "--set", "stereo.nonsense=1", "--out", out.string()}), 2);
   EXPECT_EQ(pgt_main({"run", scenario, "--set", "evaluation.nonsense=1", "--out", out.string()}), 2);
   EXPECT_EQ(pgt_main({"run", scenario, "--set", "nonsense=1", "--out", out.string()}), 2);
-  // An impossible parameter.
+  // An impossible parameter; sizes that would exhaust memory or fail inside GL, refused up front.
   EXPECT_EQ(pgt_main({"run", scenario, "--set", "tracker.particles_per_cell=0", "--out", out.string()}), 2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "tracker.grid.rows=100000", "--set", "tracker.grid.cols=100000", "--out",
+                      out.string()}),
+            2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "tracker.grid.rows=10000", "--set", "tracker.grid.cols=10000", "--out",
+                      out.string()}),
+            2);
+  EXPECT_EQ(pgt_main({"run", scenario, "--set", "camera.width=16384", "--out", out.string()}), 2);
+  EXPECT_FALSE(fs::exists(out)) << "nothing is created before the input is known good";
   // A scenario without frames.
   const fs::path no_frames = scenario_copy("frames", "name: copy\nsumo: { config: follow_leader.sumocfg, ego: ego }\nframes: 0\n");
   EXPECT_EQ(pgt_main({"run", no_frames.string(), "--out", out.string()}), 2);
