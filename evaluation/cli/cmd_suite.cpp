@@ -77,7 +77,11 @@ int suite_command(const std::vector<std::string>& args) {
   write_text_file(spec.out / "summary.json", summary_json_text(result));
   write_text_file(spec.out / "junit.xml", junit_xml_text(result));
   write_text_file(spec.out / "report.html", suite_report_html(result, spec.out));
-  if (line.extra.count("--markdown")) write_text_file(line.extra.at("--markdown"), suite_markdown(result));
+  if (line.extra.count("--markdown")) {
+    std::string command = "pgt suite";
+    for (const auto& a : args) command += " " + a;
+    write_text_file(line.extra.at("--markdown"), suite_markdown(result, command));
+  }
   std::cout << "summary: " << (spec.out / "summary.json").string() << ", " << (spec.out / "junit.xml").string()
             << ", " << (spec.out / "report.html").string() << "\n";
   return result.errors() ? 2 : result.pass() ? 0 : 1;

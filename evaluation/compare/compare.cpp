@@ -205,6 +205,9 @@ std::string to_string(Verdict verdict) {
   return "n/a";
 }
 
+// Seeds a side from which the verdict is the rank test's (compare_metric).
+constexpr int kRankTestMinSeeds = 4;
+
 MetricComparison compare_metric(const std::vector<double>& base, const std::vector<double>& now,
                                 const std::optional<MetricDirection>& direction, double alpha) {
   MetricComparison r;
@@ -233,6 +236,20 @@ MetricComparison compare_metric(const std::vector<double>& base, const std::vect
     if (d) {
       r.p_target = d->p;
       r.significant = d->significant;
+    }
+  }
+  // With at least 4 seeds a side the verdict rests on the Mann-Whitney U test of the values the
+  // direction judges: lags and counts jump between modes across seeds (5 frames on two seeds, 110
+  // on three), which Welch's t, built on means and variances, misses. Below 4 a side no rank test
+  // can reach 5 % (3 against 3: p >= 0.1), so Welch's t decides, as it does for the interval.
+  if (raw) {
+    const bool on_target = better == Better::target;
+    const auto rank = on_target ? mann_whitney_test(distances(base, direction->target), distances(now, direction->target), alpha)
+                                : mann_whitney_test(base, now, alpha);
+    r.p_rank = rank->p;
+    if (b.n >= kRankTestMinSeeds && n.n >= kRankTestMinSeeds) {
+      const bool constant_and_different = b.min == b.max && n.min == n.max && b.min != n.min;
+      r.significant = rank->significant || constant_and_different;  // no rank test shows a certain change
     }
   }
   if (better == Better::none) {

@@ -82,7 +82,11 @@ struct MetricComparison {
   std::optional<double> ci_low, ci_high, t, df, p;
   // For Better::target: Welch's p of |x - target|; absent when either n < 2.
   std::optional<double> p_target;
-  bool significant = false;                  // the test the verdict rests on (raw, or |x - target|)
+  // The Mann-Whitney U test's two-sided p, of the raw values or, for Better::target, of |x - target|
+  // (absent when either n < 2). The verdict rests on it when both sides have at least 4 values,
+  // on Welch's p (of the raw values, or of |x - target|) below that.
+  std::optional<double> p_rank;
+  bool significant = false;
   Verdict verdict = Verdict::not_applicable;
 };
 

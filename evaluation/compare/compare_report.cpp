@@ -117,6 +117,7 @@ std::string compare_json_text(const Comparison& comparison) {
                 {"t", number(r.t)},
                 {"df", number(r.df)},
                 {"p", number(r.p)},
+                {"p_rank", number(r.p_rank)},
                 {"significant", r.significant},
                 {"verdict", to_string(r.verdict)}};
     if (r.direction && r.direction->better == Better::target) {
@@ -166,7 +167,7 @@ std::string compare_html(const Comparison& comparison) {
        ". Difference = new &minus; base with its 95&nbsp;% interval (Welch's t); verdicts at p &lt; " +
        html_escape(format("%g", comparison.alpha)) + " in the metric's declared direction; checked metrics in bold.</p>\n";
   h += "<table>\n<tr><th>scenario</th><th>metric</th><th>better</th><th>n base</th><th>n new</th><th>base mean</th>"
-       "<th>base std</th><th>new mean</th><th>new std</th><th>diff [95% CI]</th><th>p</th><th>verdict</th></tr>\n";
+       "<th>base std</th><th>new mean</th><th>new std</th><th>diff [95% CI]</th><th>p (rank test)</th><th>verdict</th></tr>\n";
   for (const auto& r : comparison.rows) {
     std::string cls = r.verdict == Verdict::not_applicable ? "na" : to_string(r.verdict);
     if (r.checked) cls += " checked";
@@ -177,7 +178,7 @@ std::string compare_html(const Comparison& comparison) {
          "</td><td class=\"n\">" + std::to_string(r.n_new) + "</td><td class=\"n\">" + text(r.base_mean) +
          "</td><td class=\"n\">" + text(r.base_std) + "</td><td class=\"n\">" + text(r.new_mean) +
          "</td><td class=\"n\">" + text(r.new_std) + "</td><td class=\"n\">" + html_escape(diff_text(r)) +
-         "</td><td class=\"n\">" + text(r.p_target ? r.p_target : r.p) + "</td><td>" +
+         "</td><td class=\"n\">" + text(r.p_rank) + "</td><td>" +
          html_escape(to_string(r.verdict) + (r.checked ? " (checked)" : "")) + "</td></tr>\n";
   }
   h += "</table>\n";

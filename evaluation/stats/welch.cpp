@@ -132,4 +132,69 @@ std::optional<WelchResult> welch_test(const std::vector<double>& a, const std::v
   return r;
 }
 
+std::optional<RankTestResult> mann_whitney_test(const std::vector<double>& a, const std::vector<double>& b,
+                                                double alpha) {
+  if (a.size() < 2 || b.size() < 2) return std::nullopt;
+  const std::size_t na = a.size(), nb = b.size(), n = na + nb;
+  // Mid-ranks of the pooled sample (1-based).
+  std::vector<std::pair<double, std::size_t>> pooled;
+  for (std::size_t i = 0; i < na; ++i) pooled.emplace_back(a[i], i);
+  for (std::size_t j = 0; j < nb; ++j) pooled.emplace_back(b[j], na + j);
+  std::sort(pooled.begin(), pooled.end());
+  std::vector<double> rank(n);
+  double tie_term = 0;  // sum of t^3 - t over groups of ties
+  for (std::size_t i = 0; i < n;) {
+    std::size_t k = i;
+    while (k + 1 < n && pooled[k + 1].first == pooled[i].first) ++k;
+    const double mid = 0.5 * static_cast<double>(i + k) + 1;
+    for (std::size_t m = i; m <= k; ++m) rank[pooled[m].second] = mid;
+    const double t = static_cast<double>(k - i + 1);
+    tie_term += t * t * t - t;
+    i = k + 1;
+  }
+  double rank_sum_b = 0;
+  for (std::size_t j = 0; j < nb; ++j) rank_sum_b += rank[na + j];
+  RankTestResult r;
+  r.u = rank_sum_b - static_cast<double>(nb * (nb + 1)) / 2;
+  const double mean_sum = static_cast<double>(nb) * static_cast<double>(n + 1) / 2;
+  const double observed = std::abs(rank_sum_b - mean_sum);
+
+  // Exact: every way to choose which nb of the n pooled ranks are b's.
+  double splits = 1;
+  for (std::size_t k = 1; k <= nb; ++k) splits = splits * static_cast<double>(n - nb + k) / static_cast<double>(k);
+  if (splits <= 200000) {
+    std::vector<std::size_t> pick(nb);
+    for (std::size_t k = 0; k < nb; ++k) pick[k] = k;
+    std::vector<double> ranks(rank);
+    std::sort(ranks.begin(), ranks.end());
+    long long extreme = 0, total = 0;
+    while (true) {
+      double sum = 0;
+      for (const std::size_t k : pick) sum += ranks[k];
+      ++total;
+      if (std::abs(sum - mean_sum) >= observed - 1e-9) ++extreme;
+      // Next combination in lexicographic order.
+      std::size_t k = nb;
+      while (k > 0 && pick[k - 1] == n - nb + k - 1) --k;
+      if (k == 0) break;
+      ++pick[k - 1];
+      for (std::size_t m = k; m < nb; ++m) pick[m] = pick[m - 1] + 1;
+    }
+    r.p = static_cast<double>(extreme) / static_cast<double>(total);
+  } else {
+    r.exact = false;
+    const double dn = static_cast<double>(n);
+    const double variance =
+        static_cast<double>(na * nb) / 12.0 * ((dn + 1) - tie_term / (dn * (dn - 1)));
+    if (variance <= 0) {
+      r.p = 1;
+    } else {
+      const double z = std::max(0.0, observed - 0.5) / std::sqrt(variance);  // continuity correction
+      r.p = std::min(1.0, std::erfc(z / std::sqrt(2.0)));
+    }
+  }
+  r.significant = r.p < alpha;
+  return r;
+}
+
 }  // namespace pgt::eval

@@ -46,4 +46,18 @@ struct WelchResult {
 std::optional<WelchResult> welch_test(const std::vector<double>& a, const std::vector<double>& b,
                                       double alpha = 0.05);
 
+// The Mann-Whitney U (Wilcoxon rank-sum) test of b against a: no assumption on the shape of the
+// distributions, so a lag that jumps from 5 to 110 frames on three seeds of five is still a change.
+// Ties get mid-ranks. p is two-sided and exact (every split of the pooled values into two groups of
+// the sizes, counted) while there are at most 200 000 splits, else the normal approximation with
+// the tie correction. nullopt when either sample has fewer than two values.
+struct RankTestResult {
+  double u = 0;        // U of b: pairs (a_i, b_j) with b_j > a_i, ties counting a half
+  double p = 1;        // two-sided
+  bool exact = true;
+  bool significant = false;  // p < alpha
+};
+std::optional<RankTestResult> mann_whitney_test(const std::vector<double>& a, const std::vector<double>& b,
+                                                double alpha = 0.05);
+
 }  // namespace pgt::eval

@@ -89,6 +89,7 @@ std::string suite_table(const SuiteResult& result);
 std::string suite_report_html(const SuiteResult& result, const std::filesystem::path& out);
 // A Markdown page of the checks and each scenario's headline metrics (median and range over the
 // seeds): docs/results.md is this page, so no figure is copied by hand.
-std::string suite_markdown(const SuiteResult& result);
+// `command`: the command line that made it, quoted on the page so it can be made again.
+std::string suite_markdown(const SuiteResult& result, const std::string& command);
 
 }  // namespace pgt::eval

@@ -214,14 +214,15 @@ std::string spread(const SampleSummary& m) {
 
 }  // namespace
 
-std::string suite_markdown(const SuiteResult& result) {
+std::string suite_markdown(const SuiteResult& result, const std::string& command) {
   std::ostringstream md;
+  md << "# Suite results\n\nMade by `" << command << "` (this page is its `--markdown` output; no figure is copied by hand).\n";
   std::string seeds = "each scenario's own seed";
   if (!result.seeds.empty()) {
     seeds = "seeds ";
     for (std::size_t k = 0; k < result.seeds.size(); ++k) seeds += (k ? ", " : "") + std::to_string(result.seeds[k]);
   }
-  md << "Figures: median over " << seeds << " (min–max in brackets).\n\n";
+  md << "Figures: median over " << seeds << " (min–max in brackets); stereo sensor unless a scenario says otherwise.\n\n";
   md << "## Checks\n\n| scenario | check | bound | over | value | seeds passing | result |\n|---|---|---|---|---|---|---|\n";
   for (const SuiteScenario& s : result.scenarios)
     for (const SuiteCheck& c : s.checks) {

@@ -282,5 +282,17 @@ TEST(FlattenMetrics, NestedKeysBack) {
   EXPECT_THROW(flatten_metrics("{"), CompareInputError);
 }
 
+// Five seeds a side: the verdict is the rank test's, so a lag that jumps on three seeds of five
+// regresses although Welch's t (p = 0.061) would call it unchanged.
+TEST(CompareMetric, FiveSeedsUseTheRankTest) {
+  const auto lag = row({6, 3, 3, 4, 7}, {110, 102, 107, 4, 12}, "objects.leader.speed_lag_frames");
+  EXPECT_GT(*lag.p, 0.05);
+  EXPECT_NEAR(*lag.p_rank, 10.0 / 252, 1e-12);
+  EXPECT_EQ(lag.verdict, Verdict::regressed);
+  // Constant and different on every seed: a certain change, which the ranks alone cannot show.
+  const auto frames = row({6, 6, 6, 6}, {7, 7, 7, 7}, "objects.leader.speed_lag_frames");
+  EXPECT_EQ(frames.verdict, Verdict::regressed);
+}
+
 }  // namespace
 }  // namespace pgt::eval

@@ -135,5 +135,40 @@ TEST(Welch, EdgeCases) {
   EXPECT_FALSE(self->significant);
 }
 
+// Exact p values counted by hand over every split (C(10, 5) = 252 for five against five).
+TEST(MannWhitney, ExactSmallSamples) {
+  const auto separated = mann_whitney_test({1, 2, 3, 4, 5}, {6, 7, 8, 9, 10});
+  ASSERT_TRUE(separated);
+  EXPECT_DOUBLE_EQ(separated->u, 25);
+  EXPECT_NEAR(separated->p, 2.0 / 252, 1e-15);  // only the two most extreme splits
+  EXPECT_TRUE(separated->exact);
+  EXPECT_TRUE(separated->significant);
+  // follow_leader's lag at N_C = 50 and at N_C = 5 (seeds 1-5): Welch's t gives p = 0.061 because
+  // two seeds still converge fast; the ranks see the change (10 of 252 splits as extreme).
+  const auto lag = mann_whitney_test({6, 3, 3, 4, 7}, {110, 102, 107, 4, 12});
+  EXPECT_DOUBLE_EQ(lag->u, 22.5);  // the 4 against 4 tie counts a half
+  EXPECT_NEAR(lag->p, 10.0 / 252, 1e-15);
+  EXPECT_TRUE(lag->significant);
+  const auto ties = mann_whitney_test({1, 2, 2, 3}, {2, 3, 3, 4});
+  EXPECT_DOUBLE_EQ(ties->u, 13);
+  EXPECT_NEAR(ties->p, 20.0 / 70, 1e-15);
+  EXPECT_FALSE(ties->significant);
+  // Three against three: no split is rarer than 2 in 20, so nothing is ever significant at 5 %.
+  EXPECT_NEAR(mann_whitney_test({1, 2, 3}, {4, 5, 6})->p, 0.1, 1e-15);
+  EXPECT_DOUBLE_EQ(mann_whitney_test({2, 2, 2}, {2, 2, 2})->p, 1.0);
+  EXPECT_FALSE(mann_whitney_test({1}, {2, 3}).has_value());
+}
+
+// Beyond 200 000 splits: the normal approximation with continuity correction (no ties here).
+TEST(MannWhitney, NormalApproximationForLargeSamples) {
+  std::vector<double> a, b;
+  for (int x = 0; x < 30; ++x) a.push_back(x), b.push_back(x + 5.5);
+  const auto r = mann_whitney_test(a, b);
+  EXPECT_FALSE(r->exact);
+  EXPECT_DOUBLE_EQ(r->u, 600);
+  // z = (|R_b - 915| - 0.5) / sqrt(30 * 30 / 12 * 61), p = erfc(z / sqrt 2), computed independently.
+  EXPECT_NEAR(r->p, 0.02708631838829596, 1e-12);
+}
+
 }  // namespace
 }  // namespace pgt::eval
