@@ -216,7 +216,7 @@ std::string spread(const SampleSummary& m) {
 
 std::string suite_markdown(const SuiteResult& result, const std::string& command) {
   std::ostringstream md;
-  md << "# Suite results\n\nMade by `" << command << "` (this page is its `--markdown` output; no figure is copied by hand).\n";
+  md << "# Suite results\n\nMade by `" << command << "` (this page is its `--markdown` output; no figure is copied by hand).\n\n";
   std::string seeds = "each scenario's own seed";
   if (!result.seeds.empty()) {
     seeds = "seeds ";
