@@ -94,6 +94,30 @@ void check_writable(const fs::path& out) {
   fs::remove(probe, error);
 }
 
+// The output folder this run created, removed again (with the folders above it that it created)
+// when the run ends before it wrote anything there: a run that fails at SUMO's load leaves nothing.
+class CreatedOutput {
+ public:
+  explicit CreatedOutput(const fs::path& out) {
+    fs::path p = fs::absolute(out).lexically_normal();
+    if (!p.has_filename()) p = p.parent_path();
+    for (; !p.empty() && !fs::exists(p); p = p.parent_path()) created_.push_back(p);
+  }
+  ~CreatedOutput() {
+    if (kept_) return;
+    std::error_code ignored;
+    for (const auto& p : created_)  // deepest first; stops at the first folder that is not empty
+      if (!fs::remove(p, ignored)) break;
+  }
+  CreatedOutput(const CreatedOutput&) = delete;
+  CreatedOutput& operator=(const CreatedOutput&) = delete;
+  void keep() { kept_ = true; }
+
+ private:
+  std::vector<fs::path> created_;
+  bool kept_ = false;
+};
+
 std::string format_duration(double seconds) {
   std::ostringstream s;
   const int total = static_cast<int>(std::lround(seconds));
@@ -125,6 +149,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   // A generated scenario: its parameters checked before anything is written, its SUMO inputs kept
   // with the outputs (OUT/sumo/).
   const std::optional<GeneratedWorld> world = plan_generated_world(scenario, configs.tracker.grid);
+  CreatedOutput created(options.out);
   check_writable(options.out);
   Staging staging(options.out);
   if (world) {
@@ -239,6 +264,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
     fs::rename(staging.path() / "sumo", options.out / "sumo");
   }
   for (const auto& name : outputs) fs::rename(staging.path() / name, options.out / name);
+  created.keep();
   return record;
 }
 

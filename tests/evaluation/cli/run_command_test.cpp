@@ -89,6 +89,13 @@ TEST(RunCommand, BadInputExitsTwoAndWritesNothing) {
                          "nobody", "--frames", "5", "--out", out.string()}),
             2);
   EXPECT_FALSE(fs::exists(out / "metrics.json"));
+  // A run that fails once SUMO loads leaves no folder it made behind.
+  const fs::path fresh = out_dir("ego_fails");  // (out_dir empties it: called once)
+  const fs::path nested = fresh / "a" / "b";
+  EXPECT_EQ(pgt_main({"run", "--sumocfg", (kScenarios / "follow_leader" / "follow_leader.sumocfg").string(), "--ego",
+                      "nobody", "--frames", "5", "--no-cache", "--out", nested.string()}),
+            2);
+  EXPECT_FALSE(fs::exists(fresh)) << "an empty folder left after a failed load";
   // An output folder that cannot be written.
   const fs::path file = out_dir("not_a_folder");
   fs::create_directories(file.parent_path());
