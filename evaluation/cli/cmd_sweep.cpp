@@ -19,13 +19,14 @@ namespace fs = std::filesystem;
 const char* const kSweepUsage =
     "usage: pgt sweep SCENARIO_DIR... --param KEY=V1,V2,... [--param ...] [--seeds A-B|A,B,...] --out DIR\n"
     "                 [--frames N] [--params FILE]... [--set KEY=VALUE]... [-j N] [--plan FILE]\n"
-    "                 [--cache DIR | --no-cache]\n"
+    "                 [--cache DIR | --no-cache] [--markdown FILE]\n"
     "       pgt sweep --plan FILE --point I [--out DIR]     run point I of a plan (a Slurm array task)\n"
     "       pgt sweep --plan FILE --count                   print the number of points\n"
     "       pgt sweep --merge DIR                           sweep.csv and report.html from the finished points\n"
     "Runs every combination of scenario x parameter values x seed as a `pgt run --no-report` into\n"
     "DIR/points/<i>, N at a time (-j, default 1), skipping points already finished in DIR, then writes\n"
-    "DIR/sweep.csv and DIR/report.html. With --plan FILE and scenarios, writes the plan and runs nothing.\n"
+    "DIR/sweep.csv, DIR/report.html and DIR/sweep.md (per scenario, a column per value of the first --param;\n"
+    "--markdown FILE writes it there too). With --plan FILE and scenarios, writes the plan and runs nothing.\n"
     "Exit 0: every point ran and passed its checks; 1: every point ran, some check failed;\n"
     "2: bad input, or a point could not run (rerun the same command to retry it).\n";
 
@@ -82,15 +83,17 @@ struct Progress {
   }
 };
 
-int merge_and_report(const fs::path& dir, int failed_to_run) {
+int merge_and_report(const fs::path& dir, int failed_to_run, const std::optional<std::string>& markdown = std::nullopt) {
   const MergeSummary m = merge_sweep(dir);
+  if (markdown && !m.markdown.empty()) write_text_file(*markdown, read_file(m.markdown));
   std::cout << "sweep: " << m.finished << " of " << m.points << " points finished";
   if (!m.unfinished.empty()) {
     std::cout << "; not finished:";
     for (std::size_t i = 0; i < m.unfinished.size() && i < 20; ++i) std::cout << " " << m.unfinished[i];
     if (m.unfinished.size() > 20) std::cout << " ...";
   }
-  std::cout << "\noutputs: " << m.csv.string() << ", " << m.report.string() << "\n";
+  std::cout << "\noutputs: " << m.csv.string() << ", " << m.report.string()
+            << (m.markdown.empty() ? std::string() : ", " + m.markdown.string()) << "\n";
   if (failed_to_run > 0 || !m.unfinished.empty()) return 2;
   return m.checks_pass ? 0 : 1;
 }
@@ -103,7 +106,7 @@ int sweep_command(const std::vector<std::string>& args) {
   std::optional<int> point, jobs;
   std::vector<std::string> params_files;
   std::vector<Setting> sets;
-  std::optional<std::string> cache;
+  std::optional<std::string> cache, markdown;
   bool count = false, no_cache = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -126,6 +129,7 @@ int sweep_command(const std::vector<std::string>& args) {
     else if (a == "--plan") plan_file = value();
     else if (a == "--point") point = parse_int(a, value(), 0);
     else if (a == "--count") count = true;
+    else if (a == "--markdown") markdown = value();
     else if (a == "--cache") cache = value();
     else if (a == "--no-cache") no_cache = true;
     else if (a == "--merge") merge_dir = value();
@@ -143,7 +147,7 @@ int sweep_command(const std::vector<std::string>& args) {
   if (!merge_dir.empty()) {
     if (defines_sweep || !plan_file.empty() || point || count || jobs || !out.empty() || cache || no_cache)
       throw UsageError("--merge DIR takes no other arguments");
-    return merge_and_report(merge_dir, 0);
+    return merge_and_report(merge_dir, 0, markdown);
   }
 
   if (!plan_file.empty() && !defines_sweep) {
@@ -197,7 +201,7 @@ int sweep_command(const std::vector<std::string>& args) {
   progress.end();
   std::cout << "sweep " << plan.id << ": " << s.ran << " points run, " << s.skipped << " already finished, "
             << s.failed << " failed\n";
-  return merge_and_report(plan.spec.out, s.failed);
+  return merge_and_report(plan.spec.out, s.failed, markdown);
 }
 
 }  // namespace pgt::eval

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <map>
 #include <set>
@@ -23,6 +24,7 @@
 #include "evaluation/pipeline/scenario.h"
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/report/report.h"
+#include "evaluation/stats/summary.h"
 
 namespace pgt::eval {
 namespace {
@@ -709,6 +711,46 @@ const SweepParameter* model_parameter(const SweepPlan& plan) {
   return nullptr;
 }
 
+// sweep.md: per scenario, one column per value of the first swept parameter (e.g. the three
+// tracker models), each cell the median and range over that value's points (seeds and the other
+// parameters' values); rows: the checks' metrics, the grid's, the check pass rate, tracking time.
+std::string sweep_markdown(const SweepPlan& plan, const std::vector<Row>& rows, const std::vector<std::string>& scenarios) {
+  std::ostringstream md;
+  const SweepParameter& first = plan.spec.parameters.front();
+  auto cell = [](const std::vector<double>& v) -> std::string {
+    const SampleSummary s = summarize(v);
+    if (s.n == 0) return "-";
+    std::string text = number_text(s.median);
+    if (s.n > 1 && s.min != s.max) text += " (" + number_text(s.min) + "–" + number_text(s.max) + ")";
+    return text;
+  };
+  md << "# Sweep " << plan.id << ": " << first.key << "\n\nEach cell: median (min–max) over the points with that value ("
+     << (plan.spec.seeds.empty() ? std::string("each scenario's seed") : std::to_string(plan.spec.seeds.size()) + " seeds")
+     << (plan.spec.parameters.size() > 1 ? ", and the other swept parameters' values" : "") << ").\n";
+  for (const auto& scenario : scenarios) {
+    const auto groups = group_by(rows, scenario, first);
+    md << "\n## " << scenario << "\n\n| metric |";
+    for (const auto& [value, members] : groups) md << " " << value << " |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < groups.size(); ++k) md << "---:|";
+    md << "\n";
+    auto line = [&](const std::string& name, const std::function<std::vector<double>(const std::vector<const Row*>&)>& of) {
+      md << "| `" << name << "` |";
+      for (const auto& [value, members] : groups) md << " " << cell(of(members)) << " |";
+      md << "\n";
+    };
+    line("checks passed (fraction)", [](const std::vector<const Row*>& members) {
+      std::vector<double> out;
+      for (const Row* r : members) out.push_back(r->pass ? 1.0 : 0.0);
+      return out;
+    });
+    for (const auto& metric : accuracy_metrics(rows, scenario))
+      line(metric, [&](const std::vector<const Row*>& members) { return values_of(members, metric); });
+    line(kTimeAxis, [&](const std::vector<const Row*>& members) { return values_of(members, kTimeAxis); });
+  }
+  return md.str();
+}
+
 std::string report_html(const SweepPlan& plan, const std::vector<Row>& rows, const std::vector<std::string>& scenarios,
                         const std::vector<Figure>& figures, const std::vector<int>& unfinished) {
   std::ostringstream h;
@@ -821,6 +863,10 @@ MergeSummary merge_sweep(const fs::path& dir) {
   summary.csv = plan.spec.out / "sweep.csv";
   write_text_file(summary.csv, sweep_csv(plan, rows));
   const auto figures = write_tradeoff_plots(plan, rows, plan.spec.out, scenarios);
+  if (!plan.spec.parameters.empty()) {
+    summary.markdown = plan.spec.out / "sweep.md";
+    write_text_file(summary.markdown, sweep_markdown(plan, rows, scenarios));
+  }
   summary.report = plan.spec.out / "report.html";
   write_text_file(summary.report, report_html(plan, rows, scenarios, figures, summary.unfinished));
   return summary;

@@ -114,6 +114,7 @@ struct MergeSummary {
   bool checks_pass = true;                      // every check of every finished point passed
   std::vector<int> unfinished;                  // failed, missing or still running
   std::filesystem::path csv, report;
+  std::filesystem::path markdown;               // sweep.md (a column per value of the first parameter); empty: none swept
 };
 
 // The finished points of the sweep in `dir` into DIR/sweep.csv (one row per finished point:

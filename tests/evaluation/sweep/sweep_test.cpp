@@ -1,5 +1,7 @@
 // pgt sweep: the plan, resuming, failed points and the merged table. Points run as children of
 // the real pgt binary (PGT_BINARY_DIR/pgt), 10 frames each.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -177,6 +179,13 @@ TEST(SweepRun, RunsMergesAndResumes) {
   EXPECT_NE(report.find("data:image/png;base64,"), std::string::npos);
   EXPECT_NE(report.find("tracker.model=seed,journal"), std::string::npos);  // the model table's note
   EXPECT_TRUE(fs::exists(out / "plots" / "tradeoff_follow_leader_objects_leader_speed_mae_kmh.png"));
+  // sweep.md: a column per value of the swept parameter, a row per metric, medians over the seeds.
+  EXPECT_EQ(merged.markdown, out / "sweep.md");
+  const auto md = lines(read(out / "sweep.md"));
+  const auto header = std::find(md.begin(), md.end(), "| metric | 10 | 25 |");
+  ASSERT_NE(header, md.end()) << read(out / "sweep.md");
+  const std::string lag = "| `objects.leader.speed_lag_frames` |";
+  EXPECT_TRUE(std::any_of(md.begin(), md.end(), [&](const std::string& l) { return l.rfind(lag, 0) == 0; }));
 
   // Resume: point 1 "died" before its point.json, point 2's point.json names other parameters,
   // point 3 has a half-written metrics.json. Only those three run again.
