@@ -50,16 +50,22 @@ namespace {
 // A full disk is a fault (exit 2), not a failed check, and leaves nothing behind: every image is
 // encoded in memory and written with a checked write. Needs root to mount a 1 MiB tmpfs.
 TEST(FullDisk, IsAFaultAndLeavesNothing) {
-  const fs::path mount = testing::scratch_dir("hostile", "full_disk");
+  const fs::path mount = fs::path(PGT_BINARY_DIR) / "test_tmp" / "hostile" / "full_disk";
+  succeeds({"umount", mount.string()});  // a mount an interrupted earlier run left
+  testing::scratch_dir("hostile", "full_disk");
   fs::create_directories(mount);
-  const std::string target = mount.string();
-  if (::geteuid() != 0 || !succeeds({"mount", "-t", "tmpfs", "-o", "size=1M", "tmpfs", target}))
+  if (::geteuid() != 0 || !succeeds({"mount", "-t", "tmpfs", "-o", "size=1M", "tmpfs", mount.string()}))
     GTEST_SKIP() << "needs root and tmpfs";
+  struct Unmount {  // on every way out of the test, failed assertions included
+    fs::path at;
+    ~Unmount() { succeeds({"umount", at.string()}); }
+  } unmount{mount};
   const fs::path out = mount / "out";
   const int code = pgt_main({"run", (kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
   std::vector<std::string> left;
-  for (const auto& entry : fs::directory_iterator(out)) left.push_back(entry.path().filename().string());
-  succeeds({"umount", target});
+  std::error_code ignored;
+  if (fs::exists(out))
+    for (const auto& entry : fs::directory_iterator(out, ignored)) left.push_back(entry.path().filename().string());
   EXPECT_EQ(code, 2);
   EXPECT_TRUE(left.empty()) << left.front();
 }
