@@ -57,9 +57,7 @@ int suite_command(const std::vector<std::string>& args) {
   else if (line.cache_dir) spec.run_flags.insert(spec.run_flags.end(), {"--cache", *line.cache_dir});
   else if (!std::getenv("PGT_CACHE_DIR"))
     spec.run_flags.insert(spec.run_flags.end(), {"--cache", (spec.out.parent_path() / ".pgt-cache").string()});
-  std::error_code error;
-  fs::create_directories(spec.out, error);
-  if (error) throw UsageError("--out " + spec.out.string() + ": cannot create: " + error.message());
+  // run_suite creates DIR once every scenario and override has been checked.
 
   // Without --seeds the runs keep the one-seed layout, DIR/<name>.
   SuiteResult result;

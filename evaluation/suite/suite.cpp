@@ -146,6 +146,9 @@ SuiteResult run_suite(const SuiteSpec& spec, const std::function<void(const std:
     }
     result.scenarios.push_back(std::move(s));
   }
+  std::error_code error;  // only now: bad input leaves no folder behind
+  fs::create_directories(spec.out, error);
+  if (error) throw ScenarioError("--out " + spec.out.string() + ": cannot create: " + error.message());
 
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < result.scenarios.size(); ++i)

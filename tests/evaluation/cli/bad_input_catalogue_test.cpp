@@ -1,0 +1,363 @@
+// The bad-input catalogue (DESIGN.md §5): one row per bad command line or input file, across every
+// command, through pgt_main (the executable's code path). Each row asserts
+//   - exit code 2;
+//   - stderr is one error line: its FIRST line is "pgt CMD: error: MESSAGE" with a non-empty
+//     MESSAGE, and everything after it is either nothing or exactly the command's usage text (a
+//     UsageError prints its line and then the usage; nothing else may follow, no second error);
+//   - every expected substring (the file, line and key where there is one) is on that first line;
+//   - nothing is written: a fresh --out path does not exist afterwards, nothing in the case's
+//     folder changed (so no .pgt-cache beside it either), nothing new appeared in the working
+//     folder (a default out/); and, for every row that takes --out, the same command run again
+//     against an existing folder holding sentinel.txt leaves that folder exactly as it was.
+// Every case fails before any simulation runs (no SUMO loads), so the whole table takes seconds.
+//
+// Placeholders in the arguments: @OUT the --out folder; @TMP the case's scratch folder; @SCN a copy
+// of scenarios/follow_leader with the row's scenario.yaml, inside @SCNS (a suite folder); @FL and
+// @CROSS the real follow_leader and crossing (generated) scenarios; @AUX the row's --params file;
+// @EMPTY an empty folder; @SUITE_A, @SUITE_B two synthetic suite outputs holding different
+// scenarios, @SWEEP a synthetic sweep output, @BADJSON a folder whose summary.json is not JSON.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluation/cli/commands.h"
+#include "tests/evaluation/compare/synthetic_outputs.h"
+#include "tests/evaluation/test_files.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
+
+struct Case {
+  const char* name;
+  std::vector<std::string> args;
+  std::vector<std::string> expect;  // substrings of the error line
+  std::optional<std::string> yaml;  // scenario.yaml of @SCN
+  std::string aux;                  // contents of @AUX (a --params file)
+  const char* known_defect = nullptr;
+};
+
+// gtest names a failing row by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+// A scenario.yaml that loads; a row's text is appended from line 5 on.
+const std::string kBase =
+    "name: copy\n"
+    "sumo: { config: follow_leader.sumocfg, ego: ego, seed: 1 }\n"
+    "frames: 12\n"
+    "dt: 0.05\n";
+std::string Y(const std::string& more) { return kBase + more; }
+// Line 2 replaced (the sumo block).
+std::string S(const std::string& sumo_line) { return "name: copy\n" + sumo_line + "\nframes: 12\ndt: 0.05\n"; }
+const std::string kCheck = Y("checks:\n");  // a check item on line 6
+
+// Rows leave their trailing fields out (no scenario copy, no --params file, no known defect).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+// clang-format off
+const std::vector<Case> kCases = {
+  // --- run: unknown keys in every block, scenario.yaml ---------------------------------------
+  {"run_yaml_unknown_tracker_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: tracker.particles_per_cel"}, Y("tracker: { particles_per_cel: 25 }\n")},
+  {"run_yaml_unknown_stereo_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: stereo.nonsense"}, Y("stereo: { nonsense: 1 }\n")},
+  {"run_yaml_unknown_reconstruction_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: reconstruction.nonsense"}, Y("reconstruction: { nonsense: 1 }\n")},
+  {"run_yaml_unknown_evaluation_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: evaluation.nonsense"}, Y("evaluation: { nonsense: 1 }\n")},
+  {"run_yaml_unknown_camera_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: camera.widht"}, Y("camera: { widht: 640 }\n")},
+  {"run_yaml_unknown_odometry_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: odometry.speed_noise"}, Y("odometry: { speed_noise: 0.1 }\n")},
+  {"run_yaml_unknown_sim_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: sim.nonsense"}, Y("sim: { nonsense: 1 }\n")},
+  {"run_yaml_unknown_sumo_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.sed"}, S("sumo: { config: follow_leader.sumocfg, ego: ego, sed: 1 }")},
+  {"run_yaml_unknown_top_level_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: nonsense"}, Y("nonsense: 1\n")},
+  {"run_yaml_unknown_static_obstacle_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: static_obstacles.colour"}, Y("static_obstacles:\n  - { id: p, type: pole, x: 1, y: 2, colour: red }\n")},
+  // --- run: wrong types, out of range, duplicates, malformed ---------------------------------
+  {"run_yaml_tracker_not_a_map", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: tracker"}, Y("tracker: [1, 2]\n")},
+  {"run_yaml_particles_not_a_number", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: tracker.particles_per_cell"}, Y("tracker: { particles_per_cell: fifty }\n")},
+  {"run_yaml_camera_width_fractional", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: camera.width"}, Y("camera: { width: 640.5 }\n")},
+  {"run_yaml_frames_not_a_number", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:3: frames"}, "name: copy\nsumo: { config: follow_leader.sumocfg, ego: ego }\nframes: many\n"},
+  {"run_yaml_negative_tracker_seed", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: tracker.seed"}, Y("tracker: { seed: -1 }\n")},
+  {"run_yaml_tracker_seed_overflow", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: tracker.seed"}, Y("tracker: { seed: 18446744073709551616 }\n")},
+  {"run_yaml_negative_sumo_seed", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.seed"}, S("sumo: { config: follow_leader.sumocfg, ego: ego, seed: -1 }")},
+  {"run_yaml_zero_particles", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: tracker.particles_per_cell"}, Y("tracker: { particles_per_cell: 0 }\n")},
+  {"run_yaml_camera_too_big", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: camera.width"}, Y("camera: { width: 16384 }\n")},
+  {"run_yaml_negative_dt", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: dt"}, "name: copy\nsumo: { config: follow_leader.sumocfg, ego: ego }\nframes: 12\n\ndt: -0.05\n"},
+  {"run_yaml_zero_frames", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:3: frames"}, "name: copy\nsumo: { config: follow_leader.sumocfg, ego: ego }\nframes: 0\n"},
+  {"run_yaml_duplicate_top_level_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: frames: given twice"}, Y("frames: 20\n")},
+  {"run_yaml_duplicate_block_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: tracker.seed: given twice"}, Y("tracker: { seed: 1, seed: 2 }\n")},
+  {"run_yaml_malformed_flow_map", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:"}, Y("tracker: { seed: 1\n")},
+  {"run_yaml_malformed_indentation", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:"}, Y("tracker:\n  seed: 1\n bad: 2\n")},
+  {"run_yaml_empty_file", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: empty scenario file"}, "# nothing here\n"},
+  {"run_yaml_panel_frame_beyond_frames", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: panel_frames"}, Y("panel_frames: [3, 50]\n")},
+  {"run_yaml_no_sumo_config", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: sumo.config"}, "name: copy\nframes: 12\n"},
+  // --- run: missing files ---------------------------------------------------------------------
+  {"run_missing_scenario_yaml", {"run", "@TMP/nowhere", "--out", "@OUT"}, {"nowhere/scenario.yaml: no such file"}},
+  {"run_missing_sumocfg_in_yaml", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.config", "missing.sumocfg"}, S("sumo: { config: missing.sumocfg, ego: ego }")},
+  {"run_missing_sumocfg_flag", {"run", "--sumocfg", "@TMP/none.sumocfg", "--out", "@OUT"}, {"none.sumocfg: no such file"}},
+  {"run_missing_params_file", {"run", "@FL", "--params", "@TMP/nope.yaml", "--out", "@OUT"}, {"nope.yaml: no such file"}},
+  // --- run: --params files --------------------------------------------------------------------
+  {"run_params_unknown_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cel"}, {}, "tracker:\n  particles_per_cel: 3\n"},
+  {"run_params_duplicate_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:3: tracker.seed: given twice"}, {}, "tracker.seed: 1\ntracker:\n  seed: 2\n"},
+  {"run_params_malformed", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:"}, {}, "tracker: [1,\n"},
+  {"run_params_list_value", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1: tracker.seed: expected a scalar"}, {}, "tracker.seed: [1, 2]\n"},
+  {"run_params_out_of_range", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1: tracker.particles_per_cell"}, {}, "tracker.particles_per_cell: 0\n"},
+  {"run_params_not_a_map", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1: expected key: value"}, {}, "- a\n- b\n"},
+  // --- run: checks ----------------------------------------------------------------------------
+  {"run_check_unknown_metric", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks", "objects.leader.speed_mea_kmh"}, kCheck + "  - { metric: objects.leader.speed_mea_kmh, max: 1.0 }\n"},
+  {"run_check_no_bound", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks", "needs min or max"}, kCheck + "  - { metric: particles.max }\n"},
+  {"run_check_min_above_max", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks", "min > max"}, kCheck + "  - { metric: particles.max, min: 5, max: 1 }\n"},
+  {"run_check_bad_over", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks.over", "sometimes"}, kCheck + "  - { metric: particles.max, max: 1, over: sometimes }\n"},
+  {"run_check_empty_expect_fail", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks.expect_fail"}, kCheck + "  - { metric: particles.max, max: 1, expect_fail: \"\" }\n"},
+  {"run_check_unknown_field", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks.bound"}, kCheck + "  - { metric: particles.max, bound: 1 }\n"},
+  {"run_check_no_metric", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks.metric", "missing"}, kCheck + "  - { max: 1 }\n"},
+  {"run_check_bound_not_a_number", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: checks.max"}, kCheck + "  - { metric: particles.max, max: lots }\n"},
+  {"run_checks_not_a_list", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: checks"}, Y("checks: { metric: particles.max, max: 1 }\n")},
+  // --- run: --set -----------------------------------------------------------------------------
+  {"run_set_without_equals", {"run", "@FL", "--set", "tracker.seed", "--out", "@OUT"}, {"--set expects KEY=VALUE", "tracker.seed"}},
+  {"run_set_empty_key", {"run", "@FL", "--set", "=5", "--out", "@OUT"}, {"--set expects KEY=VALUE"}},
+  {"run_set_unknown_tracker_key", {"run", "@FL", "--set", "tracker.particles_per_cel=25", "--out", "@OUT"}, {"--set", "tracker.particles_per_cel"}},
+  {"run_set_unknown_stereo_key", {"run", "@FL", "--set", "stereo.nonsense=1", "--out", "@OUT"}, {"--set", "stereo.nonsense"}},
+  {"run_set_unknown_reconstruction_key", {"run", "@FL", "--set", "reconstruction.nonsense=1", "--out", "@OUT"}, {"--set", "reconstruction.nonsense"}},
+  {"run_set_unknown_evaluation_key", {"run", "@FL", "--set", "evaluation.nonsense=1", "--out", "@OUT"}, {"--set", "evaluation.nonsense"}},
+  {"run_set_unknown_camera_key", {"run", "@FL", "--set", "camera.nonsense=1", "--out", "@OUT"}, {"--set", "camera.nonsense"}},
+  {"run_set_unknown_odometry_key", {"run", "@FL", "--set", "odometry.nonsense=1", "--out", "@OUT"}, {"--set", "odometry.nonsense"}},
+  {"run_set_unknown_sumo_key", {"run", "@FL", "--set", "sumo.nonsense=1", "--out", "@OUT"}, {"--set", "sumo.nonsense"}},
+  {"run_set_unknown_top_level_key", {"run", "@FL", "--set", "nonsense=1", "--out", "@OUT"}, {"--set", "nonsense"}},
+  {"run_set_negative_tracker_seed", {"run", "@FL", "--set", "tracker.seed=-3", "--out", "@OUT"}, {"--set", "tracker.seed"}},
+  {"run_set_tracker_seed_overflow", {"run", "@FL", "--set", "tracker.seed=18446744073709551616", "--out", "@OUT"}, {"--set", "tracker.seed"}},
+  {"run_set_sumo_seed_letters", {"run", "@FL", "--set", "sumo.seed=abc", "--out", "@OUT"}, {"--set", "sumo.seed"}},
+  {"run_set_zero_particles", {"run", "@FL", "--set", "tracker.particles_per_cell=0", "--out", "@OUT"}, {"--set", "tracker.particles_per_cell"}},
+  {"run_set_grid_too_big", {"run", "@FL", "--set", "tracker.grid.rows=100000", "--set", "tracker.grid.cols=100000", "--out", "@OUT"}, {"tracker.grid"}},
+  {"run_set_camera_too_big", {"run", "@FL", "--set", "camera.width=16384", "--out", "@OUT"}, {"--set", "camera.width"}},
+  {"run_set_zero_frames", {"run", "@FL", "--set", "frames=0", "--out", "@OUT"}, {"--set", "frames"}},
+  {"run_set_bad_sensor", {"run", "@FL", "--set", "sensor=laser", "--out", "@OUT"}, {"--set", "sensor"}},
+  // --- run: flags -----------------------------------------------------------------------------
+  {"run_frames_zero", {"run", "@FL", "--frames", "0", "--out", "@OUT"}, {"--frames", "must be >= 1"}},
+  {"run_frames_letters", {"run", "@FL", "--frames", "abc", "--out", "@OUT"}, {"--frames"}},
+  {"run_seed_negative", {"run", "@FL", "--seed", "-1", "--out", "@OUT"}, {"--seed"}},
+  {"run_seed_overflow", {"run", "@FL", "--seed", "18446744073709551616", "--out", "@OUT"}, {"--seed"}},
+  {"run_unknown_flag", {"run", "@FL", "--bogus", "--out", "@OUT"}, {"unknown option '--bogus'"}},
+  {"run_out_missing_value", {"run", "@FL", "--out"}, {"--out needs a value"}},
+  {"run_set_missing_value", {"run", "@FL", "--out", "@OUT", "--set"}, {"--set needs a value"}},
+  {"run_cache_with_no_cache", {"run", "@FL", "--cache", "@TMP/cache", "--no-cache", "--out", "@OUT"}, {"--cache DIR and --no-cache exclude each other"}},
+  {"run_two_scenarios", {"run", "@FL", "@CROSS", "--out", "@OUT"}, {"unexpected argument"}},
+  {"run_no_scenario", {"run", "--out", "@OUT"}, {"give either SCENARIO_DIR or --sumocfg FILE"}},
+  {"run_scenario_and_sumocfg", {"run", "@FL", "--sumocfg", "@FL/follow_leader.sumocfg", "--out", "@OUT"}, {"give either SCENARIO_DIR or --sumocfg FILE"}},
+  {"run_ego_without_sumocfg", {"run", "@FL", "--ego", "ego", "--out", "@OUT"}, {"--ego goes with --sumocfg"}},
+  // --- run: param.* (generated scenarios) -----------------------------------------------------
+  {"run_param_unknown_name", {"run", "@CROSS", "--set", "param.nonsense=1", "--out", "@OUT"}, {"--set", "param.nonsense", "has no parameter"}},
+  {"run_param_out_of_range", {"run", "@CROSS", "--set", "param.distance_m=500", "--out", "@OUT"}, {"--set", "param.distance_m", "outside"}},
+  {"run_param_not_a_number", {"run", "@CROSS", "--set", "param.speed_kmh=fast", "--out", "@OUT"}, {"--set", "param.speed_kmh"}},
+  {"run_param_without_generator", {"run", "@FL", "--set", "param.speed_kmh=30", "--out", "@OUT"}, {"--set", "param.speed_kmh", "no parameters"}},
+  {"run_params_file_param_out_of_range", {"run", "@CROSS", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1: param.distance_m"}, {}, "param.distance_m: 0\n"},
+  {"run_yaml_parameters_without_generator", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: parameters"}, Y("parameters: { speed_kmh: 30 }\n")},
+  {"run_yaml_parameters_unknown_name", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:3: parameters.speedd_kmh"}, "name: copy\nsumo: { generator: straight_path }\nparameters: { speedd_kmh: 40 }\n"},
+  {"run_yaml_parameters_out_of_range", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:3: parameters.distance_m"}, "name: copy\nsumo: { generator: straight_path }\nparameters: { distance_m: 1000 }\n"},
+  {"run_yaml_unknown_generator", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.generator"}, "name: copy\nsumo: { generator: nonesuch }\n"},
+  {"run_yaml_config_and_generator", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo", "not both"}, S("sumo: { config: follow_leader.sumocfg, generator: straight_path }")},
+  // --- suite ----------------------------------------------------------------------------------
+  {"suite_seeds_backwards", {"suite", "@SCNS", "--seeds", "3-1", "--out", "@OUT"}, {"--seeds", "backwards"}, kBase},
+  {"suite_seeds_repeated", {"suite", "@SCNS", "--seeds", "1,2,1", "--out", "@OUT"}, {"--seeds", "given twice"}, kBase},
+  {"suite_seeds_letters", {"suite", "@SCNS", "--seeds", "a-b", "--out", "@OUT"}, {"--seeds"}, kBase},
+  {"suite_seeds_empty", {"suite", "@SCNS", "--seeds", "", "--out", "@OUT"}, {"--seeds", "empty"}, kBase},
+  {"suite_seeds_overflow", {"suite", "@SCNS", "--seeds", "18446744073709551616", "--out", "@OUT"}, {"--seeds"}, kBase},
+  {"suite_jobs_zero", {"suite", "@SCNS", "-j", "0", "--out", "@OUT"}, {"-j", "must be >= 1"}, kBase},
+  {"suite_seed_with_seeds", {"suite", "@SCNS", "--seed", "1", "--seeds", "1-2", "--out", "@OUT"}, {"--seed or --seeds, not both"}, kBase},
+  {"suite_cache_with_no_cache", {"suite", "@SCNS", "--cache", "@TMP/cache", "--no-cache", "--out", "@OUT"}, {"--cache DIR and --no-cache exclude each other"}, kBase},
+  {"suite_sumocfg_not_taken", {"suite", "--sumocfg", "@FL/follow_leader.sumocfg", "--out", "@OUT"}, {"--sumocfg is not taken here"}},
+  {"suite_unknown_flag", {"suite", "@SCNS", "--bogus", "--out", "@OUT"}, {"unknown option '--bogus'"}, kBase},
+  {"suite_not_a_folder", {"suite", "@TMP/nowhere", "--out", "@OUT"}, {"nowhere: not a folder of scenarios"}},
+  {"suite_no_scenarios", {"suite", "@EMPTY", "--out", "@OUT"}, {"empty: no scenario.yaml"}},
+  {"suite_bad_scenario_yaml", {"suite", "@SCNS", "--out", "@OUT"}, {"scenario.yaml:5: tracker.nonsense"}, Y("tracker: { nonsense: 1 }\n")},
+  {"suite_bad_check_metric", {"suite", "@SCNS", "--out", "@OUT"}, {"scenario.yaml:6: checks", "speed_mea_kmh"}, kCheck + "  - { metric: objects.leader.speed_mea_kmh, max: 1.0 }\n"},
+  {"suite_set_unknown_key", {"suite", "@SCNS", "--set", "tracker.nonsense=1", "--out", "@OUT"}, {"--set", "tracker.nonsense"}, kBase},
+  {"suite_frames_zero", {"suite", "@SCNS", "--frames", "0", "--out", "@OUT"}, {"--frames"}, kBase},
+  {"suite_missing_params_file", {"suite", "@SCNS", "--params", "@TMP/nope.yaml", "--out", "@OUT"}, {"nope.yaml: no such file"}, kBase},
+  // --- sweep ----------------------------------------------------------------------------------
+  {"sweep_param_without_equals", {"sweep", "@FL", "--param", "tracker.particles_per_cell", "--out", "@OUT"}, {"--param expects KEY=V1,V2"}},
+  {"sweep_param_empty_list", {"sweep", "@FL", "--param", "tracker.particles_per_cell=", "--out", "@OUT"}, {"--param tracker.particles_per_cell", "empty list"}},
+  {"sweep_param_repeated_value", {"sweep", "@FL", "--param", "tracker.particles_per_cell=5,5", "--out", "@OUT"}, {"--param tracker.particles_per_cell", "'5' given twice"}},
+  {"sweep_param_empty_value", {"sweep", "@FL", "--param", "tracker.particles_per_cell=5,,6", "--out", "@OUT"}, {"--param tracker.particles_per_cell", "empty value"}},
+  {"sweep_param_unknown_key", {"sweep", "@FL", "--param", "tracker.nonsense=1,2", "--out", "@OUT"}, {"tracker.nonsense"}},
+  {"sweep_param_out_of_range", {"sweep", "@FL", "--param", "tracker.particles_per_cell=0,5", "--out", "@OUT"}, {"--param tracker.particles_per_cell", "got 0"}},
+  {"sweep_param_key_twice", {"sweep", "@FL", "--param", "tracker.seed=1,2", "--param", "tracker.seed=3", "--out", "@OUT"}, {"--param tracker.seed", "given twice"}},
+  {"sweep_param_generated_out_of_range", {"sweep", "@CROSS", "--param", "param.distance_m=10,500", "--out", "@OUT"}, {"--param param.distance_m", "500 is outside"}},
+  {"sweep_no_out", {"sweep", "@FL", "--param", "tracker.seed=1,2"}, {"--out DIR is required"}},
+  {"sweep_no_scenario", {"sweep", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"give at least one SCENARIO_DIR"}},
+  {"sweep_seeds_backwards", {"sweep", "@FL", "--seeds", "5-2", "--out", "@OUT"}, {"--seeds", "backwards"}},
+  {"sweep_seeds_twice", {"sweep", "@FL", "--seeds", "1-2", "--seeds", "3", "--out", "@OUT"}, {"--seeds given twice"}},
+  {"sweep_jobs_zero", {"sweep", "@FL", "--param", "tracker.seed=1,2", "-j", "0", "--out", "@OUT"}, {"-j", "must be >= 1"}},
+  {"sweep_cache_with_no_cache", {"sweep", "@FL", "--param", "tracker.seed=1,2", "--cache", "@TMP/cache", "--no-cache", "--out", "@OUT"}, {"--cache DIR and --no-cache exclude each other"}},
+  {"sweep_unknown_flag", {"sweep", "@FL", "--bogus", "--out", "@OUT"}, {"unknown option '--bogus'"}},
+  {"sweep_param_missing_value", {"sweep", "@FL", "--out", "@OUT", "--param"}, {"--param needs a value"}},
+  {"sweep_merge_not_a_sweep", {"sweep", "--merge", "@EMPTY"}, {"empty: no sweep.json"}},
+  {"sweep_merge_with_out", {"sweep", "--merge", "@EMPTY", "--out", "@OUT"}, {"--merge DIR takes no other arguments"}},
+  {"sweep_point_without_plan", {"sweep", "--point", "0", "--out", "@OUT"}, {"--point and --count go with --plan"}},
+  {"sweep_plan_missing_file", {"sweep", "--plan", "@TMP/none.json", "--point", "0", "--out", "@OUT"}, {"none.json", "plan"}},
+  {"sweep_plan_not_a_plan", {"sweep", "--plan", "@AUX", "--point", "0", "--out", "@OUT"}, {"aux.yaml", "not a", "plan"}, {}, "{\"x\": 1}\n"},
+  {"sweep_plan_point_with_jobs", {"sweep", "--plan", "@AUX", "--point", "0", "-j", "2"}, {"-j goes with a whole sweep"}, {}, "{}\n"},
+  {"sweep_plan_without_point", {"sweep", "--plan", "@AUX"}, {"--plan FILE alone needs --point I or --count"}, {}, "{}\n"},
+  {"sweep_bad_scenario_yaml", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenario.yaml:5: tracker.nonsense"}, Y("tracker: { nonsense: 1 }\n")},
+  {"sweep_set_unknown_key", {"sweep", "@FL", "--param", "tracker.seed=1,2", "--set", "tracker.nonsense=1", "--out", "@OUT"}, {"--set", "tracker.nonsense"}},
+  // --- truth ----------------------------------------------------------------------------------
+  {"truth_no_out", {"truth", "@FL"}, {"--out DIR is required"}},
+  {"truth_bad_scenario_yaml", {"truth", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: odometry.nonsense"}, Y("odometry: { nonsense: 1 }\n")},
+  {"truth_set_unknown_key", {"truth", "@FL", "--set", "odometry.nonsense=1", "--out", "@OUT"}, {"--set", "odometry.nonsense"}},
+  {"truth_frames_zero", {"truth", "@FL", "--frames", "0", "--out", "@OUT"}, {"--frames"}},
+  {"truth_seed_overflow", {"truth", "@FL", "--seed", "18446744073709551616", "--out", "@OUT"}, {"--seed"}},
+  {"truth_missing_sumocfg", {"truth", "--sumocfg", "@TMP/none.sumocfg", "--out", "@OUT"}, {"none.sumocfg: no such file"}},
+  {"truth_param_unknown_name", {"truth", "@CROSS", "--set", "param.nonsense=1", "--out", "@OUT"}, {"--set", "param.nonsense"}},
+  // --- render ---------------------------------------------------------------------------------
+  {"render_no_frame", {"render", "@FL", "--out", "@OUT"}, {"--frame N is required"}},
+  {"render_negative_frame", {"render", "@FL", "--frame", "-1", "--out", "@OUT"}, {"--frame", "must be >= 0"}},
+  {"render_frame_beyond_frames", {"render", "@FL", "--frame", "100000", "--out", "@OUT"}, {"--frame 100000 is beyond the scenario's 320 frames"}},
+  {"render_frame_beyond_frames_flag", {"render", "@FL", "--frame", "5", "--frames", "3", "--out", "@OUT"}, {"--frame 5 is beyond the scenario's 3 frames"}},
+  {"render_no_out", {"render", "@FL", "--frame", "0"}, {"--out DIR is required"}},
+  {"render_bad_scenario_yaml", {"render", "@SCN", "--frame", "0", "--out", "@OUT"}, {"scenario.yaml:5: camera.widht"}, Y("camera: { widht: 640 }\n")},
+  {"render_camera_too_big", {"render", "@FL", "--frame", "0", "--set", "camera.width=16384", "--out", "@OUT"}, {"--set", "camera.width"}},
+  {"render_param_out_of_range", {"render", "@CROSS", "--frame", "0", "--set", "param.distance_m=500", "--out", "@OUT"}, {"--set", "param.distance_m"}},
+  // --- compare --------------------------------------------------------------------------------
+  {"compare_base_missing", {"compare", "@TMP/nowhere", "@SUITE_A", "--out", "@OUT"}, {"nowhere: no such folder"}},
+  {"compare_new_missing", {"compare", "@SUITE_A", "@TMP/nowhere", "--out", "@OUT"}, {"nowhere: no such folder"}},
+  {"compare_one_folder", {"compare", "@SUITE_A", "--out", "@OUT"}, {"expected BASE and NEW, got 1"}},
+  {"compare_three_folders", {"compare", "@SUITE_A", "@SUITE_A", "@SUITE_B", "--out", "@OUT"}, {"expected BASE and NEW, got 3"}},
+  {"compare_different_scenarios", {"compare", "@SUITE_A", "@SUITE_B", "--out", "@OUT"}, {"different scenarios", "only in BASE", "only in NEW"}},
+  {"compare_suite_with_sweep", {"compare", "@SUITE_A", "@SWEEP", "--out", "@OUT"}, {"compare like with like"}},
+  {"compare_not_an_output", {"compare", "@EMPTY", "@SUITE_A", "--out", "@OUT"}, {"summary.json: missing"}},
+  {"compare_bad_summary_json", {"compare", "@BADJSON", "@SUITE_A", "--out", "@OUT"}, {"summary.json: not valid JSON"}},
+  {"compare_unknown_flag", {"compare", "@SUITE_A", "@SUITE_A", "--bogus", "--out", "@OUT"}, {"unknown flag '--bogus'"}},
+  {"compare_out_missing_value", {"compare", "@SUITE_A", "@SUITE_A", "--out"}, {"--out needs a folder"}},
+  {"compare_default_out_mismatch", {"compare", "@SUITE_A", "@SUITE_B"}, {"different scenarios"}},
+  // --- params ---------------------------------------------------------------------------------
+  {"params_unknown_prefix", {"params", "trakcer."}, {"no key starts with 'trakcer.'"}},
+  {"params_two_prefixes", {"params", "tracker.", "camera."}, {"unexpected argument 'camera.'"}},
+  {"params_unknown_flag", {"params", "--bogus"}, {"unknown option '--bogus'"}},
+};
+// clang-format on
+#pragma GCC diagnostic pop
+
+const std::map<std::string, const char*> kUsage = {
+    {"run", kRunUsage},         {"suite", kSuiteUsage},   {"sweep", kSweepUsage},   {"truth", kTruthUsage},
+    {"render", kRenderUsage},   {"compare", kCompareUsage}, {"params", kParamsUsage}};
+
+// Every file under dir (relative path -> contents; folders as "/"), to see that nothing changed.
+std::map<std::string, std::string> snapshot(const fs::path& dir, bool recursive = true) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(dir)) return files;
+  auto add = [&](const fs::directory_entry& e) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    files[rel] = e.is_directory() ? std::string("/") : testing::read_text(e.path());
+  };
+  if (recursive)
+    for (const auto& e : fs::recursive_directory_iterator(dir)) add(e);
+  else
+    for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = "";
+  return files;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (auto pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size())) s.replace(pos, from.size(), to);
+  return s;
+}
+
+class BadInputCatalogue : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
+  const Case& c = GetParam();
+  if (c.known_defect) GTEST_SKIP() << "known defect: " << c.known_defect;
+  const fs::path tmp = testing::scratch_dir("bad_input", c.name);
+  fs::create_directories(tmp / "empty");
+  const fs::path scn = tmp / "scenarios" / "copy";
+  if (c.yaml) {
+    fs::create_directories(scn);
+    for (const auto& entry : fs::directory_iterator(kScenarios / "follow_leader"))
+      if (entry.path().extension() == ".xml" || entry.path().extension() == ".sumocfg")
+        fs::copy_file(entry.path(), scn / entry.path().filename());
+    std::ofstream(scn / "scenario.yaml") << *c.yaml;
+  }
+  if (!c.aux.empty()) std::ofstream(tmp / "aux.yaml") << c.aux;
+  bool uses_out = false;
+  for (const auto& a : c.args) uses_out |= a.find("@OUT") != std::string::npos;
+  auto uses = [&](const std::string& token) {
+    for (const auto& a : c.args)
+      if (a.find(token) != std::string::npos) return true;
+    return false;
+  };
+  using testing::SyntheticScenario;
+  if (uses("@SUITE_A")) testing::write_suite(tmp / "suite_a", {1, 2}, {SyntheticScenario{"alpha", {{"grid.dynamic_fpr", {0.1, 0.2}}}, {}}});
+  if (uses("@SUITE_B")) testing::write_suite(tmp / "suite_b", {1, 2}, {SyntheticScenario{"beta", {{"grid.dynamic_fpr", {0.1, 0.2}}}, {}}});
+  if (uses("@SWEEP")) testing::write_sweep(tmp / "sweep", "abc123", {testing::SyntheticPoint{"alpha", {}, 1, {{"grid.dynamic_fpr", 0.1}}, {}}});
+  if (uses("@BADJSON")) {
+    fs::create_directories(tmp / "badjson");
+    std::ofstream(tmp / "badjson" / "summary.json") << "{ not json";
+  }
+
+  const std::string command = c.args.at(0);
+  const std::string prefix = "pgt " + command + ": error: ";
+  auto check_once = [&](const fs::path& out, const char* what) {
+    std::vector<std::string> args;
+    for (std::string a : c.args) {
+      for (const auto& [token, value] :
+           std::vector<std::pair<std::string, std::string>>{{"@OUT", out.string()},
+                                                            {"@SCNS", (tmp / "scenarios").string()},
+                                                            {"@SCN", scn.string()},
+                                                            {"@FL", (kScenarios / "follow_leader").string()},
+                                                            {"@CROSS", (kScenarios / "crossing").string()},
+                                                            {"@AUX", (tmp / "aux.yaml").string()},
+                                                            {"@EMPTY", (tmp / "empty").string()},
+                                                            {"@SUITE_A", (tmp / "suite_a").string()},
+                                                            {"@SUITE_B", (tmp / "suite_b").string()},
+                                                            {"@SWEEP", (tmp / "sweep").string()},
+                                                            {"@BADJSON", (tmp / "badjson").string()},
+                                                            {"@TMP", tmp.string()}})
+        a = replace_all(a, token, value);
+      args.push_back(a);
+    }
+    const auto before = snapshot(tmp);
+    const auto cwd_before = snapshot(fs::current_path(), false);
+    const auto start = std::chrono::steady_clock::now();
+    ::testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStderr();
+    const int code = pgt_main(args);
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    ::testing::internal::GetCapturedStdout();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    SCOPED_TRACE(std::string(what) + "; stderr:\n" + err);
+    EXPECT_EQ(code, 2);
+    EXPECT_LT(seconds, 10.0) << "bad input is refused before the simulation runs";
+    // One error line, then nothing or exactly the command's usage.
+    const auto nl = err.find('\n');
+    ASSERT_NE(nl, std::string::npos) << "no complete error line";
+    const std::string first = err.substr(0, nl), rest = err.substr(nl + 1);
+    EXPECT_EQ(first.rfind(prefix, 0), 0u) << first;
+    EXPECT_GT(first.size(), prefix.size()) << "an empty message";
+    EXPECT_TRUE(rest.empty() || rest == kUsage.at(command)) << "more than one error line:\n" << rest;
+    for (const auto& piece : c.expect) EXPECT_NE(first.find(piece), std::string::npos) << "missing '" << piece << "' in: " << first;
+    EXPECT_EQ(snapshot(tmp), before) << "a file was written, changed or removed under " << tmp;
+    EXPECT_EQ(snapshot(fs::current_path(), false), cwd_before) << "something new in the working folder";
+  };
+
+  const fs::path fresh = tmp / "out" / "fresh";
+  check_once(fresh, "fresh --out");
+  EXPECT_FALSE(fs::exists(fresh)) << "a folder was created before the input was known good";
+  EXPECT_FALSE(fs::exists(tmp / "out")) << "a parent folder was created before the input was known good";
+  if (uses_out) {
+    // The same command against an existing output folder: nothing in it changes.
+    const fs::path existing = tmp / "existing";
+    fs::create_directories(existing);
+    std::ofstream(existing / "sentinel.txt") << "the user's file\n";
+    const auto before = snapshot(existing);
+    check_once(existing, "existing --out holding sentinel.txt");
+    EXPECT_EQ(snapshot(existing), before) << "the existing output folder changed";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BadInput, BadInputCatalogue, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& row) { return std::string(row.param.name); });
+
+}  // namespace
+}  // namespace pgt::eval
