@@ -2,6 +2,7 @@
 find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
 
 add_library(sim STATIC
+  ego_choice.cpp
   geometry.cpp
   odometry.cpp
   simulation.cpp

@@ -99,6 +99,30 @@ std::uint64_t sumo_seed(std::uint64_t seed) {
   return seed <= kMax ? seed : (seed ^ (seed >> 31)) % kMax;
 }
 
+// Loads SUMO for config with SUMO's error log in error_log; throws SimulationError with what SUMO said.
+void load_sumo(const SimulationConfig& config, const std::filesystem::path& error_log) {
+  std::vector<std::string> args = {"-c", config.sumocfg.string(),
+                                   "--step-length", std::to_string(config.dt_s),
+                                   "--seed", std::to_string(sumo_seed(config.seed)),
+                                   "--error-log", error_log.string(),
+                                   "--no-step-log", "true", "--no-warnings", "true",
+                                   "--duration-log.disable", "true"};
+  args.insert(args.end(), config.extra_sumo_options.begin(), config.extra_sumo_options.end());
+  std::string load_error;
+  {
+    StderrCapture capture(error_log.string() + ".stderr");
+    try {
+      StreamStateGuard guard;
+      libsumo::Simulation::load(args);
+    } catch (const std::exception& e) {
+      load_error = e.what();
+    }
+    const std::string printed = capture.restore();
+    if (!load_error.empty() && !printed.empty()) load_error += " (" + printed + ")";
+  }
+  if (!load_error.empty()) throw SimulationError(config.sumocfg.string() + ": SUMO failed to load: " + load_error);
+}
+
 }  // namespace
 
 double SpeedProfile::at(double time_s) const {
@@ -366,26 +390,7 @@ Simulation::Simulation(const SimulationConfig& config) {
     state_->error_log = std::filesystem::temp_directory_path() /
                         ("pgt_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(g_run_counter++) + ".log");
     std::filesystem::remove(state_->error_log);
-    std::vector<std::string> args = {"-c", config.sumocfg.string(),
-                                     "--step-length", std::to_string(config.dt_s),
-                                     "--seed", std::to_string(sumo_seed(config.seed)),
-                                     "--error-log", state_->error_log.string(),
-                                     "--no-step-log", "true", "--no-warnings", "true",
-                                     "--duration-log.disable", "true"};
-    args.insert(args.end(), config.extra_sumo_options.begin(), config.extra_sumo_options.end());
-    std::string load_error;
-    {
-      StderrCapture capture(state_->error_log.string() + ".stderr");
-      try {
-        StreamStateGuard guard;
-        libsumo::Simulation::load(args);
-      } catch (const std::exception& e) {
-        load_error = e.what();
-      }
-      const std::string printed = capture.restore();
-      if (!load_error.empty() && !printed.empty()) load_error += " (" + printed + ")";
-    }
-    if (!load_error.empty()) throw SimulationError(config.sumocfg.string() + ": SUMO failed to load: " + load_error);
+    load_sumo(config, state_->error_log);
     try {
       state_->read_road();
       state_->wait_for_ego();
@@ -440,5 +445,80 @@ Frame Simulation::next() {
 const RoadGeometry& Simulation::road() const { return state_->road; }
 const std::string& Simulation::ego_id() const { return state_->ego; }
 const SimulationConfig& Simulation::config() const { return state_->config; }
+
+TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, double horizon_if_no_end_s) {
+  if (auto error = config.validate(); !error.empty()) throw SimulationError(error);
+  if (g_simulation_active.exchange(true)) {
+    throw SimulationError("another Simulation is still open (libsumo runs one simulation per process)");
+  }
+  const std::filesystem::path error_log =
+      std::filesystem::temp_directory_path() /
+      ("pgt_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(g_run_counter++) + ".log");
+  struct Closer {  // closes SUMO and frees the slot however this ends
+    std::filesystem::path log;
+    ~Closer() {
+      try {
+        if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+      } catch (...) {
+      }
+      std::error_code ec;
+      std::filesystem::remove(log, ec);
+      g_simulation_active = false;
+    }
+  } closer{error_log};
+  std::filesystem::remove(error_log);
+  load_sumo(config, error_log);
+  TrackRecording out;
+  try {
+    const double end = libsumo::Simulation::getEndTime();
+    out.end_time_s = end > 0 ? end : -1;
+    const double horizon = out.end_time_s >= 0 ? horizon_s : std::min(horizon_s, horizon_if_no_end_s);
+    double limit = out.end_time_s;  // < 0: none yet
+    const double eps = 1e-6;
+    bool started = false;
+    std::map<std::string, std::size_t> departure;
+    while (true) {
+      if (limit >= 0 && libsumo::Simulation::getTime() + config.dt_s > limit + eps) break;
+      libsumo::Simulation::step();
+      TrackStep step;
+      step.time_s = libsumo::Simulation::getTime();
+      // Vehicles in departure order (getIDList is sorted by id), so the list order breaks ties.
+      for (const std::string& id : libsumo::Simulation::getDepartedIDList()) departure.emplace(id, departure.size());
+      std::vector<std::string> vehicles = libsumo::Vehicle::getIDList();
+      std::stable_sort(vehicles.begin(), vehicles.end(), [&](const std::string& a, const std::string& b) {
+        const auto ia = departure.find(a), ib = departure.find(b);
+        return (ia == departure.end() ? SIZE_MAX : ia->second) < (ib == departure.end() ? SIZE_MAX : ib->second);
+      });
+      for (const std::string& id : vehicles) {
+        const auto p = libsumo::Vehicle::getPosition(id);
+        step.actors.push_back({id, true, p.x, p.y, heading_from_sumo_angle(libsumo::Vehicle::getAngle(id)),
+                               libsumo::Vehicle::getLength(id)});
+      }
+      for (const std::string& id : libsumo::Person::getIDList()) {
+        if (!libsumo::Person::getVehicle(id).empty()) continue;  // riding: inside its vehicle
+        const auto p = libsumo::Person::getPosition(id);
+        step.actors.push_back({id, false, p.x, p.y, heading_from_sumo_angle(libsumo::Person::getAngle(id)),
+                               libsumo::Person::getLength(id)});
+      }
+      if (!started && !step.actors.empty()) {  // the horizon counts from the first actor
+        started = true;
+        if (std::isfinite(horizon)) limit = limit >= 0 ? std::min(limit, step.time_s + horizon) : step.time_s + horizon;
+      }
+      out.steps.push_back(std::move(step));
+      if (libsumo::Simulation::getMinExpectedNumber() == 0) break;
+    }
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string message = config.sumocfg.string() + ": SUMO error in the ego pre-pass: " + e.what();
+    std::error_code ec;
+    if (std::filesystem::exists(error_log, ec)) {
+      const std::string log = read_file_text(error_log);
+      if (!log.empty()) message += " (" + log + ")";
+    }
+    throw SimulationError(message);
+  }
+  return out;
+}
 
 }  // namespace pgt::sim

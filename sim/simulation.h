@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/ego_choice.h"
 #include "sim/odometry.h"
 #include "sim/sim_types.h"
 
@@ -77,5 +78,19 @@ class Simulation {
   struct State;
   std::unique_ptr<State> state_;
 };
+
+// The tracks of one SUMO run without rendering, for the automatic ego (sim/ego_choice.h).
+struct TrackRecording {
+  std::vector<TrackStep> steps;  // one per simulation step, after it (as Simulation's frames)
+  double end_time_s = -1;        // the configuration's <end>; < 0: none given
+};
+
+// One bounded SUMO run of config's file with its seed, step length and extra options (its ego,
+// speed profiles and static obstacles play no part): every vehicle and walking person after each
+// step, until the configuration's end time and at most horizon_s after the first actor appears
+// (horizon_if_no_end_s when the configuration has no end), stopping early once no vehicle or
+// person is left or expected. Opens and closes its own simulation: throws SimulationError when a
+// Simulation is open, or on SUMO errors.
+TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, double horizon_if_no_end_s);
 
 }  // namespace pgt::sim

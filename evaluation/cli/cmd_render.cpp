@@ -12,6 +12,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/pipeline/sumocfg_defaults.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/report/panels.h"
 #include "evaluation/pipeline/scenario.h"
@@ -95,6 +96,8 @@ int render_command(const std::vector<std::string>& args) {
   for (const auto& setting : o.overrides()) apply_override(scenario, setting);
   if (o.frames) scenario.frames = *o.frames, scenario.frames_set = true;
   if (o.seed) scenario.sumo_seed = *o.seed;
+  resolve_sumocfg_defaults(scenario, scenario.sumo_seed,
+                           [](const std::string& text) { std::cerr << "pgt render: " << text << "\n"; });
   const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
   if (frame_index >= scenario.frames)
     throw std::runtime_error("--frame " + std::to_string(frame_index) + " is beyond the scenario's " +

@@ -8,6 +8,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/pipeline/sumocfg_defaults.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/report/report.h"
 #include "evaluation/pipeline/scenario.h"
@@ -43,6 +44,8 @@ int truth_command(const std::vector<std::string>& args) {
   for (const auto& setting : o.overrides()) apply_override(scenario, setting);
   if (o.frames) scenario.frames = *o.frames, scenario.frames_set = true;
   if (o.seed) scenario.sumo_seed = *o.seed;
+  resolve_sumocfg_defaults(scenario, scenario.sumo_seed,
+                           [](const std::string& text) { std::cerr << "pgt truth: " << text << "\n"; });
   const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
 
   // Simulate everything first: an error on any frame leaves no output behind.

@@ -66,6 +66,7 @@ struct RunRecord {
   std::map<std::string, ObjectSeries> objects;               // by SUMO id
   std::map<std::string, double> metrics;                      // flattened metrics.json keys (no checks)
   std::vector<CheckResult> checks;
+  std::vector<std::string> warnings;                          // one line each (the ego saw no actor, ...)
 };
 
 }  // namespace pgt::eval

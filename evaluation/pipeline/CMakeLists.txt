@@ -36,6 +36,7 @@ add_library(eval_pipeline STATIC
   scenario_generator.cpp
   sensor_cache.cpp
   sha256.cpp
+  sumocfg_defaults.cpp
   world_conversion.cpp
 )
 add_dependencies(eval_pipeline eval_pipeline_stage_build)

@@ -342,7 +342,8 @@ Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::stri
   s.name = cfg.stem().string();
   s.dir = cfg.parent_path().empty() ? "." : cfg.parent_path();
   s.sumocfg = cfg;
-  s.ego = ego;
+  s.ego = ego.empty() ? "auto" : ego;
+  s.bare_sumocfg = true;
   return s;
 }
 

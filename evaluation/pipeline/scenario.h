@@ -63,7 +63,9 @@ struct Scenario {
   std::filesystem::path dir, sumocfg;  // sumocfg: resolved against dir
   // sumo.generator: SUMO inputs written from `parameters` at run time (scenario_generator.h).
   std::string generator;
-  std::string ego;                     // empty: the first vehicle to depart
+  std::string ego;                     // empty: the first vehicle to depart; "auto": sumocfg_defaults.h chooses
+  bool ego_auto = false;               // the ego was chosen by `auto`
+  bool bare_sumocfg = false;           // from --sumocfg (scenario_from_sumocfg): frames default to its end time
   std::uint64_t sumo_seed = 1;         // the run's seed unless --seed; SUMO gets it folded to 31 bits
   int frames = 400;
   bool frames_set = false;             // frames given (file, --set, --frames); else a generator chooses
@@ -89,7 +91,7 @@ struct Scenario {
 // dir_or_yaml: a scenario directory (its scenario.yaml) or the yaml file itself.
 Scenario load_scenario(const std::filesystem::path& dir_or_yaml);
 
-// A bare SUMO configuration with built-in defaults; ego empty: the first vehicle to depart.
+// A bare SUMO configuration with built-in defaults; ego empty: "auto" (resolve_sumocfg_defaults).
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego);
 
 // One override (a scenario key, --params entry or --set). Throws ScenarioError(setting.error(what))

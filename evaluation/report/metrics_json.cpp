@@ -55,7 +55,8 @@ nlohmann::ordered_json json_value(double value) {
 nlohmann::ordered_json metrics_json(const RunRecord& record) {
   Json metrics = Json::object();
   for (const auto& [key, value] : record.metrics) {  // sorted, so every level comes out sorted
-    if (key == "scenario" || key == "frames" || key == "seed" || key == "checks" || key.rfind("checks.", 0) == 0)
+    if (key == "scenario" || key == "frames" || key == "seed" || key == "checks" || key.rfind("checks.", 0) == 0 ||
+        key == "warnings" || key.rfind("warnings.", 0) == 0)
       throw std::runtime_error("metrics.json: metric key '" + key + "' clashes with a reserved top-level key");
     Json* node = &metrics;
     const auto parts = split_key(key);
@@ -86,6 +87,7 @@ nlohmann::ordered_json metrics_json(const RunRecord& record) {
     checks.push_back(check);
   }
   j["checks"] = checks;
+  j["warnings"] = record.warnings;
   return j;
 }
 

@@ -23,6 +23,7 @@
 #include "evaluation/pipeline/pipeline.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/pipeline/sensor_cache.h"
+#include "evaluation/pipeline/sumocfg_defaults.h"
 #include "evaluation/report/report.h"
 
 namespace pgt::eval {
@@ -145,6 +146,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   if (options.frames) scenario.frames = *options.frames, scenario.frames_set = true;
   const std::uint64_t seed = options.seed.value_or(static_cast<std::uint64_t>(scenario.sumo_seed));
   validate_check_metrics(scenario.checks);
+  resolve_sumocfg_defaults(scenario, seed, options.note);  // --ego auto, frames to the sumocfg's end
   StageConfigs configs = make_stage_configs(scenario, seed);
   // A generated scenario: its parameters checked before anything is written, its SUMO inputs kept
   // with the outputs (OUT/sumo/).
@@ -237,6 +239,14 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   to_recorder([](SensorRecorder& r) { r.commit(); });
 
   RunRecord record = metrics.finish(scenario.checks);
+  bool saw_actor = false;
+  for (const auto& [id, series] : record.objects)
+    for (const auto& f : series.frames) saw_actor = saw_actor || f.visible;
+  if (!saw_actor) record.warnings.push_back(no_actor_warning(configs.simulation.ego_id, scenario.frames, scenario.ego_auto));
+  for (const auto& w : record.warnings) {
+    if (options.note) options.note("warning: " + w);
+    else std::cerr << "pgt: warning: " << w << "\n";
+  }
 
   // Everything into the staging folder, then moved in; metrics.json last.
   write_frames_csv(record, staging.path() / "frames.csv");

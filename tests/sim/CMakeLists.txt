@@ -1,4 +1,5 @@
 add_executable(sim_tests
+  ego_choice_test.cpp
   geometry_test.cpp
   odometry_test.cpp
   simulation_test.cpp

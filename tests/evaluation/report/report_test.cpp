@@ -130,6 +130,7 @@ TEST(MetricsJson, ExactTextForASmallRecord) {
                {"objects.leader.speed_lag_frames", 10}};
   r.checks = {{"objects.leader.speed_lag_frames", 10.0, std::nullopt, 10.0, true},
               {"grid.nees_mean", std::nullopt, 0.5, 2.0, false}};
+  r.warnings = {"the ego 'x' saw no actor in 3 frames; try --ego auto or another --ego ID"};
   const std::string expected = R"({
   "scenario": "follow \"leader\"",
   "frames": 3,
@@ -140,14 +141,15 @@ TEST(MetricsJson, ExactTextForASmallRecord) {
   "checks": [
     {"metric": "objects.leader.speed_lag_frames", "value": 10, "max": 10, "pass": true, "status": "pass"},
     {"metric": "grid.nees_mean", "value": null, "min": 0.5, "max": 2, "pass": false, "status": "fail"}
-  ]
+  ],
+  "warnings": ["the ego 'x' saw no actor in 3 frames; try --ego auto or another --ego ID"]
 })";
   const auto written = nlohmann::ordered_json::parse(metrics_json_text(r));
   EXPECT_EQ(written, nlohmann::ordered_json::parse(expected)) << written.dump(2);
-  // scenario, frames and seed first, checks last; integral values as integers.
+  // scenario, frames and seed first, checks and warnings last; integral values as integers.
   std::vector<std::string> keys;
   for (const auto& [key, value] : written.items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "frames", "seed", "grid", "objects", "timing_ms", "checks"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"scenario", "frames", "seed", "grid", "objects", "timing_ms", "checks", "warnings"}));
   EXPECT_TRUE(written["objects"]["veh.1"]["frames_visible"].is_number_integer());
 }
 
@@ -155,7 +157,7 @@ TEST(MetricsJson, NoChecksAndEmptyMetrics) {
   RunRecord r;
   r.scenario = "x";
   EXPECT_EQ(nlohmann::ordered_json::parse(metrics_json_text(r)),
-            nlohmann::ordered_json::parse(R"({"scenario": "x", "frames": 0, "seed": 0, "checks": []})"));
+            nlohmann::ordered_json::parse(R"({"scenario": "x", "frames": 0, "seed": 0, "checks": [], "warnings": []})"));
 }
 
 TEST(MetricsJson, KeyThatIsBothValueAndPrefixIsAnError) {

@@ -1,0 +1,80 @@
+// `pgt run --sumocfg` without --ego: the automatic ego on a small configuration of our own (the
+// follow_leader net, a straight 600 m road east, with routes written here), frames up to the
+// configuration's end, and the no-actor warning of an ego that sees nobody.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluation/cli/commands.h"
+#include "tests/evaluation/test_files.h"
+
+namespace pgt::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+// "watcher" drives 22 m behind "ahead" at the same speed (ahead in its view all the way);
+// "runner" starts 280 m further on and drives away at twice the speed, seeing nobody.
+fs::path write_configuration(const fs::path& dir) {
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(PGT_SOURCE_DIR) / "scenarios" / "follow_leader" / "follow_leader.net.xml", dir / "road.net.xml");
+  std::ofstream(dir / "three.rou.xml") <<
+      "<routes>\n"
+      "  <vType id=\"car\" length=\"4.5\" width=\"1.8\" height=\"1.5\" maxSpeed=\"8\" sigma=\"0\" speedDev=\"0\"/>\n"
+      "  <vType id=\"fast\" length=\"4.5\" width=\"1.8\" height=\"1.5\" maxSpeed=\"16\" sigma=\"0\" speedDev=\"0\"/>\n"
+      "  <route id=\"r\" edges=\"road\"/>\n"
+      "  <vehicle id=\"runner\" type=\"fast\" route=\"r\" depart=\"0\" departPos=\"350\" departSpeed=\"16\"/>\n"
+      "  <vehicle id=\"watcher\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"20\" departSpeed=\"8\"/>\n"
+      "  <vehicle id=\"ahead\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"46.5\" departSpeed=\"8\"/>\n"
+      "</routes>\n";
+  const fs::path cfg = dir / "three.sumocfg";
+  std::ofstream(cfg) << "<configuration>\n"
+                        "  <input><net-file value=\"road.net.xml\"/><route-files value=\"three.rou.xml\"/></input>\n"
+                        "  <time><begin value=\"0\"/><end value=\"2\"/></time>\n"
+                        "</configuration>\n";
+  return cfg;
+}
+
+nlohmann::json metrics(const fs::path& out) { return nlohmann::json::parse(testing::read_text(out / "metrics.json")); }
+
+TEST(EgoAuto, ChoosesTheVehicleThatSeesOthersAndRunsToTheConfigurationsEnd) {
+  const fs::path cfg = write_configuration(testing::scratch_dir("ego_auto", "config"));
+  const fs::path out = testing::scratch_dir("ego_auto", "auto");
+  ::testing::internal::CaptureStderr();
+  const int rc = pgt_main({"run", "--sumocfg", cfg.string(), "--set", "sensor=ideal", "--no-report", "--no-cache",
+                           "--out", out.string()});
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_NE(rc, 2) << err;
+  EXPECT_NE(err.find("pgt run: ego auto: watcher ("), std::string::npos) << err;
+  EXPECT_NE(err.find("actor-frames in view over 2 s; next best"), std::string::npos) << err;
+  EXPECT_EQ(err.find("warning"), std::string::npos) << err;
+  const auto m = metrics(out);
+  EXPECT_EQ(m.at("frames").get<int>(), 40) << "2 s of end time at 0.05 s";
+  ASSERT_TRUE(m.at("objects").contains("ahead")) << m.dump(2);
+  EXPECT_GT(m.at("objects").at("ahead").at("frames_visible").get<int>(), 0);
+  ASSERT_TRUE(m.at("warnings").is_array());
+  EXPECT_TRUE(m.at("warnings").empty());
+}
+
+TEST(EgoAuto, AnEgoThatSeesNobodyIsWarnedAbout) {
+  const fs::path cfg = write_configuration(testing::scratch_dir("ego_auto", "config_forced"));
+  const fs::path out = testing::scratch_dir("ego_auto", "forced");
+  ::testing::internal::CaptureStderr();
+  const int rc = pgt_main({"run", "--sumocfg", cfg.string(), "--ego", "runner", "--frames", "20", "--set", "sensor=ideal",
+                           "--no-report", "--no-cache", "--out", out.string()});
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_NE(rc, 2) << err;
+  EXPECT_EQ(err.find("pgt run: ego auto:"), std::string::npos) << "--ego and --frames given: no pre-pass";
+  const std::string warning = "the ego 'runner' saw no actor in 20 frames; try --ego auto or another --ego ID";
+  EXPECT_NE(err.find("pgt run: warning: " + warning), std::string::npos) << err;
+  const auto m = metrics(out);
+  EXPECT_EQ(m.at("frames").get<int>(), 20);
+  ASSERT_EQ(m.at("warnings").size(), 1u) << m.dump(2);
+  EXPECT_EQ(m.at("warnings").at(0).get<std::string>(), warning);
+}
+
+}  // namespace
+}  // namespace pgt::eval
