@@ -47,7 +47,9 @@ EgoChoice choose_ego(const std::vector<TrackStep>& steps, const ViewCone& view) 
       ++c.steps_present;
       c.last_time_s = steps[k].time_s;
       for (const TrackSample& other : actors) {
-        if (&other != &camera && other.id != camera.id && in_view(camera, other, view)) ++c.actor_frames;
+        if (&other != &camera && other.id != camera.id && other.speed_mps > view.min_speed_mps &&
+            in_view(camera, other, view))
+          ++c.actor_frames;
       }
     }
   }
@@ -65,7 +67,7 @@ std::string describe(const EgoChoice& choice) {
   std::ostringstream s;
   s.precision(4);
   const EgoCandidate& b = choice.best();
-  s << b.id << " (" << b.actor_frames << " actor-frames in view over " << choice.span_s << " s; ";
+  s << b.id << " (" << b.actor_frames << " moving actor-frames in view over " << choice.span_s << " s; ";
   if (choice.ranking.size() > 1) {
     s << "next best " << choice.ranking[1].id << " with " << choice.ranking[1].actor_frames << ")";
   } else {

@@ -4,7 +4,8 @@
 // over the configuration without rendering (sim/simulation.h: record_tracks).
 //
 // The count is a proxy of what the camera sees: for each step and candidate vehicle, the other
-// actors (vehicles and walking persons) whose box centre lies ahead of its front bumper within
+// moving actors (vehicles and walking persons faster than ViewCone::min_speed_mps, DESIGN's dynamic
+// threshold: a queue at a red light is not worth following) whose box centre lies ahead of its front bumper within
 // range and inside the horizontal field of view, summed over the steps. Occlusion, actor size and
 // the camera's offset from the bumper are ignored.
 #include <cstddef>
@@ -20,6 +21,7 @@ struct TrackSample {
   double front_x = 0, front_y = 0;  // front-bumper centre (SUMO's getPosition)
   double heading_rad = 0;    // CCW from east
   double length_m = 0;       // the box centre is length/2 behind the front
+  double speed_mps = 0;      // only moving actors count (an ego in a queue sees parked cars)
 };
 
 struct TrackStep {
@@ -30,6 +32,7 @@ struct TrackStep {
 struct ViewCone {
   double half_fov_rad = 0;   // atan(width / 2 / focal)
   double range_m = 40;       // camera max range
+  double min_speed_mps = 0.5;  // slower actors do not count
   bool valid() const;
 };
 
@@ -51,7 +54,7 @@ struct EgoChoice {
   const EgoCandidate& best() const { return ranking.front(); }
 };
 
-// Other actors inside `view` of a camera at `front` looking along `heading_rad`.
+// `other` inside `view` of a camera (any speed) at `front` looking along `heading_rad`.
 bool in_view(const TrackSample& camera, const TrackSample& other, const ViewCone& view);
 
 EgoChoice choose_ego(const std::vector<TrackStep>& steps, const ViewCone& view);

@@ -492,13 +492,13 @@ TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, d
       for (const std::string& id : vehicles) {
         const auto p = libsumo::Vehicle::getPosition(id);
         step.actors.push_back({id, true, p.x, p.y, heading_from_sumo_angle(libsumo::Vehicle::getAngle(id)),
-                               libsumo::Vehicle::getLength(id)});
+                               libsumo::Vehicle::getLength(id), libsumo::Vehicle::getSpeed(id)});
       }
       for (const std::string& id : libsumo::Person::getIDList()) {
         if (!libsumo::Person::getVehicle(id).empty()) continue;  // riding: inside its vehicle
         const auto p = libsumo::Person::getPosition(id);
         step.actors.push_back({id, false, p.x, p.y, heading_from_sumo_angle(libsumo::Person::getAngle(id)),
-                               libsumo::Person::getLength(id)});
+                               libsumo::Person::getLength(id), libsumo::Person::getSpeed(id)});
       }
       if (!started && !step.actors.empty()) {  // the horizon counts from the first actor
         started = true;

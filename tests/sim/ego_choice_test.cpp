@@ -10,8 +10,8 @@ namespace {
 
 constexpr double kEast = 0, kWest = M_PI;
 
-TrackSample vehicle(const std::string& id, double x, double y, double heading, double length = 0) {
-  return {id, true, x, y, heading, length};
+TrackSample vehicle(const std::string& id, double x, double y, double heading, double length = 0, double speed = 10) {
+  return {id, true, x, y, heading, length, speed};
 }
 
 ViewCone cone() {
@@ -35,7 +35,8 @@ TEST(EgoChoice, InViewNeedsAheadWithinRangeAndFieldOfView) {
 }
 
 TEST(EgoChoice, MostActorFramesWinsAndTiesGoToTheEarliestDeparture) {
-  // Four steps. "watcher" sees "lead" and the walking person each step (2 x 4 = 8); "lead" sees the
+  // Four steps. "watcher" sees "lead" and the walking person each step (2 x 4 = 8; "parked" is in
+  // its view too, but standing, so it does not count); "lead" sees the
   // person (4); "runner" drives away west, seeing nobody; "late" appears at step 2 and sees nobody;
   // "quiet" appears at step 1, sees nobody, and ties with runner and late at 0.
   std::vector<TrackStep> steps;
@@ -45,26 +46,28 @@ TEST(EgoChoice, MostActorFramesWinsAndTiesGoToTheEarliestDeparture) {
     const double x = 2.0 * k;
     s.actors.push_back(vehicle("watcher", x, 0, kEast, 4));
     s.actors.push_back(vehicle("lead", x + 15, 0, kEast, 4));
-    s.actors.push_back({"walker", false, x + 30, 2, kEast, 0.5});
+    s.actors.push_back({"walker", false, x + 30, 2, kEast, 0.5, 1.2});
+    s.actors.push_back(vehicle("parked", x + 10, -2, M_PI / 2, 4, 0.0));  // in watcher's view, but standing
     s.actors.push_back(vehicle("runner", -50 - 4.0 * k, 0, kWest, 4));
     if (k >= 1) s.actors.push_back(vehicle("quiet", 0, 200, kEast, 4));
     if (k >= 2) s.actors.push_back(vehicle("late", 0, -200, kEast, 4));
     steps.push_back(s);
   }
   const EgoChoice c = choose_ego(steps, cone());
-  ASSERT_EQ(c.ranking.size(), 5u) << "vehicles only: the person is never a candidate";
+  ASSERT_EQ(c.ranking.size(), 6u) << "vehicles only: the person is never a candidate";
   EXPECT_EQ(c.best().id, "watcher");
   EXPECT_EQ(c.best().actor_frames, 8);
   EXPECT_EQ(c.best().steps_present, 4u);
   EXPECT_EQ(c.ranking[1].id, "lead");
   EXPECT_EQ(c.ranking[1].actor_frames, 4);
-  EXPECT_EQ(c.ranking[2].id, "runner");  // 0, departed at step 0
-  EXPECT_EQ(c.ranking[3].id, "quiet");   // 0, step 1
-  EXPECT_EQ(c.ranking[4].id, "late");    // 0, step 2
-  EXPECT_EQ(c.ranking[4].steps_present, 2u);
-  EXPECT_DOUBLE_EQ(c.ranking[4].first_time_s, 0.15);
+  EXPECT_EQ(c.ranking[2].id, "parked");  // 0 (it faces north, at nobody), step 0, listed before runner
+  EXPECT_EQ(c.ranking[3].id, "runner");  // 0, step 0
+  EXPECT_EQ(c.ranking[4].id, "quiet");   // 0, step 1
+  EXPECT_EQ(c.ranking[5].id, "late");    // 0, step 2
+  EXPECT_EQ(c.ranking[5].steps_present, 2u);
+  EXPECT_DOUBLE_EQ(c.ranking[5].first_time_s, 0.15);
   EXPECT_NEAR(c.span_s, 0.2, 1e-12);
-  EXPECT_EQ(describe(c), "watcher (8 actor-frames in view over 0.2 s; next best lead with 4)");
+  EXPECT_EQ(describe(c), "watcher (8 moving actor-frames in view over 0.2 s; next best lead with 4)");
 }
 
 TEST(EgoChoice, ATieInOneStepGoesToTheFirstListed) {
