@@ -21,7 +21,10 @@ const char* const kRunUsage =
     "Sensor replay: what comes before the tracker is recorded once per key (SUMO files, world seed,\n"
     "camera, odometry, stereo, grid geometry, build) in --cache DIR (default $PGT_CACHE_DIR, else\n"
     "<parent of DIR>/.pgt-cache) and replayed when the key matches; --no-cache runs it live, writing\n"
-    "no cache. --seed moves the world and the tracker; --set tracker.seed=T the tracker alone.\n";
+    "no cache. --seed moves the world and the tracker; --set tracker.seed=T the tracker alone.\n"
+    "--sumocfg without --ego: --ego auto, the vehicle with the most moving actors ahead in its camera's\n"
+    "view over a SUMO pre-pass without rendering; without --frames: up to the configuration's end time\n"
+    "(or until the ego leaves). An ego that sees no actor gets a warning (stderr, metrics.json warnings).\n";
 
 int run_command(const std::vector<std::string>& args) {
   const CommandLine line = parse_command_line(args, {}, false);

@@ -72,7 +72,8 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
             return std::nullopt;
           },
           [](const S& s) { return s.generator; }),
-      params::custom<S>("sumo.ego", "text", "", "-", "the ego vehicle's SUMO id; empty: the first vehicle to depart",
+      params::custom<S>("sumo.ego", "text", "", "-",
+                        "the ego vehicle's SUMO id; empty: the first vehicle to depart; auto: the most moving actors in view",
                         ego.first, ego.second),
       number("sumo.seed", &S::sumo_seed, "[0, inf)", "-", "the run's seed (SUMO, odometry, stereo, tracker) unless --seed"),
       number("odometry.speed_noise_mps", &S::odometry, &O::speed_noise_mps, "[0, inf)", "m/s", "Gaussian std of the ego speed"),
