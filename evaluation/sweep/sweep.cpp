@@ -183,24 +183,8 @@ std::string number_text(double v) {
   return s.str();
 }
 
-struct Stats {
-  int n = 0;
-  double mean = 0, std = 0;
-};
-Stats stats(const std::vector<double>& v) {
-  Stats s;
-  s.n = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  for (double x : v) s.mean += x;
-  s.mean /= s.n;
-  if (s.n > 1) {
-    double sum = 0;
-    for (double x : v) sum += (x - s.mean) * (x - s.mean);
-    s.std = std::sqrt(sum / (s.n - 1));  // sample standard deviation
-  }
-  return s;
-}
-std::string stats_text(const Stats& s) {
+// Mean ± sample standard deviation (n) of a sweep cell (stats/summary.h).
+std::string stats_text(const SampleSummary& s) {
   if (s.n == 0) return "-";
   std::ostringstream o;
   o << std::setprecision(4) << s.mean;
@@ -644,7 +628,7 @@ std::vector<Figure> write_tradeoff_plots(const SweepPlan& plan, const std::vecto
           for (const Row* r : members)
             if (r->value(metric) && r->value(kTimeAxis)) with_value.push_back(r);
           if (with_value.empty()) continue;
-          const Stats x = stats(values_of(with_value, kTimeAxis)), y = stats(values_of(with_value, metric));
+          const SampleSummary x = summarize(values_of(with_value, kTimeAxis)), y = summarize(values_of(with_value, metric));
           data << x.mean << "\t" << x.std << "\t" << y.mean << "\t" << y.std << "\t\"" << value << "\"\n";
           ++points;
         }
@@ -799,7 +783,7 @@ std::string report_html(const SweepPlan& plan, const std::vector<Row>& rows, con
       h << "<h3>" << html_escape(scenario) << "</h3>\n<table><tr><th class=\"l\">metric</th><th>seed</th><th>journal</th>"
         << "<th>journal &minus; seed</th></tr>\n";
       auto line = [&](const std::string& name, const std::vector<double>& a, const std::vector<double>& b) {
-        const Stats sa = stats(a), sb = stats(b);
+        const SampleSummary sa = summarize(a), sb = summarize(b);
         h << "<tr><td class=\"l\">" << html_escape(name) << "</td><td>" << stats_text(sa) << "</td><td>"
           << stats_text(sb) << "</td><td>" << (sa.n && sb.n ? number_text(sb.mean - sa.mean) : "-") << "</td></tr>\n";
       };
