@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -26,6 +27,16 @@ std::atomic<int> g_run_counter{0};
 // Options that make SUMO print and stop instead of simulating.
 const std::set<std::string> kForbiddenOptions = {"-?", "--help", "-V", "--version", "-C", "--save-configuration",
                                                  "--save-template", "--save-schema", "--print-options"};
+
+// Simulated time in messages: at most three decimals, no trailing zeros (12.35, 3600).
+std::string seconds_text(double t) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f", t);
+  std::string out = text;
+  while (out.size() > 1 && out.back() == '0') out.pop_back();
+  if (!out.empty() && out.back() == '.') out.pop_back();
+  return out;
+}
 
 std::string read_file_text(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -182,6 +193,9 @@ struct Simulation::State {
   std::set<std::string> speed_mode_set;
   bool have_previous_heading = false;
   double previous_heading = 0;
+  std::vector<WorldEvent> events;    // see Simulation::events()
+  std::string end_reason;            // non-empty once the world has ended for the ego
+  std::set<std::string> collided_with;  // collision partners already reported
 
   explicit State(const SimulationConfig& c) : config(c), odometry(c.odometry, c.seed) {}
 
@@ -360,22 +374,67 @@ struct Simulation::State {
     return f;
   }
 
+  // Steps until the ego is on the road. SUMO runs with --no-warnings, so what it would have warned
+  // about the ego is said here: a vehicle that is due but cannot be inserted (its departure lane or
+  // position stays occupied) is "pending"; the first step it is pending is its scheduled departure.
   void wait_for_ego() {
     const double deadline = libsumo::Simulation::getTime() + config.max_wait_for_ego_s;
+    double pending_since = -1;
     while (true) {
       step();
       if (ego.empty()) {
         const auto departed = libsumo::Simulation::getDepartedIDList();
         if (!departed.empty()) ego = departed.front();
       }
-      if (!ego.empty() && ego_present()) return;
-      if (libsumo::Simulation::getMinExpectedNumber() == 0 || libsumo::Simulation::getTime() > deadline) {
-        throw SimulationError(config.sumocfg.string() + ": " +
-                              (ego.empty() ? std::string("no vehicle departs")
-                                           : "ego vehicle '" + ego + "' never appears in the simulation") +
-                              " (waited until t=" + std::to_string(libsumo::Simulation::getTime()) + " s)");
+      const double now = libsumo::Simulation::getTime();
+      if (!ego.empty() && ego_present()) {
+        if (pending_since >= 0 && now - pending_since > config.dt_s + 1e-6) {
+          events.push_back({0, "the ego '" + ego + "' departed at t=" + seconds_text(now) + " s, " +
+                           seconds_text(now - pending_since) + " s after it was due (t=" + seconds_text(pending_since) +
+                           " s): SUMO could not insert it earlier because its departure lane or position was occupied"});
+        }
+        return;
+      }
+      if (!ego.empty() && pending_since < 0) {
+        const auto pending = libsumo::Simulation::getPendingVehicles();
+        if (std::find(pending.begin(), pending.end(), ego) != pending.end()) pending_since = now - config.dt_s;  // due in the step just made
+      }
+      const double end = libsumo::Simulation::getEndTime();  // < 0: the configuration has none
+      if (libsumo::Simulation::getMinExpectedNumber() == 0 || now > deadline || (end >= 0 && now >= end - 1e-9)) {
+        std::string what = ego.empty() ? std::string("no vehicle departs") : "ego vehicle '" + ego + "' never appears in the simulation";
+        if (pending_since >= 0) {
+          what = "ego vehicle '" + ego + "' was due at t=" + seconds_text(pending_since) +
+                 " s but SUMO could not insert it (its departure lane or position stays occupied; try another departPos or depart time)";
+        }
+        throw SimulationError(config.sumocfg.string() + ": " + what + " (waited until t=" + seconds_text(now) +
+                              " s, sumo.max_wait_for_ego_s " + seconds_text(config.max_wait_for_ego_s) + ")");
       }
     }
+  }
+
+  // After a step: what happened to the ego. Collisions are reported once per partner; an ego that
+  // is gone (arrived, removed, or teleporting, which takes it off the road) ends the world.
+  void observe_ego() {
+    const double now = libsumo::Simulation::getTime();
+    for (const auto& c : libsumo::Simulation::getCollisions()) {
+      if (c.collider != ego && c.victim != ego) continue;
+      const std::string other = c.collider == ego ? c.victim : c.collider;
+      if (!collided_with.insert(other).second) continue;
+      events.push_back({frame_index, "the ego '" + ego + "' collided with '" + other + "' at t=" + seconds_text(now) +
+                                         " s (frame " + std::to_string(frame_index) + ", SUMO collision type " + c.type +
+                                         ", lane " + c.lane + ")"});
+    }
+    const auto teleporting = libsumo::Simulation::getStartingTeleportIDList();
+    const bool teleported = std::find(teleporting.begin(), teleporting.end(), ego) != teleporting.end();
+    if (!teleported && ego_present()) return;
+    const auto arrived = libsumo::Simulation::getArrivedIDList();
+    const bool arrived_now = std::find(arrived.begin(), arrived.end(), ego) != arrived.end();
+    std::string how = teleported ? "was teleported by SUMO (a jam's time-to-teleport or a collision; a teleported camera sees another world)"
+                      : arrived_now ? "reached the end of its route"
+                                    : "left the simulation";
+    end_reason = "the ego '" + ego + "' " + how + " at t=" + seconds_text(now) + " s; the run ends after " +
+                 std::to_string(frame_index) + " frames";
+    events.push_back({frame_index, end_reason, true});
   }
 };
 
@@ -421,17 +480,15 @@ Simulation::~Simulation() {
   g_simulation_active = false;
 }
 
-Frame Simulation::next() {
+std::optional<Frame> Simulation::try_next() {
   State& s = *state_;
+  if (!s.end_reason.empty()) return std::nullopt;
   try {
     if (!s.first) {
       s.step();
       ++s.frame_index;
-      if (!s.ego_present()) {
-        throw SimulationError("ego vehicle '" + s.ego + "' left the simulation at t=" +
-                              std::to_string(libsumo::Simulation::getTime()) + " s (frame " +
-                              std::to_string(s.frame_index) + ") in " + s.config.sumocfg.string());
-      }
+      s.observe_ego();
+      if (!s.end_reason.empty()) return std::nullopt;
     }
     s.first = false;
     return s.read_frame();
@@ -441,6 +498,14 @@ Frame Simulation::next() {
     s.fail(s.config.sumocfg.string() + ": SUMO error at frame " + std::to_string(s.frame_index), &e);
   }
 }
+
+Frame Simulation::next() {
+  if (auto frame = try_next()) return std::move(*frame);
+  throw SimulationError(state_->config.sumocfg.string() + ": " + state_->end_reason);
+}
+
+const std::vector<WorldEvent>& Simulation::events() const { return state_->events; }
+const std::string& Simulation::end_reason() const { return state_->end_reason; }
 
 const RoadGeometry& Simulation::road() const { return state_->road; }
 const std::string& Simulation::ego_id() const { return state_->ego; }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -22,6 +23,13 @@ namespace pgt::sim {
 class SimulationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// Something that happened to the ego that a user should know (see Simulation::events()).
+struct WorldEvent {
+  int frame = 0;        // the first frame that shows it; for the end, the number of frames delivered
+  std::string text;     // one line
+  bool end = false;     // the world ended for the ego here
 };
 
 struct StaticObstacle {
@@ -66,9 +74,20 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // The current frame (frame 0 after construction), then advances one step per call.
-  // Throws SimulationError when the ego has left the simulation.
+  // The current frame (frame 0 after construction), then advances one step per call; nullopt
+  // once the world has ended for the ego: it left the simulation (arrived at the end of its route,
+  // or was removed) or SUMO teleported it (a jam's time-to-teleport, or a collision), because a
+  // teleported camera sees a different world without any motion that odometry could report.
+  // end_reason() then says which, when and after how many frames, in one line. Throws
+  // SimulationError on SUMO errors.
+  std::optional<Frame> try_next();
+  // As try_next(), but an ended world is a SimulationError with end_reason() as its message.
   Frame next();
+
+  // One line per thing that happened to the ego that a user should know, in order: collisions
+  // (SUMO's collider and victim, and what SUMO did), a departure later than scheduled, the end.
+  const std::vector<WorldEvent>& events() const;
+  const std::string& end_reason() const;  // empty while the world goes on
 
   const RoadGeometry& road() const;
   const std::string& ego_id() const;

@@ -84,10 +84,12 @@ class LiveSensors : public SensorSource {
         renderer_(configs.rig, to_render_world(simulation_.road())),
         front_end_(configs.camera, configs.stereo, configs.tracker.grid) {}
 
-  const SensorFrame& next() override {
+  const SensorFrame* next() override {
     SensorFrame& s = current_;
     auto t0 = Clock::now();
-    s.frame = simulation_.next();
+    std::optional<sim::Frame> frame = simulation_.try_next();
+    if (!frame) return nullptr;
+    s.frame = std::move(*frame);
     s.timings.sim = ms_since(t0);
 
     t0 = Clock::now();
@@ -102,8 +104,10 @@ class LiveSensors : public SensorSource {
     s.timings.stereo = s.sensor.timings.disparity_ms + s.sensor.timings.points_ms + s.sensor.timings.road_ms;
     s.timings.measurement = s.sensor.timings.elevation_ms + s.sensor.timings.grid_ms;
     ++index_;
-    return s;
+    return &s;
   }
+
+  std::vector<sim::WorldEvent> events() const override { return simulation_.events(); }
 
  private:
   std::uint64_t seed_;
@@ -131,9 +135,11 @@ Pipeline::Pipeline(const StageConfigs& configs, std::unique_ptr<SensorSource> se
 
 Pipeline::~Pipeline() = default;
 
-FrameOutput Pipeline::step() {
+std::optional<FrameOutput> Pipeline::step() {
+  const SensorFrame* next = sensors_->next();
+  if (!next) return std::nullopt;
+  const SensorFrame& s = *next;
   FrameOutput out;
-  const SensorFrame& s = sensors_->next();
   out.timings = s.timings;
   if (!s.images.left.empty())
     out.left = cv::Mat(s.images.height, s.images.width, CV_8UC1, const_cast<std::uint8_t*>(s.images.left.data()));

@@ -4,6 +4,7 @@
 // stages themselves know nothing of each other.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,8 +61,12 @@ struct SensorFrame {
 class SensorSource {
  public:
   virtual ~SensorSource() = default;
-  // Frame k on the k-th call; the reference stays valid until the next call.
-  virtual const SensorFrame& next() = 0;
+  // Frame k on the k-th call, valid until the next call; nullptr once the world has ended for the
+  // ego (sim::Simulation::try_next).
+  virtual const SensorFrame* next() = 0;
+  // What happened to the ego so far (sim::Simulation::events()): the events of the frames
+  // delivered, and the end once next() returned nullptr.
+  virtual std::vector<sim::WorldEvent> events() const = 0;
 };
 
 // SUMO, the GL context and the stereo front end (throws on failure to start them).
@@ -91,7 +96,9 @@ class Pipeline {
   Pipeline(const Pipeline&) = delete;
   Pipeline& operator=(const Pipeline&) = delete;
 
-  FrameOutput step();
+  // The next frame through every stage; nullopt once the world has ended (events() says why).
+  std::optional<FrameOutput> step();
+  std::vector<sim::WorldEvent> events() const { return sensors_->events(); }
   const StageConfigs& configs() const { return configs_; }
 
  private:

@@ -222,19 +222,35 @@ fs::path frame_file(const fs::path& recording, int index) {
   return recording / name;
 }
 
-// frames when `recording` is a complete recording of `key` (its manifest, written last, reads
-// whole and names the key), else nullopt.
-std::optional<int> recorded_frames(const fs::path& recording, const std::string& key) {
+// What a complete recording's manifest says: its frames, and what happened to the ego (a world
+// that ended before the run's frames: the recording is the whole run, whatever frames are asked).
+struct RecordingManifest {
+  int frames = 0;
+  std::vector<sim::WorldEvent> events;
+  bool ended() const { return !events.empty() && events.back().end; }
+};
+
+// The manifest when `recording` is a complete recording of `key` (its manifest, written last,
+// reads whole and names the key), else nullopt.
+std::optional<RecordingManifest> read_manifest(const fs::path& recording, const std::string& key) {
   try {
     std::ifstream in(recording / "manifest.json");
     const nlohmann::json m = nlohmann::json::parse(in);
     if (m.at("format").get<int>() != kFormat || m.at("key").get<std::string>() != key) return std::nullopt;
-    const int frames = m.at("frames").get<int>();
-    if (recording.filename().string() != "n" + std::to_string(frames)) return std::nullopt;
-    return frames;
+    RecordingManifest out;
+    out.frames = m.at("frames").get<int>();
+    if (recording.filename().string() != "n" + std::to_string(out.frames)) return std::nullopt;
+    for (const auto& e : m.value("events", nlohmann::json::array()))
+      out.events.push_back({e.at("frame").get<int>(), e.at("text").get<std::string>(), e.at("end").get<bool>()});
+    return out;
   } catch (const std::exception&) {
     return std::nullopt;
   }
+}
+
+std::optional<int> recorded_frames(const fs::path& recording, const std::string& key) {
+  const auto manifest = read_manifest(recording, key);
+  return manifest ? std::optional<int>(manifest->frames) : std::nullopt;
 }
 
 std::atomic<int> staging_counter{0};
@@ -244,9 +260,16 @@ class ReplaySensors : public SensorSource {
  public:
   ReplaySensors(fs::path recording, const StageConfigs& configs, bool left_image)
       : recording_(std::move(recording)), camera_(configs.camera), stereo_(configs.stereo), seed_(configs.seed),
-        left_image_(left_image) {}
+        left_image_(left_image) {
+    // find_recording read it whole; a manifest gone since is a recording of no events.
+    if (auto manifest = read_manifest(recording_, recording_.parent_path().filename().string())) manifest_ = *manifest;
+  }
 
-  const SensorFrame& next() override {
+  const SensorFrame* next() override {
+    if (manifest_.ended() && index_ >= manifest_.frames) {
+      ended_ = true;
+      return nullptr;
+    }
     const fs::path file = frame_file(recording_, index_);
     try {
       decode_sensor_frame(read_file(file), left_image_, current_);
@@ -263,10 +286,19 @@ class ReplaySensors : public SensorSource {
       s.points = stereo::points_from_disparity(s.disparity, camera_, stereo_);
     }
     ++index_;
-    return current_;
+    return &current_;
+  }
+
+  std::vector<sim::WorldEvent> events() const override {
+    std::vector<sim::WorldEvent> out;
+    for (const auto& e : manifest_.events)
+      if (e.end ? ended_ : e.frame < index_) out.push_back(e);
+    return out;
   }
 
  private:
+  RecordingManifest manifest_;
+  bool ended_ = false;
   fs::path recording_;
   stereo::StereoCamera camera_;
   stereo::StereoConfig stereo_;
@@ -517,13 +549,16 @@ std::optional<fs::path> find_recording(const fs::path& cache, const std::string&
   for (fs::directory_iterator it(cache / key, error), end; !error && it != end; it.increment(error)) {
     const std::string name = it->path().filename().string();
     if (name.size() < 2 || name[0] != 'n') continue;
-    const auto n = recorded_frames(it->path(), key);
-    if (!n || *n < frames || (best && *n >= best_frames)) continue;
+    const auto manifest = read_manifest(it->path(), key);
+    if (!manifest) continue;
+    const int n = manifest->frames;
+    // A world that ended after n frames is the whole run for any request of n frames or more.
+    if ((n < frames && !manifest->ended()) || (best && n >= best_frames)) continue;
     bool whole = true;  // every frame file there (each checks its own CRC when read)
-    for (int k = 0; k < frames && whole; ++k) whole = fs::is_regular_file(frame_file(it->path(), k), error);
+    for (int k = 0; k < std::min(frames, n) && whole; ++k) whole = fs::is_regular_file(frame_file(it->path(), k), error);
     if (!whole) continue;
     best = it->path();
-    best_frames = *n;
+    best_frames = n;
   }
   return best;
 }
@@ -653,9 +688,11 @@ void SensorRecorder::add(const FrameOutput& frame) {
   ++frames_;
 }
 
-fs::path SensorRecorder::commit() {
+fs::path SensorRecorder::commit(const std::vector<sim::WorldEvent>& events) {
   const std::uint64_t bytes = writer_->finish();
-  const nlohmann::json m = {{"format", kFormat}, {"key", key_}, {"frames", frames_}, {"bytes", bytes}, {"pgt", PGT_VERSION}};
+  nlohmann::json m = {{"format", kFormat}, {"key", key_}, {"frames", frames_}, {"bytes", bytes}, {"pgt", PGT_VERSION}};
+  m["events"] = nlohmann::json::array();
+  for (const auto& e : events) m["events"].push_back({{"frame", e.frame}, {"text", e.text}, {"end", e.end}});
   write_file(staging_ / "manifest.json", m.dump(2) + "\n");  // last: from here on the folder is complete
   const fs::path target = cache_ / key_ / ("n" + std::to_string(frames_));
   committed_ = true;

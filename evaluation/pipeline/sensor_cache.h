@@ -56,7 +56,8 @@ std::string sensor_key(const SensorKeyInputs& inputs);       // 64 hex digits
 std::string encode_sensor_frame(const FrameOutput& frame);
 void decode_sensor_frame(const std::string& bytes, bool left_image, SensorFrame& into);
 
-// A complete recording of `key` with at least `frames` frames (the shortest such), or nullopt.
+// A complete recording of `key` with at least `frames` frames (the shortest such), or one whose
+// world ended before (it is the whole run), or nullopt.
 std::optional<std::filesystem::path> find_recording(const std::filesystem::path& cache, const std::string& key,
                                                     int frames);
 
@@ -73,9 +74,11 @@ class SensorRecorder {
 
   // Throws std::runtime_error when an earlier frame could not be written.
   void add(const FrameOutput& frame);
-  // Waits for the frames, writes manifest.json and renames the folder into place; when another
-  // run got there first, its recording stays and ours is dropped. Returns the recording's folder.
-  std::filesystem::path commit();
+  // Waits for the frames, writes manifest.json (with the world's events: a recording whose world
+  // ended is the whole run for any number of frames from there) and renames the folder into place;
+  // when another run got there first, its recording stays and ours is dropped. Returns the
+  // recording's folder.
+  std::filesystem::path commit(const std::vector<sim::WorldEvent>& events = {});
 
   const std::string& key() const { return key_; }
 

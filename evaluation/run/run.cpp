@@ -200,7 +200,9 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < scenario.frames; ++k) {
-    const FrameOutput frame = pipeline.step();
+    const std::optional<FrameOutput> next = pipeline.step();
+    if (!next) break;  // the world ended for the ego (it left, or was teleported): the metrics cover the frames run
+    const FrameOutput& frame = *next;
     to_recorder([&](SensorRecorder& r) { r.add(frame); });
     metrics.add(frame);
     const bool panel = options.report && panel_frames.count(k);
@@ -236,9 +238,14 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
     }
   }
   if (options.progress) std::cerr << "\n";
-  to_recorder([](SensorRecorder& r) { r.commit(); });
+  const std::vector<sim::WorldEvent> events = pipeline.events();
+  to_recorder([&](SensorRecorder& r) { r.commit(events); });
 
   RunRecord record = metrics.finish(scenario.checks);
+  for (const auto& e : events) {
+    if (e.end) record.warnings.push_back(e.text + " of the " + std::to_string(scenario.frames) + " asked; the metrics cover those");
+    else record.warnings.push_back(e.text);
+  }
   bool saw_actor = false;
   for (const auto& [id, series] : record.objects)
     for (const auto& f : series.frames) saw_actor = saw_actor || f.visible;

@@ -252,7 +252,27 @@ TEST(SimulationErrors, EgoLeavesBeforeTheRequestedFrames) {
   c.ego_id = "crosser";  // drives off the end of its 113 m road after ~13 s
   c.speed_profiles = {{"crosser", {{{0, 5.5556}}}}};
   const std::string e = error_of(c, 400);
-  EXPECT_NE(e.find("'crosser' left the simulation"), std::string::npos) << e;
+  EXPECT_NE(e.find("the ego 'crosser' reached the end of its route at t="), std::string::npos) << e;
+}
+
+TEST(SimulationEnd, AnEgoAtTheEndOfItsRouteEndsTheWorldWithItsReason) {
+  SimulationConfig c;
+  c.sumocfg = kScenarios / "crossing_135" / "crossing_135.sumocfg";
+  c.ego_id = "crosser";
+  c.speed_profiles = {{"crosser", {{{0, 5.5556}}}}};
+  Simulation sim(c);
+  int frames = 0;
+  while (sim.try_next()) ++frames;
+  EXPECT_GT(frames, 0);
+  EXPECT_FALSE(sim.try_next()) << "an ended world stays ended";
+  ASSERT_FALSE(sim.events().empty());
+  const WorldEvent& end = sim.events().back();
+  EXPECT_TRUE(end.end);
+  EXPECT_EQ(end.frame, frames);
+  EXPECT_EQ(end.text, sim.end_reason());
+  EXPECT_NE(end.text.find("reached the end of its route"), std::string::npos) << end.text;
+  EXPECT_NE(end.text.find("the run ends after " + std::to_string(frames) + " frames"), std::string::npos) << end.text;
+  EXPECT_THROW(sim.next(), SimulationError);
 }
 
 TEST(SimulationErrors, OneSimulationAtATime) {
