@@ -6,7 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <cerrno>
+#include <cstring>
 #include <set>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "evaluation/pipeline/parameters.h"
 #include "evaluation/pipeline/scenario_generator.h"
@@ -58,8 +63,7 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
           "sumo.config", "file", "", "-", "the scenario's .sumocfg, relative to its folder",
           [](S& s, std::string_view v) -> std::optional<std::string> {
             const std::filesystem::path path = s.dir / std::string(v);
-            std::error_code ec;
-            if (!std::filesystem::is_regular_file(path, ec)) return "no such file: " + path.string();
+            if (auto problem = file_problem(path)) return *problem + ": " + path.string();
             s.sumocfg = path;
             return std::nullopt;
           },
@@ -323,6 +327,44 @@ class Reader {
 
 }  // namespace
 
+namespace {
+
+std::string errno_words(int error) {
+  switch (error) {
+    case ENOENT: return "no such file";
+    case ELOOP: return "a loop of symbolic links";
+    case ENOTDIR: return "a part of the path is not a folder";
+    case EACCES: return "permission denied";
+    case ENAMETOOLONG: return "the path is too long";
+    default: return std::strerror(error);
+  }
+}
+
+}  // namespace
+
+std::optional<std::string> file_problem(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return errno_words(errno);
+  if (S_ISDIR(st.st_mode)) return std::string("a folder, not a file");
+  if (!S_ISREG(st.st_mode)) return std::string("not a regular file");
+  if (::access(path.c_str(), R_OK) != 0) return errno_words(errno);
+  return std::nullopt;
+}
+
+std::optional<std::string> folder_problem(const std::filesystem::path& path) {
+  // The deepest part of the path that exists (or cannot be looked at) decides.
+  for (std::filesystem::path p = path; !p.empty(); p = p.parent_path()) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) return (p == path ? std::string("not a folder") : p.string() + " is not a folder");
+      return std::nullopt;
+    }
+    if (errno != ENOENT) return (p == path ? std::string() : p.string() + ": ") + errno_words(errno);
+    if (p == p.parent_path()) break;
+  }
+  return std::nullopt;
+}
+
 Scenario load_scenario(const std::filesystem::path& dir_or_yaml) {
   std::error_code ec;
   // Anything that is not a .yaml/.yml file is taken as a scenario directory, so a mistyped
@@ -330,15 +372,14 @@ Scenario load_scenario(const std::filesystem::path& dir_or_yaml) {
   const auto ext = dir_or_yaml.extension();
   const bool is_yaml = (ext == ".yaml" || ext == ".yml") && !std::filesystem::is_directory(dir_or_yaml, ec);
   const std::filesystem::path file = is_yaml ? dir_or_yaml : dir_or_yaml / "scenario.yaml";
-  if (!std::filesystem::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": no such file");
+  if (auto problem = file_problem(file)) throw ScenarioError(file.string() + ": " + *problem);
   const YAML::Node root = load_yaml(file);
   const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
   return Reader(file).read(root, dir);
 }
 
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(cfg, ec)) throw ScenarioError(cfg.string() + ": no such file");
+  if (auto problem = file_problem(cfg)) throw ScenarioError(cfg.string() + ": " + *problem);
   Scenario s;
   s.name = cfg.stem().string();
   s.dir = cfg.parent_path().empty() ? "." : cfg.parent_path();
@@ -372,8 +413,7 @@ void apply_override(Scenario& scenario, const Setting& setting) {
 }
 
 std::vector<Setting> read_params_file(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": no such file");
+  if (auto problem = file_problem(file)) throw ScenarioError(file.string() + ": " + *problem);
   const YAML::Node root = load_yaml(file);
   std::vector<Setting> out;
   if (!root.IsDefined() || root.IsNull()) return out;  // an empty file overrides nothing

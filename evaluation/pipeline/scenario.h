@@ -89,6 +89,12 @@ struct Scenario {
 };
 
 // dir_or_yaml: a scenario directory (its scenario.yaml) or the yaml file itself.
+// Why `path` cannot be read as a regular file, in a few words ("no such file", "a loop of symbolic
+// links", "a folder, not a file", "permission denied", ...), or nullopt when it can.
+std::optional<std::string> file_problem(const std::filesystem::path& path);
+// Why `path` cannot be a folder to write into, or nullopt when it is one or can be created there.
+std::optional<std::string> folder_problem(const std::filesystem::path& path);
+
 Scenario load_scenario(const std::filesystem::path& dir_or_yaml);
 
 // A bare SUMO configuration with built-in defaults; ego empty: "auto" (resolve_sumocfg_defaults).

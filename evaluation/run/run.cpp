@@ -84,6 +84,7 @@ class Staging {
 };
 
 void check_writable(const fs::path& out) {
+  if (auto problem = folder_problem(out)) throw ScenarioError("--out " + out.string() + ": " + *problem);
   std::error_code error;
   fs::create_directories(out, error);
   if (error) throw ScenarioError("--out " + out.string() + ": cannot create: " + error.message());
@@ -102,7 +103,8 @@ class CreatedOutput {
   explicit CreatedOutput(const fs::path& out) {
     fs::path p = fs::absolute(out).lexically_normal();
     if (!p.has_filename()) p = p.parent_path();
-    for (; !p.empty() && !fs::exists(p); p = p.parent_path()) created_.push_back(p);
+    std::error_code error;  // a path that cannot be looked at is check_writable's to report
+    for (; !p.empty() && !fs::exists(p, error) && !error && p != p.parent_path(); p = p.parent_path()) created_.push_back(p);
   }
   ~CreatedOutput() {
     if (kept_) return;

@@ -15,7 +15,8 @@
 // of scenarios/follow_leader with the row's scenario.yaml, inside @SCNS (a suite folder); @FL and
 // @CROSS the real follow_leader and crossing (generated) scenarios; @AUX the row's --params file;
 // @EMPTY an empty folder; @SUITE_A, @SUITE_B two synthetic suite outputs holding different
-// scenarios, @SWEEP a synthetic sweep output, @BADJSON a folder whose summary.json is not JSON.
+// scenarios, @SWEEP a synthetic sweep output, @BADJSON a folder whose summary.json is not JSON,
+// @LOOP a symbolic link in a loop (two links naming each other).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -99,6 +100,11 @@ const std::vector<Case> kCases = {
   {"run_missing_sumocfg_in_yaml", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.config", "missing.sumocfg"}, S("sumo: { config: missing.sumocfg, ego: ego }")},
   {"run_missing_sumocfg_flag", {"run", "--sumocfg", "@TMP/none.sumocfg", "--out", "@OUT"}, {"none.sumocfg: no such file"}},
   {"run_missing_params_file", {"run", "@FL", "--params", "@TMP/nope.yaml", "--out", "@OUT"}, {"nope.yaml: no such file"}},
+  {"run_scenario_symlink_loop", {"run", "@LOOP", "--out", "@OUT"}, {"loop/scenario.yaml: a loop of symbolic links"}},
+  {"run_sumocfg_symlink_loop", {"run", "--sumocfg", "@LOOP", "--out", "@OUT"}, {"loop: a loop of symbolic links"}},
+  {"run_params_symlink_loop", {"run", "@FL", "--params", "@LOOP", "--out", "@OUT"}, {"loop: a loop of symbolic links"}},
+  {"run_out_inside_symlink_loop", {"run", "@FL", "--out", "@LOOP/x"}, {"--out ", "loop/x: a loop of symbolic links"}},
+  {"run_params_is_a_folder", {"run", "@FL", "--params", "@EMPTY", "--out", "@OUT"}, {"empty: a folder, not a file"}},
   // --- run: --params files --------------------------------------------------------------------
   {"run_params_unknown_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cel"}, {}, "tracker:\n  particles_per_cel: 3\n"},
   {"run_params_duplicate_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:3: tracker.seed: given twice"}, {}, "tracker.seed: 1\ntracker:\n  seed: 2\n"},
@@ -245,17 +251,22 @@ const std::map<std::string, const char*> kUsage = {
     {"render", kRenderUsage},   {"compare", kCompareUsage}, {"params", kParamsUsage}};
 
 // Every file under dir (relative path -> contents; folders as "/"), to see that nothing changed.
+// Every file (its bytes), folder and symbolic link (its target, never followed: @LOOP) below dir.
 std::map<std::string, std::string> snapshot(const fs::path& dir, bool recursive = true) {
   std::map<std::string, std::string> files;
   if (!fs::exists(dir)) return files;
-  auto add = [&](const fs::directory_entry& e) {
-    const std::string rel = fs::relative(e.path(), dir).string();
-    files[rel] = e.is_directory() ? std::string("/") : testing::read_text(e.path());
-  };
-  if (recursive)
-    for (const auto& e : fs::recursive_directory_iterator(dir)) add(e);
-  else
-    for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = "";
+  std::vector<fs::path> folders = {dir};
+  while (!folders.empty()) {
+    const fs::path folder = folders.back();
+    folders.pop_back();
+    for (const auto& e : fs::directory_iterator(folder)) {
+      const std::string rel = e.path().lexically_relative(dir).string();  // fs::relative would follow links
+      if (!recursive) files[rel] = "";
+      else if (e.is_symlink()) files[rel] = "-> " + fs::read_symlink(e.path()).string();
+      else if (e.is_directory()) files[rel] = "/", folders.push_back(e.path());
+      else files[rel] = testing::read_text(e.path());
+    }
+  }
   return files;
 }
 
@@ -291,6 +302,11 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
   if (uses("@SUITE_A")) testing::write_suite(tmp / "suite_a", {1, 2}, {SyntheticScenario{"alpha", {{"grid.dynamic_fpr", {0.1, 0.2}}}, {}}});
   if (uses("@SUITE_B")) testing::write_suite(tmp / "suite_b", {1, 2}, {SyntheticScenario{"beta", {{"grid.dynamic_fpr", {0.1, 0.2}}}, {}}});
   if (uses("@SWEEP")) testing::write_sweep(tmp / "sweep", "abc123", {testing::SyntheticPoint{"alpha", {}, 1, {{"grid.dynamic_fpr", 0.1}}, {}}});
+  if (uses("@LOOP")) {  // two symbolic links naming each other
+    fs::create_directories(tmp);
+    fs::create_symlink("loop_b", tmp / "loop");
+    fs::create_symlink("loop", tmp / "loop_b");
+  }
   if (uses("@BADJSON")) {
     fs::create_directories(tmp / "badjson");
     std::ofstream(tmp / "badjson" / "summary.json") << "{ not json";
@@ -313,6 +329,7 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
                                                             {"@SUITE_B", (tmp / "suite_b").string()},
                                                             {"@SWEEP", (tmp / "sweep").string()},
                                                             {"@BADJSON", (tmp / "badjson").string()},
+                                                            {"@LOOP", (tmp / "loop").string()},
                                                             {"@TMP", tmp.string()}})
         a = replace_all(a, token, value);
       args.push_back(a);
