@@ -17,6 +17,7 @@ packages=(
   libopencv-dev                       # tracker/stereo (SGBM), images; the only package with OpenCVConfig.cmake
   gnuplot-nox ffmpeg                  # report plots and the panel video
   slurm-wlm munge                     # pgt sweep on a Slurm job array (tests/evaluation/slurm_sweep_test.sh)
+  clang libclang-rt-14-dev            # scripts/sanitize.sh, scripts/fuzz.sh: ASan + UBSan and libFuzzer builds
 )
 
 missing=()
