@@ -248,16 +248,28 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     }
   }
 
-  // Per object: grid speed from its ground-truth cells, and its cuboid.
-  std::map<int, double> grid_weight;
-  std::map<int, Eigen::Vector2d> grid_velocity;
+  // Per object: grid speed from its ground-truth cells (evaluation.object_speed), and its cuboid.
+  // Each cell's weight is its occupancy (mean) or its occupancy times the inverse of its velocity
+  // covariance, regularised by 0.01 (m/s)^2 per axis as the NEES (information): v = W^-1 sum W_i v_i.
+  struct Fused {
+    Eigen::Matrix2d weight = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
+  };
+  std::map<int, Fused> grid_fused;
+  const bool information = ev.object_speed == ObjectSpeed::kInformation;
   for (std::size_t i = 0; i < truth.key.size(); ++i) {
     const int key = truth.key[i];
-    if (key == 0 || !e.has_velocity[i]) continue;
-    grid_weight[key] += e.occupancy[i];
-    // Eigen vectors are not zeroed by default construction: insert a zero explicitly.
-    auto [it, inserted] = grid_velocity.try_emplace(key, Eigen::Vector2d::Zero());
-    it->second += e.occupancy[i] * Eigen::Vector2d(e.vx[i], e.vz[i]);
+    if (key == 0 || !e.has_velocity[i] || !(e.occupancy[i] > 0)) continue;
+    Eigen::Matrix2d w = Eigen::Matrix2d::Identity();
+    if (information) {
+      Eigen::Matrix2d c;
+      c << e.var_vx[i] + 0.01, e.cov_vxvz[i], e.cov_vxvz[i], e.var_vz[i] + 0.01;
+      w = c.inverse();
+    }
+    w *= e.occupancy[i];
+    Fused& f = grid_fused[key];
+    f.weight += w;
+    f.weighted += w * Eigen::Vector2d(e.vx[i], e.vz[i]);
   }
   auto associate = [](const sim::Actor& actor, const std::vector<recon::Cuboid>& cuboids) {
     const auto truth_box = rectangle(actor.centre_ego, actor.heading_ego_rad, actor.length_m, actor.width_m);
@@ -294,8 +306,8 @@ void MetricsAccumulator::add(const FrameOutput& out) {
                                   : wrap360(degrees(actor.heading_ego_rad));
     f.x_m = actor.centre_ego.x();
     f.z_m = actor.centre_ego.y();
-    if (grid_weight[actor.key] > 0) {
-      const Eigen::Vector2d v = grid_velocity[actor.key] / grid_weight[actor.key];
+    if (const auto fused = grid_fused.find(actor.key); fused != grid_fused.end() && fused->second.weight.determinant() > 0) {
+      const Eigen::Vector2d v = fused->second.weight.ldlt().solve(fused->second.weighted);
       f.grid_speed_mps = v.norm();
       f.grid_orientation_deg = wrap360(degrees(std::atan2(v.y(), v.x())));
     }

@@ -24,6 +24,10 @@ const params::ParameterTable<EvaluationConfig>& evaluation_parameters() {
              "frames between stereo-versus-ideal quality samples; 0: none"),
       number("evaluation.video_every", &C::video_every, "[0, inf)", "frames", "frames between video panels; 0: no video"),
       number("evaluation.close_pair_m", &C::close_pair_m, "(0, inf)", "m", "objects closer than this form a pair for separation"),
+      params::choice<C, ObjectSpeed>("evaluation.object_speed", &C::object_speed,
+                                     {{"mean", ObjectSpeed::kMean}, {"information", ObjectSpeed::kInformation}},
+                                     "an object's grid speed from its truth cells: mean (occupancy-weighted, the paper's) or "
+                                     "information (occupancy x inverse velocity covariance, + 0.01 (m/s)^2 per axis)"),
   });
   return table;
 }

@@ -118,6 +118,69 @@ TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
   EXPECT_THROW(metrics.finish({{"objects.nobody.speed_mae_kmh", std::nullopt, 1.0, 1}}), ScenarioError);
 }
 
+// evaluation.object_speed on a closed form: the car of face_frame drives away at 10 m/s; four of its
+// cells say (0, 10) m/s with variance 0.04 (m/s)^2 per axis, four say (0, 4) m/s but with 25 (m/s)^2
+// along z (cells that do not constrain the speed along the motion, as a car's side). The mean gives
+// 7 m/s; the information weighting (variance + 0.01 per axis) gives (20 * 10 + 4 / 25.01) /
+// (20 + 1 / 25.01) m/s.
+double object_speed_error_kmh(ObjectSpeed how) {
+  StageConfigs configs;
+  configs.stereo.sensor = stereo::Sensor::kIdeal;
+  configs.evaluation.object_speed = how;
+  MetricsAccumulator metrics(configs, "analytic");
+  const grid::GridGeometry& g = configs.tracker.grid;
+  const render::StereoFrame images = face_frame(7, 10.05f);
+  stereo::FrameResult sensor;
+  sensor.sensor = stereo::Sensor::kIdeal;
+  sensor.grid = grid::MeasurementGrid(g);
+  recon::ReconstructionResult none;
+  for (int k = 0; k < 20; ++k) {
+    sim::Frame frame;
+    frame.index = k;
+    frame.time_s = 0.05 * k;
+    sim::Actor actor;
+    actor.id = "leader";
+    actor.key = 7;
+    actor.speed_mps = 10.0;
+    actor.velocity_ego = {0.0, 10.0};
+    actor.centre_ego = {0.0, 12.0};
+    actor.heading_ego_rad = M_PI / 2;
+    actor.length_m = 4.0;
+    actor.width_m = 1.8;
+    frame.actors.push_back(actor);
+    grid::CellEstimates e;
+    e.resize(g);
+    for (int col = 60; col <= 67; ++col) {
+      const auto i = static_cast<std::size_t>(100 * g.cols + col);
+      const bool constraining = col < 64;
+      e.occupancy[i] = 1.0f;
+      e.has_velocity[i] = 1;
+      e.vz[i] = constraining ? 10.0f : 4.0f;
+      e.var_vx[i] = 0.04f;
+      e.var_vz[i] = constraining ? 0.04f : 25.0f;
+      e.dynamic[i] = 1;
+    }
+    FrameOutput out;
+    out.frame = &frame;
+    out.images = &images;
+    out.sensor = &sensor;
+    out.estimates = &e;
+    out.objects = &none;
+    out.objects_no_motion = &none;
+    metrics.add(out);
+  }
+  const RunRecord r = metrics.finish({});
+  EXPECT_EQ(r.metrics.at("objects.leader.frames_visible"), 20);
+  return r.metrics.at("objects.leader.speed_mae_all_kmh");
+}
+
+TEST(MetricsAccumulator, ObjectSpeedMeanOrInformationWeighted) {
+  EXPECT_NEAR(object_speed_error_kmh(ObjectSpeed::kMean), 3.0 * 3.6, 1e-4);
+  const double w_fast = 1.0 / (0.04 + 0.01), w_slow = 1.0 / (25.0 + 0.01);
+  const double vz = (w_fast * 10.0 + w_slow * 4.0) / (w_fast + w_slow);
+  EXPECT_NEAR(object_speed_error_kmh(ObjectSpeed::kInformation), (10.0 - vz) * 3.6, 1e-3);
+}
+
 // The car of face_frame: its visible face is the 8 cells of row 100 (z 10.05 m), its true box
 // (0, 12), 4 x 1.8 m driving away, holds x -0.85..0.85 (18 columns) by z 10.05..13.95 (40 rows).
 // A tracker that fills the body is right by the footprint truth and wrong by the visible one; one
