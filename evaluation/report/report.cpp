@@ -207,6 +207,8 @@ td.xfail { background: #fdf0d5; color: #8a5a00; font-weight: 600; }
 td.xpass { background: #e0ecfb; color: #1a4f8a; font-weight: 600; }
 .badge { display: inline-block; padding: 3px 10px; border-radius: 12px; font-weight: 600; font-size: 13px; margin-left: 10px; }
 .badge.pass { background: #2e9d4b; } .badge.xfail { background: #b7791f; } .badge.fail { background: #c9302c; } .badge.none { background: #6c7a89; }
+.warnings { background: #fff4d6; border-left: 4px solid #b7791f; padding: 4px 14px; margin: 12px 0; }
+.warnings h2 { margin-top: 6px; }
 .plots img { max-width: 100%; display: block; margin: 0 0 14px 0; background: #fff; border: 1px solid #e1e4e8; }
 .strip { display: flex; gap: 12px; overflow-x: auto; padding-bottom: 8px; }
 .strip figure { margin: 0; flex: 0 0 auto; }
@@ -378,6 +380,13 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
        << html_escape(record.scenario) << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n"
        << "<header><h1>" << html_escape(record.scenario) << badge << "</h1>\n<div class=\"meta\">" << record.frames
        << " frames &middot; seed " << record.seed << " &middot; " << record.objects.size() << " objects</div></header>\n<main>\n";
+
+  // What the run itself says a reader must know (the ego left, saw nobody, collided, ...).
+  if (!record.warnings.empty()) {
+    html << "<div class=\"warnings\"><h2>Warnings</h2>\n<ul>\n";
+    for (const auto& w : record.warnings) html << "<li>" << html_escape(w) << "</li>\n";
+    html << "</ul></div>\n";
+  }
 
   // Checks first: they decide the exit status.
   html << "<h2>Checks</h2>\n";

@@ -330,6 +330,21 @@ TEST_F(ReportTest, ReportEscapesText) {
   EXPECT_EQ(html.find("<video"), std::string::npos);
 }
 
+TEST_F(ReportTest, WarningsAreShownEscapedAboveTheChecks) {
+  RunRecord r = sample_record();
+  const std::string clean = read(write_report_html(r, dir_, {}, {}, std::nullopt));
+  EXPECT_EQ(clean.find("<h2>Warnings</h2>"), std::string::npos) << "no warnings, no section";
+  r.warnings = {"the ego 'ego' reached the end of its route at t=4.7 s; the run ends after 93 frames", "a <b> & c"};
+  const std::string html = read(write_report_html(r, dir_, {}, {}, std::nullopt));
+  const auto section = html.find("<h2>Warnings</h2>");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_LT(section, html.find("<h2>Checks</h2>"));
+  EXPECT_NE(html.find("<li>the ego &#39;ego&#39; reached the end of its route at t=4.7 s; the run ends after 93 frames</li>"),
+            std::string::npos)
+      << html.substr(section, 400);
+  EXPECT_NE(html.find("<li>a &lt;b&gt; &amp; c</li>"), std::string::npos);
+}
+
 TEST_F(ReportTest, VideoFromOddSizedFrames) {
   fs::create_directories(dir_ / "frames");
   for (int k = 0; k < 6; ++k) {
