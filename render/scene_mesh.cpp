@@ -294,6 +294,32 @@ void add_prism(std::vector<Vertex>& out, const ActorFrame& f, double r, double h
 
 }  // namespace
 
+void append_solid(std::vector<Vertex>& out, const ScenerySolid& solid, const Vector2d& origin) {
+  if (solid.id == 0) throw std::invalid_argument("ScenerySolid.id must be > 0 (0 means road, ground or sky)");
+  if (!(solid.height_m > 0) || !std::isfinite(solid.height_m))
+    throw std::invalid_argument("ScenerySolid " + std::to_string(solid.id) + ": height must be > 0");
+  Polyline ring;
+  for (const Vector2d& p : solid.outline)
+    if (ring.empty() || (p - origin - ring.back()).norm() > 1e-9) ring.push_back(p - origin);
+  while (ring.size() > 1 && (ring.front() - ring.back()).norm() <= 1e-9) ring.pop_back();
+  if (ring.size() < 3) return;
+  const double area = signed_area(ring);
+  if (area == 0) return;
+  // Façade grey from the id, in the actors' range, so neighbouring buildings differ.
+  const float paint = 0.35f + 0.4f * static_cast<float>(hash32(solid.id, 11) >> 8) / 16777216.0f;
+  // Outward: to the right of the direction of travel around a counter-clockwise ring.
+  const double outward = area > 0 ? -1.0 : 1.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Surface wall{paint, 0.6f, hash32(solid.id, static_cast<std::uint32_t>(200 + i)), solid.id};
+    add_wall(out, {ring[i], ring[(i + 1) % ring.size()]}, kGroundZ, solid.height_m, outward, wall);
+  }
+  const Surface roof{0.8f * paint, 0.6f, hash32(solid.id, 199), solid.id};
+  const float lit = roof.albedo * lambert(Vector3d::UnitZ());
+  for (const auto& t : triangulate_polygon(ring))
+    for (int i : t)
+      out.push_back(make_vertex(Vector3d(ring[i].x(), ring[i].y(), solid.height_m), ring[i], lit, roof));
+}
+
 std::uint32_t hash32(std::uint32_t a, std::uint32_t b) {
   // splitmix-style finaliser of the pair: deterministic, well mixed.
   std::uint64_t z = (static_cast<std::uint64_t>(a) << 32 | b) + 0x9e3779b97f4a7c15ull;
@@ -395,6 +421,8 @@ std::vector<Vertex> build_static_scene(const World& world_in, const Vector2d& or
   if (!world.bounds.isEmpty()) world.bounds.translate(-origin);
 
   std::vector<Vertex> out;
+  for (const ScenerySolid& solid : world_in.solids) append_solid(out, solid, origin);
+  for (const ActorBox& fixture : world_in.fixtures) append_actor(out, fixture, origin);
   add_markings(out, world);
 
   const Surface sidewalk{0.62f, 0.35f, kSidewalkSeed, 0};

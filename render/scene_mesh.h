@@ -60,9 +60,15 @@ std::vector<std::array<int, 3>> triangulate_polygon(const Polyline& polygon);
 // Polygon bounds of the world's ground (bounds grown by the margin, or the road's bounds).
 Eigen::AlignedBox2d ground_bounds(const World& world);
 
-// The static scene: markings, sidewalks, road, junctions, ground (in that order, so that
-// nearer layers are drawn first and hide the ones below early).
+// The static scene: scenery (solids, then fixtures), markings, sidewalks, road, junctions, ground
+// (in that order, so that nearer layers are drawn first and hide the ones below early). Throws
+// std::invalid_argument for scenery with id 0 or a height <= 0.
 std::vector<Vertex> build_static_scene(const World& world, const Eigen::Vector2d& origin);
+
+// Appends one scenery solid: a wall per outline edge (texture coordinates: arc length along the
+// outline, height) from kGroundZ to its height, and the roof (texture: scene x/y), each face seeded
+// apart. Outlines with fewer than 3 distinct points add nothing. Throws as build_static_scene.
+void append_solid(std::vector<Vertex>& out, const ScenerySolid& solid, const Eigen::Vector2d& origin);
 
 // Appends one actor's triangles. Throws std::invalid_argument for id 0.
 void append_actor(std::vector<Vertex>& out, const ActorBox& actor, const Eigen::Vector2d& origin);

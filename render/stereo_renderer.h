@@ -71,9 +71,21 @@ struct RoadLane {
   bool is_sidewalk = false;  // drawn raised (kerb) with its own texture, no markings
 };
 
+// Static scenery standing on the ground (a building): the outline extruded from the ground to
+// height_m, walls and a flat roof, each face with its own texture, id in the id image.
+struct ScenerySolid {
+  std::uint32_t id = 0;                      // > 0
+  std::vector<Eigen::Vector2d> outline;      // world x/y, metres: a simple ring, either orientation
+  double height_m = 0;                       // > 0
+};
+
 struct World {
   std::vector<RoadLane> lanes;
   std::vector<std::vector<Eigen::Vector2d>> junctions;  // polygons (SUMO junction shapes)
+  // Static scenery, built into the static vertex buffer once (not per frame): solids, and
+  // fixed actor shapes such as poles (ids > 0, written into the id image like actors').
+  std::vector<ScenerySolid> solids;
+  std::vector<ActorBox> fixtures;
   // Ground is drawn over these bounds grown by ground_margin_m. When empty, the bounding
   // box of all lane and junction points is used; with no road at all there is no ground.
   Eigen::AlignedBox2d bounds;

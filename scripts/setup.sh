@@ -11,6 +11,7 @@ packages=(
   zlib1g-dev                          # the sensor cache's frames (evaluation/pipeline/sensor_cache.cpp)
   libssl-dev                          # SHA-256 of the sensor cache keys (libcrypto)
   nlohmann-json3-dev                  # every JSON read and write
+  libexpat1-dev                       # the scenery's height attributes (sim/scenery.cpp)
   ccache                              # optional: faster rebuilds (CMake uses it when present)
   sumo sumo-tools                     # libsumo, netconvert, SUMO_HOME data
   libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)

@@ -58,6 +58,9 @@ struct Frame {
   EgoState ego;
   Odometry odometry;
   std::vector<Actor> actors; // everything within the range of interest of the rig, sorted by key
+  // Keys of the static scenery (Scenery below) in the id image, ascending: static truth, never an
+  // object of its own. Empty when the configuration carries no drawn scenery.
+  std::vector<int> scenery_keys;
 };
 
 // Static road surface for the renderer, straight from the SUMO net.
@@ -71,6 +74,31 @@ struct RoadGeometry {
   std::vector<Lane> lanes;
   std::vector<std::vector<Eigen::Vector2d>> junctions;  // polygons incl. walking areas, world m
   Eigen::AlignedBox2d bounds;                           // of all lanes and junctions
+};
+
+// Static scenery from the configuration's additional files (sim/scenery.h, docs/scenery.md):
+// polygons that stand up (buildings) and points of interest (poles), world frame. Keys share the
+// actors' key space (unique within a run, > 0) and are given at load, before any actor's.
+struct SceneryPolygon {
+  std::string id;                          // SUMO polygon id
+  int key = 0;
+  std::string type;                        // SUMO type, e.g. "building.yes"
+  std::vector<Eigen::Vector2d> outline;    // world, m: a ring of >= 3 points, not repeating the first
+  double height_m = 0;                     // > 0: extruded from the ground to this height
+};
+
+struct SceneryPole {
+  std::string id;                          // SUMO POI id
+  int key = 0;
+  std::string type;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // world, m
+  double radius_m = 0, height_m = 0;       // > 0
+};
+
+struct Scenery {
+  std::vector<SceneryPolygon> polygons;    // in SUMO's id order
+  std::vector<SceneryPole> poles;
+  std::vector<int> keys() const;           // every key, ascending
 };
 
 }  // namespace pgt::sim

@@ -8,12 +8,14 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include "sim/geometry.h"
+#include "sim/scenery.h"
 
 namespace pgt::sim {
 namespace {
@@ -173,6 +175,8 @@ struct Simulation::State {
   std::filesystem::path error_log;
   std::string ego;
   RoadGeometry road;
+  Scenery scenery;
+  std::vector<int> scenery_keys;
   OdometryModel odometry;
   bool first = true;
   int frame_index = 0;
@@ -226,6 +230,83 @@ struct Simulation::State {
       for (const auto& p : polygon) road.bounds.extend(p);
       road.junctions.push_back(std::move(polygon));
     }
+  }
+
+  // The additional files SUMO loaded: the configuration's, then those of -a/--additional-files
+  // options (which replace them, as in SUMO).
+  std::vector<std::filesystem::path> additional_files() const {
+    std::vector<std::filesystem::path> files = sumocfg_additional_files(config.sumocfg);
+    const auto& extra = config.extra_sumo_options;
+    for (std::size_t i = 0; i + 1 < extra.size(); ++i) {
+      if (extra[i] != "-a" && extra[i] != "--additional-files") continue;
+      files.clear();
+      std::stringstream list(extra[i + 1]);
+      for (std::string item; std::getline(list, item, ',');)
+        if (!item.empty()) files.emplace_back(item);
+    }
+    return files;
+  }
+
+  // A SUMO param "height" (metres), when the object has one; throws when it is not a number > 0.
+  std::optional<double> height_param(const std::string& what, const std::string& id, const std::string& value) const {
+    if (value.empty()) return std::nullopt;
+    const auto height = parse_height_m(value);
+    if (!height)
+      throw SimulationError(config.sumocfg.string() + ": " + what + " '" + id + "': param height '" + value +
+                            "' is not a number > 0 (metres)");
+    return height;
+  }
+
+  // Polygons and POIs (docs/scenery.md). Height: the SUMO param "height", else the XML attribute
+  // `height`, else the type's default (polygons of flat types are not drawn; POIs default to
+  // kPoiHeightM). Keys are given here, before any actor's, in id order.
+  void read_scenery() {
+    HeightAttributes attributes;
+    try {
+      attributes = read_height_attributes(additional_files());
+    } catch (const SceneryError& e) {
+      throw SimulationError(e.what());
+    }
+    std::vector<std::string> polygons = libsumo::Polygon::getIDList();
+    std::sort(polygons.begin(), polygons.end());
+    for (const std::string& id : polygons) {
+      SceneryPolygon p;
+      p.id = id;
+      p.type = libsumo::Polygon::getType(id);
+      std::optional<double> height = height_param("polygon", id, libsumo::Polygon::getParameter(id, "height"));
+      if (!height) {
+        const auto it = attributes.polygons.find(id);
+        if (it != attributes.polygons.end()) height = it->second;
+      }
+      if (!height) height = default_polygon_height_m(p.type);
+      if (!height) continue;  // flat: ground texture already covers it
+      for (const auto& point : to_points(libsumo::Polygon::getShape(id)))
+        if (p.outline.empty() || (point - p.outline.back()).norm() > 1e-9) p.outline.push_back(point);
+      while (p.outline.size() > 1 && (p.outline.front() - p.outline.back()).norm() <= 1e-9) p.outline.pop_back();
+      if (p.outline.size() < 3) continue;
+      p.height_m = *height;
+      p.key = key_for("poly:" + id);
+      scenery.polygons.push_back(std::move(p));
+    }
+    std::vector<std::string> pois = libsumo::POI::getIDList();
+    std::sort(pois.begin(), pois.end());
+    for (const std::string& id : pois) {
+      SceneryPole p;
+      p.id = id;
+      p.type = libsumo::POI::getType(id);
+      const auto position = libsumo::POI::getPosition(id);
+      p.position = {position.x, position.y};
+      std::optional<double> height = height_param("POI", id, libsumo::POI::getParameter(id, "height"));
+      if (!height) {
+        const auto it = attributes.pois.find(id);
+        if (it != attributes.pois.end()) height = it->second;
+      }
+      p.height_m = height.value_or(kPoiHeightM);
+      p.radius_m = kPoiRadiusM;
+      p.key = key_for("poi:" + id);
+      scenery.poles.push_back(std::move(p));
+    }
+    scenery_keys = scenery.keys();
   }
 
   bool ego_present() const {
@@ -357,6 +438,7 @@ struct Simulation::State {
       add_actor(f.actors, to_ego, rig_origin, a);
     }
     std::sort(f.actors.begin(), f.actors.end(), [](const Actor& l, const Actor& r) { return l.key < r.key; });
+    f.scenery_keys = scenery_keys;
     return f;
   }
 
@@ -393,6 +475,7 @@ Simulation::Simulation(const SimulationConfig& config) {
     load_sumo(config, state_->error_log);
     try {
       state_->read_road();
+      state_->read_scenery();
       state_->wait_for_ego();
     } catch (const SimulationError&) {
       throw;
@@ -443,6 +526,7 @@ Frame Simulation::next() {
 }
 
 const RoadGeometry& Simulation::road() const { return state_->road; }
+const Scenery& Simulation::scenery() const { return state_->scenery; }
 const std::string& Simulation::ego_id() const { return state_->ego; }
 const SimulationConfig& Simulation::config() const { return state_->config; }
 

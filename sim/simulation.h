@@ -71,6 +71,8 @@ class Simulation {
   Frame next();
 
   const RoadGeometry& road() const;
+  // The configuration's drawn polygons and its POIs (sim/scenery.h), read once at load.
+  const Scenery& scenery() const;
   const std::string& ego_id() const;
   const SimulationConfig& config() const;
 

@@ -7,6 +7,7 @@ set(PGT_TEST_DEFINITIONS PGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PGT_BINARY_DIR="
 
 add_subdirectory(tracker)
 if(NOT PGT_GRID_ONLY)
+  add_subdirectory(data)
   foreach(stage IN ITEMS sim render evaluation)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
       add_subdirectory(${stage})

@@ -109,7 +109,7 @@ int render_command(const std::vector<std::string>& args) {
     sim::Simulation simulation(simulation_config(scenario));
     sim::Frame frame;
     for (int i = 0; i <= frame_index; ++i) frame = simulation.next();
-    render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road()));
+    render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road(), simulation.scenery()));
     images = to_images(renderer.render(to_rig_pose(frame.ego.rig), to_render_actors(frame.actors)));
   }
   const fs::path out(o.out);

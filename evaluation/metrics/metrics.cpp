@@ -212,18 +212,22 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     const int key = truth.key[i];
     counts_.estimated_occupied += est_occupied;
     // Seen cells and the footprints of seen actors (a seen cell may lie just outside its box).
-    const bool footprint_occupied = footprint[i] != 0 || (key != 0 && by_key.count(key));
+    // Scenery (buildings, poles) is static truth with zero velocity, but no object of its own; its
+    // footprint truth is what the camera sees of it (the inside of a building is not knowable).
+    const bool scenery = key != 0 && std::binary_search(frame.scenery_keys.begin(), frame.scenery_keys.end(), key);
+    const bool footprint_occupied = footprint[i] != 0 || (key != 0 && (by_key.count(key) || scenery));
     counts_.footprint_truth_occupied += footprint_occupied;
     counts_.footprint_both_occupied += footprint_occupied && est_occupied;
     if (key == 0) continue;
     const auto it = by_key.find(key);
-    if (it == by_key.end()) continue;
-    const sim::Actor& actor = *it->second;
+    if (it == by_key.end() && !scenery) continue;
+    const bool moving = !scenery && it->second->speed_mps > ev.dynamic_speed_mps;
+    const Eigen::Vector2d truth_velocity = scenery ? Eigen::Vector2d::Zero() : it->second->velocity_ego;
     ++counts_.truth_occupied;
     counts_.both_occupied += est_occupied;
     // Motion classification is judged where truth and the tracker agree the cell is occupied;
     // detection itself is grid.occupancy_recall.
-    if (est_occupied && actor.speed_mps > ev.dynamic_speed_mps) {
+    if (est_occupied && moving) {
       ++counts_.dynamic_truth;
       counts_.dynamic_hit += e.dynamic[i];
       ++dynamic_cells[key].first;
@@ -231,11 +235,13 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     } else if (est_occupied) {
       ++counts_.static_truth;
       counts_.static_false += e.dynamic[i];
-      ++static_cells[key].first;
-      static_cells[key].second += e.dynamic[i] ? 0 : 1;
+      if (!scenery) {
+        ++static_cells[key].first;
+        static_cells[key].second += e.dynamic[i] ? 0 : 1;
+      }
     }
     if (est_occupied && e.has_velocity[i]) {
-      const double ex = e.vx[i] - actor.velocity_ego.x(), ez = e.vz[i] - actor.velocity_ego.y();
+      const double ex = e.vx[i] - truth_velocity.x(), ez = e.vz[i] - truth_velocity.y();
       counts_.velocity_sq_error += ex * ex + ez * ez;
       ++counts_.velocity_cells;
       // NEES of the cell's velocity covariance, regularised by 0.01 (m/s)^2 per axis.

@@ -81,7 +81,7 @@ class LiveSensors : public SensorSource {
   explicit LiveSensors(const StageConfigs& configs)
       : seed_(configs.seed),
         simulation_(configs.simulation),
-        renderer_(configs.rig, to_render_world(simulation_.road())),
+        renderer_(configs.rig, to_render_world(simulation_.road(), simulation_.scenery())),
         front_end_(configs.camera, configs.stereo, configs.tracker.grid) {}
 
   const SensorFrame& next() override {

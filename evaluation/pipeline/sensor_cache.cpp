@@ -125,6 +125,8 @@ std::string truth_bytes(const FrameOutput& out) {
     put_vector2(w, a.centre_ego), w.put(a.heading_ego_rad), put_vector2(w, a.velocity_ego);
     w.put(a.speed_mps), w.put(a.length_m), w.put(a.width_m), w.put(a.height_m);
   }
+  w.put(static_cast<std::uint64_t>(f.scenery_keys.size()));
+  for (const int key : f.scenery_keys) w.put(key);
   w.put(out.timings.sim), w.put(out.timings.render), w.put(out.timings.stereo), w.put(out.timings.measurement);
   w.put(static_cast<std::int32_t>(out.images->width)), w.put(static_cast<std::int32_t>(out.images->height));
   w.put(static_cast<std::int32_t>(out.sensor->sensor));
@@ -467,6 +469,8 @@ void decode_sensor_frame(const std::string& bytes, bool left_image, SensorFrame&
     a.centre_ego = get_vector2(t), a.heading_ego_rad = t.get<double>(), a.velocity_ego = get_vector2(t);
     a.speed_mps = t.get<double>(), a.length_m = t.get<double>(), a.width_m = t.get<double>(), a.height_m = t.get<double>();
   }
+  f.scenery_keys.resize(t.get<std::uint64_t>());
+  for (int& key : f.scenery_keys) key = t.get<int>();
   StageTimings& timings = into.timings;
   timings = {};
   timings.sim = t.get<double>(), timings.render = t.get<double>(), timings.stereo = t.get<double>();

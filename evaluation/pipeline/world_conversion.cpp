@@ -5,7 +5,7 @@
 
 namespace pgt::eval {
 
-render::World to_render_world(const sim::RoadGeometry& road) {
+render::World to_render_world(const sim::RoadGeometry& road, const sim::Scenery& scenery) {
   render::World world;
   world.lanes.reserve(road.lanes.size());
   for (const auto& lane : road.lanes) {
@@ -17,6 +17,23 @@ render::World to_render_world(const sim::RoadGeometry& road) {
   }
   world.junctions = road.junctions;
   world.bounds = road.bounds;
+  for (const sim::SceneryPolygon& p : scenery.polygons) {
+    if (p.key <= 0) throw std::invalid_argument("polygon '" + p.id + "' has key " + std::to_string(p.key) + " (must be > 0)");
+    world.solids.push_back({static_cast<std::uint32_t>(p.key), p.outline, p.height_m});
+    for (const auto& point : p.outline) world.bounds.extend(point);
+  }
+  for (const sim::SceneryPole& p : scenery.poles) {
+    if (p.key <= 0) throw std::invalid_argument("POI '" + p.id + "' has key " + std::to_string(p.key) + " (must be > 0)");
+    render::ActorBox b;
+    b.id = static_cast<std::uint32_t>(p.key);
+    b.shape = render::ActorShape::kPole;
+    b.x = p.position.x();
+    b.y = p.position.y();
+    b.length_m = b.width_m = 2 * p.radius_m;
+    b.height_m = p.height_m;
+    world.fixtures.push_back(b);
+    world.bounds.extend(p.position);
+  }
   return world;
 }
 

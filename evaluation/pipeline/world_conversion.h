@@ -9,8 +9,10 @@
 
 namespace pgt::eval {
 
-// Lanes (sidewalks kept as such), junction polygons and the net's bounds.
-render::World to_render_world(const sim::RoadGeometry& road);
+// Lanes (sidewalks kept as such), junction polygons and the net's bounds; with scenery, its
+// polygons as solids and its POIs as pole fixtures (id = key), and the bounds grown to hold them
+// (the ground reaches under every building).
+render::World to_render_world(const sim::RoadGeometry& road, const sim::Scenery& scenery = {});
 
 // One box per actor, id = actor key: pedestrians kPedestrian; static obstacles kPole for
 // poles and signs (a sign is drawn as its post), kBox for boxes; vehicles and parked vehicles

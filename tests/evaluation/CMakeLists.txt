@@ -5,7 +5,7 @@ function(pgt_evaluation_tests room)
   target_include_directories(${room}_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${room}_tests PRIVATE ${PGT_TEST_DEFINITIONS})
   pgt_set_compiler_options(${room}_tests)
-  add_dependencies(${room}_tests scenario_nets)
+  add_dependencies(${room}_tests scenario_nets test_data)
   gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 
 namespace pgt::render::mesh {
 namespace {
@@ -102,6 +105,82 @@ TEST(Hash32, DifferentInputsGiveDifferentSeeds) {
   EXPECT_EQ(hash32(1, 2), hash32(1, 2));
   EXPECT_NE(hash32(1, 2), hash32(2, 1));
   EXPECT_NE(hash32(1, 0), hash32(1, 1));
+}
+
+
+// An L-shaped building (area 5 m^2, perimeter 12 m) 6 m tall: one wall per edge (6 x 2 triangles)
+// from the ground to 6 m, a roof of 4 triangles covering the outline exactly, all with its id;
+// wall normals (by their shading) point outward whatever the outline's orientation.
+TEST(AppendSolid, WallsAndRoofOfAnExtrudedOutline) {
+  Polyline l_shape = {{10, 0}, {13, 0}, {13, 1}, {11, 1}, {11, 3}, {10, 3}};
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<Vertex> out;
+    append_solid(out, {42, l_shape, 6.0}, Eigen::Vector2d(10, 0));
+    ASSERT_EQ(out.size(), 3u * (6 * 2 + 4));
+    double wall_area = 0, roof_area = 0;
+    for (std::size_t i = 0; i < out.size(); i += 3) {
+      EXPECT_EQ(out[i].id, 42u);
+      bool roof = true;
+      for (int k = 0; k < 3; ++k) {
+        roof = roof && std::abs(out[i + k].position[2] - 6.0f) < 1e-6f;
+        EXPECT_GE(out[i + k].position[0], -1e-6f);  // scene coordinates: origin (10, 0) subtracted
+        EXPECT_LE(out[i + k].position[0], 3.0f + 1e-6f);
+      }
+      Eigen::Vector3d p[3];
+      for (int k = 0; k < 3; ++k) p[k] = Eigen::Vector3d(out[i + k].position[0], out[i + k].position[1], out[i + k].position[2]);
+      const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+      (roof ? roof_area : wall_area) += area;
+    }
+    EXPECT_NEAR(roof_area, 5.0, 1e-5);
+    EXPECT_NEAR(wall_area, 12.0 * (6.0 - kGroundZ), 1e-4);
+    // The east wall (x = 13 -> scene 3, facing +x) is lit as a face toward the sun's +x side; the
+    // west wall (x = 10, facing -x) darker: the same for both orientations of the outline.
+    float east = -1, west = -1;
+    for (std::size_t i = 0; i < out.size(); i += 3) {
+      const bool vertical = std::abs(out[i].position[2] - out[i + 2].position[2]) > 1 ||
+                            std::abs(out[i].position[2] - out[i + 1].position[2]) > 1;
+      if (!vertical) continue;
+      if (std::abs(out[i].position[0] - 3.0f) < 1e-6f && std::abs(out[i + 1].position[0] - 3.0f) < 1e-6f) east = out[i].albedo;
+      if (std::abs(out[i].position[0]) < 1e-6f && std::abs(out[i + 1].position[0]) < 1e-6f) west = out[i].albedo;
+    }
+    EXPECT_GT(east, west);
+    std::reverse(l_shape.begin(), l_shape.end());
+  }
+}
+
+TEST(AppendSolid, RejectsIdZeroAndBadHeightsAndSkipsDegenerateOutlines) {
+  std::vector<Vertex> out;
+  const Polyline square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_THROW(append_solid(out, {0, square, 5.0}, Eigen::Vector2d::Zero()), std::invalid_argument);
+  EXPECT_THROW(append_solid(out, {1, square, 0.0}, Eigen::Vector2d::Zero()), std::invalid_argument);
+  append_solid(out, {1, {{0, 0}, {1, 0}, {0, 0}}, 5.0}, Eigen::Vector2d::Zero());
+  append_solid(out, {1, {{0, 0}, {1, 0}, {2, 0}}, 5.0}, Eigen::Vector2d::Zero());  // no area
+  EXPECT_TRUE(out.empty());
+}
+
+// Scenery goes first in the static buffer; a world without scenery builds the very same vertices.
+TEST(BuildStaticScene, SceneryComesFirstAndNoSceneryChangesNothing) {
+  World world;
+  RoadLane lane;
+  lane.centreline = {Eigen::Vector2d(0, 0), Eigen::Vector2d(50, 0)};
+  world.lanes.push_back(lane);
+  const std::vector<Vertex> plain = build_static_scene(world, Eigen::Vector2d(25, 0));
+  World with = world;
+  with.solids.push_back({7, {{10, 5}, {20, 5}, {20, 15}, {10, 15}}, 8.0});
+  ActorBox pole;
+  pole.id = 8;
+  pole.shape = ActorShape::kPole;
+  pole.x = 30;
+  pole.y = -5;
+  pole.length_m = pole.width_m = 0.3;
+  pole.height_m = 3;
+  with.fixtures.push_back(pole);
+  const std::vector<Vertex> scene = build_static_scene(with, Eigen::Vector2d(25, 0));
+  const std::size_t solid = 3 * (4 * 2 + 2), prism = 8 * 6 + 8 * 3;
+  ASSERT_EQ(scene.size(), plain.size() + solid + prism);
+  for (std::size_t i = 0; i < solid; ++i) EXPECT_EQ(scene[i].id, 7u);
+  for (std::size_t i = solid; i < solid + prism; ++i) EXPECT_EQ(scene[i].id, 8u);
+  EXPECT_EQ(std::memcmp(scene.data() + solid + prism, plain.data(), plain.size() * sizeof(Vertex)), 0);
 }
 
 }  // namespace
