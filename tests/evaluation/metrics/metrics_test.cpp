@@ -169,5 +169,52 @@ TEST(MetricsAccumulator, FootprintAndVisibleOccupancyTruth) {
   EXPECT_EQ(body.at("grid.occupancy_recall"), 1.0);
 }
 
+
+// A building (scenery key 9) fills the face of face_frame: its cells are static truth, so
+// grid.dynamic_fpr is measured on them (a tracker that calls 2 of its 8 cells dynamic: 0.25) and
+// velocities are judged against zero; it is no object of its own. Without the key in the frame's
+// scenery list the same pixels are nobody's and nothing is measured.
+TEST(MetricsAccumulator, SceneryIsStaticTruth) {
+  auto run = [](bool scenery) {
+    StageConfigs configs;
+    configs.stereo.sensor = stereo::Sensor::kIdeal;
+    configs.evaluation.measurement_every = 0;
+    MetricsAccumulator metrics(configs, "scenery");
+    const grid::GridGeometry& g = configs.tracker.grid;
+    const render::StereoFrame images = face_frame(9, 10.05f);
+    stereo::FrameResult sensor;
+    sensor.sensor = stereo::Sensor::kIdeal;
+    sensor.grid = grid::MeasurementGrid(g);
+    recon::ReconstructionResult none;
+    sim::Frame frame;
+    if (scenery) frame.scenery_keys = {9};
+    grid::CellEstimates e;
+    e.resize(g);
+    for (int col = 60; col <= 67; ++col) {
+      const auto i = static_cast<std::size_t>(100 * g.cols + col);
+      e.occupancy[i] = 1.0f;
+      e.has_velocity[i] = 1;
+      e.vx[i] = 0.3f;
+      e.var_vx[i] = e.var_vz[i] = 0.25f;
+      e.dynamic[i] = col < 62;
+    }
+    FrameOutput out;
+    out.frame = &frame;
+    out.images = &images;
+    out.sensor = &sensor;
+    out.estimates = &e;
+    out.objects = &none;
+    out.objects_no_motion = &none;
+    metrics.add(out);
+    return metrics.finish({});
+  };
+  const RunRecord with = run(true), without = run(false);
+  EXPECT_DOUBLE_EQ(with.metrics.at("grid.dynamic_fpr"), 0.25);
+  EXPECT_NEAR(with.metrics.at("grid.velocity_rmse_mps"), 0.3, 1e-6);
+  EXPECT_EQ(with.metrics.at("grid.occupancy_recall_visible"), 1.0);
+  EXPECT_TRUE(with.objects.empty());
+  EXPECT_TRUE(std::isnan(without.metrics.at("grid.dynamic_fpr")));
+}
+
 }  // namespace
 }  // namespace pgt::eval

@@ -1,1 +1,1 @@
-pgt_evaluation_tests(pipeline scenario_generator_test.cpp scenario_test.cpp sensor_cache_test.cpp)
+pgt_evaluation_tests(pipeline scenario_generator_test.cpp scenario_test.cpp scenery_render_test.cpp sensor_cache_test.cpp)
