@@ -259,7 +259,8 @@ struct Simulation::State {
 
   // Polygons and POIs (docs/scenery.md). Height: the SUMO param "height", else the XML attribute
   // `height`, else the type's default (polygons of flat types are not drawn; POIs default to
-  // kPoiHeightM). Keys are given here, before any actor's, in id order.
+  // kPoiHeightM). Of identical outlines only the first id is drawn, at the greatest height. Keys
+  // are given here, before any actor's, in id order.
   void read_scenery() {
     HeightAttributes attributes;
     try {
@@ -269,6 +270,7 @@ struct Simulation::State {
     }
     std::vector<std::string> polygons = libsumo::Polygon::getIDList();
     std::sort(polygons.begin(), polygons.end());
+    std::map<std::string, std::size_t> outline_index;  // outline -> index in scenery.polygons
     for (const std::string& id : polygons) {
       SceneryPolygon p;
       p.id = id;
@@ -285,6 +287,17 @@ struct Simulation::State {
       while (p.outline.size() > 1 && (p.outline.front() - p.outline.back()).norm() <= 1e-9) p.outline.pop_back();
       if (p.outline.size() < 3) continue;
       p.height_m = *height;
+      // OSM often maps one outline twice (building.yes and shop.mall of the same ways): coplanar
+      // walls of two ids would fight for every pixel. The taller of identical outlines stands.
+      std::ostringstream outline_text;
+      outline_text.precision(17);
+      for (const auto& point : p.outline) outline_text << point.x() << ',' << point.y() << ' ';
+      const auto [same, inserted] = outline_index.emplace(outline_text.str(), scenery.polygons.size());
+      if (!inserted) {
+        SceneryPolygon& kept = scenery.polygons[same->second];
+        kept.height_m = std::max(kept.height_m, p.height_m);  // keeps its id, type and key
+        continue;
+      }
       p.key = key_for("poly:" + id);
       scenery.polygons.push_back(std::move(p));
     }

@@ -82,7 +82,8 @@ TEST(SimulationScenery, PolygonsAndPoisOfTheConfiguration) {
   config.ego_id = "ego";
   Simulation sim(config);
   const Scenery& s = sim.scenery();
-  // lawn (landuse) is flat: not drawn. Polygons in id order.
+  // lawn (landuse) is flat: not drawn; house#1 repeats the house's outline: drawn once, as the
+  // taller house. Polygons in id order.
   ASSERT_EQ(s.polygons.size(), 3u);
   EXPECT_EQ(s.polygons[0].id, "house");
   EXPECT_EQ(s.polygons[0].type, "building");
