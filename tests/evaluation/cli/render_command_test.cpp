@@ -101,6 +101,38 @@ TEST_F(RenderCommandTest, UnwritableOutputExits2) {
   EXPECT_NE(err.find("cannot create the output directory"), std::string::npos) << err;
 }
 
+// The test configuration's scenery (tests/data/scenery): the building's key is in ids.png.
+TEST_F(RenderCommandTest, SceneryOfABareSumocfgIsInTheIdImage) {
+  const fs::path config = fs::path(PGT_BINARY_DIR) / "test_data" / "scenery" / "scenery.sumocfg";
+  const fs::path out = dir_ / "scenery";
+  ASSERT_EQ(pgt_main({"render", "--sumocfg", config.string(), "--ego", "ego", "--frame", "0", "--out", out.string()}), 0);
+  const cv::Mat ids = cv::imread((out / "ids.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(ids.type(), CV_16UC1);
+  // The house (key 1, the first polygon by id) fills the wall's projection around u 420, v 200.
+  EXPECT_EQ(ids.at<std::uint16_t>(200, 420), 1);
+}
+
+// A bad height in an additional file: exit 2, one line naming the file, line and key, no output.
+TEST_F(RenderCommandTest, BadSceneryHeightExits2NamingFileLineAndKey) {
+  const fs::path data = fs::path(PGT_BINARY_DIR) / "test_data" / "scenery";
+  fs::create_directories(dir_);
+  std::ofstream(dir_ / "bad.poly.xml") << "<additional>\n  <poly id=\"b\" type=\"building\" height=\"tall\" "
+                                          "shape=\"60,-8 72,-8 72,-20\"/>\n</additional>\n";
+  std::ofstream(dir_ / "bad.sumocfg") << "<configuration><input><net-file value=\"" << (data / "scenery.net.xml").string()
+                                      << "\"/><route-files value=\"" << (data / "scenery.rou.xml").string()
+                                      << "\"/><additional-files value=\"bad.poly.xml\"/></input>"
+                                         "<time><end value=\"5\"/></time></configuration>\n";
+  const fs::path out = dir_ / "bad_out";
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(pgt_main({"render", "--sumocfg", (dir_ / "bad.sumocfg").string(), "--ego", "ego", "--frames", "10", "--frame", "0", "--out",
+                      out.string()}),
+            2);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err, "pgt render: error: " + (dir_ / "bad.poly.xml").string() +
+                     ":2: <poly id=\"b\">: height 'tall' is not a number > 0 (metres)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(WorldConversion, ActorShapesAndPoses) {
   std::vector<sim::Actor> actors(5);
   const sim::ActorType types[] = {sim::ActorType::kVehicle, sim::ActorType::kPedestrian, sim::ActorType::kParkedVehicle,
