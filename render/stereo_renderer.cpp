@@ -10,6 +10,7 @@
 
 #include "render/scene_mesh.h"
 #include "render/shaders.h"
+#include "render/static_culling.h"
 
 namespace pgt::render {
 namespace {
@@ -68,7 +69,8 @@ namespace {
   X(PFNGLCLIPCONTROLPROC, ClipControl)                          \
   X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)                      \
   X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv)                    \
-  X(PFNGLDRAWARRAYSPROC, DrawArrays)
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                            \
+  X(PFNGLMULTIDRAWARRAYSPROC, MultiDrawArrays)
 
 struct Gl {
 #define PGT_GL_MEMBER(type, name) type name = nullptr;
@@ -212,6 +214,9 @@ struct StereoRenderer::Impl {
   GLint scene_view_projection = -1, sky_camera_to_world = -1, sky_principal = -1, sky_focal = -1;
   GLuint static_vao = 0, static_vbo = 0, actor_vao = 0, actor_vbo = 0, sky_vao = 0;
   GLsizei static_count = 0;
+  std::vector<mesh::StaticBlock> static_blocks;  // drawn only where they can reach the image
+  std::vector<GLint> run_first;                   // reused between frames
+  std::vector<GLsizei> run_count;
   // Left eye: grey (R8), ids (R32UI), depth (32F); right eye: grey and depth.
   GLuint fbo[2] = {0, 0};
   GLuint renderbuffers[5] = {0, 0, 0, 0, 0};
@@ -229,6 +234,7 @@ struct StereoRenderer::Impl {
 
     const std::vector<mesh::Vertex> scene = mesh::build_static_scene(world, origin);
     static_count = static_cast<GLsizei>(scene.size());
+    static_blocks = mesh::make_static_blocks(scene);
     make_vertex_array(static_vao, static_vbo);
     gl.BindBuffer(GL_ARRAY_BUFFER, static_vbo);
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.size() * sizeof(mesh::Vertex)),
@@ -328,8 +334,15 @@ struct StereoRenderer::Impl {
       gl.DrawArrays(GL_TRIANGLES, 0, actor_count);
     }
     if (static_count > 0) {
+      run_first.clear();
+      run_count.clear();
+      for (const auto& [first, count] : mesh::visible_runs(static_blocks, vp.cast<double>())) {
+        run_first.push_back(first);
+        run_count.push_back(count);
+      }
       gl.BindVertexArray(static_vao);
-      gl.DrawArrays(GL_TRIANGLES, 0, static_count);
+      if (!run_first.empty())
+        gl.MultiDrawArrays(GL_TRIANGLES, run_first.data(), run_count.data(), static_cast<GLsizei>(run_first.size()));
     }
     // Sky last, only where the depth is still the cleared far value.
     gl.DepthFunc(GL_GEQUAL);
