@@ -101,6 +101,27 @@ TEST(SensorReplay, ReplayedRunEqualsFreshRun) {
   EXPECT_EQ(recordings(cache).size(), 2u);
 }
 
+// The scenery's keys (static truth, sim::Frame::scenery_keys) are part of the recording: a replayed
+// run on the scenery test configuration (tests/data/scenery: the ego drives toward a building)
+// measures what the fresh run measures.
+TEST(SensorReplay, SceneryTruthIsReplayed) {
+  const fs::path root = testing::scratch_dir("sensor_replay", "scenery");
+  const std::string config = (fs::path(PGT_BINARY_DIR) / "test_data" / "scenery" / "scenery.sumocfg").string();
+  const std::string cache = (root / "cache").string();
+  const std::vector<std::string> common = {"--sumocfg", config, "--ego", "ego", "--frames", "110", "--no-report"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const auto fresh = run(with({"--no-cache", "--out", (root / "fresh").string()}));
+  ASSERT_NE(fresh.first, 2) << fresh.second;
+  run(with({"--cache", cache, "--out", (root / "recorded").string()}));
+  const auto replayed = run(with({"--cache", cache, "--out", (root / "replayed").string()}));
+  EXPECT_NE(replayed.second.find("sensor cache: replaying"), std::string::npos) << replayed.second;
+  EXPECT_EQ(without_timings(read(root / "fresh" / "metrics.json")), without_timings(read(root / "replayed" / "metrics.json")));
+}
+
 TEST(SensorReplay, IncompleteRecordingIsNotUsedAndIsRebuilt) {
   const fs::path root = testing::scratch_dir("sensor_replay", "incomplete");
   const std::string scenario = short_scenario(root).string();
