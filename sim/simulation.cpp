@@ -288,7 +288,8 @@ struct Simulation::State {
       if (p.outline.size() < 3) continue;
       p.height_m = *height;
       // OSM often maps one outline twice (building.yes and shop.mall of the same ways): coplanar
-      // walls of two ids would fight for every pixel. The taller of identical outlines stands.
+      // walls of two ids would fight for every pixel. Identical outlines are drawn once: the first
+      // id, at the greatest of their heights.
       std::ostringstream outline_text;
       outline_text.precision(17);
       for (const auto& point : p.outline) outline_text << point.x() << ',' << point.y() << ' ';
