@@ -90,6 +90,8 @@ class Simulation {
   const std::string& end_reason() const;  // empty while the world goes on
 
   const RoadGeometry& road() const;
+  // The configuration's drawn polygons and its POIs (sim/scenery.h), read once at load.
+  const Scenery& scenery() const;
   const std::string& ego_id() const;
   const SimulationConfig& config() const;
 

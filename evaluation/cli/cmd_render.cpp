@@ -29,7 +29,7 @@ const char* const kRenderUsage =
     "Simulates the scenario up to frame N (0 = the first frame) and writes what the stereo rig\n"
     "sees then into DIR: left.png and right.png (8-bit grey), depth.tiff (32-bit float, metres\n"
     "along the left optical axis, inf where sky) and ids.png (16-bit actor keys as in truth.csv,\n"
-    "0 = road, ground, sky).\n";
+    "and the keys of the configuration's buildings and POIs, docs/scenery.md; 0 = road, ground, sky).\n";
 
 namespace {
 
@@ -109,7 +109,7 @@ int render_command(const std::vector<std::string>& args) {
     sim::Simulation simulation(simulation_config(scenario));
     sim::Frame frame;
     for (int i = 0; i <= frame_index; ++i) frame = simulation.next();
-    render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road()));
+    render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road(), simulation.scenery()));
     images = to_images(renderer.render(to_rig_pose(frame.ego.rig), to_render_actors(frame.actors)));
   }
   const fs::path out(o.out);
