@@ -22,7 +22,7 @@ namespace pgt::eval {
 
 // A command line that cannot be read: main prints "pgt CMD: error: what" and the usage text.
 struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit UsageError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 struct CommandLine {

@@ -57,11 +57,11 @@ int pgt_main(const std::vector<std::string>& args) {
     } catch (const UsageError& e) {
       std::cerr << clear_line << "pgt " << name << ": error: " << e.what() << "\n" << *c.usage;
     } catch (const std::exception& e) {
-      std::cerr << clear_line << "pgt " << name << ": error: " << e.what() << "\n";
+      std::cerr << clear_line << "pgt " << name << ": error: " << one_line(e.what()) << "\n";  // any fault, one line
     }
     return 2;
   }
-  std::cerr << "pgt: error: unknown command '" << name << "'\n";
+  std::cerr << "pgt: error: unknown command '" << one_line(name) << "'\n";
   usage(std::cerr);
   return 2;
 }

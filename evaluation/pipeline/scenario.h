@@ -20,9 +20,15 @@
 
 namespace pgt::eval {
 
+// `text` as one line: line breaks and other control characters as escapes (\n, \r, \t, \xNN), so
+// that user data inside an error message (a file name, a value, a YAML parser's quote of the
+// offending character) cannot break the one-line error contract. Bytes from 0x80 up (UTF-8) stay.
+std::string one_line(const std::string& text);
+
+// Bad input: one line (one_line) naming the file, line and key where there is one.
 class ScenarioError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ScenarioError(const std::string& what) : std::runtime_error(one_line(what)) {}
 };
 
 // One `key: value` override and where it came from, so its errors can say so.

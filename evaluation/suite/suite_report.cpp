@@ -235,7 +235,8 @@ std::string suite_markdown(const SuiteResult& result, const std::string& command
   for (const SuiteScenario& s : result.scenarios) {
     md << "\n### " << s.name << "\n\n| metric | value |\n|---|---|\n";
     for (const auto& [key, summary] : s.metrics) {
-      const bool checked = std::any_of(s.checks.begin(), s.checks.end(), [&](const SuiteCheck& c) { return c.spec.metric == key; });
+      const std::string& metric = key;  // (a structured binding cannot be captured before C++20)
+      const bool checked = std::any_of(s.checks.begin(), s.checks.end(), [&](const SuiteCheck& c) { return c.spec.metric == metric; });
       if (checked || headline(key)) md << "| `" << key << "` | " << spread(summary) << " |\n";
     }
   }

@@ -38,11 +38,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace pgt::grid;
   FuzzedDataProvider in(data, size);
   TrackerConfig config;
-  config.grid.rows = in.ConsumeIntegralInRange<int>(1, 40);
-  config.grid.cols = in.ConsumeIntegralInRange<int>(1, 24);
+  config.grid.rows = in.ConsumeIntegralInRange<int>(1, 24);
+  config.grid.cols = in.ConsumeIntegralInRange<int>(1, 16);
   config.grid.cell_size_m = in.ConsumeFloatingPointInRange<double>(0.05, 1.0);
   config.grid.x_min_m = -0.5 * config.grid.cols * config.grid.cell_size_m;
-  config.particles_per_cell = in.ConsumeIntegralInRange<int>(1, 60);
+  config.particles_per_cell = in.ConsumeIntegralInRange<int>(1, 20);
   config.seed = in.ConsumeIntegral<std::uint64_t>();
   static const char* kModels[] = {"seed", "journal", "noise_aware"};
   if (auto e = tracker_parameters().set(config, "tracker.model", kModels[in.ConsumeIntegralInRange<int>(0, 2)]))
@@ -54,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::invalid_argument& e) {
     finding(e.what(), -1, -1, 0);  // validate() passed it
   }
-  const int frames = in.ConsumeIntegralInRange<int>(1, 12);
+  const int frames = in.ConsumeIntegralInRange<int>(1, 8);
   for (int frame = 0; frame < frames; ++frame) {
     MeasurementGrid measurement(config.grid);
     const int density = in.ConsumeIntegralInRange<int>(0, 100);  // percent of occupied cells

@@ -35,7 +35,10 @@ void check_odometry(const Odometry& odo) {
     throw std::invalid_argument("odometry.dt_s must be a positive number, got " + std::to_string(odo.dt_s));
 }
 
-#if defined(__x86_64__)
+// Clang refuses the eight-lane vector arguments of predict_lanes<Lanes8> in a function without AVX
+// (an ABI check that GCC does not make), so clang builds (scripts/sanitize.sh, the fuzz targets)
+// take the portable path, which gives the same particles bit for bit.
+#if defined(__x86_64__) && !defined(__clang__)
 #define PGT_AVX2_PREDICTION 1
 #else
 #define PGT_AVX2_PREDICTION 0

@@ -47,7 +47,9 @@ struct RunResult {
 };
 
 RunResult run_pgt(const fs::path& cfg, const fs::path& out, const std::vector<std::string>& extra) {
+  // The ideal sensor on a half-size camera: these tests are about the world, not the images.
   std::vector<std::string> args = {"run", "--sumocfg", cfg.string(), "--ego", "ego", "--set", "sensor=ideal",
+                                   "--set", "camera.width=320", "--set", "camera.height=240", "--set", "camera.focal_px=300",
                                    "--no-report", "--out", out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   ::testing::internal::CaptureStderr();
