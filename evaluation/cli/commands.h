@@ -30,6 +30,11 @@ extern const char* const kSuiteUsage;
 int sweep_command(const std::vector<std::string>& args);
 extern const char* const kSweepUsage;
 
+// pgt tune SCENARIO_DIR... --space FILE --out DIR [--budget N] [--seeds A-B] [-j N] [--plan FILE];
+// pgt tune --plan FILE --point I | --count; pgt tune --merge DIR [--plan FILE]
+int tune_command(const std::vector<std::string>& args);
+extern const char* const kTuneUsage;
+
 // pgt compare BASE NEW [--out DIR] [--all]: two suite or sweep outputs metric by metric across seeds;
 // exit 1 when a checked metric regressed significantly.
 int compare_command(const std::vector<std::string>& args);

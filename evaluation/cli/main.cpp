@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"run", run_command, &kRunUsage, "run one scenario end to end: metrics.json, frames.csv, plots, panels, report.html"},
     {"suite", suite_command, &kSuiteUsage, "run every scenario of a folder: table, summary.json, junit.xml"},
     {"sweep", sweep_command, &kSweepUsage, "parameter sweep: scenarios x values x seeds, sweep.csv and report.html (Slurm-ready)"},
+    {"tune", tune_command, &kTuneUsage, "parameter search (pagmo CMA-ES / NSGA-II): trials.csv, best.yaml, report.html (Slurm-ready)"},
     {"compare", compare_command, &kCompareUsage, "compare two suite or sweep outputs across seeds: compare.json, compare.md, compare.html"},
     {"params", params_command, &kParamsUsage, "list every settable key with type, default, range, unit and doc"},
     {"truth", truth_command, &kTruthUsage, "write a scenario's ground truth and odometry (truth.csv, odometry.csv)"},
