@@ -16,7 +16,8 @@ packages=(
   libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)
   libopencv-dev                       # tracker/stereo (SGBM), images; the only package with OpenCVConfig.cmake
   gnuplot-nox ffmpeg                  # report plots and the panel video
-  slurm-wlm munge                     # pgt sweep on a Slurm job array (tests/evaluation/slurm_sweep_test.sh)
+  slurm-wlm munge                     # pgt sweep/tune on Slurm job arrays (tests/evaluation/slurm_cluster.sh)
+  libpagmo-dev libboost-serialization-dev libtbb-dev   # pgt tune's search (pagmo2 2.18: CMA-ES, NSGA-II; pagmo needs Boost.Serialization and TBB)
 )
 
 missing=()
