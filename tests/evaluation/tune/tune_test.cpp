@@ -255,6 +255,48 @@ second_objective: particles.mean
   EXPECT_EQ(next.trials[0].number, 9);
 }
 
+// Bad input: exit 2, one line on stderr naming the file, key and line, and nothing written.
+TEST(Tune, BadInputIsOneLineAndWritesNothing) {
+  const fs::path dir = out_dir("bad_input");
+  const fs::path good = write_file(dir / "good.yaml", kDiffusionSpace);
+  const fs::path unknown_key = write_file(dir / "unknown_key.yaml", R"(parameters:
+  tracker.velocity_diffusion_mps_per_sqrt_s: { min: 0.1, max: 6.0, scale: log }
+  tracker.no_such_key: { min: 1, max: 2 }
+objective:
+  - { metric: follow_leader/grid.velocity_rmse_mps }
+)");
+  const fs::path other_scenario = write_file(dir / "other_scenario.yaml", R"(parameters:
+  tracker.velocity_diffusion_mps_per_sqrt_s: { min: 0.1, max: 6.0, scale: log }
+objective:
+  - { metric: urban_mixed/grid.velocity_rmse_mps }
+)");
+  const std::string fl = (kScenarios / "follow_leader").string(), out = (dir / "out").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;  // the whole line starts with "pgt tune: error: " and this
+  };
+  const std::vector<Case> cases = {
+      {{"tune", fl, "--space", unknown_key.string(), "--out", out}, unknown_key.string() + ":3: tracker.no_such_key: "},
+      {{"tune", fl, "--space", other_scenario.string(), "--out", out},
+       other_scenario.string() + ":4: objective.metric: 'urban_mixed/grid.velocity_rmse_mps': no scenario named 'urban_mixed'"},
+      {{"tune", fl, "--space", (dir / "missing.yaml").string(), "--out", out}, (dir / "missing.yaml").string() + ": no such file"},
+      {{"tune", fl, "--space", good.string(), "--budget", "3", "--out", out}, "--budget 3: less than one generation of 5 trials"},
+      {{"tune", fl, "--space", good.string(), "--population", "4", "--out", out}, "--population 4: CMA-ES needs at least 5"},
+      {{"tune", fl, "--space", good.string(), "--set", "tracker.particles_per_cell=0", "--out", out}, "--set tracker.particles_per_cell: "},
+      {{"tune", "--merge", dir.string()}, dir.string() + ": no tune.json, not a tuning folder"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> argv = {kPgt.string()};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    const int code = wait_process(spawn_process({argv, dir / "stdout.log", dir / "stderr.log"}));
+    const auto err = lines(testing::read_text(dir / "stderr.log"));
+    EXPECT_EQ(code, 2) << c.expected;
+    ASSERT_EQ(err.size(), 1u) << c.expected << "\n" << testing::read_text(dir / "stderr.log");
+    EXPECT_EQ(err[0].rfind("pgt tune: error: " + c.expected, 0), 0u) << err[0];
+    EXPECT_FALSE(fs::exists(out)) << "written despite the error: " << c.expected;
+  }
+}
+
 // The judge on its own: medians over seeds, a missing metric, a broken constraint.
 TEST(Tune, JudgesTrialsFromTheirRuns) {
   TuneSpec spec;
