@@ -28,7 +28,7 @@ fi
 [[ -f $trial ]] || { echo "tune.sbatch: $trial not found (set PGT_TUNE_TRIAL)" >&2; exit 2; }
 plan=$out/plan.json
 "$pgt" tune "$@" --out "$out" --plan "$plan"
-previous= tries=0
+previous='' tries=0
 while n=$("$pgt" tune --plan "$plan" --count) && ((n > 0)); do
   current=$(cat "$plan")
   if [[ $current == "$previous" ]]; then

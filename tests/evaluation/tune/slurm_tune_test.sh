@@ -18,7 +18,7 @@ objective:
   - { metric: follow_leader/grid.velocity_rmse_mps, weight: 1 }
 SPACE
 job=$(sbatch --parsable --chdir="$work/jobs" --output="$work/jobs/driver.out" \
-  --export=ALL,PGT="$pgt",PGT_TUNE_TRIAL="$source_dir/scripts/slurm/tune_trial.sbatch" \
+  --export="ALL,PGT=$pgt,PGT_TUNE_TRIAL=$source_dir/scripts/slurm/tune_trial.sbatch" \
   "$source_dir/scripts/slurm/tune.sbatch" "$out" "$scenario" --space "$space" --frames 10 --budget 10 \
   --population 5 --cache "$work/cache") || fail "sbatch tune.sbatch"
 job=${job%%;*}
