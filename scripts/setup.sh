@@ -11,13 +11,13 @@ packages=(
   zlib1g-dev                          # the sensor cache's frames (evaluation/pipeline/sensor_cache.cpp)
   libssl-dev                          # SHA-256 of the sensor cache keys (libcrypto)
   nlohmann-json3-dev                  # every JSON read and write
+  libpagmo-dev libboost-serialization-dev libtbb-dev   # pgt tune's search (pagmo2 2.18: CMA-ES, NSGA-II; pagmo needs Boost.Serialization and TBB)
   ccache                              # optional: faster rebuilds (CMake uses it when present)
   sumo sumo-tools                     # libsumo, netconvert, SUMO_HOME data
   libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)
   libopencv-dev                       # tracker/stereo (SGBM), images; the only package with OpenCVConfig.cmake
   gnuplot-nox ffmpeg                  # report plots and the panel video
-  slurm-wlm munge                     # pgt sweep/tune on Slurm job arrays (tests/evaluation/slurm_cluster.sh)
-  libpagmo-dev libboost-serialization-dev libtbb-dev   # pgt tune's search (pagmo2 2.18: CMA-ES, NSGA-II; pagmo needs Boost.Serialization and TBB)
+  slurm-wlm munge                     # pgt sweep on a Slurm job array (tests/evaluation/slurm_sweep_test.sh)
 )
 
 missing=()
