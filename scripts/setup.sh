@@ -8,10 +8,10 @@ packages=(
   libeigen3-dev                       # tracker/grid, tracker/reconstruction
   googletest libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   libyaml-cpp-dev                     # scenario.yaml
+  libpagmo-dev libboost-serialization-dev libtbb-dev   # pgt tune's search (pagmo2 2.18: CMA-ES, NSGA-II; pagmo needs Boost.Serialization and TBB)
   zlib1g-dev                          # the sensor cache's frames (evaluation/pipeline/sensor_cache.cpp)
   libssl-dev                          # SHA-256 of the sensor cache keys (libcrypto)
   nlohmann-json3-dev                  # every JSON read and write
-  libpagmo-dev libboost-serialization-dev libtbb-dev   # pgt tune's search (pagmo2 2.18: CMA-ES, NSGA-II; pagmo needs Boost.Serialization and TBB)
   ccache                              # optional: faster rebuilds (CMake uses it when present)
   sumo sumo-tools                     # libsumo, netconvert, SUMO_HOME data
   libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)
