@@ -7,6 +7,7 @@ add_library(render STATIC
   gl_context_osmesa.cpp
   scene_mesh.cpp
   shaders.cpp
+  sensor_faults.cpp
   stereo_renderer.cpp
 )
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})

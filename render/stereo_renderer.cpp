@@ -94,7 +94,7 @@ struct Eye {
 };
 
 Eye eye_of(const CameraRig& rig, const RigPose& pose, const Eigen::Vector2d& origin, bool right) {
-  const double h = pose.heading_rad, p = rig.pitch_deg * kPi / 180.0;
+  const double h = pose.heading_rad, p = (rig.pitch_deg + pose.pitch_deg) * kPi / 180.0;
   const Eigen::Vector3d forward(std::cos(h), std::sin(h), 0), up = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d x_axis(std::sin(h), -std::cos(h), 0);  // ego x: right of forward
   // Pitch rotates the optical axis down about the x axis: z = cos p forward - sin p up,
@@ -107,6 +107,17 @@ Eye eye_of(const CameraRig& rig, const RigPose& pose, const Eigen::Vector2d& ori
   eye.camera_to_world.col(2) = z_axis;
   eye.centre = Eigen::Vector3d(pose.x - origin.x(), pose.y - origin.y(), rig.height_m);
   if (right) eye.centre += rig.baseline_m * x_axis;
+  if (right && rig.right_rotation.any()) {
+    // The rectification error, in the right camera's own axes: yaw about y (down), pitch about
+    // x, roll about z; positive pitch tilts the optical axis down (as rig.pitch_deg does),
+    // positive yaw turns it right, positive roll turns x toward y.
+    const RightCameraRotation& e = rig.right_rotation;
+    const Eigen::Matrix3d error = (Eigen::AngleAxisd(e.yaw_deg * kPi / 180.0, Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(-e.pitch_deg * kPi / 180.0, Eigen::Vector3d::UnitX()) *
+                                   Eigen::AngleAxisd(e.roll_deg * kPi / 180.0, Eigen::Vector3d::UnitZ()))
+                                      .toRotationMatrix();
+    eye.camera_to_world = eye.camera_to_world * error;
+  }
   return eye;
 }
 
@@ -198,6 +209,8 @@ std::string CameraRig::validate() const {
   if (!(baseline_m > 0)) return "CameraRig.baseline_m must be > 0";
   if (!(height_m > 0)) return "CameraRig.height_m must be > 0 (the camera is above the road)";
   if (!(std::abs(pitch_deg) < 89)) return "CameraRig.pitch_deg must be within (-89, 89) degrees";
+  for (double angle : {right_rotation.pitch_deg, right_rotation.yaw_deg, right_rotation.roll_deg})
+    if (!(std::abs(angle) <= 10)) return "CameraRig.right_rotation: each angle must be within [-10, 10] degrees";
   if (!(near_m > 0)) return "CameraRig.near_m must be > 0";
   if (!(far_m > near_m)) return "CameraRig.far_m must be > near_m";
   return {};
@@ -358,6 +371,7 @@ struct StereoRenderer::Impl {
 
     frame.width = rig.width;
     frame.height = rig.height;
+    frame.body_pitch_deg = pose.pitch_deg;
     const std::size_t n = static_cast<std::size_t>(rig.width) * static_cast<std::size_t>(rig.height);
     frame.left.resize(n);
     frame.right.resize(n);

@@ -9,6 +9,9 @@
 //   RigPose places that origin in the world and gives the heading of its forward axis.
 // - Left camera centre: origin + height_m up. Right camera: baseline_m further along the
 //   ego's x (right) axis. Both optical axes are parallel; pitch_deg > 0 tilts them down.
+//   Two faults break that ideal (both zero by default): CameraRig::right_rotation turns the right
+//   camera about its own centre (a rectification error), RigPose::pitch_deg adds the vehicle
+//   body's pitch to both cameras (about their centres) in one frame.
 // - Pixel-centre coordinates: pixel (column i, row j) has its centre at (u, v) = (i, j),
 //   so the image spans u in [-0.5, width - 0.5]. A camera-frame point (X right, Y down,
 //   Z along the optical axis) projects to u = cx + focal_px X / Z, v = cy + focal_px Y / Z.
@@ -28,6 +31,25 @@
 
 namespace pgt::render {
 
+// A small rotation of the right camera about its centre, in its own axes (x right, y down, z
+// optical axis), applied as yaw, then pitch, then roll; degrees. Its image effect (closed forms,
+// tested in tests/render/sensor_faults_test.cpp), f the focal length, (x, y) = (u - cx, v - cy):
+// - pitch_deg > 0 tilts the right camera down about its x axis: every point's right-image row
+//   moves to y_R = f tan(atan(y_L / f) - pitch), about -f tan(pitch) near the centre: a vertical
+//   disparity the same at every column.
+// - yaw_deg > 0 turns it right about its y axis: x_R = f tan(atan(x / f) - yaw) for a point at
+//   x (nominal right-image column); near the centre disparities grow by f tan(yaw) (things seem
+//   nearer).
+// - roll_deg > 0 turns its x axis toward its y axis about the optical axis: the image turns by
+//   -roll, a horizontal line gets slope dv/du = -tan(roll), and the vertical disparity at column
+//   x is about -x sin(roll).
+struct RightCameraRotation {
+  double pitch_deg = 0;
+  double yaw_deg = 0;
+  double roll_deg = 0;
+  bool any() const { return pitch_deg != 0 || yaw_deg != 0 || roll_deg != 0; }
+};
+
 struct CameraRig {
   int width = 640;          // pixels
   int height = 480;         // pixels
@@ -39,6 +61,7 @@ struct CameraRig {
   double cy = -1;           // < 0: (height - 1) / 2
   double far_m = 200;       // depth beyond which nothing is drawn (reads as sky), metres
   double near_m = 0.05;     // depth below which geometry is clipped, metres
+  RightCameraRotation right_rotation;  // rectification error of the right camera (none by default)
 
   double principal_u() const { return cx >= 0 ? cx : 0.5 * (width - 1); }
   double principal_v() const { return cy >= 0 ? cy : 0.5 * (height - 1); }
@@ -50,6 +73,7 @@ struct RigPose {
   double x = 0;            // world position of the ego origin (road below the left camera), m
   double y = 0;
   double heading_rad = 0;  // forward axis, CCW from east
+  double pitch_deg = 0;    // the body's pitch this frame, added to CameraRig::pitch_deg (> 0 nose down)
 };
 
 enum class ActorShape { kVehicle, kPedestrian, kPole, kBox };
@@ -85,6 +109,9 @@ struct StereoFrame {
   std::vector<std::uint8_t> left, right;  // grey, row-major, top row first (OpenCV order)
   std::vector<float> depth;               // left camera Z, metres; +inf where sky
   std::vector<std::uint32_t> ids;         // left camera actor id; 0 = road, ground, sky
+  // The pose's body pitch the images were rendered with (RigPose::pitch_deg), degrees: the
+  // depth image is Z along the left optical axis pitched by rig.pitch_deg + body_pitch_deg.
+  double body_pitch_deg = 0;
 };
 
 // Owns one GL context and the static road geometry; renders one frame per call.

@@ -6,6 +6,7 @@ add_library(sim STATIC
   geometry.cpp
   odometry.cpp
   simulation.cpp
+  vehicle_pitch.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC Eigen3::Eigen PRIVATE SUMO::libsumocpp)

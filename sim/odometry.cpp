@@ -5,11 +5,12 @@
 namespace pgt::sim {
 
 std::string OdometryNoise::validate() const {
-  for (double v : {speed_noise_mps, yaw_rate_noise_rps, speed_bias_mps, yaw_rate_bias_rps}) {
+  for (double v : {speed_noise_mps, yaw_rate_noise_rps, speed_bias_mps, yaw_rate_bias_rps, speed_scale_error}) {
     if (!std::isfinite(v)) return "odometry noise/bias must be finite";
   }
   if (speed_noise_mps < 0) return "speed_noise_mps must be >= 0";
   if (yaw_rate_noise_rps < 0) return "yaw_rate_noise_rps must be >= 0";
+  if (!(speed_scale_error > -1)) return "speed_scale_error must be > -1";
   return {};
 }
 
@@ -19,7 +20,7 @@ Odometry OdometryModel::measure(double true_speed_mps, double true_yaw_rate_rps)
   // Always draw both samples, so the noise sequence does not depend on which std is zero.
   const double n_speed = unit_normal_(generator_);
   const double n_yaw = unit_normal_(generator_);
-  return {true_speed_mps + noise_.speed_bias_mps + noise_.speed_noise_mps * n_speed,
+  return {(1.0 + noise_.speed_scale_error) * true_speed_mps + noise_.speed_bias_mps + noise_.speed_noise_mps * n_speed,
           true_yaw_rate_rps + noise_.yaw_rate_bias_rps + noise_.yaw_rate_noise_rps * n_yaw};
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// Synthetic odometry: true rig speed and yaw rate plus constant bias and Gaussian noise,
-// drawn from a generator seeded once, so a seeded run is repeatable.
+// Synthetic odometry: true rig speed and yaw rate with a scale error, constant bias and Gaussian
+// noise, drawn from a generator seeded once, so a seeded run is repeatable:
+//   speed = (1 + speed_scale_error) v + speed_bias + N(0, speed_noise^2),
+//   yaw rate = omega + yaw_rate_bias + N(0, yaw_rate_noise^2).
 #include <cstdint>
 #include <random>
 #include <string>
@@ -14,6 +16,7 @@ struct OdometryNoise {
   double yaw_rate_noise_rps = 0;
   double speed_bias_mps = 0;       // constant offset
   double yaw_rate_bias_rps = 0;
+  double speed_scale_error = 0;    // relative (0.02: the wheel odometry reads 2 % fast), > -1
   // Empty when valid, else what is wrong (negative std, non-finite value).
   std::string validate() const;
 };

@@ -15,8 +15,10 @@
 #include "evaluation/pipeline/sumocfg_defaults.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/report/panels.h"
+#include "evaluation/pipeline/pipeline.h"
 #include "evaluation/pipeline/scenario.h"
 #include "evaluation/pipeline/world_conversion.h"
+#include "render/sensor_faults.h"
 #include "render/stereo_renderer.h"
 #include "sim/simulation.h"
 
@@ -29,7 +31,8 @@ const char* const kRenderUsage =
     "Simulates the scenario up to frame N (0 = the first frame) and writes what the stereo rig\n"
     "sees then into DIR: left.png and right.png (8-bit grey), depth.tiff (32-bit float, metres\n"
     "along the left optical axis, inf where sky) and ids.png (16-bit actor keys as in truth.csv,\n"
-    "0 = road, ground, sky).\n";
+    "0 = road, ground, sky). The camera faults (camera.* keys of camera_faults.h: noise, blur,\n"
+    "vignetting, right-camera gain and rotation, body pitch) are applied as in `pgt run`.\n";
 
 namespace {
 
@@ -106,11 +109,26 @@ int render_command(const std::vector<std::string>& args) {
   // Simulate and render before touching the output directory: errors leave nothing behind.
   Images images;
   {
-    sim::Simulation simulation(simulation_config(scenario));
+    // The camera faults as the pipeline applies them (pipeline.cpp): the body pitch from the ego's
+    // acceleration over the frames so far, the right camera's rotation, the image faults with
+    // that frame's noise seed.
+    const StageConfigs configs = make_stage_configs(scenario, scenario.sumo_seed);
+    sim::Simulation simulation(configs.simulation);
+    sim::PitchModel body_pitch(configs.faults.body_pitch);
     sim::Frame frame;
-    for (int i = 0; i <= frame_index; ++i) frame = simulation.next();
-    render::StereoRenderer renderer(to_camera_rig(scenario.camera), to_render_world(simulation.road()));
-    images = to_images(renderer.render(to_rig_pose(frame.ego.rig), to_render_actors(frame.actors)));
+    double previous_speed_mps = 0, pitch_deg = 0;
+    for (int i = 0; i <= frame_index; ++i) {
+      frame = simulation.next();
+      if (i > 0)
+        pitch_deg = body_pitch.step(longitudinal_acceleration(previous_speed_mps, frame.ego.speed_mps, scenario.dt), scenario.dt);
+      previous_speed_mps = frame.ego.speed_mps;
+    }
+    render::StereoRenderer renderer(configs.rig, to_render_world(simulation.road()));
+    render::RigPose pose = to_rig_pose(frame.ego.rig);
+    pose.pitch_deg = pitch_deg;
+    render::StereoFrame rendered = renderer.render(pose, to_render_actors(frame.actors));
+    render::apply_image_faults(configs.faults.image, configs.rig, sensor_noise_seed(configs.seed, frame_index), rendered);
+    images = to_images(rendered);
   }
   const fs::path out(o.out);
   std::error_code ec;

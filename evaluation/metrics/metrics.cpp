@@ -120,7 +120,11 @@ TruthCells truth_cells(const render::StereoFrame& images, const stereo::StereoCa
   const auto n = static_cast<std::size_t>(geometry.cell_count());
   out.key.assign(n, 0);
   std::vector<int> votes(n, 0);  // Boyer-Moore majority vote per cell
-  const Eigen::Isometry3f ego_from_camera = stereo::ego_from_left_camera(camera);
+  // The depth was rendered from the left camera as posed in that frame: the rig's pitch plus the
+  // body's (a fault the sensors suffer; the truth reprojects with it and stays exact).
+  stereo::StereoCamera posed = camera;
+  posed.pitch_deg += images.body_pitch_deg;
+  const Eigen::Isometry3f ego_from_camera = stereo::ego_from_left_camera(posed);
   for (int v = 0; v < images.height; ++v) {
     for (int u = 0; u < images.width; ++u) {
       const auto p = static_cast<std::size_t>(v * images.width + u);

@@ -30,6 +30,7 @@ add_custom_target(eval_pipeline_stage_build
   VERBATIM)
 
 add_library(eval_pipeline STATIC
+  camera_faults.cpp
   parameters.cpp
   pipeline.cpp
   scenario.cpp

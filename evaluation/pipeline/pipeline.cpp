@@ -46,6 +46,8 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
 
   c.camera = scenario.camera;
   c.rig = to_camera_rig(scenario.camera);
+  c.faults = scenario.faults;
+  c.rig.right_rotation = scenario.faults.right_rotation;
   // The tracker's stereo uncertainty (eq. 15-17) is the camera's, unless the tracker block says otherwise.
   c.tracker.baseline_m = scenario.camera.baseline_m;
   c.tracker.focal_px = scenario.camera.focal_px;
@@ -65,6 +67,7 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   c.settings.emplace_back("dt", text(scenario.dt));
   c.settings.emplace_back("sensor", stereo::to_string(c.stereo.sensor));
   list(c.settings, stereo::camera_parameters(), c.camera);
+  list(c.settings, camera_fault_parameters(), c.faults);
   list(c.settings, grid::tracker_parameters(), c.tracker);
   list(c.settings, stereo::stereo_parameters(), c.stereo);
   list(c.settings, recon::reconstruction_parameters(), c.reconstruction);
@@ -80,8 +83,11 @@ class LiveSensors : public SensorSource {
  public:
   explicit LiveSensors(const StageConfigs& configs)
       : seed_(configs.seed),
+        dt_s_(configs.simulation.dt_s),
+        image_faults_(configs.faults.image),
         simulation_(configs.simulation),
         renderer_(configs.rig, to_render_world(simulation_.road())),
+        body_pitch_(configs.faults.body_pitch),
         front_end_(configs.camera, configs.stereo, configs.tracker.grid) {}
 
   const SensorFrame& next() override {
@@ -90,8 +96,17 @@ class LiveSensors : public SensorSource {
     s.frame = simulation_.next();
     s.timings.sim = ms_since(t0);
 
+    // The body pitches with the ego's acceleration since the last frame (none before the first).
+    const double acceleration =
+        index_ == 0 ? 0.0 : longitudinal_acceleration(previous_speed_mps_, s.frame.ego.speed_mps, dt_s_);
+    const double pitch_deg = index_ == 0 ? 0.0 : body_pitch_.step(acceleration, dt_s_);
+    previous_speed_mps_ = s.frame.ego.speed_mps;
+
     t0 = Clock::now();
-    renderer_.render_into(to_rig_pose(s.frame.ego.rig), to_render_actors(s.frame.actors), s.images);
+    render::RigPose pose = to_rig_pose(s.frame.ego.rig);
+    pose.pitch_deg = pitch_deg;
+    renderer_.render_into(pose, to_render_actors(s.frame.actors), s.images);
+    render::apply_image_faults(image_faults_, renderer_.rig(), sensor_noise_seed(seed_, index_), s.images);
     s.timings.render = ms_since(t0);
 
     stereo::SensorImages sensor_images;
@@ -107,8 +122,12 @@ class LiveSensors : public SensorSource {
 
  private:
   std::uint64_t seed_;
+  double dt_s_;
+  render::ImageFaults image_faults_;
   sim::Simulation simulation_;
   render::StereoRenderer renderer_;
+  sim::PitchModel body_pitch_;
+  double previous_speed_mps_ = 0;
   stereo::StereoFrontEnd front_end_;
   SensorFrame current_;
   int index_ = 0;
@@ -120,6 +139,10 @@ std::unique_ptr<SensorSource> live_sensors(const StageConfigs& configs) { return
 
 std::uint64_t sensor_noise_seed(std::uint64_t seed, int index) {
   return seed * 1000003ULL + static_cast<std::uint64_t>(index);
+}
+
+double longitudinal_acceleration(double previous_speed_mps, double speed_mps, double dt_s) {
+  return (speed_mps - previous_speed_mps) / dt_s;
 }
 
 Pipeline::Pipeline(const StageConfigs& configs) : Pipeline(configs, live_sensors(configs)) {}

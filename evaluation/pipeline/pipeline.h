@@ -23,7 +23,8 @@ namespace pgt::eval {
 
 struct StageConfigs {
   sim::SimulationConfig simulation;
-  render::CameraRig rig;
+  render::CameraRig rig;          // the rendered cameras: the scenario's camera and its right-camera rotation fault
+  CameraFaults faults;            // image faults and body pitch (camera_faults.h); all off by default
   stereo::StereoCamera camera;
   stereo::StereoConfig stereo;
   grid::TrackerConfig tracker;
@@ -67,8 +68,13 @@ class SensorSource {
 // SUMO, the GL context and the stereo front end (throws on failure to start them).
 std::unique_ptr<SensorSource> live_sensors(const StageConfigs& configs);
 
-// The seed of the ideal sensor's disparity noise in frame `index` of a run seeded `seed`.
+// The seed of the ideal sensor's disparity noise, and of the image faults' noise (which draws its
+// own stream from it, render/sensor_faults.h), in frame `index` of a run seeded `seed`.
 std::uint64_t sensor_noise_seed(std::uint64_t seed, int index);
+
+// The ego's longitudinal acceleration between two frames dt_s apart, from their speeds, m/s^2:
+// what drives the body's pitch (sim/vehicle_pitch.h).
+double longitudinal_acceleration(double previous_speed_mps, double speed_mps, double dt_s);
 
 // One frame through every stage; references stay valid until the next step.
 struct FrameOutput {

@@ -82,6 +82,8 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
       number("odometry.speed_bias_mps", &S::odometry, &O::speed_bias_mps, "(-inf, inf)", "m/s", "constant offset of the ego speed"),
       number("odometry.yaw_rate_bias_dps", &S::odometry, &O::yaw_rate_bias_dps, "(-inf, inf)", "deg/s",
              "constant offset of the ego yaw rate"),
+      number("odometry.speed_scale_error_pct", &S::odometry, &O::speed_scale_error_pct, "[-50, 50]", "%",
+             "scale error of the ego speed: it reads (1 + pct/100) times the truth (wheel radius, tyre wear)"),
       number("sim.range_of_interest_m", &S::range_of_interest_m, "(0, inf)", "m",
              "actors within this distance of the rig are simulated in detail and reported"),
   });
@@ -91,7 +93,8 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
 // Throws ScenarioError(setting.error(what)) unless the key's table takes the value.
 void apply_scenario_key(Scenario& s, const Setting& setting) {
   std::optional<params::ParameterError> error;
-  if (starts_with(setting.key, "camera.")) error = stereo::camera_parameters().set(s.camera, setting.key, setting.value);
+  if (camera_fault_parameters().find(setting.key)) error = camera_fault_parameters().set(s.faults, setting.key, setting.value);
+  else if (starts_with(setting.key, "camera.")) error = stereo::camera_parameters().set(s.camera, setting.key, setting.value);
   else error = scenario_parameters().set(s, setting.key, setting.value);
   if (error) throw ScenarioError(setting.error(error->message));
 }
@@ -405,6 +408,7 @@ std::vector<Setting> read_params_file(const std::filesystem::path& file) {
 std::vector<params::ParameterInfo> settable_parameters() {
   std::vector<params::ParameterInfo> out = scenario_parameters().describe();
   for (auto& info : stereo::camera_parameters().describe()) out.push_back(std::move(info));
+  for (auto& info : camera_fault_parameters().describe()) out.push_back(std::move(info));
   for (auto& info : stage_parameter_infos()) out.push_back(std::move(info));
   out.push_back({"param.NAME", "scenario", "-", "-", "-", "a parameter of the scenario's `parameters:` block"});
   return out;
@@ -423,6 +427,7 @@ sim::SimulationConfig simulation_config(const Scenario& s) {
   c.odometry.speed_bias_mps = s.odometry.speed_bias_mps;
   c.odometry.yaw_rate_noise_rps = s.odometry.yaw_rate_noise_dps * kDegToRad;
   c.odometry.yaw_rate_bias_rps = s.odometry.yaw_rate_bias_dps * kDegToRad;
+  c.odometry.speed_scale_error = s.odometry.speed_scale_error_pct / 100.0;
   for (const auto& o : s.static_obstacles) {
     c.static_obstacles.push_back({o.id, o.type, o.x, o.y, o.heading_deg * kDegToRad, o.length_m, o.width_m, o.height_m});
   }

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "evaluation/pipeline/camera_faults.h"
 #include "sim/simulation.h"
 #include "tracker/grid/parameter_table.h"
 #include "tracker/stereo/stereo_config.h"
@@ -37,6 +38,7 @@ struct Setting {
 struct OdometrySpec {
   double speed_noise_mps = 0, yaw_rate_noise_dps = 0;  // Gaussian std
   double speed_bias_mps = 0, yaw_rate_bias_dps = 0;    // constant offsets
+  double speed_scale_error_pct = 0;                    // speed reads (1 + pct/100) times the truth
 };
 
 // Which statistic of a check's values over a suite's seeds is held against its bounds.
@@ -71,7 +73,8 @@ struct Scenario {
   bool frames_set = false;             // frames given (file, --set, --frames); else a generator chooses
   double dt = 0.05;                    // s
   std::string sensor = "stereo";       // stereo | ideal
-  stereo::StereoCamera camera;         // camera.*
+  stereo::StereoCamera camera;         // camera.* (what the tracker believes of its camera)
+  CameraFaults faults;                 // camera.* faults (camera_faults.h; what it is not told)
   OdometrySpec odometry;
   std::vector<StaticObstacleSpec> static_obstacles;
   // sumo.speed_profiles: vehicle id -> (time_s, speed_mps) knots, scripted exactly by the sim.
@@ -103,7 +106,7 @@ void apply_override(Scenario& scenario, const Setting& setting);
 // cannot be read, a value that is not a scalar or a key given twice.
 std::vector<Setting> read_params_file(const std::filesystem::path& file);
 
-// Every key a user can set (scenario, camera, odometry, sim and the stages' tables), with type,
+// Every key a user can set (scenario, camera, camera faults, odometry, sim and the stages' tables), with type,
 // default, range, unit and one line of doc.
 std::vector<params::ParameterInfo> settable_parameters();
 

@@ -33,8 +33,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kMagic[8] = {'P', 'G', 'T', 'S', 'F', '0', '0', '1'};
-constexpr int kFormat = 1;
+constexpr char kMagic[8] = {'P', 'G', 'T', 'S', 'F', '0', '0', '2'};
+constexpr int kFormat = 2;  // 2: the truth section holds the images' body pitch
 
 // --- Key text --------------------------------------------------------------------------------
 
@@ -127,6 +127,7 @@ std::string truth_bytes(const FrameOutput& out) {
   }
   w.put(out.timings.sim), w.put(out.timings.render), w.put(out.timings.stereo), w.put(out.timings.measurement);
   w.put(static_cast<std::int32_t>(out.images->width)), w.put(static_cast<std::int32_t>(out.images->height));
+  w.put(out.images->body_pitch_deg);
   w.put(static_cast<std::int32_t>(out.sensor->sensor));
   const grid::GridGeometry& g = out.sensor->grid.geometry;
   w.put(g.rows), w.put(g.cols), w.put(g.cell_size_m), w.put(g.z_min_m), w.put(g.x_min_m);
@@ -328,6 +329,7 @@ SensorKeyInputs sensor_key_inputs(const Scenario& scenario, const StageConfigs& 
   num("sim.odometry.speed_bias_mps", s.odometry.speed_bias_mps);
   num("sim.odometry.yaw_rate_noise_rps", s.odometry.yaw_rate_noise_rps);
   num("sim.odometry.yaw_rate_bias_rps", s.odometry.yaw_rate_bias_rps);
+  num("sim.odometry.speed_scale_error", s.odometry.speed_scale_error);
   num("sim.baseline_m", s.baseline_m);
   num("sim.range_of_interest_m", s.range_of_interest_m);
   num("sim.max_wait_for_ego_s", s.max_wait_for_ego_s);
@@ -356,6 +358,12 @@ SensorKeyInputs sensor_key_inputs(const Scenario& scenario, const StageConfigs& 
   num("rig.cy", r.cy);
   num("rig.far_m", r.far_m);
   num("rig.near_m", r.near_m);
+  num("rig.right_rotation.pitch_deg", r.right_rotation.pitch_deg);
+  num("rig.right_rotation.yaw_deg", r.right_rotation.yaw_deg);
+  num("rig.right_rotation.roll_deg", r.right_rotation.roll_deg);
+  // The camera faults (image noise, blur, vignetting, gains, right-camera rotation, body pitch):
+  // every key of their table, so a fault added there is in the key without a line here.
+  for (const auto& [key, value] : camera_fault_parameters().values(c.faults)) add(key, value);
 
   // The front end: its camera, its configuration (the stereo.* settings over the defaults, whose
   // code is in the build, plus what make_stage_configs sets) and the tracker's grid geometry.
@@ -473,6 +481,7 @@ void decode_sensor_frame(const std::string& bytes, bool left_image, SensorFrame&
   timings.measurement = t.get<double>();
   render::StereoFrame& im = into.images;
   im.width = t.get<std::int32_t>(), im.height = t.get<std::int32_t>();
+  im.body_pitch_deg = t.get<double>();
   stereo::FrameResult& sensor = into.sensor;
   sensor = stereo::FrameResult();
   sensor.sensor = static_cast<stereo::Sensor>(t.get<std::int32_t>());

@@ -5,8 +5,9 @@
 //
 // The key is the SHA-256 of a canonical text of its inputs: the build of the pre-tracker stages'
 // code, the contents of the SUMO files, and every parameter those stages take (world seed, camera,
-// odometry, sim, stereo.*, sensor, dt and the tracker's grid geometry). Tracker parameters other
-// than the grid geometry, reconstruction.*, evaluation.* and the frame count are not in it.
+// odometry, sim, the camera faults (camera_faults.h), stereo.*, sensor, dt and the tracker's grid
+// geometry). Tracker parameters other than the grid geometry, reconstruction.*, evaluation.* and the
+// frame count are not in it.
 //
 // Layout: <cache>/<key>/n<frames>/ holds one recording: frame_000000.bin ... (each frame
 // compressed losslessly, a CRC-32 at its end), key.txt (the key's inputs, for people) and

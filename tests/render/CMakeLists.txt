@@ -2,6 +2,7 @@ find_package(OpenCV REQUIRED COMPONENTS core calib3d imgcodecs)
 
 add_executable(render_tests
   scene_mesh_test.cpp
+  sensor_faults_test.cpp
   stereo_renderer_test.cpp
 )
 target_link_libraries(render_tests PRIVATE render ${OpenCV_LIBS} GTest::gtest_main)

@@ -2,6 +2,7 @@ add_executable(sim_tests
   ego_choice_test.cpp
   geometry_test.cpp
   odometry_test.cpp
+  vehicle_pitch_test.cpp
   simulation_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main)

@@ -35,6 +35,31 @@ TEST(Odometry, NoiseHasTheConfiguredStatisticsAndRepeatsWithTheSeed) {
   EXPECT_NEAR(std::sqrt(yaw_sum2 / n), 0.02, 0.001);
 }
 
+TEST(Odometry, SpeedScaleErrorAndYawRateBiasShowInTheMeans) {
+  // 3 % scale error, 0.5 deg/s yaw-rate bias, with noise: the means over many frames.
+  OdometryNoise noise;
+  noise.speed_noise_mps = 0.2;
+  noise.yaw_rate_noise_rps = 0.01;
+  noise.yaw_rate_bias_rps = 0.5 * M_PI / 180;
+  noise.speed_scale_error = 0.03;
+  OdometryModel model(noise, 3);
+  const int n = 20000;
+  double speed = 0, yaw = 0;
+  for (int i = 0; i < n; ++i) {
+    const Odometry o = model.measure(12.0, 0.1);
+    speed += o.speed_mps, yaw += o.yaw_rate_rps;
+  }
+  EXPECT_NEAR(speed / n, 12.0 * 1.03, 5 * 0.2 / std::sqrt(n));
+  EXPECT_NEAR(yaw / n, 0.1 + 0.5 * M_PI / 180, 5 * 0.01 / std::sqrt(n));
+  // Noise-free, the scale is exact and multiplies the truth only (not the bias).
+  OdometryNoise scale_only;
+  scale_only.speed_scale_error = -0.05;
+  scale_only.speed_bias_mps = 0.1;
+  EXPECT_DOUBLE_EQ(OdometryModel(scale_only, 1).measure(20, 0).speed_mps, 19.1);
+  scale_only.speed_scale_error = -1;
+  EXPECT_FALSE(scale_only.validate().empty());
+}
+
 TEST(Odometry, RejectsNegativeNoise) {
   EXPECT_FALSE((OdometryNoise{-1, 0, 0, 0}.validate().empty()));
   EXPECT_TRUE(OdometryNoise{}.validate().empty());
