@@ -107,6 +107,53 @@ panel_frames: [0, 11]
   EXPECT_TRUE(c.validate().empty());
 }
 
+TEST(Scenario, CameraFaultsAreCameraKeysOffByDefault) {
+  // The fault keys sit in the camera block beside the camera's own; each lands in its struct, the
+  // odometry scale error in SI for the simulation.
+  const auto dir = write_yaml("faults", R"(sumo: { config: follow_leader.sumocfg, ego: ego }
+camera: { focal_px: 610, read_noise_grey: 2.5, shot_noise_e_per_grey: 8, blur_sigma_px: 0.7, vignetting: 0.4,
+          right_gain: 1.1, right_offset_grey: -3, right_pitch_error_deg: 0.2, right_yaw_error_deg: -0.1,
+          right_roll_error_deg: 0.3, body_pitch_gain_deg_per_mps2: 0.25, body_pitch_frequency_hz: 1.2,
+          body_pitch_damping_ratio: 0.35 }
+odometry: { speed_scale_error_pct: 2.5 }
+)");
+  const Scenario s = load_scenario(dir / "scenario.yaml");
+  EXPECT_DOUBLE_EQ(s.camera.focal_px, 610);
+  EXPECT_DOUBLE_EQ(s.faults.image.read_noise_grey, 2.5);
+  EXPECT_DOUBLE_EQ(s.faults.image.shot_noise_e_per_grey, 8);
+  EXPECT_DOUBLE_EQ(s.faults.image.blur_sigma_px, 0.7);
+  EXPECT_DOUBLE_EQ(s.faults.image.vignetting, 0.4);
+  EXPECT_DOUBLE_EQ(s.faults.image.right_gain, 1.1);
+  EXPECT_DOUBLE_EQ(s.faults.image.right_offset_grey, -3);
+  EXPECT_DOUBLE_EQ(s.faults.right_rotation.pitch_deg, 0.2);
+  EXPECT_DOUBLE_EQ(s.faults.right_rotation.yaw_deg, -0.1);
+  EXPECT_DOUBLE_EQ(s.faults.right_rotation.roll_deg, 0.3);
+  EXPECT_DOUBLE_EQ(s.faults.body_pitch.gain_deg_per_mps2, 0.25);
+  EXPECT_DOUBLE_EQ(s.faults.body_pitch.natural_frequency_hz, 1.2);
+  EXPECT_DOUBLE_EQ(s.faults.body_pitch.damping_ratio, 0.35);
+  EXPECT_DOUBLE_EQ(simulation_config(s).odometry.speed_scale_error, 0.025);
+
+  const Scenario plain = load_scenario(kScenarios / "follow_leader");
+  EXPECT_FALSE(plain.faults.image.any());
+  EXPECT_FALSE(plain.faults.right_rotation.any());
+  EXPECT_EQ(plain.faults.body_pitch.gain_deg_per_mps2, 0.0);
+  EXPECT_EQ(plain.odometry.speed_scale_error_pct, 0.0);
+
+  // Out of range: the key and its rule, from the scenario file or --set.
+  Scenario t = plain;
+  try {
+    apply_override(t, Setting{"camera.read_noise_grey", "100"});
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "--set camera.read_noise_grey: must be in [0, 64], got 100");
+  }
+  EXPECT_THROW(apply_override(t, Setting{"camera.vignetting", "-0.1"}), ScenarioError);
+  EXPECT_THROW(apply_override(t, Setting{"camera.right_pitch_error_deg", "6"}), ScenarioError);
+  EXPECT_THROW(apply_override(t, Setting{"camera.body_pitch_damping_ratio", "0"}), ScenarioError);
+  EXPECT_THROW(apply_override(t, Setting{"odometry.speed_scale_error_pct", "-60"}), ScenarioError);
+  EXPECT_FALSE(t.faults.image.any());  // refused values leave the scenario alone
+}
+
 TEST(Scenario, ErrorsNameFileLineAndKey) {
   const std::string base = "sumo: { config: follow_leader.sumocfg, ego: ego }\n";
   struct Case { const char* name; std::string yaml; std::string expect; };

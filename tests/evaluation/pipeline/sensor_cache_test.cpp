@@ -101,6 +101,37 @@ TEST(SensorKey, ChangesWithEveryInputOfThePreTrackerStages) {
   EXPECT_NE(sensor_key(inputs), built);
 }
 
+TEST(SensorKey, ChangesWithEveryCameraFaultAndTheOdometryScale) {
+  // Every key of the fault table (so a fault added there is covered), at a value off its default.
+  const std::string base = key_with("tracker.particles_per_cell", "50");
+  std::set<std::string> keys = {base};
+  std::size_t changed = 0;
+  for (const auto& p : camera_fault_parameters().parameters()) {
+    CameraFaults faults;
+    const std::string value = p.key == "camera.right_gain" ? "1.05"
+                              : p.key == "camera.body_pitch_frequency_hz" ? "2"
+                              : p.key == "camera.body_pitch_damping_ratio" ? "0.8"
+                                                                           : "0.5";
+    ASSERT_FALSE(p.set(faults, value)) << p.key;
+    ASSERT_NE(p.get(faults), p.get(CameraFaults{})) << p.key;
+    const std::string key = key_with(p.key, value);
+    EXPECT_NE(key, base) << p.key;
+    keys.insert(key);
+    ++changed;
+  }
+  EXPECT_EQ(changed, 12u);
+  EXPECT_NE(key_with("odometry.speed_scale_error_pct", "1"), base);
+  keys.insert(key_with("odometry.speed_scale_error_pct", "1"));
+  EXPECT_EQ(keys.size(), changed + 2);  // no two collide
+
+  // The defaults are the scenario's as loaded: setting one to its default keeps the key.
+  EXPECT_EQ(key_with("camera.read_noise_grey", "0"), base);
+  // The rig carries the right camera's rotation to the renderer.
+  Scenario s = load_scenario(kScenarios / "follow_leader");
+  apply_override(s, Setting{"camera.right_roll_error_deg", "0.3"});
+  EXPECT_DOUBLE_EQ(make_stage_configs(s, 1).rig.right_rotation.roll_deg, 0.3);
+}
+
 TEST(SensorKey, StaysForTrackerOnlyChanges) {
   const std::string base = key_with("tracker.particles_per_cell", "50");
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
