@@ -59,6 +59,7 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   for (const Setting& setting : scenario.settings)
     if (auto error = set_stage_parameter(stages, setting.key, setting.value)) throw ScenarioError(setting.error(error->message));
   if (auto error = stereo::validate(c.camera)) fail(scenario, *error);
+  if (auto error = camera_fault_parameters().check(c.faults)) fail(scenario, *error);
   if (auto error = validate(stages)) fail(scenario, *error);
 
   c.settings.emplace_back("scenario", scenario.name);

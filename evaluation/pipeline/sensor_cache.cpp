@@ -650,6 +650,7 @@ void SensorRecorder::add(const FrameOutput& frame) {
   d.frame = *frame.frame;
   d.images.width = frame.images->width;
   d.images.height = frame.images->height;
+  d.images.body_pitch_deg = frame.images->body_pitch_deg;
   d.images.left = frame.images->left;
   d.images.depth = frame.images->depth;
   d.images.ids = frame.images->ids;

@@ -2,6 +2,7 @@
 // llvmpipe uses LP_NUM_THREADS rendering threads (default: the number of CPUs).
 #include <benchmark/benchmark.h>
 
+#include "render/sensor_faults.h"
 #include "render/stereo_renderer.h"
 #include "tests/render/test_scenes.h"
 
@@ -45,6 +46,27 @@ void BM_RenderEmptyRoad(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderEmptyRoad)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The camera faults on one 640x480 pair (render/sensor_faults.h): 0 noise only (read + shot),
+// 1 blur only (sigma 1.5 px), 2 every image fault.
+void BM_ApplyImageFaults(benchmark::State& state) {
+  CameraRig rig;
+  StereoRenderer renderer(rig, test::town_street());
+  const StereoFrame clean = renderer.render(RigPose{0, -1.6, 0.0}, test::town_traffic());
+  ImageFaults faults;
+  if (state.range(0) != 1) faults.read_noise_grey = 2, faults.shot_noise_e_per_grey = 10;
+  if (state.range(0) != 0) faults.blur_sigma_px = 1.5;
+  if (state.range(0) == 2) faults.vignetting = 0.5, faults.right_gain = 0.9;
+  StereoFrame frame = clean;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    frame.left = clean.left;
+    frame.right = clean.right;
+    apply_image_faults(faults, rig, seed++, frame);
+    benchmark::DoNotOptimize(frame.left.data());
+  }
+}
+BENCHMARK(BM_ApplyImageFaults)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace pgt::render

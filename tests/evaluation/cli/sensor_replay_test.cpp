@@ -101,6 +101,35 @@ TEST(SensorReplay, ReplayedRunEqualsFreshRun) {
   EXPECT_EQ(recordings(cache).size(), 2u);
 }
 
+TEST(SensorReplay, ReplayedRunWithCameraFaultsEqualsFreshRun) {
+  // Image noise, a right-camera rotation and the body's pitch (the ego accelerates from t = 1 s,
+  // frame 20): the recording keeps the faulty images' results and the pitch the truth needs.
+  const fs::path root = testing::scratch_dir("sensor_replay", "faults");
+  const std::string scenario = short_scenario(root).string();
+  const std::string cache = (root / "cache").string();
+  const std::vector<std::string> common = {scenario, "--frames", "30", "--set", "evaluation.video_every=0",
+                                           "--set", "camera.read_noise_grey=3", "--set", "camera.right_pitch_error_deg=0.1",
+                                           "--set", "camera.body_pitch_gain_deg_per_mps2=0.5"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const auto fresh = run(with({"--no-cache", "--out", (root / "fresh").string()}));
+  ASSERT_NE(fresh.first, 2) << fresh.second;
+  const auto recorded = run(with({"--cache", cache, "--out", (root / "recorded").string()}));
+  EXPECT_NE(recorded.second.find("sensor cache: recording"), std::string::npos) << recorded.second;
+  const auto replayed = run(with({"--cache", cache, "--out", (root / "replayed").string()}));
+  EXPECT_NE(replayed.second.find("sensor cache: replaying"), std::string::npos) << replayed.second;
+  expect_same_outputs(root / "fresh", root / "recorded");
+  expect_same_outputs(root / "fresh", root / "replayed");
+  // And the faults did reach the sensors: the clean run's metrics differ.
+  const auto clean = run({scenario, "--frames", "30", "--set", "evaluation.video_every=0", "--no-cache", "--no-report",
+                          "--out", (root / "clean").string()});
+  ASSERT_NE(clean.first, 2) << clean.second;
+  EXPECT_NE(without_timings(read(root / "clean" / "metrics.json")), without_timings(read(root / "fresh" / "metrics.json")));
+}
+
 TEST(SensorReplay, IncompleteRecordingIsNotUsedAndIsRebuilt) {
   const fs::path root = testing::scratch_dir("sensor_replay", "incomplete");
   const std::string scenario = short_scenario(root).string();
