@@ -50,8 +50,7 @@ def read_sweep(folder):
     for point_json in sorted(folder.glob("points/*/point.json"), key=lambda p: int(p.parent.name)):
         point = json.loads(point_json.read_text())
         metrics = json.loads((point_json.parent / "metrics.json").read_text())
-        (k, v), = point["params"].items() if isinstance(point["params"], dict) else [tuple(point["params"][0])]
-        key = k
+        key, v = point["params"][0]  # [[KEY, VALUE]]: one swept parameter
         if v not in values:
             values.append(v)
         scenario = pathlib.Path(point["scenario"]).name
@@ -83,7 +82,7 @@ def main(folders):
     for folder in map(pathlib.Path, folders):
         key, values, points = read_sweep(folder)
         if not values:
-            print(f"| {folder}: no finished points | | " + " | " * len(HEADLINE), file=sys.stderr)
+            print(f"{folder}: no finished points", file=sys.stderr)
             continue
         base = points[values[0]]
         if not baseline_printed:
