@@ -8,6 +8,7 @@ add_library(render STATIC
   scene_mesh.cpp
   shaders.cpp
   static_culling.cpp
+  sensor_faults.cpp
   stereo_renderer.cpp
 )
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
