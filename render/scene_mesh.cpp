@@ -412,6 +412,24 @@ Eigen::AlignedBox2d ground_bounds(const World& world) {
 }
 
 std::vector<Vertex> build_static_scene(const World& world_in, const Vector2d& origin) {
+  // A network this bench can draw: every point finite and within kMaxSceneExtentM of the origin
+  // (float vertices, and markings dashed every 9 m, along a lane of 1e300 m would never end).
+  auto check = [&](const Vector2d& p, const char* what) {
+    if (!p.allFinite() || !origin.allFinite())
+      throw std::invalid_argument(std::string("render: a ") + what + " point is not a finite number");
+    if ((p - origin).norm() > kMaxSceneExtentM)
+      throw std::invalid_argument(std::string("render: a ") + what + " point lies " + std::to_string((p - origin).norm()) +
+                                  " m from the scene's centre, more than the " + std::to_string(kMaxSceneExtentM) +
+                                  " m this renderer draws in float precision");
+  };
+  for (const RoadLane& lane : world_in.lanes) {
+    if (!std::isfinite(lane.width_m) || lane.width_m < 0 || lane.width_m > 1000)
+      throw std::invalid_argument("render: a lane width of " + std::to_string(lane.width_m) + " m (0 to 1000 m)");
+    for (const Vector2d& p : lane.centreline) check(p, "lane");
+  }
+  for (const auto& junction : world_in.junctions)
+    for (const Vector2d& p : junction) check(p, "junction");
+
   // Work in scene coordinates throughout.
   World world = world_in;
   for (RoadLane& lane : world.lanes)

@@ -62,7 +62,9 @@ Eigen::AlignedBox2d ground_bounds(const World& world);
 
 // The static scene: scenery (solids, then fixtures), markings, sidewalks, road, junctions, ground
 // (in that order, so that nearer layers are drawn first and hide the ones below early). Throws
-// std::invalid_argument for scenery with id 0 or a height <= 0.
+// std::invalid_argument for scenery with id 0 or a height <= 0, a lane or junction point that is not
+// finite or lies more than kMaxSceneExtentM from the origin, a lane width outside [0, 1000] m.
+inline constexpr double kMaxSceneExtentM = 1.0e6;
 std::vector<Vertex> build_static_scene(const World& world, const Eigen::Vector2d& origin);
 
 // Appends one scenery solid: a wall per outline edge (texture coordinates: arc length along the

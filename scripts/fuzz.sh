@@ -41,7 +41,9 @@ for t in "${targets[@]}"; do
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   found=$(ls "$work/$t/artifacts" | wc -l)
-  echo "$t: $execs executions in ${runs:+$runs runs}${runs:-$seconds s}, exit $rc, $found finding(s)"
+  budget="$seconds s"
+  [[ -z $runs ]] || budget="at most $runs runs"
+  echo "$t: $execs executions ($budget), exit $rc, $found finding(s)"
   if ((rc != 0 || found > 0)); then
     status=1
     grep -m1 -E 'ERROR|SUMMARY|runtime error|abort|refus|accepted' "$log" | sed 's/^/  /' || true

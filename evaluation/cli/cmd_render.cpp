@@ -31,12 +31,9 @@ const char* const kRenderUsage =
     "Simulates the scenario up to frame N (0 = the first frame) and writes what the stereo rig\n"
     "sees then into DIR: left.png and right.png (8-bit grey), depth.tiff (32-bit float, metres\n"
     "along the left optical axis, inf where sky) and ids.png (16-bit actor keys as in truth.csv,\n"
-    "and the keys of the configuration's buildings and POIs, docs/scenery.md; 0 = road, ground, sky).
-"
-    "The camera faults (camera.* keys of camera_faults.h: noise, blur, vignetting, right-camera gain
-"
-    "and rotation, body pitch) are applied as in `pgt run`.
-";
+    "and the keys of the configuration's buildings and POIs, docs/scenery.md; 0 = road, ground, sky).\n"
+    "The camera faults (camera.* keys of camera_faults.h: noise, blur, vignetting, right-camera gain\n"
+    "and rotation, body pitch) are applied as in `pgt run`.\n";
 
 namespace {
 

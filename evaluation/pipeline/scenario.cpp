@@ -398,7 +398,11 @@ Scenario load_scenario(const std::filesystem::path& dir_or_yaml) {
   if (auto problem = file_problem(file)) throw ScenarioError(file.string() + ": " + *problem);
   const YAML::Node root = load_yaml(file);
   const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
-  return Reader(file).read(root, dir);
+  try {
+    return Reader(file).read(root, dir);
+  } catch (const YAML::Exception& e) {  // a node of the wrong kind (a map as a key, ...): where it is
+    throw ScenarioError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego) {
@@ -455,7 +459,11 @@ std::vector<Setting> read_params_file(const std::filesystem::path& file) {
       }
     }
   };
-  walk(root, "");
+  try {
+    walk(root, "");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
   // Keys given twice through different spellings (a block and a dotted key) are refused as well.
   std::map<std::string, int> seen;
   for (const auto& s : out) {

@@ -80,6 +80,25 @@ TEST(BuildStaticScene, SolidEdgesDashedSeparatorsAndSolidCentreLines) {
   EXPECT_NEAR(centre_area, 2 * 90 * kEdgeLineWidth, 1e-3);
 }
 
+// Found by fuzz_scene_mesh: a lane 1e300 m long dashed its markings every 9 m, forever. A network
+// beyond kMaxSceneExtentM, or with a point that is not finite, is refused at once instead.
+TEST(BuildStaticScene, RefusesNetworksItCannotDraw) {
+  auto world_with = [](Eigen::Vector2d far_point, double width = 3.2) {
+    World w;
+    w.lanes.push_back({{{0, 0}, far_point}, width, false});
+    w.lanes.push_back({{{0, 3.2}, far_point + Eigen::Vector2d(0, 3.2)}, width, false});  // a neighbour: dashed separator
+    return w;
+  };
+  EXPECT_NO_THROW(build_static_scene(world_with({2000, 0}), {0, 0}));
+  EXPECT_THROW(build_static_scene(world_with({1e300, 0}), {0, 0}), std::invalid_argument);
+  EXPECT_THROW(build_static_scene(world_with({2.0 * kMaxSceneExtentM, 0}), {0, 0}), std::invalid_argument);
+  EXPECT_THROW(build_static_scene(world_with({std::nan(""), 0}), {0, 0}), std::invalid_argument);
+  EXPECT_THROW(build_static_scene(world_with({100, 0}, INFINITY), {0, 0}), std::invalid_argument);
+  World junction;
+  junction.junctions.push_back({{0, 0}, {10, 0}, {INFINITY, 10}});
+  EXPECT_THROW(build_static_scene(junction, {0, 0}), std::invalid_argument);
+}
+
 TEST(AppendActor, EveryShapeFitsItsBoxAndCarriesItsId) {
   for (const ActorShape shape :
        {ActorShape::kVehicle, ActorShape::kPedestrian, ActorShape::kPole, ActorShape::kBox}) {

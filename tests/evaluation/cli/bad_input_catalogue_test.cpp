@@ -106,6 +106,8 @@ const std::vector<Case> kCases = {
   {"run_out_inside_symlink_loop", {"run", "@FL", "--out", "@LOOP/x"}, {"--out ", "loop/x: a loop of symbolic links"}},
   {"run_set_value_with_a_newline", {"run", "@FL", "--set", "tracker.particles_per_cell=5\n0", "--out", "@OUT"}, {"tracker.particles_per_cell", "5\\n0"}},
   {"run_params_yaml_error_quoting_a_control_character", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1:", "unknown escape character", "\\x01"}, std::nullopt, "a: \"\\\x01\"\n"},
+  {"run_params_map_as_a_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1:", "bad conversion"}, std::nullopt, "? { a: 1 }\n: 2\n"},
+  {"run_yaml_map_as_a_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5:", "bad conversion"}, Y("? ego: [[0, 5.5]]\n")},
   {"run_params_is_a_folder", {"run", "@FL", "--params", "@EMPTY", "--out", "@OUT"}, {"empty: a folder, not a file"}},
   // --- run: --params files --------------------------------------------------------------------
   {"run_params_unknown_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cel"}, {}, "tracker:\n  particles_per_cel: 3\n"},
