@@ -100,6 +100,10 @@ int render_command(const std::vector<std::string>& args) {
   for (const auto& setting : o.overrides()) apply_override(scenario, setting);
   if (o.frames) scenario.frames = *o.frames, scenario.frames_set = true;
   if (o.seed) scenario.sumo_seed = *o.seed;
+  // One frame needs no run to the configuration's end: with an ego given, frames stop at it (an
+  // ego that leaves before says so); --ego auto still takes its bounded pre-pass.
+  if (scenario.bare_sumocfg && !scenario.frames_set && scenario.ego != "auto")
+    scenario.frames = frame_index + 1, scenario.frames_set = true;
   resolve_sumocfg_defaults(scenario, scenario.sumo_seed,
                            [](const std::string& text) { std::cerr << "pgt render: " << text << "\n"; });
   const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
