@@ -5,9 +5,11 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -123,6 +125,17 @@ void write_text_file(const fs::path& file, const std::string& text) {
     fs::remove(tmp, ignored);
     throw std::runtime_error(file.string() + ": cannot write (" + ec.message() + ")");
   }
+}
+
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream s;
+  s << std::hex << std::setw(16) << std::setfill('0') << h;
+  return s.str();
 }
 
 }  // namespace pgt::eval

@@ -20,6 +20,8 @@ std::string read_file(const std::filesystem::path& file);  // throws naming the 
 // std::runtime_error naming the file when it cannot be written.
 void write_text_file(const std::filesystem::path& file, const std::string& text);
 std::string base64(const std::string& bytes);
+// FNV-1a, 64 bit, as 16 hex digits: a stable id for the same text on every machine (sweep and tuning ids).
+std::string fnv1a_hex(const std::string& text);
 
 // Removes the listed files when it goes out of scope (temporary scripts, data, logs).
 struct TempFiles {

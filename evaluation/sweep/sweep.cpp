@@ -44,17 +44,6 @@ const char* const kTimeAxis = "timing_ms.tracking";
 
 // --- Small helpers ----------------------------------------------------------------------------
 
-// FNV-1a, 64 bit: a stable id for the same text on every machine.
-std::string hash_hex(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  std::ostringstream s;
-  s << std::hex << std::setw(16) << std::setfill('0') << h;
-  return s.str();
-}
 
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -132,7 +121,7 @@ std::string point_key(const SweepPlan& plan, const SweepPoint& p) {
   for (const auto& [k, v] : p.params) s << k << "\t" << v << "\n";
   s << "seed\t" << optional_text(p.seed) << "\nframes\t" << optional_text(plan.spec.frames) << "\n";
   for (const auto& set : plan.spec.sets) s << "set\t" << set.key << "\t" << set.value << "\n";
-  return hash_hex(s.str());
+  return fnv1a_hex(s.str());
 }
 
 // metrics.json flattened back to its dotted keys (null: absent), plus the checks.
@@ -270,7 +259,7 @@ SweepPlan make_plan(SweepSpec spec) {
     names.push_back(base.name);
   }
   spec.out = fs::absolute(spec.out).lexically_normal();
-  plan.id = hash_hex(spec_text(spec));
+  plan.id = fnv1a_hex(spec_text(spec));
 
   // The Cartesian product: scenarios outermost, then the parameters in order, seeds innermost.
   std::size_t combos = 1;

@@ -27,17 +27,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // slope towards feasibility (CMA-ES and NSGA-II only rank fitness values).
 constexpr double kInfeasible = 1e6;
 
-// FNV-1a, 64 bit, as the sweep's id: a stable id for the same text on every machine.
-std::string hash_hex(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  std::ostringstream s;
-  s << std::hex << std::setw(16) << std::setfill('0') << h;
-  return s.str();
-}
 
 Json read_json(const fs::path& file) {
   std::ifstream in(file);
@@ -97,7 +86,7 @@ std::string trial_key(const Tuning& tuning, const Trial& trial) {
   s << std::setprecision(17);
   for (double x : trial.x) s << x << "\n";
   for (const auto& [k, v] : trial.params) s << k << "\t" << v << "\n";
-  return hash_hex(s.str());
+  return fnv1a_hex(s.str());
 }
 
 Trial search_trial(const Tuning& tuning, int generation, int index, std::vector<double> x) {
@@ -181,7 +170,7 @@ Tuning make_tuning(TuneSpec spec) {
     throw ScenarioError("--budget " + std::to_string(spec.budget) + ": less than one generation of " +
                         std::to_string(t.search.population) + " trials");
   t.spec = std::move(spec);
-  t.id = hash_hex(spec_text(t));
+  t.id = fnv1a_hex(spec_text(t));
   return t;
 }
 
