@@ -202,7 +202,7 @@ class Reader {
         require_sequence(value, key);
         for (const auto& f : value) {
           const double frame = number(f, key);
-          if (frame != std::floor(frame) || frame < 0) fail(f, key, "expected a frame index >= 0");
+          if (frame != std::floor(frame) || frame < 0 || frame > 1e9) fail(f, key, "expected a frame index in [0, 1e9]");
           s.panel_frames.push_back(static_cast<int>(frame));
         }
       } else {

@@ -108,6 +108,7 @@ const std::vector<Case> kCases = {
   {"run_params_yaml_error_quoting_a_control_character", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1:", "unknown escape character", "\\x01"}, std::nullopt, "a: \"\\\x01\"\n"},
   {"run_params_map_as_a_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1:", "bad conversion"}, std::nullopt, "? { a: 1 }\n: 2\n"},
   {"run_yaml_map_as_a_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5:", "bad conversion"}, Y("? ego: [[0, 5.5]]\n")},
+  {"run_yaml_panel_frame_beyond_int", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5:", "panel_frames", "[0, 1e9]"}, Y("panel_frames: [40, 1e65]\n")},
   {"run_params_is_a_folder", {"run", "@FL", "--params", "@EMPTY", "--out", "@OUT"}, {"empty: a folder, not a file"}},
   // --- run: --params files --------------------------------------------------------------------
   {"run_params_unknown_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cel"}, {}, "tracker:\n  particles_per_cel: 3\n"},
