@@ -331,8 +331,14 @@ SweepPlan read_plan(const fs::path& file, const fs::path& out) {
     for (const auto& sc : root.at("scenarios")) spec.scenarios.emplace_back(sc.get<std::string>());
     for (const auto& p : root.at("parameters"))
       spec.parameters.push_back({p.at("key").get<std::string>(), p.at("values").get<std::vector<std::string>>()});
-    spec.seeds = root.at("seeds").get<std::vector<std::uint64_t>>();
-    if (!root.at("frames").is_null()) spec.frames = root.at("frames").get<int>();
+    // Whole numbers only: nlohmann turns a float into an integer type by a cast, undefined beyond
+    // its range (fuzz_sweep_plan found "seeds": [8.9e111]).
+    auto whole = [&](const Json& j, const char* key) -> const Json& {
+      if (!j.is_number_integer()) throw ScenarioError(file.string() + ": not a pgt sweep plan (" + key + ": expected a whole number)");
+      return j;
+    };
+    for (const auto& seed : root.at("seeds")) spec.seeds.push_back(whole(seed, "seeds").get<std::uint64_t>());
+    if (!root.at("frames").is_null()) spec.frames = whole(root.at("frames"), "frames").get<int>();
     for (const auto& kv : root.at("sets")) spec.sets.push_back({kv.at(0).get<std::string>(), kv.at(1).get<std::string>()});
   } catch (const Json::exception& e) {
     throw ScenarioError(file.string() + ": not a pgt sweep plan (" + e.what() + ")");
