@@ -58,6 +58,24 @@ TEST(Checks, UnknownMetricsAreRejected) {
   EXPECT_THROW(validate_check_metrics({{"speed", 0.9, std::nullopt, 3}}), ScenarioError);
 }
 
+// Frame k of the car of face_frame (key 7, "leader"): 4 x 1.8 m at (0, 12), driving away at 10 m/s.
+sim::Frame leader_frame(int k) {
+  sim::Frame frame;
+  frame.index = k;
+  frame.time_s = 0.05 * k;
+  sim::Actor actor;
+  actor.id = "leader";
+  actor.key = 7;
+  actor.speed_mps = 10.0;
+  actor.velocity_ego = {0.0, 10.0};
+  actor.centre_ego = {0.0, 12.0};
+  actor.heading_ego_rad = M_PI / 2;
+  actor.length_m = 4.0;
+  actor.width_m = 1.8;
+  frame.actors.push_back(actor);
+  return frame;
+}
+
 // An actor driving away at 10 m/s whose cell estimate is 10 km/h off for five frames, then
 // 0.5 km/h fast: lag 5 frames, MAE 0.5 km/h, grid velocity RMSE known, checks evaluated.
 TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
@@ -71,19 +89,7 @@ TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
   sensor.grid = grid::MeasurementGrid(g);
   recon::ReconstructionResult none;
   for (int k = 0; k < 30; ++k) {
-    sim::Frame frame;
-    frame.index = k;
-    frame.time_s = 0.05 * k;
-    sim::Actor actor;
-    actor.id = "leader";
-    actor.key = 7;
-    actor.speed_mps = 10.0;
-    actor.velocity_ego = {0.0, 10.0};
-    actor.centre_ego = {0.0, 12.0};
-    actor.heading_ego_rad = M_PI / 2;
-    actor.length_m = 4.0;
-    actor.width_m = 1.8;
-    frame.actors.push_back(actor);
+    const sim::Frame frame = leader_frame(k);
     grid::CellEstimates e;
     e.resize(g);
     const double speed = 10.0 + (k < 5 ? 10.0 : 0.5) / 3.6;
@@ -135,19 +141,7 @@ double object_speed_error_kmh(ObjectSpeed how) {
   sensor.grid = grid::MeasurementGrid(g);
   recon::ReconstructionResult none;
   for (int k = 0; k < 20; ++k) {
-    sim::Frame frame;
-    frame.index = k;
-    frame.time_s = 0.05 * k;
-    sim::Actor actor;
-    actor.id = "leader";
-    actor.key = 7;
-    actor.speed_mps = 10.0;
-    actor.velocity_ego = {0.0, 10.0};
-    actor.centre_ego = {0.0, 12.0};
-    actor.heading_ego_rad = M_PI / 2;
-    actor.length_m = 4.0;
-    actor.width_m = 1.8;
-    frame.actors.push_back(actor);
+    const sim::Frame frame = leader_frame(k);
     grid::CellEstimates e;
     e.resize(g);
     for (int col = 60; col <= 67; ++col) {
