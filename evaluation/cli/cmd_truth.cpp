@@ -8,6 +8,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/io/text_tools.h"
 #include "evaluation/pipeline/sumocfg_defaults.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/report/report.h"
@@ -20,7 +21,9 @@ const char* const kTruthUsage =
     "                 [--params FILE]... [--set KEY=VALUE]... --out DIR\n"
     "Writes DIR/truth.csv (one row per frame and actor near the ego, ego frame: x right, z forward,\n"
     "origin below the left camera; heading_deg = atan2(dir_z, dir_x) in [0, 360)) and\n"
-    "DIR/odometry.csv (true and noisy ego speed and yaw rate).\n";
+    "DIR/odometry.csv (true and noisy ego speed and yaw rate) and DIR/scenery.csv (the buildings\n"
+    "and POIs drawn from the configuration's additional files, docs/scenery.md: the key that\n"
+    "`pgt render`'s ids.png holds for each, its SUMO id and type, height, and outline in world metres).\n";
 
 namespace {
 
@@ -28,6 +31,32 @@ double degrees_0_360(double radians) {
   double d = std::fmod(radians * 180.0 / M_PI, 360.0);
   if (d < 0) d += 360.0;
   return d;
+}
+
+// One row per drawn polygon and POI, in key order as the id image uses them.
+std::string scenery_csv(const sim::Scenery& scenery) {
+  std::ostringstream csv;
+  csv.setf(std::ios::fixed);
+  csv.precision(3);
+  csv << "key,kind,id,type,height_m,radius_m,world_x,world_y,outline\n";
+  for (const sim::SceneryPolygon& p : scenery.polygons) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    std::ostringstream outline;
+    outline.setf(std::ios::fixed);
+    outline.precision(3);
+    for (std::size_t k = 0; k < p.outline.size(); ++k) {
+      centre += p.outline[k];
+      outline << (k ? " " : "") << p.outline[k].x() << ' ' << p.outline[k].y();
+    }
+    if (!p.outline.empty()) centre /= static_cast<double>(p.outline.size());
+    csv << p.key << ",polygon," << csv_field(p.id) << ',' << csv_field(p.type) << ',' << p.height_m << ",," << centre.x()
+        << ',' << centre.y() << ',' << outline.str() << '\n';
+  }
+  for (const sim::SceneryPole& p : scenery.poles) {
+    csv << p.key << ",poi," << csv_field(p.id) << ',' << csv_field(p.type) << ',' << p.height_m << ',' << p.radius_m
+        << ',' << p.position.x() << ',' << p.position.y() << ",\n";
+  }
+  return csv.str();
 }
 
 }  // namespace
@@ -50,6 +79,7 @@ int truth_command(const std::vector<std::string>& args) {
 
   // Simulate everything first: an error on any frame leaves no output behind.
   std::ostringstream truth, odometry;
+  std::string scenery;
   truth.setf(std::ios::fixed);
   truth.precision(6);
   odometry.setf(std::ios::fixed);
@@ -59,6 +89,7 @@ int truth_command(const std::vector<std::string>& args) {
               "ego_x,ego_y,ego_heading_deg\n";
   {
     sim::Simulation simulation(simulation_config(scenario));
+    scenery = scenery_csv(simulation.scenery());
     for (int i = 0; i < scenario.frames; ++i) {
       const sim::Frame f = simulation.next();
       odometry << f.index << ',' << f.time_s << ',' << f.ego.speed_mps << ',' << f.ego.yaw_rate_rps << ','
@@ -77,6 +108,7 @@ int truth_command(const std::vector<std::string>& args) {
   std::filesystem::create_directories(out);
   write_text_file(out / "truth.csv", truth.str());
   write_text_file(out / "odometry.csv", odometry.str());
+  write_text_file(out / "scenery.csv", scenery);
   return 0;
 }
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "evaluation/cli/commands.h"
@@ -47,6 +49,47 @@ TEST(TruthCommand, BareSumocfg) {
                            "5", "--out", out.string()}),
             0);
   EXPECT_NE(read(out / "truth.csv").find(",crosser,vehicle,"), std::string::npos);  // ego: first to depart
+}
+
+// The scenery rows give the key that ids.png holds for each drawn building and POI
+// (tests/data/scenery, assembled in PGT_BINARY_DIR/test_data: house 12 m, tower 20 m by its param, shed 8 m by default, lamp 4 m; the
+// duplicate house#1 and the flat lawn are not drawn).
+TEST(TruthCommand, ListsTheDrawnSceneryWithItsKeys) {
+  const auto out = out_dir("scenery");
+  ASSERT_EQ(pgt_main({"truth", "--sumocfg", (std::filesystem::path(PGT_BINARY_DIR) / "test_data/scenery/scenery.sumocfg").string(),
+                      "--ego", "ego", "--frames", "2", "--out", out.string()}),
+            0);
+  std::istringstream csv(read(out / "scenery.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "key,kind,id,type,height_m,radius_m,world_x,world_y,outline");
+  std::map<std::string, std::vector<std::string>> rows;
+  std::set<int> keys;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    ASSERT_GE(fields.size(), 8u) << line;
+    rows[fields[2]] = fields;
+    EXPECT_GT(std::stoi(fields[0]), 0);
+    EXPECT_TRUE(keys.insert(std::stoi(fields[0])).second) << "duplicate key in " << line;
+  }
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows["house"][1], "polygon");
+  EXPECT_EQ(rows["house"][4], "12.000");
+  EXPECT_EQ(rows["house"][6], "66.000");  // the centre of 60..72 x -8..-20
+  EXPECT_EQ(rows["house"][7], "-14.000");
+  EXPECT_EQ(rows["house"][8], "60.000 -8.000 72.000 -8.000 72.000 -20.000 60.000 -20.000");
+  EXPECT_EQ(rows["tower"][4], "20.000");
+  EXPECT_EQ(rows["shed"][4], "8.000");
+  EXPECT_EQ(rows["lamp"][1], "poi");
+  EXPECT_EQ(rows["lamp"][4], "4.000");
+  EXPECT_EQ(rows["lamp"][6], "45.000");
+  EXPECT_EQ(rows["lamp"][7], "6.000");
+  // A scenario without additional files lists none.
+  const auto bare = out_dir("no_scenery");
+  ASSERT_EQ(pgt_main({"truth", (kScenarios / "follow_leader").string(), "--frames", "2", "--out", bare.string()}), 0);
+  EXPECT_EQ(read(bare / "scenery.csv"), "key,kind,id,type,height_m,radius_m,world_x,world_y,outline\n");
 }
 
 void expect_failure(const std::vector<std::string>& args, const std::filesystem::path& out) {
