@@ -100,10 +100,10 @@ HeightAttributes read_height_attributes(const std::vector<fs::path>& files) {
   return out;
 }
 
-std::vector<fs::path> sumocfg_additional_files(const fs::path& sumocfg) {
+std::vector<fs::path> sumocfg_files(const fs::path& sumocfg, const std::vector<std::string>& options) {
   std::vector<fs::path> files;
   parse_xml(sumocfg, [&](const std::string& name, const std::map<std::string, std::string>& a, long) {
-    if (name != "additional-files") return;
+    if (std::find(options.begin(), options.end(), name) == options.end()) return;
     const auto value = a.find("value");
     if (value == a.end()) return;
     // SUMO separates file lists by commas (and accepts spaces around them).
@@ -117,6 +117,10 @@ std::vector<fs::path> sumocfg_additional_files(const fs::path& sumocfg) {
     }
   });
   return files;
+}
+
+std::vector<fs::path> sumocfg_additional_files(const fs::path& sumocfg) {
+  return sumocfg_files(sumocfg, {"additional-files"});
 }
 
 std::vector<int> Scenery::keys() const {

@@ -41,8 +41,13 @@ struct HeightAttributes {
 };
 HeightAttributes read_height_attributes(const std::vector<std::filesystem::path>& files);
 
-// The additional files a .sumocfg names (`<additional-files value="a.xml,b.xml"/>`, relative to the
-// .sumocfg's folder), in order; none when it names none. SceneryError when it cannot be parsed.
+// The files a .sumocfg names under the given options (`<net-file value="a.net.xml"/>`,
+// `<additional-files value="a.xml, b.xml"/>`: SUMO's comma-separated lists), relative to the
+// .sumocfg's folder, in document order; commented-out options do not count. SceneryError when it
+// cannot be parsed.
+std::vector<std::filesystem::path> sumocfg_files(const std::filesystem::path& sumocfg,
+                                                 const std::vector<std::string>& options);
+// sumocfg_files(sumocfg, {"additional-files"}): the files that can carry polygons and POIs.
 std::vector<std::filesystem::path> sumocfg_additional_files(const std::filesystem::path& sumocfg);
 
 // A height text ("12", "7.5") as metres, nullopt unless a whole number > 0 and finite.

@@ -15,7 +15,6 @@
 #include <limits>
 #include <map>
 #include <mutex>
-#include <regex>
 #include <sstream>
 #include <thread>
 #include <stdexcept>
@@ -25,6 +24,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "evaluation/pipeline/sha256.h"
+#include "sim/scenery.h"
 #include "evaluation/pipeline/stage_build.h"  // generated: PGT_SENSOR_STAGES_BUILD, PGT_VERSION
 #include "tracker/stereo/points.h"
 
@@ -317,18 +317,8 @@ std::string stage_build() { return std::string(PGT_SENSOR_STAGES_BUILD) + " pgt 
 
 std::vector<fs::path> sumo_input_files(const fs::path& sumocfg) {
   std::vector<fs::path> files = {sumocfg};
-  const std::string text = read_file(sumocfg);
-  // <net-file value="a.net.xml"/>, <route-files value="a.rou.xml,b.rou.xml"/>, ...
-  static const std::regex option(R"(<\s*(net-file|route-files|additional-files|weight-files)\s+value\s*=\s*"([^"]*)\")");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), option); it != std::sregex_iterator(); ++it) {
-    std::stringstream list((*it)[2].str());
-    std::string name;
-    while (std::getline(list, name, ',')) {
-      name.erase(0, name.find_first_not_of(" \t"));
-      name.erase(name.find_last_not_of(" \t") + 1);
-      if (!name.empty()) files.push_back(fs::path(name).is_absolute() ? fs::path(name) : sumocfg.parent_path() / name);
-    }
-  }
+  for (fs::path& file : sim::sumocfg_files(sumocfg, {"net-file", "route-files", "additional-files", "weight-files"}))
+    files.push_back(std::move(file));
   return files;
 }
 

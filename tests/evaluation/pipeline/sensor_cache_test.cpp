@@ -56,6 +56,22 @@ TEST(SensorKey, NamesEveryFileTheSumocfgReads) {
   EXPECT_EQ(files[2].filename(), "follow_leader.rou.xml");
 }
 
+// Read as XML, as SUMO reads it: single quotes, spaces in a list and several options count; a
+// commented-out option does not (a text search took it, and then failed on its missing file).
+TEST(SensorKey, ReadsTheSumocfgAsXml) {
+  const fs::path dir = testing::scratch_dir("sensor_cache", "xml_sumocfg");
+  fs::create_directories(dir);
+  std::ofstream(dir / "x.sumocfg") << "<configuration>\n  <input>\n"
+                                      "    <net-file value='x.net.xml'/>\n"
+                                      "    <!-- <route-files value=\"old.rou.xml\"/> -->\n"
+                                      "    <route-files value=\"a.rou.xml , b.rou.xml\"/>\n"
+                                      "    <additional-files value=\"/abs/p.poly.xml\"/>\n"
+                                      "  </input>\n</configuration>\n";
+  const std::vector<fs::path> expected = {dir / "x.sumocfg", dir / "x.net.xml", dir / "a.rou.xml", dir / "b.rou.xml",
+                                          "/abs/p.poly.xml"};
+  EXPECT_EQ(sumo_input_files(dir / "x.sumocfg"), expected);
+}
+
 TEST(SensorKey, SameInputsSameKeyWhereverTheScenarioLies) {
   const std::string base = key_of(load_scenario(kScenarios / "follow_leader"));
   EXPECT_EQ(base.size(), 64u);
