@@ -1,5 +1,10 @@
 #include "evaluation/cli/arguments.h"
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
 #include "tracker/grid/parameter_table.h"
 
 namespace pgt::eval {
@@ -71,5 +76,15 @@ std::vector<Setting> CommandLine::overrides() const {
   all.insert(all.end(), sets.begin(), sets.end());
   return all;
 }
+
+std::vector<std::string> child_cache_args(const std::optional<std::string>& cache, bool no_cache,
+                                          const std::filesystem::path& out) {
+  if (no_cache) return {"--no-cache"};
+  if (cache) return {"--cache", std::filesystem::absolute(*cache).string()};
+  if (const char* env = std::getenv("PGT_CACHE_DIR"); env && *env) return {};
+  return {"--cache", (out / ".pgt-cache").string()};
+}
+
+bool stderr_is_tty() { return ::isatty(STDERR_FILENO) != 0; }
 
 }  // namespace pgt::eval

@@ -8,6 +8,7 @@
 // parameter table's one parser (64-bit seeds, sign checks), and CLI11's own help and error formats
 // would have to be overridden to keep `pgt CMD: error: ...` on one line with exit 2.
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
@@ -56,5 +57,14 @@ int parse_int(const std::string& flag, const std::string& text, int minimum);
 std::uint64_t parse_seed(const std::string& flag, const std::string& text);
 // --set KEY=VALUE.
 Setting parse_set(const std::string& key_value);
+
+// The sensor cache flags that each `pgt run` a sweep or a tuning starts gets: --no-cache when
+// asked; the --cache DIR given (absolute); none when $PGT_CACHE_DIR is set (the children inherit
+// it); else the command's own OUT/.pgt-cache, so that its runs share one.
+std::vector<std::string> child_cache_args(const std::optional<std::string>& cache, bool no_cache,
+                                          const std::filesystem::path& out);
+
+// Whether stderr is a terminal (progress lines are rewritten in place there).
+bool stderr_is_tty();
 
 }  // namespace pgt::eval

@@ -1,5 +1,4 @@
 // pgt sweep: parameter sweeps, locally (-j N) or split into points for a Slurm job array.
-#include <unistd.h>
 
 #include <chrono>
 #include <iomanip>
@@ -32,17 +31,6 @@ const char* const kSweepUsage =
 
 namespace {
 
-bool is_tty() { return ::isatty(STDERR_FILENO) != 0; }
-
-// The sensor cache flags every point's `pgt run` gets: the one given, else $PGT_CACHE_DIR (the
-// children inherit it), else the sweep folder's own cache, so the points share one.
-std::vector<std::string> cache_args(const std::optional<std::string>& cache, bool no_cache, const fs::path& sweep_out) {
-  if (no_cache) return {"--no-cache"};
-  if (cache) return {"--cache", fs::absolute(*cache).string()};
-  if (const char* env = std::getenv("PGT_CACHE_DIR"); env && *env) return {};
-  return {"--cache", (sweep_out / ".pgt-cache").string()};
-}
-
 std::string describe(const SweepPoint& p) {
   std::ostringstream s;
   s << "point " << p.index << " (" << p.scenario_name;
@@ -54,7 +42,7 @@ std::string describe(const SweepPoint& p) {
 
 // One line on a terminal, rewritten on every event; failures always get a line of their own.
 struct Progress {
-  bool tty = is_tty();
+  bool tty = stderr_is_tty();
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   int ran = 0;
   double ran_seconds = 0;
@@ -164,7 +152,7 @@ int sweep_command(const std::vector<std::string>& args) {
                           std::to_string(plan.points.size() - 1));
     claim_sweep_folder(plan);
     SweepRunOptions options;
-    options.run_args = cache_args(cache, no_cache, plan.spec.out);
+    options.run_args = child_cache_args(cache, no_cache, plan.spec.out);
     Progress progress;
     options.on_event = [&](const PointEvent& e) { progress(e); };
     const SweepRunSummary s = run_sweep(plan, options, {*point});
@@ -193,7 +181,7 @@ int sweep_command(const std::vector<std::string>& args) {
   }
   SweepRunOptions options;
   options.jobs = jobs.value_or(1);
-  options.run_args = cache_args(cache, no_cache, plan.spec.out);
+  options.run_args = child_cache_args(cache, no_cache, plan.spec.out);
   Progress progress;
   progress.jobs = options.jobs;
   options.on_event = [&](const PointEvent& e) { progress(e); };

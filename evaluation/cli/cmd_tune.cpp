@@ -1,6 +1,5 @@
 // pgt tune: a seeded parameter search (pagmo's CMA-ES or NSGA-II), locally (-j N) or one generation
 // at a time as a Slurm job array (--plan, --point, --merge).
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -37,16 +36,6 @@ const char* const kTuneUsage =
 
 namespace {
 
-bool is_tty() { return ::isatty(STDERR_FILENO) != 0; }
-
-// As pgt sweep: the cache given, else $PGT_CACHE_DIR (inherited by the runs), else the tuning's own.
-std::vector<std::string> cache_args(const std::optional<std::string>& cache, bool no_cache, const fs::path& out) {
-  if (no_cache) return {"--no-cache"};
-  if (cache) return {"--cache", fs::absolute(*cache).string()};
-  if (const char* env = std::getenv("PGT_CACHE_DIR"); env && *env) return {};
-  return {"--cache", (out / ".pgt-cache").string()};
-}
-
 std::string describe(const Trial& t) {
   std::ostringstream s;
   if (t.number == 0) return "trial 0 (the defaults)";
@@ -66,14 +55,14 @@ std::string outcome(const TrialResult& r) {
 
 // The runs of a trial as one line on a terminal.
 std::function<void(const PointEvent&)> point_progress(const Trial& trial) {
-  if (!is_tty()) return {};
+  if (!stderr_is_tty()) return {};
   return [number = trial.number](const PointEvent& e) {
     std::cerr << "\r\033[Ktrial " << number << ": " << e.done << "/" << e.total << " runs done, " << e.running
               << " running" << std::flush;
   };
 }
 void end_progress() {
-  if (is_tty()) std::cerr << "\r\033[K" << std::flush;
+  if (stderr_is_tty()) std::cerr << "\r\033[K" << std::flush;
 }
 
 // Prints the outputs' summary; returns 0 with a feasible best, 1 without.
@@ -182,7 +171,7 @@ int tune_command(const std::vector<std::string>& args) {
     }
     TrialRunOptions options;
     options.jobs = jobs.value_or(1);
-    options.run_args = cache_args(cache, no_cache, plan.tuning.spec.out);
+    options.run_args = child_cache_args(cache, no_cache, plan.tuning.spec.out);
     options.on_event = point_progress(trial);
     const auto result = run_trial(plan.tuning, trial, options);
     end_progress();
@@ -225,7 +214,7 @@ int tune_command(const std::vector<std::string>& args) {
 
   TrialRunOptions options;
   options.jobs = jobs.value_or(1);
-  options.run_args = cache_args(cache, no_cache, tuning.spec.out);
+  options.run_args = child_cache_args(cache, no_cache, tuning.spec.out);
   std::cout << "tune " << tuning.id << ": " << tuning.generations() << " generations of " << tuning.search.population
             << " trials, " << (tuning.search.objectives == 1 ? "CMA-ES" : "NSGA-II") << ", "
             << tuning.scenario_names.size() << " scenario(s) x "
