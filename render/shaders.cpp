@@ -111,49 +111,25 @@ void main() {
 }
 )";
 
-// The sky is a function of the world direction only, so both eyes see the same sky at the same
-// pixel (disparity 0, as for depth +inf). It is baked once per renderer into a cube map
-// (kSkyBakeFragment, one face per draw) and looked up per pixel (kSkyFragment): the
-// procedural form (two inverse trigonometric functions and twelve hashes a pixel) was a quarter
-// of a frame's rendering time.
-const char* const kSkyBakeFragment = "#version 450 core\n" PGT_NOISE_GLSL R"(
-uniform int u_face;          // GL cube-map face order: +x, -x, +y, -y, +z, -z
-uniform float u_face_size;   // texels
-uniform float u_focal;       // pixels of the camera that will look at it
-layout(location = 0) out vec4 o_grey;
-vec3 face_direction(int face, vec2 st) {  // st in [-1, 1]: the GL spec's (sc, tc) / |ma|
-  if (face == 0) return vec3(1.0, -st.y, -st.x);
-  if (face == 1) return vec3(-1.0, -st.y, st.x);
-  if (face == 2) return vec3(st.x, 1.0, st.y);
-  if (face == 3) return vec3(st.x, -1.0, -st.y);
-  if (face == 4) return vec3(st.x, -st.y, 1.0);
-  return vec3(-st.x, -st.y, -1.0);
-}
-void main() {
-  vec3 d = normalize(face_direction(u_face, 2.0 * gl_FragCoord.xy / u_face_size - 1.0));
-  float elevation = asin(clamp(d.z, -1.0, 1.0));
-  float azimuth = atan(d.y, d.x);
-  // Coordinates about one unit per camera pixel; octaves at 1/64..1/16 cycles/pixel.
-  vec2 q = vec2(azimuth, elevation) * u_focal;
-  float sum = 0.0;
-  for (int k = 0; k < 3; ++k) sum += gradient_noise(q * (exp2(float(k)) / 64.0), 0x5eedu + uint(k));
-  float grey = 0.6 + 0.2 * clamp(3.0 * elevation, 0.0, 1.0) + 0.2 * sum;
-  o_grey = vec4(clamp(grey, 0.0, 1.0), 0.0, 0.0, 1.0);
-}
-)";
-
-const char* const kSkyFragment = R"(#version 450 core
+const char* const kSkyFragment = "#version 450 core\n" PGT_NOISE_GLSL R"(
 uniform mat3 u_camera_to_world;  // camera axes (x right, y down, z optical) in the world
 uniform vec2 u_principal;        // pixel-centre coordinates
 uniform float u_focal;           // pixels
-uniform samplerCube u_sky;       // baked by kSkyBakeFragment
 layout(location = 0) out vec4 o_grey;
 layout(location = 1) out uint o_id;
 void main() {
   // Window rows are image rows (the projection is flipped), pixel centres at +0.5.
   vec2 pixel = gl_FragCoord.xy - 0.5;
-  vec3 d = u_camera_to_world * vec3((pixel - u_principal) / u_focal, 1.0);
-  o_grey = vec4(texture(u_sky, d).r, 0.0, 0.0, 1.0);
+  vec3 d = normalize(u_camera_to_world * vec3((pixel - u_principal) / u_focal, 1.0));
+  float elevation = asin(clamp(d.z, -1.0, 1.0));
+  float azimuth = atan(d.y, d.x);
+  // Direction-only texture: both eyes see the same sky at the same pixel (disparity 0, as
+  // for depth +inf). Coordinates about one unit per pixel; octaves at 1/64..1/16 cycles/pixel.
+  vec2 q = vec2(azimuth, elevation) * u_focal;
+  float sum = 0.0;
+  for (int k = 0; k < 3; ++k) sum += gradient_noise(q * (exp2(float(k)) / 64.0), 0x5eedu + uint(k));
+  float grey = 0.6 + 0.2 * clamp(3.0 * elevation, 0.0, 1.0) + 0.2 * sum;
+  o_grey = vec4(clamp(grey, 0.0, 1.0), 0.0, 0.0, 1.0);
   o_id = 0u;
 }
 )";

@@ -1,6 +1,6 @@
 #pragma once
 
-// GLSL 4.50 sources of the renderer's three programs (internal to render/).
+// GLSL 4.50 sources of the renderer's two programs (internal to render/).
 namespace pgt::render::shaders {
 
 // Scene surfaces: transforms scene coordinates (metres) to clip space.
@@ -9,10 +9,8 @@ extern const char* const kSceneVertex;
 // pixel footprint) and the actor id.
 extern const char* const kSceneFragment;
 // Sky: a full-screen triangle at the far end of the reversed depth range, drawn only where
-// nothing else was; grey from the world direction of the pixel, looked up in a cube map that
-// kSkyBakeFragment fills once per renderer (one face per full-screen draw).
+// nothing else was; grey from the world direction of the pixel.
 extern const char* const kSkyVertex;
 extern const char* const kSkyFragment;
-extern const char* const kSkyBakeFragment;
 
 }  // namespace pgt::render::shaders

@@ -70,15 +70,7 @@ namespace {
   X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)                      \
   X(PFNGLCLEARBUFFERUIVPROC, ClearBufferuiv)                    \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                            \
-  X(PFNGLMULTIDRAWARRAYSPROC, MultiDrawArrays)                  \
-  X(PFNGLUNIFORM1IPROC, Uniform1i)                              \
-  X(PFNGLGENTEXTURESPROC, GenTextures)                          \
-  X(PFNGLBINDTEXTUREPROC, BindTexture)                          \
-  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                    \
-  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                      \
-  X(PFNGLTEXSTORAGE2DPROC, TexStorage2D)                        \
-  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                      \
-  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)
+  X(PFNGLMULTIDRAWARRAYSPROC, MultiDrawArrays)
 
 struct Gl {
 #define PGT_GL_MEMBER(type, name) type name = nullptr;
@@ -204,15 +196,6 @@ void check_gl(const Gl& gl, const char* step) {
   }
 }
 
-// Cube-map face size for the sky: the smallest power of two with at most about two camera
-// pixels a texel at a face's centre (2 / size radians against 1 / focal_px), enough for the
-// sky's finest octave (16 pixels a cycle) under bilinear filtering.
-GLsizei sky_face_size(double focal_px) {
-  GLsizei size = 64;
-  while (size < 4096 && size < focal_px / 2) size *= 2;
-  return size;
-}
-
 Eigen::Vector2d scene_origin(const World& world) {
   const Eigen::AlignedBox2d box = mesh::ground_bounds(world);
   if (box.isEmpty()) return Eigen::Vector2d::Zero();
@@ -242,7 +225,6 @@ struct StereoRenderer::Impl {
   Gl gl;
   GLuint scene_program = 0, sky_program = 0;
   GLint scene_view_projection = -1, sky_camera_to_world = -1, sky_principal = -1, sky_focal = -1;
-  GLuint sky_texture = 0;  // cube map of the sky's grey by world direction (bake_sky)
   GLuint static_vao = 0, static_vbo = 0, actor_vao = 0, actor_vbo = 0, sky_vao = 0;
   GLsizei static_count = 0;
   std::vector<mesh::StaticBlock> static_blocks;  // drawn only where they can reach the image
@@ -296,7 +278,6 @@ struct StereoRenderer::Impl {
 
     gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    bake_sky();
     check_gl(gl, "renderer setup");
   }
 
@@ -312,7 +293,6 @@ struct StereoRenderer::Impl {
     gl.DeleteVertexArrays(3, vaos);
     const GLuint vbos[2] = {static_vbo, actor_vbo};
     gl.DeleteBuffers(2, vbos);
-    gl.DeleteTextures(1, &sky_texture);
     gl.DeleteProgram(scene_program);
     gl.DeleteProgram(sky_program);
   }
@@ -326,51 +306,6 @@ struct StereoRenderer::Impl {
       s << "framebuffer of the " << which << " is incomplete (status 0x" << std::hex << status << ")";
       throw RenderError(s.str());
     }
-  }
-
-  // Fills sky_texture: one full-screen draw of kSkyBakeFragment per face, then binds it to
-  // texture unit 0 for the sky program.
-  void bake_sky() {
-    const GLsizei size = sky_face_size(rig.focal_px);
-    gl.GenTextures(1, &sky_texture);
-    gl.BindTexture(GL_TEXTURE_CUBE_MAP, sky_texture);
-    gl.TexStorage2D(GL_TEXTURE_CUBE_MAP, 1, GL_R8, size, size);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-      gl.TexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
-    gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-
-    const GLuint bake = link(gl, shaders::kSkyVertex, shaders::kSkyBakeFragment, "sky bake");
-    GLuint bake_fbo = 0;
-    gl.GenFramebuffers(1, &bake_fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, bake_fbo);
-    gl.Viewport(0, 0, size, size);
-    gl.Disable(GL_DEPTH_TEST);
-    gl.UseProgram(bake);
-    gl.Uniform1f(gl.GetUniformLocation(bake, "u_face_size"), static_cast<float>(size));
-    gl.Uniform1f(gl.GetUniformLocation(bake, "u_focal"), static_cast<float>(rig.focal_px));
-    const GLint face_location = gl.GetUniformLocation(bake, "u_face");
-    gl.BindVertexArray(sky_vao);
-    const GLenum colour[1] = {GL_COLOR_ATTACHMENT0};
-    for (GLint face = 0; face < 6; ++face) {
-      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
-                              static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), sky_texture, 0);
-      gl.DrawBuffers(1, colour);
-      check_framebuffer("sky cube map");
-      gl.Uniform1i(face_location, face);
-      gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    gl.BindVertexArray(0);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl.DeleteFramebuffers(1, &bake_fbo);
-    gl.DeleteProgram(bake);
-
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_CUBE_MAP, sky_texture);
-    gl.UseProgram(sky_program);
-    gl.Uniform1i(gl.GetUniformLocation(sky_program, "u_sky"), 0);
-    check_gl(gl, "sky cube map");
   }
 
   void make_vertex_array(GLuint& vao, GLuint& vbo) {
