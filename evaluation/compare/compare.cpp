@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluation/stats/welch.h"
+#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {
@@ -99,7 +100,8 @@ OutputSamples read_suite(const fs::path& dir) {
       } else if (sc.contains("runs") && sc["runs"].is_array()) {
         // Multi-seed without the aggregate: each run's flattened metrics.
         for (const json& run : sc["runs"].get_ref<const json::array_t&>()) {
-          if (run.contains("seed")) s.seeds.push_back(run["seed"].get<std::uint64_t>());
+          if (run.contains("seed"))
+            if (const auto seed = whole_number<std::uint64_t>(run["seed"])) s.seeds.push_back(*seed);
           if (!run.contains("metrics") || run["metrics"].is_null()) continue;
           for (const auto& [key, v] : run["metrics"].items())
             if (const auto x = finite(v); x && is_metric_key(key)) s.metrics[key].push_back(*x);
@@ -142,10 +144,10 @@ OutputSamples read_sweep(const fs::path& dir) {
       }
       auto& target = by_key.try_emplace(s.key, s).first->second;
       // A point counts once its point.json names this sweep and a finished run (exit 0 or 1).
-      const fs::path point = dir / "points" / std::to_string(p.at("index").get<int>());
+      const fs::path point = dir / "points" / std::to_string(require_whole_number<int>(p.at("index"), "index"));
       if (!fs::exists(point / "point.json")) continue;
       const json done = read_json(point / "point.json");
-      const int code = done.value("exit_code", -1);
+      const int code = done.contains("exit_code") ? whole_number<int>(done.at("exit_code")).value_or(-1) : -1;
       if (done.value("sweep", "") != id || (code != 0 && code != 1)) continue;
       add_run(point / "metrics.json", target);
     }

@@ -27,6 +27,7 @@
 #include "sim/scenery.h"
 #include "evaluation/pipeline/stage_build.h"  // generated: PGT_SENSOR_STAGES_BUILD, PGT_VERSION
 #include "tracker/stereo/points.h"
+#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {
@@ -239,12 +240,13 @@ std::optional<RecordingManifest> read_manifest(const fs::path& recording, const 
   try {
     std::ifstream in(recording / "manifest.json");
     const nlohmann::json m = nlohmann::json::parse(in);
-    if (m.at("format").get<int>() != kFormat || m.at("key").get<std::string>() != key) return std::nullopt;
+    if (whole_number<int>(m.at("format")) != kFormat || m.at("key").get<std::string>() != key) return std::nullopt;
     RecordingManifest out;
-    out.frames = m.at("frames").get<int>();
+    out.frames = require_whole_number<int>(m.at("frames"), "frames");
     if (recording.filename().string() != "n" + std::to_string(out.frames)) return std::nullopt;
     for (const auto& e : m.value("events", nlohmann::json::array()))
-      out.events.push_back({e.at("frame").get<int>(), e.at("text").get<std::string>(), e.at("end").get<bool>()});
+      out.events.push_back(
+          {require_whole_number<int>(e.at("frame"), "frame"), e.at("text").get<std::string>(), e.at("end").get<bool>()});
     return out;
   } catch (const std::exception&) {
     return std::nullopt;

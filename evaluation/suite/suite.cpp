@@ -11,6 +11,7 @@
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
+#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {
@@ -56,7 +57,7 @@ bool read_run(const fs::path& dir, std::size_t check_count, SuiteRun& run) {
       if (value.is_object()) flatten(value, key, run.metrics);
       else if (value.is_number()) run.metrics[key] = value.get<double>();
     }
-    run.run_seed = j.at("seed").get<std::uint64_t>();
+    run.run_seed = require_whole_number<std::uint64_t>(j.at("seed"), "seed");
     const Json& checks = j.at("checks");
     if (checks.size() != check_count) throw std::runtime_error("its checks differ from the scenario's");
     for (const auto& c : checks)

@@ -25,6 +25,7 @@
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/report/report.h"
 #include "evaluation/stats/summary.h"
+#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {
@@ -145,7 +146,7 @@ std::optional<PointMetrics> read_point_metrics(const fs::path& file) {
     const Json root = read_json(file);
     if (!root.is_object() || !root.contains("checks") || !root.contains("seed")) return std::nullopt;
     PointMetrics m;
-    m.seed = root.at("seed").get<std::uint64_t>();
+    m.seed = require_whole_number<std::uint64_t>(root.at("seed"), "seed");
     for (const auto& [key, value] : root.items()) {
       if (key == "checks" || key == "scenario" || key == "frames" || key == "seed") continue;
       if (value.is_object()) flatten(value, key, m.values);
@@ -325,22 +326,20 @@ SweepPlan read_plan(const fs::path& file, const fs::path& out) {
   SweepSpec spec;
   std::string id;
   try {
-    if (!root.is_object() || root.value("pgt_sweep_plan", 0) != 1) throw ScenarioError(file.string() + ": not a pgt sweep plan");
+    if (!root.is_object() || !root.contains("pgt_sweep_plan") || whole_number<int>(root.at("pgt_sweep_plan")) != 1)
+      throw ScenarioError(file.string() + ": not a pgt sweep plan");
     id = root.at("id").get<std::string>();
     spec.out = out.empty() ? fs::path(root.at("out").get<std::string>()) : out;
     for (const auto& sc : root.at("scenarios")) spec.scenarios.emplace_back(sc.get<std::string>());
     for (const auto& p : root.at("parameters"))
       spec.parameters.push_back({p.at("key").get<std::string>(), p.at("values").get<std::vector<std::string>>()});
-    // Whole numbers only: nlohmann turns a float into an integer type by a cast, undefined beyond
-    // its range (fuzz_sweep_plan found "seeds": [8.9e111]).
-    auto whole = [&](const Json& j, const char* key) -> const Json& {
-      if (!j.is_number_integer()) throw ScenarioError(file.string() + ": not a pgt sweep plan (" + key + ": expected a whole number)");
-      return j;
-    };
-    for (const auto& seed : root.at("seeds")) spec.seeds.push_back(whole(seed, "seeds").get<std::uint64_t>());
-    if (!root.at("frames").is_null()) spec.frames = whole(root.at("frames"), "frames").get<int>();
+    // Whole numbers only (io/json_numbers.h; fuzz_sweep_plan found "seeds": [8.9e111]).
+    for (const auto& seed : root.at("seeds")) spec.seeds.push_back(require_whole_number<std::uint64_t>(seed, "seeds"));
+    if (!root.at("frames").is_null()) spec.frames = require_whole_number<int>(root.at("frames"), "frames");
     for (const auto& kv : root.at("sets")) spec.sets.push_back({kv.at(0).get<std::string>(), kv.at(1).get<std::string>()});
   } catch (const Json::exception& e) {
+    throw ScenarioError(file.string() + ": not a pgt sweep plan (" + e.what() + ")");
+  } catch (const std::out_of_range& e) {
     throw ScenarioError(file.string() + ": not a pgt sweep plan (" + e.what() + ")");
   }
   SweepPlan plan;
@@ -383,7 +382,7 @@ std::optional<int> point_exit_code(const SweepPlan& plan, const SweepPoint& poin
   try {
     if (!fs::exists(dir / "point.json") || !read_point_metrics(dir / "metrics.json")) return std::nullopt;
     const Json p = read_json(dir / "point.json");
-    const int code = p.at("exit_code").get<int>();
+    const int code = require_whole_number<int>(p.at("exit_code"), "exit_code");
     if (p.at("sweep").get<std::string>() != plan.id || p.at("key").get<std::string>() != point_key(plan, point) ||
         (code != 0 && code != 1))
       return std::nullopt;

@@ -13,6 +13,7 @@
 #include "evaluation/compare/compare.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/stats/summary.h"
+#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {
@@ -193,7 +194,7 @@ void claim_tune_folder(const Tuning& tuning) {
     if (id != tuning.id)
       throw ScenarioError(dir.string() + " holds tuning " + id + ", not this one (" + tuning.id +
                           "): other scenarios, space, seeds, frames, sets, population or seed; use another --out");
-    if (stored.value("budget", 0) == tuning.spec.budget) return;
+    if (stored.contains("budget") && whole_number<int>(stored.at("budget")) == tuning.spec.budget) return;
   }
   Json j;
   j["pgt_tune"] = 1;
@@ -218,17 +219,20 @@ Tuning read_tuning(const fs::path& dir) {
   std::string id;
   try {
     const Json j = read_json(file);
-    if (j.value("pgt_tune", 0) != 1) throw ScenarioError(file.string() + ": not a pgt tuning");
+    if (!j.is_object() || !j.contains("pgt_tune") || whole_number<int>(j.at("pgt_tune")) != 1)
+      throw ScenarioError(file.string() + ": not a pgt tuning");
     id = j.at("id").get<std::string>();
     for (const auto& sc : j.at("scenarios")) spec.scenarios.emplace_back(sc.get<std::string>());
     spec.space = parse_space(j.at("space").get<std::string>(), j.at("space_file").get<std::string>());
-    spec.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
-    if (!j.at("frames").is_null()) spec.frames = j.at("frames").get<int>();
+    for (const auto& seed : j.at("seeds")) spec.seeds.push_back(require_whole_number<std::uint64_t>(seed, "seeds"));
+    if (!j.at("frames").is_null()) spec.frames = require_whole_number<int>(j.at("frames"), "frames");
     for (const auto& kv : j.at("sets")) spec.sets.push_back({kv.at(0).get<std::string>(), kv.at(1).get<std::string>()});
-    spec.population = j.at("population").get<int>();
-    spec.seed = j.at("seed").get<std::uint32_t>();
-    spec.budget = j.at("budget").get<int>();
+    spec.population = require_whole_number<int>(j.at("population"), "population");
+    spec.seed = require_whole_number<std::uint32_t>(j.at("seed"), "seed");
+    spec.budget = require_whole_number<int>(j.at("budget"), "budget");
   } catch (const Json::exception& e) {
+    throw ScenarioError(file.string() + ": not a pgt tuning (" + e.what() + ")");
+  } catch (const std::out_of_range& e) {
     throw ScenarioError(file.string() + ": not a pgt tuning (" + e.what() + ")");
   } catch (const std::runtime_error& e) {
     throw ScenarioError(file.string() + ": " + e.what());
@@ -470,19 +474,22 @@ TunePlan read_tune_plan(const fs::path& file) {
   TunePlan plan;
   std::string id;
   try {
-    if (!root.is_object() || root.value("pgt_tune_plan", 0) != 1) throw ScenarioError(file.string() + ": not a pgt tune plan");
+    if (!root.is_object() || !root.contains("pgt_tune_plan") || whole_number<int>(root.at("pgt_tune_plan")) != 1)
+      throw ScenarioError(file.string() + ": not a pgt tune plan");
     id = root.at("id").get<std::string>();
     plan.tuning = read_tuning(root.at("out").get<std::string>());
     for (const auto& t : root.at("trials")) {
       Trial trial;
-      trial.number = t.at("number").get<int>();
-      trial.generation = t.at("generation").get<int>();
-      trial.index = t.at("index").get<int>();
+      trial.number = require_whole_number<int>(t.at("number"), "number");
+      trial.generation = require_whole_number<int>(t.at("generation"), "generation");
+      trial.index = require_whole_number<int>(t.at("index"), "index");
       trial.x = t.at("x").get<std::vector<double>>();
       trial.params = pairs_of(t.at("params"));
       plan.trials.push_back(std::move(trial));
     }
   } catch (const Json::exception& e) {
+    throw ScenarioError(file.string() + ": not a pgt tune plan (" + e.what() + ")");
+  } catch (const std::out_of_range& e) {
     throw ScenarioError(file.string() + ": not a pgt tune plan (" + e.what() + ")");
   }
   if (plan.tuning.id != id)

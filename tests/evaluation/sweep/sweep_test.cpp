@@ -109,6 +109,35 @@ TEST(SweepPlan, ProductOrderAndStableId) {
   EXPECT_THROW(read_plan(file), ScenarioError);
 }
 
+// Numbers a damaged or hostile plan may hold where whole numbers belong: each is refused by name,
+// with no cast (the cast of a float beyond int's range is undefined: fuzz_sweep_plan, under UBSan,
+// found "pgt_sweep_plan": 1.9e37 and "seeds": [8.9e111]).
+TEST(SweepPlan, RefusesNumbersThatAreNotWholeOrDoNotFit) {
+  SweepSpec spec = small_spec(out_dir("plan_numbers"));
+  const std::string good = plan_json(make_plan(spec));
+  const fs::path file = out_dir("plan_numbers.json");
+  fs::create_directories(file.parent_path());
+  auto refused = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    if (at == std::string::npos) return ::testing::AssertionFailure() << "no " << from << " in the plan";
+    text.replace(at, from.size(), to);
+    std::ofstream(file) << text;
+    try {
+      read_plan(file);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what()).find(file.string()) == 0 ? ::testing::AssertionSuccess()
+                                                           : ::testing::AssertionFailure() << e.what();
+    }
+    return ::testing::AssertionFailure() << to << " was taken";
+  };
+  EXPECT_TRUE(refused("\"pgt_sweep_plan\": 1", "\"pgt_sweep_plan\": 1.88889e37"));
+  EXPECT_TRUE(refused("\"pgt_sweep_plan\": 1", "\"pgt_sweep_plan\": 1.0"));
+  EXPECT_TRUE(refused("\"seeds\": [\n    1", "\"seeds\": [\n    8.9e111"));
+  EXPECT_TRUE(refused("\"frames\": 10", "\"frames\": 3000000000"));
+  EXPECT_TRUE(refused("\"frames\": 10", "\"frames\": 1e300"));
+}
+
 TEST(SweepCommand, BadInputIsOneLineAndExitTwo) {
   const std::string scenario = (kScenarios / "follow_leader").string();
   const fs::path out = out_dir("bad");
