@@ -40,14 +40,17 @@ for t in "${targets[@]}"; do
   rc=$?
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  found=$(ls "$work/$t/artifacts" | wc -l)
+  # crash-, leak-, timeout- and oom- files are findings; slow-unit- files are libFuzzer's note of
+  # the slowest input (a busy or paused machine makes them too), listed but not counted.
+  found=$(find "$work/$t/artifacts" -maxdepth 1 -type f ! -name 'slow-unit-*' | wc -l)
+  slow=$(find "$work/$t/artifacts" -maxdepth 1 -type f -name 'slow-unit-*' | wc -l)
   budget="$seconds s"
   [[ -z $runs ]] || budget="at most $runs runs"
-  echo "$t: $execs executions ($budget), exit $rc, $found finding(s)"
+  echo "$t: $execs executions ($budget), exit $rc, $found finding(s)$( ((slow == 0)) || echo ", $slow slow-unit note(s)")"
   if ((rc != 0 || found > 0)); then
     status=1
     grep -m1 -E 'ERROR|SUMMARY|runtime error|abort|refus|accepted' "$log" | sed 's/^/  /' || true
-    ls "$work/$t/artifacts" | sed "s|^|  $work/$t/artifacts/|"
   fi
+  ((rc == 0 && found == 0 && slow == 0)) || ls "$work/$t/artifacts" | sed "s|^|  $work/$t/artifacts/|"
 done
 exit $status
