@@ -10,6 +10,7 @@ add_library(eval_cli STATIC
   cmd_truth.cpp
   cmd_tune.cpp
   main.cpp
+  render_images.cpp
 )
 target_include_directories(eval_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eval_cli PUBLIC eval_compare eval_tune eval_run eval_suite eval_sweep eval_report eval_pipeline eval_io opencv_imgcodecs)

@@ -12,6 +12,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/cli/render_images.h"
 #include "evaluation/pipeline/sumocfg_defaults.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/report/panels.h"
@@ -31,60 +32,10 @@ const char* const kRenderUsage =
     "Simulates the scenario up to frame N (0 = the first frame) and writes what the stereo rig\n"
     "sees then into DIR: left.png and right.png (8-bit grey), depth.tiff (32-bit float, metres\n"
     "along the left optical axis, inf where sky) and ids.png (16-bit actor keys as in truth.csv,\n"
-    "and the keys of the configuration's buildings and POIs, docs/scenery.md; 0 = road, ground, sky).\n"
+    "and the keys of the configuration's buildings and POIs as in pgt truth's scenery.csv; 0 = road,\n"
+    "ground, sky; ids.tiff, 32-bit, instead when a key of the frame is above 65535).\n"
     "The camera faults (camera.* keys of camera_faults.h: noise, blur, vignetting, right-camera gain\n"
     "and rotation, body pitch) are applied as in `pgt run`.\n";
-
-namespace {
-
-// The four images of one rendered frame, as OpenCV writes them.
-struct Images {
-  cv::Mat left, right, depth, ids;
-};
-
-Images to_images(const render::StereoFrame& f) {
-  Images im;
-  const int w = f.width, h = f.height;
-  im.left = cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(f.left.data())).clone();
-  im.right = cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(f.right.data())).clone();
-  im.depth = cv::Mat(h, w, CV_32FC1, const_cast<float*>(f.depth.data())).clone();
-  im.ids = cv::Mat(h, w, CV_16UC1);
-  for (int v = 0; v < h; ++v) {
-    auto* row = im.ids.ptr<std::uint16_t>(v);
-    for (int u = 0; u < w; ++u) {
-      const std::uint32_t id = f.ids[static_cast<std::size_t>(v) * w + u];
-      if (id > 0xFFFFu) throw std::runtime_error("actor key " + std::to_string(id) + " does not fit a 16-bit ids.png");
-      row[u] = static_cast<std::uint16_t>(id);
-    }
-  }
-  return im;
-}
-
-// Writes every image under a hidden temporary name (with the final extension, which picks
-// the codec), then renames them all: a failure leaves no file that looks complete.
-void write_images(const fs::path& out, const Images& im) {
-  const std::pair<const char*, const cv::Mat*> files[] = {
-      {"left.png", &im.left}, {"right.png", &im.right}, {"depth.tiff", &im.depth}, {"ids.png", &im.ids}};
-  std::vector<std::pair<fs::path, fs::path>> written;  // (temporary, final)
-  auto cleanup = [&] {
-    std::error_code ignored;
-    for (const auto& [tmp, final_path] : written) fs::remove(tmp, ignored);
-  };
-  try {
-    for (const auto& [name, image] : files) {
-      const fs::path final_path = out / name;
-      const fs::path tmp = out / (std::string(".tmp-") + name);
-      written.emplace_back(tmp, final_path);
-      write_image(tmp, *image);
-    }
-    for (const auto& [tmp, final_path] : written) fs::rename(tmp, final_path);
-  } catch (...) {
-    cleanup();
-    throw;
-  }
-}
-
-}  // namespace
 
 int render_command(const std::vector<std::string>& args) {
   for (const auto& a : args) {
@@ -112,7 +63,7 @@ int render_command(const std::vector<std::string>& args) {
                              std::to_string(scenario.frames) + " frames (0.." + std::to_string(scenario.frames - 1) + ")");
 
   // Simulate and render before touching the output directory: errors leave nothing behind.
-  Images images;
+  RenderImages images;
   {
     // The camera faults as the pipeline applies them (pipeline.cpp): the body pitch from the ego's
     // acceleration over the frames so far, the right camera's rotation, the image faults with
@@ -133,13 +84,15 @@ int render_command(const std::vector<std::string>& args) {
     pose.pitch_deg = pitch_deg;
     render::StereoFrame rendered = renderer.render(pose, to_render_actors(frame.actors));
     render::apply_image_faults(configs.faults.image, configs.rig, sensor_noise_seed(configs.seed, frame_index), rendered);
-    images = to_images(rendered);
+    images = to_render_images(rendered);
   }
   const fs::path out(o.out);
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out)) throw std::runtime_error(out.string() + ": cannot create the output directory");
-  write_images(out, images);
+  write_render_images(out, images);
+  if (images.ids_name != "ids.png")
+    std::cerr << "pgt render: keys above 65535 in this frame: the id image is " << images.ids_name << " (32-bit)\n";
   return 0;
 }
 
