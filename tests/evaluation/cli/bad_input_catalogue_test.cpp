@@ -210,6 +210,10 @@ const std::vector<Case> kCases = {
   {"sweep_point_without_plan", {"sweep", "--point", "0", "--out", "@OUT"}, {"--point and --count go with --plan"}},
   {"sweep_plan_missing_file", {"sweep", "--plan", "@TMP/none.json", "--point", "0", "--out", "@OUT"}, {"none.json", "plan"}},
   {"sweep_plan_not_a_plan", {"sweep", "--plan", "@AUX", "--point", "0", "--out", "@OUT"}, {"aux.yaml", "not a", "plan"}, {}, "{\"x\": 1}\n"},
+  // Numbers where whole numbers belong are refused without a cast (fuzz_sweep_plan, UBSan).
+  {"sweep_plan_float_format", {"sweep", "--plan", "@AUX", "--point", "0", "--out", "@OUT"}, {"aux.yaml", "not a pgt sweep plan"}, {}, "{\"pgt_sweep_plan\": 1.88889e37}\n"},
+  {"sweep_plan_float_seed", {"sweep", "--plan", "@AUX", "--point", "0", "--out", "@OUT"}, {"aux.yaml", "seeds: expected a whole number"}, {},
+   "{\"pgt_sweep_plan\": 1, \"id\": \"x\", \"out\": \"o\", \"scenarios\": [], \"parameters\": [], \"seeds\": [8.9e111], \"frames\": null, \"sets\": []}\n"},
   {"sweep_plan_point_with_jobs", {"sweep", "--plan", "@AUX", "--point", "0", "-j", "2"}, {"-j goes with a whole sweep"}, {}, "{}\n"},
   {"sweep_plan_without_point", {"sweep", "--plan", "@AUX"}, {"--plan FILE alone needs --point I or --count"}, {}, "{}\n"},
   {"sweep_bad_scenario_yaml", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenario.yaml:5: tracker.nonsense"}, Y("tracker: { nonsense: 1 }\n")},
