@@ -76,6 +76,28 @@ sim::Frame leader_frame(int k) {
   return frame;
 }
 
+// Feeds an accumulator frames of face_frame(key)'s images, the ideal sensor's (empty) grid and no
+// cuboids, with the truth and the cell estimates each test gives.
+struct FaceFeed {
+  render::StereoFrame images;
+  stereo::FrameResult sensor;
+  recon::ReconstructionResult none;
+  FaceFeed(const grid::GridGeometry& g, int key) : images(face_frame(key, 10.05f)) {
+    sensor.sensor = stereo::Sensor::kIdeal;
+    sensor.grid = grid::MeasurementGrid(g);
+  }
+  void add(MetricsAccumulator& metrics, const sim::Frame& frame, const grid::CellEstimates& e) const {
+    FrameOutput out;
+    out.frame = &frame;
+    out.images = &images;
+    out.sensor = &sensor;
+    out.estimates = &e;
+    out.objects = &none;
+    out.objects_no_motion = &none;
+    metrics.add(out);
+  }
+};
+
 // An actor driving away at 10 m/s whose cell estimate is 10 km/h off for five frames, then
 // 0.5 km/h fast: lag 5 frames, MAE 0.5 km/h, grid velocity RMSE known, checks evaluated.
 TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
@@ -83,11 +105,7 @@ TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
   configs.stereo.sensor = stereo::Sensor::kIdeal;
   MetricsAccumulator metrics(configs, "analytic");
   const grid::GridGeometry& g = configs.tracker.grid;
-  const render::StereoFrame images = face_frame(7, 10.05f);
-  stereo::FrameResult sensor;
-  sensor.sensor = stereo::Sensor::kIdeal;
-  sensor.grid = grid::MeasurementGrid(g);
-  recon::ReconstructionResult none;
+  const FaceFeed feed(g, 7);
   for (int k = 0; k < 30; ++k) {
     const sim::Frame frame = leader_frame(k);
     grid::CellEstimates e;
@@ -101,14 +119,7 @@ TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
       e.var_vx[i] = e.var_vz[i] = 0.25f;
       e.dynamic[i] = 1;
     }
-    FrameOutput out;
-    out.frame = &frame;
-    out.images = &images;
-    out.sensor = &sensor;
-    out.estimates = &e;
-    out.objects = &none;
-    out.objects_no_motion = &none;
-    metrics.add(out);
+    feed.add(metrics, frame, e);
   }
   const RunRecord r = metrics.finish({{"objects.leader.speed_mae_kmh", std::nullopt, 1.0, 1},
                                       {"objects.leader.speed_lag_frames", std::nullopt, 4.0, 2}});
@@ -135,11 +146,7 @@ double object_speed_error_kmh(ObjectSpeed how) {
   configs.evaluation.object_speed = how;
   MetricsAccumulator metrics(configs, "analytic");
   const grid::GridGeometry& g = configs.tracker.grid;
-  const render::StereoFrame images = face_frame(7, 10.05f);
-  stereo::FrameResult sensor;
-  sensor.sensor = stereo::Sensor::kIdeal;
-  sensor.grid = grid::MeasurementGrid(g);
-  recon::ReconstructionResult none;
+  const FaceFeed feed(g, 7);
   for (int k = 0; k < 20; ++k) {
     const sim::Frame frame = leader_frame(k);
     grid::CellEstimates e;
@@ -154,14 +161,7 @@ double object_speed_error_kmh(ObjectSpeed how) {
       e.var_vz[i] = constraining ? 0.04f : 25.0f;
       e.dynamic[i] = 1;
     }
-    FrameOutput out;
-    out.frame = &frame;
-    out.images = &images;
-    out.sensor = &sensor;
-    out.estimates = &e;
-    out.objects = &none;
-    out.objects_no_motion = &none;
-    metrics.add(out);
+    feed.add(metrics, frame, e);
   }
   const RunRecord r = metrics.finish({});
   EXPECT_EQ(r.metrics.at("objects.leader.frames_visible"), 20);
@@ -186,11 +186,7 @@ TEST(MetricsAccumulator, FootprintAndVisibleOccupancyTruth) {
     configs.evaluation.measurement_every = 0;
     MetricsAccumulator metrics(configs, "footprint");
     const grid::GridGeometry& g = configs.tracker.grid;
-    const render::StereoFrame images = face_frame(7, 10.05f);
-    stereo::FrameResult sensor;
-    sensor.sensor = stereo::Sensor::kIdeal;
-    sensor.grid = grid::MeasurementGrid(g);
-    recon::ReconstructionResult none;
+    const FaceFeed feed(g, 7);
     sim::Frame frame;
     sim::Actor actor;
     actor.id = "car";
@@ -205,14 +201,7 @@ TEST(MetricsAccumulator, FootprintAndVisibleOccupancyTruth) {
     for (int row = 100; row < (whole_body ? 140 : 101); ++row)
       for (int col = whole_body ? 55 : 60; col <= (whole_body ? 72 : 67); ++col)
         e.occupancy[static_cast<std::size_t>(row * g.cols + col)] = 1.0f;
-    FrameOutput out;
-    out.frame = &frame;
-    out.images = &images;
-    out.sensor = &sensor;
-    out.estimates = &e;
-    out.objects = &none;
-    out.objects_no_motion = &none;
-    metrics.add(out);
+    feed.add(metrics, frame, e);
     return metrics.finish({}).metrics;
   };
   const auto face = run(false), body = run(true);
@@ -238,11 +227,7 @@ TEST(MetricsAccumulator, SceneryIsStaticTruth) {
     configs.evaluation.measurement_every = 0;
     MetricsAccumulator metrics(configs, "scenery");
     const grid::GridGeometry& g = configs.tracker.grid;
-    const render::StereoFrame images = face_frame(9, 10.05f);
-    stereo::FrameResult sensor;
-    sensor.sensor = stereo::Sensor::kIdeal;
-    sensor.grid = grid::MeasurementGrid(g);
-    recon::ReconstructionResult none;
+    const FaceFeed feed(g, 9);
     sim::Frame frame;
     if (scenery) frame.scenery_keys = {9};
     grid::CellEstimates e;
@@ -255,14 +240,7 @@ TEST(MetricsAccumulator, SceneryIsStaticTruth) {
       e.var_vx[i] = e.var_vz[i] = 0.25f;
       e.dynamic[i] = col < 62;
     }
-    FrameOutput out;
-    out.frame = &frame;
-    out.images = &images;
-    out.sensor = &sensor;
-    out.estimates = &e;
-    out.objects = &none;
-    out.objects_no_motion = &none;
-    metrics.add(out);
+    feed.add(metrics, frame, e);
     return metrics.finish({});
   };
   const RunRecord with = run(true), without = run(false);
