@@ -23,15 +23,8 @@ RenderImages to_render_images(const render::StereoFrame& f) {
     throw std::runtime_error("actor key " + std::to_string(largest) + " does not fit a 32-bit id image");
   const bool wide = largest > 0xFFFFu;
   im.ids_name = wide ? "ids.tiff" : "ids.png";
-  im.ids = cv::Mat(h, w, wide ? CV_32SC1 : CV_16UC1);
-  for (int v = 0; v < h; ++v) {
-    const std::uint32_t* source = f.ids.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(w);
-    if (wide) {
-      std::transform(source, source + w, im.ids.ptr<std::int32_t>(v), [](std::uint32_t id) { return static_cast<std::int32_t>(id); });
-    } else {
-      std::transform(source, source + w, im.ids.ptr<std::uint16_t>(v), [](std::uint32_t id) { return static_cast<std::uint16_t>(id); });
-    }
-  }
+  // Every key is at most INT32_MAX, so the words read as int32 are the keys themselves.
+  cv::Mat(h, w, CV_32SC1, const_cast<std::uint32_t*>(f.ids.data())).convertTo(im.ids, wide ? CV_32S : CV_16U);
   return im;
 }
 
