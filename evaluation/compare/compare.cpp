@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evaluation/stats/welch.h"
 #include "evaluation/io/json_numbers.h"
+#include "evaluation/stats/welch.h"
 
 namespace pgt::eval {
 namespace {

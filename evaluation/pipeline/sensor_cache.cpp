@@ -23,11 +23,11 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "evaluation/pipeline/sha256.h"
-#include "sim/scenery.h"
-#include "evaluation/pipeline/stage_build.h"  // generated: PGT_SENSOR_STAGES_BUILD, PGT_VERSION
-#include "tracker/stereo/points.h"
 #include "evaluation/io/json_numbers.h"
+#include "evaluation/pipeline/sha256.h"
+#include "evaluation/pipeline/stage_build.h"  // generated: PGT_SENSOR_STAGES_BUILD, PGT_VERSION
+#include "sim/scenery.h"
+#include "tracker/stereo/points.h"
 
 namespace pgt::eval {
 namespace {

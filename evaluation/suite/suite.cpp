@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluation/io/json_numbers.h"
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
-#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {

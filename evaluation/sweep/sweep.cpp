@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluation/io/json_numbers.h"
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
@@ -25,7 +26,6 @@
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/report/report.h"
 #include "evaluation/stats/summary.h"
-#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {

@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluation/compare/compare.h"
+#include "evaluation/io/json_numbers.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/stats/summary.h"
-#include "evaluation/io/json_numbers.h"
 
 namespace pgt::eval {
 namespace {
