@@ -50,6 +50,19 @@ const std::vector<GeneratorSpec>& generators() {
         {"gap_m", "15", 2, 100, "m", "range (z) of the target's centre halfway through its lane change"},
         {"offset_m", "-3.5", -10, 10, "m", "the adjacent lane's centre from the ego lane's (-3.5: the left lane)"},
         {"change_s", "3", 0.5, 10, "s", "duration of the lane change (a half cosine in lateral position)"}}},
+      {"highway",
+       "motorway traffic: a car ahead in the ego's lane, one overtaking on the left, one oncoming beyond a median",
+       {{"ego_speed_kmh", "100", 0, 180, "km/h", "the ego's speed, driving straight north in its lane"},
+        {"ahead_speed_kmh", "100", 0, 180, "km/h", "speed of the car ahead in the ego's lane (vehicle ahead)"},
+        {"gap_m", "30", 1, 100, "m", "range of the car ahead's rear bumper from the ego's front bumper at frame 0"},
+        {"overtake_speed_kmh", "130", 0, 180, "km/h",
+         "speed of the car in the next lane to the left, 3.5 m from the ego's (vehicle overtaker)"},
+        {"overtake_start_m", "-5", -100, 100, "m",
+         "range (z) of the overtaker's centre at frame 0 (negative: behind the ego's front bumper)"},
+        {"oncoming_speed_kmh", "100", 0, 180, "km/h", "speed of the car driving south beyond the median (vehicle oncoming)"},
+        {"oncoming_offset_m", "-8", -20, 20, "m",
+         "the oncoming lane's centre from the ego lane's (-8: the overtaking lane, a 1 m median, half a lane)"},
+        {"oncoming_enter_s", "3", 0, 20, "s", "when the oncoming car's centre enters the camera's view"}}},
   };
   return table;
 }
@@ -106,6 +119,7 @@ double arc_length(const std::vector<Vector2d>& line, std::size_t up_to_vertex) {
 // The ego: front bumper at (0, 0) facing north at frame 0, on a straight road north.
 GeneratedVehicle ego_vehicle(double speed_mps, int frames, double dt) {
   GeneratedVehicle ego;
+  ego.id = "ego";
   ego.road = {{0, -kRoadBeyond_m}, {0, speed_mps * (frames - 1) * dt + kRoadBeyond_m}};
   ego.depart_pos_m = kRoadBeyond_m;
   ego.speed_mps = speed_mps;
@@ -142,15 +156,17 @@ GeneratedWorld plan_straight_path(const Scenario& s, const GroundView& view) {
   const double start = chord->first - margin, end = chord->second + margin;  // s, relative to the path point
 
   GeneratedWorld w;
+  GeneratedVehicle& target = w.vehicles.emplace_back();
+  target.id = "target";
   w.frames = static_cast<int>(std::ceil((end - start) / s.dt - 1e-9)) + 1;
   const double t_point = -start;  // time of the path point after frame 0
   // Ego frame at time t: world = (x - baseline/2, v_e t + z) (the rig is baseline/2 left of the front bumper).
   const Vector2d centre_at_point(point.x() - 0.5 * s.camera.baseline_m, v_e * t_point + point.y());
   const Vector2d centre_first = centre_at_point - v_t * t_point * dir;
   const Vector2d centre_last = centre_at_point + v_t * ((w.frames - 1) * s.dt - t_point) * dir;
-  w.target.road = {centre_first - kRoadBeyond_m * dir, centre_last + kRoadBeyond_m * dir};
-  w.target.depart_pos_m = kRoadBeyond_m + 0.5 * kCarLength_m;
-  w.target.speed_mps = v_t;
+  target.road = {centre_first - kRoadBeyond_m * dir, centre_last + kRoadBeyond_m * dir};
+  target.depart_pos_m = kRoadBeyond_m + 0.5 * kCarLength_m;
+  target.speed_mps = v_t;
   w.ego = ego_vehicle(v_e, w.frames, s.dt);
   const int at_point = static_cast<int>(std::lround(t_point / s.dt));
   const int mid_view = static_cast<int>(std::lround((0.5 * (chord->first + chord->second) - start) / s.dt));
@@ -176,12 +192,14 @@ GeneratedWorld plan_lane_change(const Scenario& s, const GroundView& view) {
     fail(s, "param.gap_m, param.offset_m", what.str());
   }
   GeneratedWorld w;
+  GeneratedVehicle& target = w.vehicles.emplace_back();
+  target.id = "target";
   w.frames = static_cast<int>(std::lround(run / s.dt)) + 1;
   // The road: the adjacent lane, a half cosine over the length the car covers in change_s, the ego's lane.
   const double length = v_t * change, y_mid = v_e * t_mid + gap;
   const double y1 = y_mid - 0.5 * length, y_start = y1 - v_t * t_mid - kRoadBeyond_m;
   const int pieces = 2 * std::max(8, static_cast<int>(std::ceil(length / 1.0)));  // even: the midpoint is a vertex
-  std::vector<Vector2d>& road = w.target.road;
+  std::vector<Vector2d>& road = target.road;
   road.emplace_back(lane, y_start);
   for (int i = 0; i <= pieces; ++i) {
     const double f = static_cast<double>(i) / pieces;
@@ -189,11 +207,111 @@ GeneratedWorld plan_lane_change(const Scenario& s, const GroundView& view) {
   }
   road.emplace_back(0.0, y1 + length + v_t * (run - t_mid) + kRoadBeyond_m + 10);  // ends past the ego's road
   const double arc_mid = arc_length(road, 1 + static_cast<std::size_t>(pieces / 2));
-  w.target.depart_pos_m = arc_mid - v_t * t_mid + 0.5 * kCarLength_m;
-  w.target.speed_mps = v_t;
+  target.depart_pos_m = arc_mid - v_t * t_mid + 0.5 * kCarLength_m;
+  target.speed_mps = v_t;
   w.ego = ego_vehicle(v_e, w.frames, s.dt);
   for (const double t : {kLeadBeforeChange_s, t_mid, kLeadBeforeChange_s + change})
     w.panel_frames.push_back(static_cast<int>(std::lround(t / s.dt)));
+  w.parameters = s.parameters;
+  return w;
+}
+
+// A car driving straight north (heading +1) or south (-1) in a lane at world x = lane_x, its centre
+// at ego-frame range z0 at frame 0, and where the camera sees it.
+struct LaneCar {
+  GeneratedVehicle vehicle;
+  double lane_x = 0, z0 = 0, heading = 1;
+  std::optional<std::pair<double, double>> chord;  // times in view after frame 0 (of its centre)
+};
+
+LaneCar lane_car(const std::string& id, double lane_x, double z0, double heading, double speed_mps, double ego_mps,
+                 const Scenario& s, const GroundView& view) {
+  LaneCar car;
+  car.vehicle.id = id;
+  car.vehicle.speed_mps = speed_mps;
+  car.lane_x = lane_x;
+  car.z0 = z0;
+  car.heading = heading;
+  // Ego frame: x from the left camera, baseline/2 left of the ego's front bumper (world x 0).
+  car.chord = time_in_view(view, Vector2d(lane_x + 0.5 * s.camera.baseline_m, z0),
+                           Vector2d(0, heading * speed_mps - ego_mps));
+  return car;
+}
+
+// Its road through the run (frames 0 .. frames - 1), kRoadBeyond_m before and after.
+void lay_road(LaneCar& car, int frames, double dt) {
+  const Vector2d dir(0, car.heading);
+  const Vector2d first(car.lane_x, car.z0);  // world = ego frame at frame 0, less baseline/2
+  const Vector2d last = first + car.vehicle.speed_mps * (frames - 1) * dt * dir;
+  car.vehicle.road = {first - kRoadBeyond_m * dir, last + kRoadBeyond_m * dir};
+  car.vehicle.depart_pos_m = kRoadBeyond_m + 0.5 * kCarLength_m;
+}
+
+GeneratedWorld plan_highway(const Scenario& s, const GroundView& view) {
+  const auto p = numbers(s);
+  const double v_e = p.at("ego_speed_kmh") / kKmh;
+  const double v_a = p.at("ahead_speed_kmh") / kKmh, v_ov = p.at("overtake_speed_kmh") / kKmh;
+  const double v_on = p.at("oncoming_speed_kmh") / kKmh;
+  const double offset_on = p.at("oncoming_offset_m"), enter_on = p.at("oncoming_enter_s");
+  std::vector<LaneCar> cars;
+  cars.push_back(lane_car("ahead", 0.0, p.at("gap_m") + 0.5 * kCarLength_m, 1, v_a, v_e, s, view));
+  cars.push_back(lane_car("overtaker", -kLaneWidth_m, p.at("overtake_start_m"), 1, v_ov, v_e, s, view));
+  // The oncoming car: placed so that its centre enters the view at oncoming_enter_s. Where a car in
+  // its lane at the grid's far end would be in view, and when it entered, relative to that moment:
+  const double closing = v_on + v_e;
+  if (closing <= 0) fail(s, "param.oncoming_speed_kmh, param.ego_speed_kmh", "the oncoming car does not move relative to the ego");
+  const Vector2d far(offset_on + 0.5 * s.camera.baseline_m, view.z_max_m);
+  const auto far_chord = time_in_view(view, far, Vector2d(0, -closing));
+  if (!far_chord || !(far_chord->second > 0)) {
+    std::ostringstream what;
+    what << "a car in the oncoming lane (x " << far.x() << " m from the camera) never enters the camera's view (the grid's x "
+         << view.x_min_m << " to " << view.x_max_m << " m: tracker.grid.x_min_m)";
+    fail(s, "param.oncoming_offset_m", what.str());
+  }
+  // Entering at enter_on: at the far end at enter_on - far_chord->first, z0 = z_max + closing (that time).
+  cars.push_back(lane_car("oncoming", offset_on, view.z_max_m + closing * (enter_on - far_chord->first), -1, v_on, v_e, s,
+                          view));
+
+  // The run: from frame 0 until the last car that leaves the view has left it (its centre out, plus
+  // the time to move half its length, at most 1 s), at most kMaxRun_s.
+  const char* keys[] = {"param.gap_m, param.ahead_speed_kmh", "param.overtake_start_m, param.overtake_speed_kmh",
+                        "param.oncoming_enter_s"};
+  double end = 0;
+  bool leaves = false;
+  for (const LaneCar& car : cars) {
+    if (!car.chord || std::isinf(car.chord->second)) continue;
+    const double relative = std::abs(car.heading * car.vehicle.speed_mps - v_e);
+    end = std::max(end, car.chord->second + std::min(1.0, 0.5 * kCarLength_m / relative));
+    leaves = true;
+  }
+  end = leaves ? std::min(end, kMaxRun_s) : kMaxRun_s;
+  for (std::size_t i = 0; i < cars.size(); ++i) {
+    const auto& chord = cars[i].chord;
+    if (!chord || !(chord->second > 0) || !(chord->first < end)) {
+      std::ostringstream what;
+      what << "vehicle " << cars[i].vehicle.id << " is never in the camera's view in the run's " << end << " s";
+      fail(s, keys[i], what.str());
+    }
+  }
+  GeneratedWorld w;
+  w.frames = static_cast<int>(std::ceil(end / s.dt - 1e-9)) + 1;
+  w.ego = ego_vehicle(v_e, w.frames, s.dt);
+  for (LaneCar& car : cars) {
+    lay_road(car, w.frames, s.dt);
+    w.vehicles.push_back(car.vehicle);
+  }
+  // Panels: the overtaker a quarter and three quarters through its time in view, the oncoming car
+  // halfway through its own (all three cars in view there, by default).
+  auto frame_at = [&](double t) {
+    return static_cast<int>(std::lround(std::clamp(t, 0.0, (w.frames - 1) * s.dt) / s.dt));
+  };
+  auto through = [&](const LaneCar& car, double f) {
+    const double a = std::max(car.chord->first, 0.0), b = std::min(car.chord->second, end);
+    return frame_at(a + f * (b - a));
+  };
+  w.panel_frames = {through(cars[1], 0.25), through(cars[2], 0.5), through(cars[1], 0.75)};
+  std::sort(w.panel_frames.begin(), w.panel_frames.end());
+  w.panel_frames.erase(std::unique(w.panel_frames.begin(), w.panel_frames.end()), w.panel_frames.end());
   w.parameters = s.parameters;
   return w;
 }
@@ -249,6 +367,12 @@ void fill_parameter_defaults(Scenario& s) {
     for (const auto& p : g->parameters) s.parameters.emplace(p.name, p.default_value);
 }
 
+const GeneratedVehicle& GeneratedWorld::vehicle(const std::string& id) const {
+  for (const GeneratedVehicle& v : vehicles)
+    if (v.id == id) return v;
+  throw std::out_of_range("no generated vehicle '" + id + "'");
+}
+
 bool GroundView::contains(const Vector2d& p) const {
   return p.x() >= x_min_m && p.x() <= x_max_m && p.y() >= z_min_m && p.y() <= z_max_m && p.x() >= tan_left * p.y() &&
          p.x() <= tan_right * p.y();
@@ -291,6 +415,7 @@ std::optional<GeneratedWorld> plan_generated_world(const Scenario& s, const grid
   const GroundView view = ground_view(grid, s.camera);
   if (s.generator == "straight_path") return plan_straight_path(s, view);
   if (s.generator == "lane_change") return plan_lane_change(s, view);
+  if (s.generator == "highway") return plan_highway(s, view);
   fail(s, "sumo.generator", "no generator '" + s.generator + "'");
 }
 
@@ -300,20 +425,27 @@ Scenario with_generated_inputs(Scenario s, const GeneratedWorld& w, const fs::pa
   std::ostringstream nodes, edges, routes;
   nodes << "<!-- " << s.generator << " for " << scenario_file(s) << " -->\n<nodes>\n";
   edges << "<edges>\n";
-  const std::pair<const char*, const GeneratedVehicle*> vehicles[] = {{"ego", &w.ego}, {"target", &w.target}};
-  for (const auto& [id, v] : vehicles) {
+  std::vector<const GeneratedVehicle*> vehicles = {&w.ego};
+  double fastest = 0;
+  for (const GeneratedVehicle& v : w.vehicles) vehicles.push_back(&v);
+  for (const GeneratedVehicle* v : vehicles) fastest = std::max(fastest, v->speed_mps);
+  // SUMO's speed limits (the road's, the vType's): 42 m/s, or above the fastest vehicle.
+  const std::string max_speed = fastest < 41 ? "42" : number_text(std::ceil(fastest) + 1);
+  for (const GeneratedVehicle* v : vehicles) {
+    const std::string& id = v->id;
     const Vector2d a = v->road.front(), b = v->road.back();
     nodes << "  <node id=\"" << id << "_start\" x=\"" << fixed(a.x()) << "\" y=\"" << fixed(a.y()) << "\"/>\n"
           << "  <node id=\"" << id << "_end\" x=\"" << fixed(b.x()) << "\" y=\"" << fixed(b.y()) << "\"/>\n";
     edges << "  <edge id=\"" << id << "_road\" from=\"" << id << "_start\" to=\"" << id
-          << "_end\" numLanes=\"1\" width=\"" << kLaneWidth_m << "\" speed=\"42\" spreadType=\"center\" shape=\""
+          << "_end\" numLanes=\"1\" width=\"" << kLaneWidth_m << "\" speed=\"" << max_speed << "\" spreadType=\"center\" shape=\""
           << shape(v->road) << "\"/>\n";
   }
   nodes << "</nodes>\n";
   edges << "</edges>\n";
   routes << "<routes>\n  <vType id=\"car\" vClass=\"passenger\" length=\"" << kCarLength_m << "\" width=\"" << kCarWidth_m
-         << "\" height=\"" << kCarHeight_m << "\" maxSpeed=\"42\" sigma=\"0\" speedDev=\"0\"/>\n";
-  for (const auto& [id, v] : vehicles) {
+         << "\" height=\"" << kCarHeight_m << "\" maxSpeed=\"" << max_speed << "\" sigma=\"0\" speedDev=\"0\"/>\n";
+  for (const GeneratedVehicle* v : vehicles) {
+    const std::string& id = v->id;
     routes << "  <route id=\"" << id << "_route\" edges=\"" << id << "_road\"/>\n"
            << "  <vehicle id=\"" << id << "\" type=\"car\" route=\"" << id << "_route\" depart=\"0\" departPos=\""
            << fixed(v->depart_pos_m) << "\" departSpeed=\"" << fixed(v->speed_mps) << "\"/>\n";
@@ -334,8 +466,7 @@ Scenario with_generated_inputs(Scenario s, const GeneratedWorld& w, const fs::pa
   s.sumocfg = dir / (name + ".sumocfg");
   s.ego = "ego";
   s.parameters = w.parameters;
-  s.speed_profiles["ego"] = {{0.0, w.ego.speed_mps}};
-  s.speed_profiles["target"] = {{0.0, w.target.speed_mps}};
+  for (const GeneratedVehicle* v : vehicles) s.speed_profiles[v->id] = {{0.0, v->speed_mps}};
   if (!s.frames_set) s.frames = w.frames;
   if (s.panel_frames.empty())
     for (const int f : w.panel_frames)

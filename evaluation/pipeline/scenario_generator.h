@@ -6,12 +6,16 @@
 //   straight_path  one car on a straight road, placed by its heading in the ego frame and one point
 //                  of its path (crossing, oncoming, moving away, ...); the ego stands or drives north.
 //   lane_change    the ego drives north in its lane; a car in the adjacent lane changes into it ahead.
+//   highway        motorway traffic at road speeds: the ego in its lane, a car ahead in that lane
+//                  ("ahead"), one overtaking in the next lane to the left ("overtaker") and one
+//                  oncoming beyond a median ("oncoming").
 //
 // Each generator declares its parameters once (name, default, range, unit, one line of doc); the
 // scenario's `parameters:` block sets that scenario's defaults and `--set param.NAME=V` overrides
 // them. The world: the ego's front bumper at SUMO (0, 0) facing north at frame 0, so ego-frame x is
-// east and z north (DESIGN.md §3); the target is vehicle "target", the ego "ego", both 4.5 x 1.8 x
-// 1.5 m with scripted constant speeds (sumo.speed_profiles).
+// east and z north (DESIGN.md §3); the ego is vehicle "ego", the others are named by their generator
+// (straight_path and lane_change: "target"), all 4.5 x 1.8 x 1.5 m with scripted constant speeds
+// (sumo.speed_profiles).
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -63,18 +67,22 @@ GroundView ground_view(const grid::GridGeometry& grid, const stereo::StereoCamer
 std::optional<std::pair<double, double>> time_in_view(const GroundView& view, const Eigen::Vector2d& p,
                                                       const Eigen::Vector2d& u);
 
-// One generated vehicle: its road (a polyline, SUMO world m), where its front bumper departs on it
-// (m along the road) and its constant speed.
+// One generated vehicle: its SUMO id, its road (a polyline, SUMO world m), where its front bumper
+// departs on it (m along the road) and its constant speed.
 struct GeneratedVehicle {
+  std::string id;
   std::vector<Eigen::Vector2d> road;
   double depart_pos_m = 0, speed_mps = 0;
 };
 
 struct GeneratedWorld {
   std::map<std::string, std::string> parameters;  // every parameter, resolved ("auto" replaced)
-  int frames = 0;                                 // the run: the target's time in view plus margins
-  std::vector<int> panel_frames;                  // moments worth a panel (the target well in view)
-  GeneratedVehicle ego, target;
+  int frames = 0;                                 // the run: the vehicles' time in view plus margins
+  std::vector<int> panel_frames;                  // moments worth a panel (the vehicles well in view)
+  GeneratedVehicle ego;                           // id "ego"
+  std::vector<GeneratedVehicle> vehicles;         // the others, in the order SUMO gets them
+  // The vehicle with this id (throws std::out_of_range when there is none).
+  const GeneratedVehicle& vehicle(const std::string& id) const;
 };
 
 // Lays the world out (pure). nullopt for a scenario without a generator; throws ScenarioError

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "tests/evaluation/test_files.h"
 
@@ -76,10 +77,10 @@ TEST(ScenarioGenerator, StraightPathRunsWhileTheTargetIsInView) {
   EXPECT_EQ(w->frames, 36);
   // Frame 0: its centre 8.65 m left of the path point, in the world 0.15 m further (the rig is
   // baseline/2 left of the ego's front bumper at (0, 0)); its road starts 60 m before.
-  EXPECT_NEAR(w->target.road.front().x(), -8.65 - 0.15 - 60, 1e-9);
-  EXPECT_NEAR(w->target.road.front().y(), 15, 1e-9);
-  EXPECT_NEAR(w->target.depart_pos_m, 62.25, 1e-12);
-  EXPECT_NEAR(w->target.speed_mps, 10, 1e-12);
+  EXPECT_NEAR(w->vehicle("target").road.front().x(), -8.65 - 0.15 - 60, 1e-9);
+  EXPECT_NEAR(w->vehicle("target").road.front().y(), 15, 1e-9);
+  EXPECT_NEAR(w->vehicle("target").depart_pos_m, 62.25, 1e-12);
+  EXPECT_NEAR(w->vehicle("target").speed_mps, 10, 1e-12);
   EXPECT_EQ(w->ego.speed_mps, 0);
   EXPECT_EQ(w->ego.road.front(), Eigen::Vector2d(0, -60));
   EXPECT_EQ(w->ego.depart_pos_m, 60);
@@ -110,9 +111,119 @@ TEST(ScenarioGenerator, LaneChangeHalfwayAtTheGap) {
   // halfway between the lanes: on the road's middle vertex.
   const Eigen::Vector2d mid(-1.75, 40 / 3.6 * 3 + 15);
   double best = 1e9;
-  for (const auto& p : w->target.road) best = std::min(best, (p - mid).norm());
+  for (const auto& p : w->vehicle("target").road) best = std::min(best, (p - mid).norm());
   EXPECT_LT(best, 1e-9);
   EXPECT_EQ(w->panel_frames, (std::vector<int>{30, 60, 90}));
+}
+
+// The highway family's grid: the default's 128 columns shifted 3.2 m left (x -9.6 .. 3.2 m), as
+// scenarios/highway sets it, so that the oncoming lane beyond the median is in it.
+grid::GridGeometry highway_grid() {
+  grid::GridGeometry g;
+  g.x_min_m = -9.6;
+  return g;
+}
+
+// A straight road's vehicle at frame k: its centre (world m), from where its front bumper departs.
+Eigen::Vector2d centre_at(const GeneratedVehicle& v, int k, double dt = 0.05) {
+  const Eigen::Vector2d dir = (v.road.back() - v.road.front()).normalized();
+  return v.road.front() + (v.depart_pos_m + v.speed_mps * k * dt - 2.25) * dir;
+}
+
+TEST(ScenarioGenerator, HighwayCarsByLaneAndFrame) {
+  const auto w = plan_generated_world(generated("highway"), highway_grid());
+  ASSERT_TRUE(w);
+  const double v_e = 100 / 3.6, v_ov = 130 / 3.6, v_on = 100 / 3.6;
+  // The overtaker (8.33 m/s faster, its centre 5 m behind the ego's front at frame 0, 3.35 m left of
+  // the camera) enters the wedge at z = 3.35 / (320 / 600) = 6.28 m after 11.28 / 8.33 = 1.354 s
+  // and leaves the grid's far end (40 m) after 45 / 8.33 = 5.4 s; the run ends when its rear has
+  // left too (+2.25 / 8.33 s): 5.67 s, 115 frames at 0.05 s.
+  EXPECT_EQ(w->frames, 115);
+  ASSERT_EQ(w->vehicles.size(), 3u);
+  EXPECT_EQ(w->vehicles[0].id, "ahead");
+  EXPECT_EQ(w->vehicles[1].id, "overtaker");
+  EXPECT_EQ(w->vehicles[2].id, "oncoming");
+  EXPECT_NEAR(w->ego.speed_mps, v_e, 1e-12);
+  EXPECT_NEAR(w->vehicle("ahead").speed_mps, v_e, 1e-12);
+  EXPECT_NEAR(w->vehicle("overtaker").speed_mps, v_ov, 1e-12);
+  EXPECT_NEAR(w->vehicle("oncoming").speed_mps, v_on, 1e-12);
+  for (const int k : {0, 47, 65, 88, 114}) {
+    const Eigen::Vector2d ego_front(0, v_e * k * 0.05);
+    // The car ahead: in the ego's lane, its rear bumper 30 m ahead of the ego's front all along.
+    const Eigen::Vector2d ahead = centre_at(w->vehicle("ahead"), k) - ego_front;
+    EXPECT_NEAR(ahead.x(), 0, 1e-9) << k;
+    EXPECT_NEAR(ahead.y(), 32.25, 1e-9) << k;
+    // The overtaker: one lane (3.5 m) to the left, 5 m behind at frame 0, gaining 8.33 m/s.
+    const Eigen::Vector2d overtaker = centre_at(w->vehicle("overtaker"), k) - ego_front;
+    EXPECT_NEAR(overtaker.x(), -3.5, 1e-9) << k;
+    EXPECT_NEAR(overtaker.y(), -5 + (v_ov - v_e) * k * 0.05, 1e-9) << k;
+    // The oncoming car: 8 m left (the overtaking lane, a 1 m median, half a lane), closing at
+    // 55.6 m/s, at the grid's far end (40 m) at 3 s, so 40 + 3 * 55.6 m ahead at frame 0.
+    const Eigen::Vector2d oncoming = centre_at(w->vehicle("oncoming"), k) - ego_front;
+    EXPECT_NEAR(oncoming.x(), -8, 1e-9) << k;
+    EXPECT_NEAR(oncoming.y(), 40 + (v_e + v_on) * (3 - k * 0.05), 1e-9) << k;
+  }
+  const GroundView view = ground_view(highway_grid(), stereo::StereoCamera{});
+  auto seen = [&](const char* id, int k) {  // its centre in the camera's view, ego frame
+    const Eigen::Vector2d c = centre_at(w->vehicle(id), k) - Eigen::Vector2d(-0.15, 100 / 3.6 * k * 0.05);
+    return view.contains(c);
+  };
+  EXPECT_TRUE(seen("ahead", 0) && seen("ahead", 114));
+  EXPECT_FALSE(seen("overtaker", 27));  // 1.35 s: entering at frame 27.08
+  EXPECT_TRUE(seen("overtaker", 28));
+  EXPECT_TRUE(seen("overtaker", 107));  // 5.4 s (frame 108): its centre at the far end
+  EXPECT_FALSE(seen("overtaker", 109));
+  // The oncoming car: z 40 at 3 s (frame 60) to the wedge's edge 7.85 / (320 / 600) = 14.72 m at
+  // 3 + 25.28 / 55.6 = 3.455 s (frame 69.1): 10 frames, 60 (its centre at 40 m) to 69.
+  EXPECT_FALSE(seen("oncoming", 59));
+  EXPECT_TRUE(seen("oncoming", 61));
+  EXPECT_TRUE(seen("oncoming", 69));
+  EXPECT_FALSE(seen("oncoming", 70));
+  // Panels: the overtaker a quarter (2.37 s) and three quarters (4.39 s) through its time in view,
+  // the oncoming car halfway through its own (3.23 s).
+  EXPECT_EQ(w->panel_frames, (std::vector<int>{47, 65, 88}));
+  EXPECT_NEAR(w->ego.road.back().y(), v_e * 114 * 0.05 + 60, 1e-9);
+}
+
+TEST(ScenarioGenerator, HighwayParametersMoveTheCars) {
+  // The car ahead at the ego's speed stays in view; the overtaker at 150 km/h (13.9 m/s
+  // faster) from beside the ego (centre at 0) leaves at 40 / 13.9 = 2.88 s, its rear 0.162 s later;
+  // the oncoming car entering at 1 s leaves at 1.455 s: 3.042 s, 62 frames.
+  const auto w = plan_generated_world(generated("highway", {{"overtake_speed_kmh", "150"}, {"overtake_start_m", "0"},
+                                                            {"oncoming_enter_s", "1"}, {"gap_m", "20"}}),
+                                      highway_grid());
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->frames, 62);
+  EXPECT_NEAR(centre_at(w->vehicle("ahead"), 0).y(), 22.25, 1e-9);
+  EXPECT_NEAR(centre_at(w->vehicle("overtaker"), 0).y(), 0, 1e-9);
+  EXPECT_NEAR(centre_at(w->vehicle("oncoming"), 20).y(), 40 + 100 / 3.6, 1e-9);  // at frame 20 (1 s): z 40
+  // In the default grid (x from -6.4 m) the oncoming lane is never seen: an error naming the key.
+  try {
+    plan_generated_world(generated("highway"), grid::GridGeometry{});
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("param.oncoming_offset_m: "), std::string::npos) << e.what();
+  }
+  // An overtaker slower than the ego, starting behind it, never comes into view.
+  EXPECT_THROW(plan_generated_world(generated("highway", {{"overtake_speed_kmh", "90"}}), highway_grid()), ScenarioError);
+  // Standing ego and oncoming car: nothing closes in.
+  EXPECT_THROW(plan_generated_world(generated("highway", {{"ego_speed_kmh", "0"}, {"oncoming_speed_kmh", "0"}}),
+                                    highway_grid()),
+               ScenarioError);
+}
+
+TEST(ScenarioGenerator, HighwayInputsNameEveryCarAndItsSpeed) {
+  const auto dir = testing::scratch_dir("scenario_generator", "highway");
+  Scenario s = generated("highway", {{"overtake_speed_kmh", "180"}});
+  const auto w = plan_generated_world(s, highway_grid());
+  const Scenario out = with_generated_inputs(s, *w, dir / "sumo");
+  EXPECT_EQ(out.frames, w->frames);
+  for (const char* id : {"ego", "ahead", "overtaker", "oncoming"}) EXPECT_TRUE(out.speed_profiles.count(id)) << id;
+  EXPECT_NEAR(out.speed_profiles.at("overtaker").front().second, 50, 1e-12);
+  std::ifstream routes(dir / "sumo" / "generated.rou.xml");
+  const std::string text((std::istreambuf_iterator<char>(routes)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("maxSpeed=\"51\""), std::string::npos) << text;  // above the overtaker's 50 m/s
+  EXPECT_NE(text.find("<vehicle id=\"oncoming\""), std::string::npos);
 }
 
 TEST(ScenarioParameters, NamesAndValuesAreChecked) {
@@ -137,6 +248,10 @@ TEST(ScenarioParameters, ShippedFamiliesLoadAndOverride) {
     EXPECT_FALSE(s.frames_set);
     EXPECT_FALSE(s.checks.empty());
   }
+  const Scenario highway = load_scenario(kScenarios / "highway");
+  EXPECT_EQ(highway.generator, "highway");
+  EXPECT_EQ(highway.parameters.size(), 8u);
+  EXPECT_FALSE(highway.checks.empty());
   Scenario s = load_scenario(kScenarios / "crossing");
   EXPECT_EQ(s.parameters.at("heading_deg"), "135");
   apply_override(s, Setting{"param.heading_deg", "45"});

@@ -1,0 +1,31 @@
+# Motorway traffic at road speeds (issue 25, part 4): the ego drives north at 100 km/h in its lane;
+# a car ahead in that lane (vehicle ahead, 100 km/h, its rear 30 m ahead), one overtaking in the
+# next lane to the left at 130 km/h (vehicle overtaker, starting 5 m behind the ego's front and
+# passing into view after 1.35 s) and one oncoming beyond a 1 m median at 100 km/h (vehicle
+# oncoming, 8 m left of the ego's lane, 200 km/h closing speed: in view for 10 frames from 3 s).
+# Generated at run time (evaluation/pipeline/scenario_generator.h, highway): the run lasts until
+# the overtaker has left the 40 m grid (115 frames). The grid is the default's 128 x 400 cells
+# shifted 3.2 m left (x -9.6 .. 3.2 m; same cost) so that the oncoming lane lies in it.
+# Try --set param.ahead_speed_kmh=80, --set param.overtake_speed_kmh=160, --set param.ego_speed_kmh=0.
+name: highway
+sumo: { generator: highway, seed: 1 }
+parameters: { ego_speed_kmh: 100, ahead_speed_kmh: 100, gap_m: 30, overtake_speed_kmh: 130, overtake_start_m: -5,
+              oncoming_speed_kmh: 100, oncoming_offset_m: -8, oncoming_enter_s: 3 }
+dt: 0.05
+sensor: stereo
+camera: { width: 640, height: 480, focal_px: 600, baseline_m: 0.30, height_m: 1.3, pitch_deg: 0.0 }
+odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
+tracker: { particles_per_cell: 50, grid.x_min_m: -9.6 }
+# The issue's bounds on the grid's estimates (stereo, median over seeds 1-5); the object layer's
+# track.* checks come with it.
+checks:
+  - { metric: objects.ahead.speed_mae_kmh, max: 2.0,
+      expect_fail: "new particles are born with forward speeds in [-20, 20] m/s, the car ahead moves at 27.8: no cell ever carries its speed (no estimate after the lag, seed 1)" }
+  - { metric: objects.ahead.speed_lag_frames, max: 20,
+      expect_fail: "never within 2 km/h (births in [-20, 20] m/s; seed 1)" }
+  - { metric: objects.overtaker.speed_mae_kmh, max: 2.0,
+      expect_fail: "births in [-20, 20] m/s against its 36.1 m/s: 72.6 km/h (seed 1)" }
+  - { metric: objects.overtaker.speed_lag_frames, max: 20,
+      expect_fail: "never within 2 km/h (births in [-20, 20] m/s; seed 1)" }
+  - { metric: objects.oncoming.speed_mae_all_kmh, max: 15,
+      expect_fail: "10 frames in view at 200 km/h closing speed, births in [-20, 20] m/s against its -27.8: 73.5 km/h (seed 1)" }
