@@ -317,6 +317,7 @@ const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, cons
   check_odometry(odometry);
   stats_ = {};
   dt_s_ = odometry.dt_s;
+  ego_speed_mps_ = odometry.speed_mps;
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point from, Clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
@@ -585,10 +586,32 @@ int give_birth(const TrackerConfig& config, int row, int col, int n, std::uint32
   return n;
 }
 
+// The forward speeds new particles are drawn from this cycle: uniform in [vz_min, vz_max], plus
+// `shift` for each particle with probability 1/2 when shift != 0 (init_vz_around_ego).
+struct InitSpeeds {
+  float vx_min, vx_max, vz_min, vz_max, shift = 0;
+};
+InitSpeeds init_speeds(const TrackerConfig& config, double ego_speed_mps) {
+  using Around = TrackerConfig::InitAroundEgo;
+  const double v = ego_speed_mps;
+  double lo = config.init_vz_min_mps, hi = config.init_vz_max_mps, shift = 0;
+  if (v != 0.0) {
+    switch (config.init_vz_around_ego) {
+      case Around::kFixed: break;
+      case Around::kSpanEgo: lo += std::min(0.0, v), hi += std::max(0.0, v); break;
+      case Around::kSpanBothWays: lo -= std::abs(v), hi += std::abs(v); break;
+      case Around::kMixtureEgo: shift = v; break;
+    }
+  }
+  return {static_cast<float>(config.init_vx_min_mps), static_cast<float>(config.init_vx_max_mps), static_cast<float>(lo),
+          static_cast<float>(hi), static_cast<float>(shift)};
+}
+
 // Continuous initialisation (section VII) of the cell at (row, col): init_particles_per_cell new
-// particles at uniform positions in the cell and uniform velocities in the configured ranges,
+// particles at uniform positions in the cell and uniform velocities in the ranges of `speeds`,
 // born in this cycle (age 0). Returns how many were written.
-int initialise(const TrackerConfig& config, int row, int col, std::uint32_t cycle, Rng& rng, CellOutput out) {
+int initialise(const TrackerConfig& config, const InitSpeeds& speeds, int row, int col, std::uint32_t cycle, Rng& rng,
+               CellOutput out) {
   const GridGeometry& g = config.grid;
   const float cell_size = static_cast<float>(g.cell_size_m);
   const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;  // the cell's corner, m
@@ -597,8 +620,9 @@ int initialise(const TrackerConfig& config, int row, int col, std::uint32_t cycl
     Particle& p = out.particles[k];
     p.x_m = x0 + cell_size * rng.uniform01();
     p.z_m = z0 + cell_size * rng.uniform01();
-    p.vx_mps = rng.uniform(static_cast<float>(config.init_vx_min_mps), static_cast<float>(config.init_vx_max_mps));
-    p.vz_mps = rng.uniform(static_cast<float>(config.init_vz_min_mps), static_cast<float>(config.init_vz_max_mps));
+    p.vx_mps = rng.uniform(speeds.vx_min, speeds.vx_max);
+    p.vz_mps = rng.uniform(speeds.vz_min, speeds.vz_max);
+    if (speeds.shift != 0.0f && rng.uniform01() < 0.5f) p.vz_mps += speeds.shift;
     out.births[k] = cycle;
   }
   return config.init_particles_per_cell;
@@ -657,6 +681,7 @@ void ParticleGrid::resample_and_initialise(const MeasurementGrid& measurement) {
   const double survive = config_.survival_probability;
   const std::uint64_t survival_threshold = bernoulli_threshold(survive);
   const std::uint32_t cycle = ++cycle_;  // this cycle's births; ages are counted from it
+  const InitSpeeds speeds = init_speeds(config_, ego_speed_mps_);
   auto reserve_output = [&](std::size_t n) {  // the next population and its births, side by side
     grow(next_population_, n);
     grow(next_births_, next_population_.size());
@@ -715,7 +740,7 @@ void ParticleGrid::resample_and_initialise(const MeasurementGrid& measurement) {
       stats_.resampled += static_cast<std::size_t>(written);
       // A measured obstacle cell with a high p(m|occ) and no particles gets a few new ones.
       if (written == 0 && seedable) {
-        written = initialise(config_, static_cast<int>(ci) / cols, static_cast<int>(ci) % cols, cycle, rng_, out);
+        written = initialise(config_, speeds, static_cast<int>(ci) / cols, static_cast<int>(ci) % cols, cycle, rng_, out);
         stats_.initialised += static_cast<std::size_t>(written);
         first = out.particles;
       }

@@ -117,6 +117,7 @@ class ParticleGrid {
   std::vector<std::uint32_t> estimate_stamp_;  // per cell: the cycle that last wrote its estimates
   std::uint32_t cycle_ = 0;  // (wraps after 2^32 cycles, as ages do)
   double dt_s_ = 0.05;       // the last frame's period
+  double ego_speed_mps_ = 0;  // the last frame's odometry speed (init_vz_around_ego)
   MeasurementWeights weights_;
   CellEstimates estimates_;
   CycleStats stats_;

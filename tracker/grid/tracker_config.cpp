@@ -17,11 +17,13 @@ using params::number;
 struct Departures {
   double birth_probability, birth_speed_max_mps, survival_probability, dynamic_resolution_s,
       along_track_diffusion_mps_per_sqrt_s;
+  C::InitAroundEgo init_vz_around_ego;
 };
-constexpr Departures kNoiseAware{0.0, 20.0, 1.0, 0.4, 1.5};
-constexpr Departures kOff{0.0, 20.0, 1.0, 0.0, 0.0};
+constexpr Departures kNoiseAware{0.0, 20.0, 1.0, 0.4, 1.5, C::InitAroundEgo::kFixed};
+constexpr Departures kOff{0.0, 20.0, 1.0, 0.0, 0.0, C::InitAroundEgo::kFixed};
 
 void set_departures(C& c, const Departures& d) {
+  c.init_vz_around_ego = d.init_vz_around_ego;
   c.birth_probability = d.birth_probability;
   c.birth_speed_max_mps = d.birth_speed_max_mps;
   c.survival_probability = d.survival_probability;
@@ -31,7 +33,8 @@ void set_departures(C& c, const Departures& d) {
 bool has_departures(const C& c, const Departures& d) {
   return c.birth_probability == d.birth_probability && c.birth_speed_max_mps == d.birth_speed_max_mps &&
          c.survival_probability == d.survival_probability && c.dynamic_resolution_s == d.dynamic_resolution_s &&
-         c.along_track_diffusion_mps_per_sqrt_s == d.along_track_diffusion_mps_per_sqrt_s;
+         c.along_track_diffusion_mps_per_sqrt_s == d.along_track_diffusion_mps_per_sqrt_s &&
+         c.init_vz_around_ego == d.init_vz_around_ego;
 }
 
 std::string model_name(const C& c) {
@@ -105,6 +108,14 @@ const params::ParameterTable<TrackerConfig>& tracker_parameters() {
       number("tracker.init_vx_max_mps", &C::init_vx_max_mps, "(-inf, inf)", "m/s", "highest lateral speed of new particles"),
       number("tracker.init_vz_min_mps", &C::init_vz_min_mps, "(-inf, inf)", "m/s", "lowest forward speed of new particles"),
       number("tracker.init_vz_max_mps", &C::init_vz_max_mps, "(-inf, inf)", "m/s", "highest forward speed of new particles"),
+      params::choice("tracker.init_vz_around_ego", &C::init_vz_around_ego,
+                     {{"fixed", C::InitAroundEgo::kFixed},
+                      {"span", C::InitAroundEgo::kSpanEgo},
+                      {"both_ways", C::InitAroundEgo::kSpanBothWays},
+                      {"mixture", C::InitAroundEgo::kMixtureEgo}},
+                     "new particles' forward speed (m/s) and the ego's speed v: fixed, the init_vz range (the papers'); "
+                     "span, widened to [min + min(0, v), max + max(0, v)]; both_ways, [min - |v|, max + |v|]; mixture, "
+                     "half of them shifted by v"),
       number("tracker.occupied_threshold", &C::occupied_threshold, "[0, 1]", "-",
              "occupancy (eq. 1) above which a cell gets a speed label"),
       number("tracker.dynamic_sigma_factor", &C::dynamic_sigma_factor, "[0, inf)", "sigma",

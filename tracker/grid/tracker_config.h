@@ -48,6 +48,15 @@ struct TrackerConfig {
                                      // windows are 25 rows deep: an ideal thin face gives ~0.05)
   double init_vx_min_mps = -10.0, init_vx_max_mps = 10.0;
   double init_vz_min_mps = -20.0, init_vz_max_mps = 20.0;
+  // Forward speeds of new particles and the ego's own speed v (the odometry's, this frame): the
+  // papers' fixed range [init_vz_min, init_vz_max] (kFixed), or, a departure for road speeds (the
+  // range is ground speed, and a car the ego follows at 100 km/h moves at 27.8 m/s), that range
+  // widened to span the static world and the ego's speed ([min + min(0, v), max + max(0, v)],
+  // kSpanEgo), both ways ([min - |v|, max + |v|]: oncoming traffic too, kSpanBothWays), or half of
+  // the new particles shifted by v (around the static world or the ego's velocity, kMixtureEgo). A
+  // standing ego gets the fixed range whatever this says, draw for draw.
+  enum class InitAroundEgo { kFixed, kSpanEgo, kSpanBothWays, kMixtureEgo };
+  InitAroundEgo init_vz_around_ego = InitAroundEgo::kFixed;
 
   // Cell estimates.
   double occupied_threshold = 0.5;       // occupancy (eq. 1) above which a cell gets a speed label

@@ -605,5 +605,58 @@ TEST(NoiseAwareModel, TrackerConfigSelectsAndNamesTheModel) {
   EXPECT_EQ(tracker_parameters().values(TrackerConfig{}).front().second, "journal");  // the default stays the journal's
 }
 
+// New particles' forward speeds and the ego's (tracker.init_vz_around_ego): the fixed range
+// [-20, 20] m/s, or widened by the ego's 27.8 m/s (100 km/h), both ways, or half shifted by it.
+TEST(InitAroundEgo, BirthRangesFollowTheEgoSpeed) {
+  using Around = TrackerConfig::InitAroundEgo;
+  const double v = 100 / 3.6;
+  auto births = [&](Around around, double ego_speed) {
+    TrackerConfig config;
+    config.init_vz_around_ego = around;
+    ParticleGrid grid(config);
+    grid.step(testing::ideal_measurement(config.grid, {{0.0, 15.0, 2.0, 2.0}}), {ego_speed, 0.0, kDt});
+    std::vector<float> vz;
+    for (const Particle& p : grid.particles()) vz.push_back(p.vz_mps);
+    return vz;
+  };
+  auto fraction_above = [](const std::vector<float>& vz, float limit) {
+    return static_cast<double>(std::count_if(vz.begin(), vz.end(), [&](float x) { return x > limit; })) / vz.size();
+  };
+  const auto fixed = births(Around::kFixed, v), span = births(Around::kSpanEgo, v);
+  const auto both = births(Around::kSpanBothWays, v), mixture = births(Around::kMixtureEgo, v);
+  ASSERT_EQ(fixed.size(), 400u * 5);
+  EXPECT_LE(*std::max_element(fixed.begin(), fixed.end()), 20.0f);
+  EXPECT_GE(*std::min_element(span.begin(), span.end()), -20.0f);
+  EXPECT_LE(*std::max_element(span.begin(), span.end()), 20.0f + v);
+  EXPECT_NEAR(fraction_above(span, 20.0f), v / (40 + v), 0.03);  // uniform over [-20, 47.8]
+  EXPECT_NEAR(fraction_above(both, 20.0f), v / (40 + 2 * v), 0.03);
+  EXPECT_NEAR(fraction_above(both, -20.0f - 1e-3f), 1 - v / (40 + 2 * v), 0.03);
+  EXPECT_NEAR(fraction_above(mixture, 20.0f), 0.5 * v / 40, 0.03);  // half of them in [7.8, 47.8]
+  EXPECT_GE(*std::min_element(mixture.begin(), mixture.end()), -20.0f);
+  // A standing ego: the fixed range, draw for draw.
+  for (const Around around : {Around::kSpanEgo, Around::kSpanBothWays, Around::kMixtureEgo})
+    EXPECT_EQ(births(around, 0.0), births(Around::kFixed, 0.0));
+}
+
+// A car 20 m ahead at the ego's 100 km/h (standing still in the grid): the fixed range never holds
+// its speed, the widened one converges on it.
+TEST(InitAroundEgo, FollowsACarAtTheEgosRoadSpeed) {
+  using Around = TrackerConfig::InitAroundEgo;
+  const double v = 100 / 3.6;
+  auto speed_after = [&](Around around, int frames) {
+    TrackerConfig config;
+    config.init_vz_around_ego = around;
+    ParticleGrid grid(config);
+    const auto m = testing::ideal_measurement(config.grid, {{0.0, 20.0, 1.8, 1.0}});
+    for (int k = 0; k < frames; ++k) grid.step(m, {v, 0.0, kDt});
+    return region_speed(grid.estimates(), -0.9, 0.9, 19.5, 20.5).vz;
+  };
+  const double fixed = speed_after(Around::kFixed, 30), span = speed_after(Around::kSpanEgo, 30);
+  EXPECT_LT(fixed, v - 5) << "fixed " << fixed << " m/s";
+  EXPECT_NEAR(span, v, 1.5) << "span " << span << " m/s";
+  EXPECT_NEAR(speed_after(Around::kSpanBothWays, 30), v, 1.5);
+  EXPECT_NEAR(speed_after(Around::kMixtureEgo, 30), v, 1.5);
+}
+
 }  // namespace
 }  // namespace pgt::grid
