@@ -8,8 +8,10 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "evaluation/io/text_tools.h"
+#include "evaluation/io/yaml_input.h"
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/pipeline/pipeline.h"
 
@@ -132,8 +134,25 @@ TuneParameter parse_parameter(const Errors& e, const YAML::Node& key_node, const
   p.log_scale = scale == "log";
   if (p.log_scale && p.min <= 0) e.fail(body, p.key + ".min", "a log scale needs min > 0");
   p.kind = type == "int" ? TuneParameter::Kind::integer : TuneParameter::Kind::real;
-  if (p.kind == TuneParameter::Kind::integer && (std::floor(p.min) != p.min || std::floor(p.max) != p.max))
-    e.fail(body, p.key, "an int parameter needs whole min and max");
+  // Where each bound was written, for the messages below.
+  YAML::Node min_node, max_node;
+  for (const auto& [k, v] : entries(e, body, p.key)) {
+    if (k.Scalar() == "min") min_node = v;
+    if (k.Scalar() == "max") max_node = v;
+  }
+  if (p.kind == TuneParameter::Kind::integer) {
+    // Integers are drawn as doubles and rounded (value_at): beyond 2^53 a double holds no whole
+    // number exactly, and beyond the 64-bit range rounding wraps. Refused, naming the bound.
+    constexpr double kLargestExact = 9007199254740992.0;  // 2^53
+    for (const auto& [bound, node, name] : {std::tuple{p.min, min_node, "min"}, std::tuple{p.max, max_node, "max"}})
+      if (std::abs(bound) > kLargestExact)
+        e.fail(node, p.key + "." + name,
+               "an int parameter's bound must lie within [-2^53, 2^53] (9007199254740992), got '" + node.Scalar() + "'");
+    if (std::floor(p.min) != p.min || std::floor(p.max) != p.max) e.fail(body, p.key, "an int parameter needs whole min and max");
+  } else if (!std::isfinite(p.max - p.min)) {
+    // max - min overflows: every value between them would be inf or NaN.
+    e.fail(max_node, p.key + ".max", "the range from min to max overflows a double (max - min is infinite)");
+  }
   return p;
 }
 
@@ -164,7 +183,11 @@ std::string TuneParameter::value_at(double x) const {
 TuneSpace read_space_file(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": no such file");
-  return parse_space(read_file(file), file);
+  try {
+    return parse_space(read_bounded_file(file), file);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(e.what());
+  }
 }
 
 TuneSpace parse_space(const std::string& text, const fs::path& file) {
@@ -174,9 +197,9 @@ TuneSpace parse_space(const std::string& text, const fs::path& file) {
   space.text = text;
   YAML::Node root;
   try {
-    root = YAML::Load(space.text);
-  } catch (const YAML::Exception& x) {
-    throw ScenarioError(file.string() + ":" + std::to_string(x.mark.line + 1) + ": " + x.msg);
+    root = parse_yaml_bounded(space.text, file);  // size, nesting, alias cycles and expansion first
+  } catch (const std::invalid_argument& x) {
+    throw ScenarioError(x.what());
   }
   if (!root.IsMap()) throw ScenarioError(file.string() + ":" + std::to_string(std::max(1, line_of(root))) +
                                          ": expected the keys parameters, objective, constraints, second_objective");
