@@ -405,6 +405,21 @@ Scenario load_scenario(const std::filesystem::path& dir_or_yaml) {
   }
 }
 
+void require_distinct_names(const std::vector<std::filesystem::path>& dirs, const std::vector<std::string>& names) {
+  std::map<std::string, std::size_t> first;
+  for (std::size_t i = 0; i < names.size() && i < dirs.size(); ++i) {
+    const auto [it, fresh] = first.emplace(names[i], i);
+    if (fresh) continue;
+    const auto& a = dirs[it->second];
+    const auto& b = dirs[i];
+    std::error_code ec;
+    if (a == b || std::filesystem::equivalent(a, b, ec))
+      throw ScenarioError("scenario " + b.string() + " given twice");
+    throw ScenarioError("scenarios " + a.string() + " and " + b.string() + " have one name '" + names[i] +
+                        "' (scenario.yaml's name:, else the folder's): their results could not be told apart; give each its own name");
+  }
+}
+
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego) {
   if (auto problem = file_problem(cfg)) throw ScenarioError(cfg.string() + ": " + *problem);
   Scenario s;

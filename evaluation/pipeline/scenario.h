@@ -106,6 +106,11 @@ std::optional<std::string> folder_problem(const std::filesystem::path& path);
 
 Scenario load_scenario(const std::filesystem::path& dir_or_yaml);
 
+// Where several scenarios are taken (suite, sweep, tune): names[i] is dirs[i]'s name. Throws
+// ScenarioError naming both folders when two have one name (scenario.yaml's `name:`, else the
+// folder's), or when one folder is given twice: their rows could not be told apart.
+void require_distinct_names(const std::vector<std::filesystem::path>& dirs, const std::vector<std::string>& names);
+
 // A bare SUMO configuration with built-in defaults; ego empty: "auto" (resolve_sumocfg_defaults).
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego);
 

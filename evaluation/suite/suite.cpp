@@ -147,6 +147,11 @@ SuiteResult run_suite(const SuiteSpec& spec, const std::function<void(const std:
     }
     result.scenarios.push_back(std::move(s));
   }
+  {
+    std::vector<std::string> names;
+    for (const auto& scenario : loaded) names.push_back(scenario.name);
+    require_distinct_names(spec.scenarios, names);  // run folders go by folder, reports and compares by name
+  }
   std::error_code error;  // only now: bad input leaves no folder behind
   fs::create_directories(spec.out, error);
   if (error) throw ScenarioError("--out " + spec.out.string() + ": cannot create: " + error.message());

@@ -259,6 +259,7 @@ SweepPlan make_plan(SweepSpec spec) {
     }
     names.push_back(base.name);
   }
+  require_distinct_names(spec.scenarios, names);  // points, rows and compare keys carry the name alone
   spec.out = fs::absolute(spec.out).lexically_normal();
   plan.id = fnv1a_hex(spec_text(spec));
 

@@ -157,10 +157,7 @@ Tuning make_tuning(TuneSpec spec) {
   spec.out = fs::absolute(spec.out).lexically_normal();
   Tuning t;
   t.scenario_names = validate_space(spec.space, spec.scenarios, spec.sets, spec.frames);
-  {
-    std::set<std::string> names(t.scenario_names.begin(), t.scenario_names.end());
-    if (names.size() != t.scenario_names.size()) throw ScenarioError("two scenarios given have the same name");
-  }
+  require_distinct_names(spec.scenarios, t.scenario_names);
   t.search.dims = static_cast<int>(spec.space.parameters.size());
   t.search.objectives = spec.space.two_objectives() ? 2 : 1;
   t.search.population = spec.population.value_or(default_population(t.search.dims, t.search.objectives));
