@@ -17,7 +17,11 @@ const char* const kCompareUsage =
     "direction: improved / regressed (significant at 5 %), unchanged, changed (one run a side, untested)\n"
     "or n/a (no direction). Writes DIR/compare.json, compare.md (checked metrics and significant\n"
     "changes; --all: every metric) and compare.html; DIR defaults to NEW/compare.\n"
-    "Exit 0: no checked metric regressed; 1: a checked metric regressed; 2: bad input.\n";
+    "NEW is broken, a regression each, when it lacks a scenario of BASE, when more of a scenario's runs\n"
+    "failed than in BASE, or when a checked metric BASE has a number of is missing, null or not a number\n"
+    "in more of NEW's finished runs; scenarios only NEW has are listed, not compared.\n"
+    "Exit 0: no checked metric regressed; 1: a checked metric regressed or NEW is broken; 2: bad input\n"
+    "(no scenario in common, unreadable files).\n";
 
 namespace {
 

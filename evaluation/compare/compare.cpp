@@ -74,6 +74,19 @@ void add_run(const fs::path& file, ScenarioSamples& s) {
   }
 }
 
+// A run's failure in a few words: "seed 3: error: no sumo".
+std::string failure_text(const json& run, const std::string& fallback) {
+  std::string who = fallback;
+  if (run.contains("seed"))
+    if (const auto seed = whole_number<std::uint64_t>(run["seed"])) who = "seed " + std::to_string(*seed);
+  std::string why = "failed";
+  if (run.contains("error") && run["error"].is_string() && !run["error"].get<std::string>().empty())
+    why = "error: " + run["error"].get<std::string>();
+  else if (run.contains("exit_code"))
+    if (const auto code = whole_number<int>(run["exit_code"])) why = "exit code " + std::to_string(*code);
+  return who.empty() ? why : who + ": " + why;
+}
+
 OutputSamples read_suite(const fs::path& dir) {
   const fs::path file = dir / "summary.json";
   const json root = read_json(file);
@@ -88,14 +101,28 @@ OutputSamples read_suite(const fs::path& dir) {
       ScenarioSamples s;
       s.name = s.key = sc.at("name").get<std::string>();
       add_checks(sc, s.checked);
+      const bool scenario_error = sc.value("status", "") == "error";
       bool runs_in_folder = false;
+      // The runs and which of them failed (an error, a crash: no exit code 0 or 1).
+      if (sc.contains("runs") && sc["runs"].is_array()) {
+        for (const json& run : sc["runs"].get_ref<const json::array_t&>()) {
+          ++s.runs;
+          const std::string status = run.is_object() ? run.value("status", "") : "";
+          if (status != "pass" && status != "fail") {
+            ++s.failed;
+            s.failures.push_back(failure_text(run, ""));
+          }
+        }
+      }
       if (sc.contains("metrics") && sc["metrics"].is_object()) {
         // Multi-seed: per metric "values", one per seed in `seeds` order, null where a run lacked it.
         s.seeds = seeds;
+        if (s.runs == 0) s.runs = static_cast<int>(seeds.size());
         for (const auto& [key, m] : sc["metrics"].items()) {
           if (!is_metric_key(key)) continue;
+          auto& values = s.metrics[key];
           for (const json& v : m.at("values").get_ref<const json::array_t&>())
-            if (const auto x = finite(v)) s.metrics[key].push_back(*x);
+            if (const auto x = finite(v)) values.push_back(*x);
         }
       } else if (sc.contains("runs") && sc["runs"].is_array()) {
         // Multi-seed without the aggregate: each run's flattened metrics.
@@ -103,12 +130,21 @@ OutputSamples read_suite(const fs::path& dir) {
           if (run.contains("seed"))
             if (const auto seed = whole_number<std::uint64_t>(run["seed"])) s.seeds.push_back(*seed);
           if (!run.contains("metrics") || run["metrics"].is_null()) continue;
-          for (const auto& [key, v] : run["metrics"].items())
-            if (const auto x = finite(v); x && is_metric_key(key)) s.metrics[key].push_back(*x);
+          for (const auto& [key, v] : run["metrics"].items()) {
+            if (!is_metric_key(key)) continue;
+            auto& values = s.metrics[key];
+            if (const auto x = finite(v)) values.push_back(*x);
+          }
         }
-      } else if (sc.value("status", "") != "error") {
+      } else if (!scenario_error) {
         // One-seed: the run's own metrics.json (a scenario that could not run has none).
         runs_in_folder = true;
+        s.runs = 1;
+      }
+      if (scenario_error && s.failed == 0) {  // the scenario failed as a whole (no run records it)
+        s.runs = std::max(s.runs, 1);
+        s.failed = s.runs;
+        s.failures.push_back(failure_text(sc, ""));
       }
       one_seed.push_back(runs_in_folder);
       out.scenarios.push_back(std::move(s));
@@ -131,6 +167,24 @@ OutputSamples read_sweep(const fs::path& dir) {
   std::map<std::string, ScenarioSamples> by_key;
   try {
     const std::string id = plan.at("id").get<std::string>();
+    // Two scenario folders with one name would pool into one row: refused (pgt sweep refuses them
+    // now; an older sweep may hold them). Points run scenario by scenario, each as many.
+    if (plan.contains("scenarios") && plan["scenarios"].is_array() && !plan["scenarios"].empty()) {
+      const auto& folders = plan["scenarios"].get_ref<const json::array_t&>();
+      const auto& points = plan.at("points").get_ref<const json::array_t&>();
+      if (points.size() % folders.size() == 0 && !points.empty()) {
+        const std::size_t per = points.size() / folders.size();
+        std::map<std::string, std::string> folder_of;
+        for (std::size_t k = 0; k < folders.size(); ++k) {
+          const std::string name = points[k * per].at("scenario").get<std::string>();
+          const std::string folder = folders[k].is_string() ? folders[k].get<std::string>() : std::string("?");
+          const auto [it, fresh] = folder_of.emplace(name, folder);
+          if (!fresh)
+            throw CompareInputError(file.string() + ": scenarios " + it->second + " and " + folder + " have one name '" +
+                                    name + "': their points cannot be told apart");
+        }
+      }
+    }
     for (const json& p : plan.at("points").get_ref<const json::array_t&>()) {
       ScenarioSamples s;
       s.name = p.at("scenario").get<std::string>();
@@ -143,12 +197,29 @@ OutputSamples read_sweep(const fs::path& dir) {
         s.key += "]";
       }
       auto& target = by_key.try_emplace(s.key, s).first->second;
-      // A point counts once its point.json names this sweep and a finished run (exit 0 or 1).
-      const fs::path point = dir / "points" / std::to_string(require_whole_number<int>(p.at("index"), "index"));
-      if (!fs::exists(point / "point.json")) continue;
+      // A point counts once its point.json names this sweep and a finished run (exit 0 or 1); any
+      // other is a failed run of its scenario.
+      const int index = require_whole_number<int>(p.at("index"), "index");
+      const fs::path point = dir / "points" / std::to_string(index);
+      ++target.runs;
+      auto failed = [&](const std::string& why) {
+        ++target.failed;
+        target.failures.push_back("point " + std::to_string(index) + ": " + why);
+      };
+      if (!fs::exists(point / "point.json")) {
+        failed("not finished (no point.json)");
+        continue;
+      }
       const json done = read_json(point / "point.json");
+      if (!done.is_object() || done.value("sweep", "") != id) {
+        failed("not finished (point.json of another sweep)");
+        continue;
+      }
       const int code = done.contains("exit_code") ? whole_number<int>(done.at("exit_code")).value_or(-1) : -1;
-      if (done.value("sweep", "") != id || (code != 0 && code != 1)) continue;
+      if (code != 0 && code != 1) {
+        failed("exit code " + std::to_string(code));
+        continue;
+      }
       add_run(point / "metrics.json", target);
     }
   } catch (const json::exception& e) {
@@ -274,6 +345,52 @@ MetricComparison compare_metric(const std::vector<double>& base, const std::vect
   return r;
 }
 
+namespace {
+
+// "3 of 5".
+std::string share(int part, int whole) { return std::to_string(part) + " of " + std::to_string(whole); }
+
+// part/whole > part_base/whole_base, in integers (whole_base 0 counts as 0 of 0: none).
+bool larger_share(int part, int whole, int part_base, int whole_base) {
+  if (part <= 0 || whole <= 0) return false;
+  if (whole_base <= 0) return true;
+  return static_cast<long long>(part) * whole_base > static_cast<long long>(part_base) * whole;
+}
+
+// What is broken in NEW's scenario against BASE's: failed runs, checked metrics with no number.
+void find_breakage(const ScenarioSamples& sb, const ScenarioSamples& sn, std::vector<Breakage>& broken) {
+  const bool runs_failed = larger_share(sn.failed, sn.runs, sb.failed, sb.runs);
+  if (runs_failed) {
+    std::string what = share(sn.failed, sn.runs) + " run(s) failed in NEW";
+    if (sb.failed > 0) what += " (BASE: " + share(sb.failed, sb.runs) + ")";
+    if (!sn.failures.empty()) what += "; first: " + sn.failures.front();
+    broken.push_back({sb.key, "", what});
+  }
+  std::set<std::string> checked = sb.checked;
+  checked.insert(sn.checked.begin(), sn.checked.end());
+  for (const auto& metric : checked) {
+    const auto b = sb.metrics.find(metric);
+    if (b == sb.metrics.end() || b->second.empty()) continue;  // BASE has no number of it either
+    const auto n = sn.metrics.find(metric);
+    const int n_new = n == sn.metrics.end() ? 0 : static_cast<int>(n->second.size());
+    const int n_base = static_cast<int>(b->second.size());
+    // Runs that finished and still have no number for it (null, a string, missing).
+    const int finished_new = std::max(0, sn.runs - sn.failed), finished_base = std::max(0, sb.runs - sb.failed);
+    const int lacking_new = std::max(0, finished_new - n_new), lacking_base = std::max(0, finished_base - n_base);
+    if (n_new == 0) {
+      if (runs_failed && finished_new == 0) continue;  // said above: no run of NEW finished
+      broken.push_back({sb.key, metric, "checked metric has no number in NEW (missing, null or not a number)"});
+    } else if (larger_share(lacking_new, finished_new, lacking_base, finished_base)) {
+      broken.push_back({sb.key, metric, "checked metric missing, null or not a number in " +
+                                            share(lacking_new, finished_new) + " finished run(s) of NEW" +
+                                            (lacking_base > 0 ? " (BASE: " + share(lacking_base, finished_base) + ")"
+                                                              : std::string())});
+    }
+  }
+}
+
+}  // namespace
+
 Comparison compare_outputs(const OutputSamples& base, const OutputSamples& now, double alpha) {
   if (base.kind != now.kind)
     throw CompareInputError(std::string("BASE is a ") + (base.kind == OutputSamples::Kind::suite ? "suite" : "sweep") +
@@ -289,8 +406,9 @@ Comparison compare_outputs(const OutputSamples& base, const OutputSamples& now, 
   }
   for (const auto& s : now.scenarios)
     if (!base_keys.count(s.key)) only_new.push_back(s.key);
-  if (!only_base.empty() || !only_new.empty()) {
-    std::string message = "the two outputs hold different scenarios:";
+  // No scenario in common (and both hold some): not two versions of one output.
+  if (!base.scenarios.empty() && !now.scenarios.empty() && only_base.size() == base.scenarios.size()) {
+    std::string message = "the two outputs hold different scenarios, none in common:";
     if (!only_base.empty()) message += " only in BASE (" + base.dir.string() + "): " + join(only_base) + ";";
     if (!only_new.empty()) message += " only in NEW (" + now.dir.string() + "): " + join(only_new) + ";";
     message.pop_back();
@@ -302,8 +420,13 @@ Comparison compare_outputs(const OutputSamples& base, const OutputSamples& now, 
   c.new_dir = now.dir;
   c.kind = base.kind;
   c.alpha = alpha;
+  c.only_new = only_new;
+  for (const auto& key : only_base) c.broken.push_back({key, "", "scenario of BASE missing in NEW"});
   for (const auto& sb : base.scenarios) {
-    const ScenarioSamples& sn = *new_by_key.at(sb.key);
+    const auto found = new_by_key.find(sb.key);
+    if (found == new_by_key.end()) continue;
+    const ScenarioSamples& sn = *found->second;
+    find_breakage(sb, sn, c.broken);
     ScenarioComparison sc;
     sc.key = sb.key;
     for (const auto& [metric, values] : sb.metrics) {
@@ -330,6 +453,7 @@ Comparison compare_outputs(const OutputSamples& base, const OutputSamples& now, 
 
 VerdictCounts count_verdicts(const Comparison& comparison) {
   VerdictCounts n;
+  n.broken = static_cast<int>(comparison.broken.size());
   for (const auto& r : comparison.rows) {
     ++n.rows;
     switch (r.verdict) {
@@ -346,6 +470,9 @@ VerdictCounts count_verdicts(const Comparison& comparison) {
   return n;
 }
 
-int comparison_exit_code(const Comparison& comparison) { return count_verdicts(comparison).regressed_checked > 0 ? 1 : 0; }
+int comparison_exit_code(const Comparison& comparison) {
+  const VerdictCounts n = count_verdicts(comparison);
+  return n.regressed_checked > 0 || n.broken > 0 ? 1 : 0;
+}
 
 }  // namespace pgt::eval

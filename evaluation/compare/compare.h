@@ -21,6 +21,12 @@
 //   its difference and interval are still of the raw values.
 // - A metric is checked when a check of that scenario names it, in either output. The comparison
 //   fails (exit 1) when a checked metric regressed; timing_ms.* count only when a check names them.
+// - A broken NEW is a regression too (exit 1, each named in compare.md and compare.json "broken"):
+//   a scenario of BASE that NEW lacks; a scenario whose runs failed in NEW (a larger share of its
+//   runs than in BASE: an error, a crash, an unfinished sweep point); a checked metric that BASE
+//   has a number of and NEW has none of, or lacks (missing, null, a string, non-finite) in a larger
+//   share of its finished runs than BASE does. A scenario only NEW has is listed, not compared.
+//   Two outputs with no scenario in common are bad input (exit 2): compare like with like.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -50,6 +56,11 @@ struct ScenarioSamples {
   std::vector<std::uint64_t> seeds;                           // the runs' seeds, where the output names them
   std::map<std::string, std::vector<double>> metrics;         // flattened key -> finite values, one per run
   std::set<std::string> checked;                              // metrics a check of this scenario names
+  // The runs the output holds for this scenario (0: unknown), those that failed (error, crash,
+  // unfinished), each failure in a few words ("seed 3: error: ..."), and per metric the runs that
+  // had a value for it that is not a finite number (null, a string, NaN) or no value at all.
+  int runs = 0, failed = 0;
+  std::vector<std::string> failures;
 };
 
 struct OutputSamples {
@@ -99,24 +110,33 @@ struct ScenarioComparison {
   std::vector<std::string> only_base, only_new;  // metrics one side lacks (or has no finite value of)
 };
 
+// Why NEW is broken for one scenario or one of its checked metrics (metric empty: the scenario).
+struct Breakage {
+  std::string scenario, metric, what;
+};
+
 struct Comparison {
   std::filesystem::path base_dir, new_dir;
+  std::vector<Breakage> broken;                // each a regression (exit 1)
+  std::vector<std::string> only_new;           // scenarios only NEW has: listed, not compared
   OutputSamples::Kind kind = OutputSamples::Kind::suite;
   double alpha = 0.05;
   std::vector<ScenarioComparison> scenarios;
   std::vector<MetricComparison> rows;          // by scenario key, then metric key
 };
 
-// Every metric of every scenario. Throws CompareInputError when the outputs are of different kinds
-// or hold different scenario sets (the message names the scenarios only one side has).
+// Every metric of every scenario both hold, and what is broken in NEW. Throws CompareInputError when
+// the outputs are of different kinds or have no scenario in common (the message names the
+// scenarios only one side has).
 Comparison compare_outputs(const OutputSamples& base, const OutputSamples& now, double alpha = 0.05);
 
 struct VerdictCounts {
   int rows = 0, improved = 0, regressed = 0, regressed_checked = 0, unchanged = 0, changed = 0, not_applicable = 0;
+  int broken = 0;  // Comparison::broken
 };
 VerdictCounts count_verdicts(const Comparison& comparison);
 
-// 1 when a checked metric regressed, else 0.
+// 1 when a checked metric regressed or NEW is broken, else 0.
 int comparison_exit_code(const Comparison& comparison);
 
 }  // namespace pgt::eval

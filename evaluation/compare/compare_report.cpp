@@ -78,6 +78,7 @@ std::string verdict_cell(const MetricComparison& r) {
 std::string summary_line(const Comparison& comparison) {
   const VerdictCounts n = count_verdicts(comparison);
   std::string s = std::to_string(n.regressed) + " regressed (" + std::to_string(n.regressed_checked) + " checked)";
+  if (n.broken) s += ", " + std::to_string(n.broken) + " broken in NEW";
   if (n.improved) s += ", " + std::to_string(n.improved) + " improved";
   s += ", " + std::to_string(n.unchanged) + " unchanged";
   if (n.changed) s += ", " + std::to_string(n.changed) + " changed (n=1, untested)";
@@ -95,8 +96,13 @@ std::string compare_json_text(const Comparison& comparison) {
   j["alpha"] = comparison.alpha;
   j["summary"] = {{"line", summary_line(comparison)}, {"rows", n.rows},           {"improved", n.improved},
                   {"regressed", n.regressed},         {"regressed_checked", n.regressed_checked},
+                  {"broken", n.broken},
                   {"unchanged", n.unchanged},         {"changed", n.changed},     {"n/a", n.not_applicable}};
   j["exit_code"] = comparison_exit_code(comparison);
+  j["broken"] = json::array();
+  for (const auto& b : comparison.broken)
+    j["broken"].push_back({{"scenario", b.scenario}, {"metric", b.metric.empty() ? json(nullptr) : json(b.metric)}, {"what", b.what}});
+  j["only_new"] = comparison.only_new;
   j["scenarios"] = json::array();
   for (const auto& s : comparison.scenarios)
     j["scenarios"].push_back({{"scenario", s.key}, {"only_base", s.only_base}, {"only_new", s.only_new}});
@@ -138,6 +144,18 @@ std::string compare_markdown(const Comparison& comparison, bool all_rows, int ma
     return a->checked > b->checked;
   });
   std::string md = "**pgt compare**: " + summary_line(comparison) + "\n\n";
+  if (!comparison.broken.empty()) {
+    md += "Broken in NEW (each a regression):\n\n";
+    for (const auto& b : comparison.broken)
+      md += "- **" + md_escape(b.scenario) + "**" + (b.metric.empty() ? "" : " " + md_escape(b.metric)) + ": " +
+            md_escape(b.what) + "\n";
+    md += "\n";
+  }
+  if (!comparison.only_new.empty()) {
+    md += "Only in NEW (not compared):";
+    for (std::size_t i = 0; i < comparison.only_new.size(); ++i) md += (i ? ", " : " ") + md_escape(comparison.only_new[i]);
+    md += "\n\n";
+  }
   if (rows.empty()) return md + "No checked metrics and no significant changes.\n";
   md += all_rows ? "Every metric.\n\n" : "Checked metrics and significant changes (every metric: compare.html).\n\n";
   md += "| scenario | metric | base mean | new mean | diff [95% CI] | verdict |\n";
@@ -164,7 +182,22 @@ std::string compare_html(const Comparison& comparison) {
        html_escape(comparison.new_dir.string()) + "</code></p>\n";
   h += "<p><b>" + html_escape(summary_line(comparison)) + "</b>. Exit code " +
        std::to_string(comparison_exit_code(comparison)) +
-       ". Difference = new &minus; base with its 95&nbsp;% interval (Welch's t); verdicts at p &lt; " +
+       ".";
+  if (!comparison.broken.empty()) {
+    h += " Broken in NEW (each a regression):</p>\n<ul>\n";
+    for (const auto& b : comparison.broken)
+      h += "<li><b>" + html_escape(b.scenario) + "</b>" + (b.metric.empty() ? "" : " " + html_escape(b.metric)) + ": " +
+           html_escape(b.what) + "</li>\n";
+    h += "</ul>\n<p>";
+  } else {
+    h += " ";
+  }
+  if (!comparison.only_new.empty()) {
+    h += "Only in NEW (not compared):";
+    for (std::size_t i = 0; i < comparison.only_new.size(); ++i) h += (i ? ", " : " ") + html_escape(comparison.only_new[i]);
+    h += ". ";
+  }
+  h += "Difference = new &minus; base with its 95&nbsp;% interval (Welch's t); verdicts at p &lt; " +
        html_escape(format("%g", comparison.alpha)) + " in the metric's declared direction; checked metrics in bold.</p>\n";
   h += "<table>\n<tr><th>scenario</th><th>metric</th><th>better</th><th>n base</th><th>n new</th><th>base mean</th>"
        "<th>base std</th><th>new mean</th><th>new std</th><th>diff [95% CI]</th><th>p (rank test)</th><th>verdict</th></tr>\n";

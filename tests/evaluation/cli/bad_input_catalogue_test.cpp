@@ -16,12 +16,15 @@
 // @CROSS the real follow_leader and crossing (generated) scenarios; @AUX the row's --params file;
 // @EMPTY an empty folder; @SUITE_A, @SUITE_B two synthetic suite outputs holding different
 // scenarios, @SWEEP a synthetic sweep output, @BADJSON a folder whose summary.json is not JSON,
-// @LOOP a symbolic link in a loop (two links naming each other).
+// @LOOP a symbolic link in a loop (two links naming each other); @SCN2 a second copy of @SCN with the
+// same scenario.yaml (rows with twin set); @SUITE_TWIN a suite whose summary.json holds one scenario
+// twice, @SWEEP_TWIN a sweep whose two scenario folders have one name.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,6 +47,7 @@ struct Case {
   std::optional<std::string> yaml;  // scenario.yaml of @SCN
   std::string aux;                  // contents of @AUX (a --params file)
   const char* known_defect = nullptr;
+  bool twin = false;                // @SCN2: a second copy of @SCN (scenarios/copy2), the same scenario.yaml
 };
 
 // gtest names a failing row by its name, not its bytes.
@@ -188,6 +192,8 @@ const std::vector<Case> kCases = {
   {"suite_set_unknown_key", {"suite", "@SCNS", "--set", "tracker.nonsense=1", "--out", "@OUT"}, {"--set", "tracker.nonsense"}, kBase},
   {"suite_frames_zero", {"suite", "@SCNS", "--frames", "0", "--out", "@OUT"}, {"--frames"}, kBase},
   {"suite_missing_params_file", {"suite", "@SCNS", "--params", "@TMP/nope.yaml", "--out", "@OUT"}, {"nope.yaml: no such file"}, kBase},
+  {"suite_two_scenarios_one_name", {"suite", "@SCNS", "--out", "@OUT"}, {"copy2", "have one name 'copy'"}, kBase, {}, nullptr, true},
+  {"suite_seeds_two_scenarios_one_name", {"suite", "@SCNS", "--seeds", "1-3", "--out", "@OUT"}, {"have one name 'copy'"}, kBase, {}, nullptr, true},
   // --- sweep ----------------------------------------------------------------------------------
   {"sweep_param_without_equals", {"sweep", "@FL", "--param", "tracker.particles_per_cell", "--out", "@OUT"}, {"--param expects KEY=V1,V2"}},
   {"sweep_param_empty_list", {"sweep", "@FL", "--param", "tracker.particles_per_cell=", "--out", "@OUT"}, {"--param tracker.particles_per_cell", "empty list"}},
@@ -218,6 +224,11 @@ const std::vector<Case> kCases = {
   {"sweep_plan_without_point", {"sweep", "--plan", "@AUX"}, {"--plan FILE alone needs --point I or --count"}, {}, "{}\n"},
   {"sweep_bad_scenario_yaml", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenario.yaml:5: tracker.nonsense"}, Y("tracker: { nonsense: 1 }\n")},
   {"sweep_set_unknown_key", {"sweep", "@FL", "--param", "tracker.seed=1,2", "--set", "tracker.nonsense=1", "--out", "@OUT"}, {"--set", "tracker.nonsense"}},
+  // Two scenarios with one name (rows, points and compares go by name): refused wherever several are taken.
+  {"sweep_two_scenarios_one_name", {"sweep", "@SCN", "@SCN2", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"copy2", "have one name 'copy'"}, kBase, {}, nullptr, true},
+  {"sweep_copy_named_like_follow_leader", {"sweep", "@FL", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenarios/copy", "have one name 'follow_leader'"},
+   "name: follow_leader\nsumo: { config: follow_leader.sumocfg, ego: ego, seed: 1 }\nframes: 12\n"},
+  {"sweep_same_scenario_twice", {"sweep", "@FL", "@FL", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"follow_leader given twice"}},
   // --- truth ----------------------------------------------------------------------------------
   {"truth_no_out", {"truth", "@FL"}, {"--out DIR is required"}},
   {"truth_bad_scenario_yaml", {"truth", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: odometry.nonsense"}, Y("odometry: { nonsense: 1 }\n")},
@@ -240,13 +251,31 @@ const std::vector<Case> kCases = {
   {"compare_new_missing", {"compare", "@SUITE_A", "@TMP/nowhere", "--out", "@OUT"}, {"nowhere: no such folder"}},
   {"compare_one_folder", {"compare", "@SUITE_A", "--out", "@OUT"}, {"expected BASE and NEW, got 1"}},
   {"compare_three_folders", {"compare", "@SUITE_A", "@SUITE_A", "@SUITE_B", "--out", "@OUT"}, {"expected BASE and NEW, got 3"}},
-  {"compare_different_scenarios", {"compare", "@SUITE_A", "@SUITE_B", "--out", "@OUT"}, {"different scenarios", "only in BASE", "only in NEW"}},
+  {"compare_different_scenarios", {"compare", "@SUITE_A", "@SUITE_B", "--out", "@OUT"}, {"different scenarios, none in common", "only in BASE", "only in NEW"}},
   {"compare_suite_with_sweep", {"compare", "@SUITE_A", "@SWEEP", "--out", "@OUT"}, {"compare like with like"}},
   {"compare_not_an_output", {"compare", "@EMPTY", "@SUITE_A", "--out", "@OUT"}, {"summary.json: missing"}},
   {"compare_bad_summary_json", {"compare", "@BADJSON", "@SUITE_A", "--out", "@OUT"}, {"summary.json: not valid JSON"}},
   {"compare_unknown_flag", {"compare", "@SUITE_A", "@SUITE_A", "--bogus", "--out", "@OUT"}, {"unknown flag '--bogus'"}},
   {"compare_out_missing_value", {"compare", "@SUITE_A", "@SUITE_A", "--out"}, {"--out needs a folder"}},
   {"compare_default_out_mismatch", {"compare", "@SUITE_A", "@SUITE_B"}, {"different scenarios"}},
+  {"compare_suite_scenario_twice", {"compare", "@SUITE_TWIN", "@SUITE_A", "--out", "@OUT"}, {"suite_twin: scenario 'alpha' appears twice"}},
+  {"compare_new_scenario_twice", {"compare", "@SUITE_A", "@SUITE_TWIN", "--out", "@OUT"}, {"suite_twin: scenario 'alpha' appears twice"}},
+  {"compare_sweep_two_scenarios_one_name", {"compare", "@SWEEP_TWIN", "@SWEEP_TWIN", "--out", "@OUT"}, {"sweep.json: scenarios /data/a/alpha and /data/b/alpha have one name 'alpha'"}},
+  // --- tune: a space whose range overflows names the bound ------------------------------------
+  {"tune_space_int_max_beyond_uint64", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cell.max", "[-2^53, 2^53]", "18446744073709551615"}, {},
+   "parameters:\n  tracker.particles_per_cell: { min: 10, max: 18446744073709551615, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n"},
+  {"tune_space_int_max_1e300", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cell.max", "1e300"}, {},
+   "parameters:\n  tracker.particles_per_cell: { min: 10, max: 1e300, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n"},
+  {"tune_space_int_min_below_int64", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:3: tracker.seed.min", "-9223372036854775809"}, {},
+   "parameters:\n  tracker.seed:\n    { min: -9223372036854775809, max: 5, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n"},
+  {"tune_space_int_log_max_2pow60", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cell.max"}, {},
+   "parameters:\n  tracker.particles_per_cell: { min: 1, max: 1152921504606846976, type: int, scale: log }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n"},
+  {"tune_space_real_range_overflows", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.likelihood_floor.max", "overflows"}, {},
+   "parameters:\n  tracker.likelihood_floor: { min: -1.7e308, max: 1.7e308 }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n"},
+  {"tune_two_scenarios_one_name", {"tune", "@SCN", "@SCN2", "--space", "@AUX", "--out", "@OUT"}, {"have one name 'copy'"}, kBase,
+   "parameters:\n  tracker.particles_per_cell: { min: 10, max: 20, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n", nullptr, true},
+  {"tune_same_scenario_twice", {"tune", "@FL", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"follow_leader given twice"}, {},
+   "parameters:\n  tracker.particles_per_cell: { min: 10, max: 20, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n"},
   // --- params ---------------------------------------------------------------------------------
   {"params_unknown_prefix", {"params", "trakcer."}, {"no key starts with 'trakcer.'"}},
   {"params_two_prefixes", {"params", "tracker.", "camera."}, {"unexpected argument 'camera.'"}},
@@ -257,7 +286,7 @@ const std::vector<Case> kCases = {
 
 const std::map<std::string, const char*> kUsage = {
     {"run", kRunUsage},         {"suite", kSuiteUsage},   {"sweep", kSweepUsage},   {"truth", kTruthUsage},
-    {"render", kRenderUsage},   {"compare", kCompareUsage}, {"params", kParamsUsage}};
+    {"render", kRenderUsage},   {"compare", kCompareUsage}, {"params", kParamsUsage}, {"tune", kTuneUsage}};
 
 // Every file under dir (relative path -> contents; folders as "/"), to see that nothing changed.
 // Every file (its bytes), folder and symbolic link (its target, never followed: @LOOP) below dir.
@@ -298,6 +327,7 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
       if (entry.path().extension() == ".xml" || entry.path().extension() == ".sumocfg")
         fs::copy_file(entry.path(), scn / entry.path().filename());
     std::ofstream(scn / "scenario.yaml") << *c.yaml;
+    if (c.twin) fs::copy(scn, tmp / "scenarios" / "copy2", fs::copy_options::recursive);
   }
   if (!c.aux.empty()) std::ofstream(tmp / "aux.yaml") << c.aux;
   bool uses_out = false;
@@ -311,6 +341,19 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
   if (uses("@SUITE_A")) testing::write_suite(tmp / "suite_a", {1, 2}, {SyntheticScenario{"alpha", {{"grid.dynamic_fpr", {0.1, 0.2}}}, {}}});
   if (uses("@SUITE_B")) testing::write_suite(tmp / "suite_b", {1, 2}, {SyntheticScenario{"beta", {{"grid.dynamic_fpr", {0.1, 0.2}}}, {}}});
   if (uses("@SWEEP")) testing::write_sweep(tmp / "sweep", "abc123", {testing::SyntheticPoint{"alpha", {}, 1, {{"grid.dynamic_fpr", 0.1}}, {}}});
+  if (uses("@SUITE_TWIN")) {
+    testing::write_suite(tmp / "suite_twin", {1, 2}, {SyntheticScenario{"alpha", {{"grid.dynamic_fpr", {0.1, 0.2}}}, {}},
+                                                      SyntheticScenario{"alpha", {{"grid.dynamic_fpr", {0.3, 0.4}}}, {}}});
+  }
+  if (uses("@SWEEP_TWIN")) {  // two folders, one name: their points would pool into one row
+    testing::write_sweep(tmp / "sweep_twin", "abc123",
+                         {testing::SyntheticPoint{"alpha", {}, 1, {{"grid.dynamic_fpr", 0.1}}, {}},
+                          testing::SyntheticPoint{"alpha", {}, 1, {{"grid.dynamic_fpr", 0.3}}, {}}});
+    testing::json plan;
+    std::ifstream(tmp / "sweep_twin" / "sweep.json") >> plan;
+    plan["scenarios"] = {"/data/a/alpha", "/data/b/alpha"};
+    testing::write_json(tmp / "sweep_twin" / "sweep.json", plan);
+  }
   if (uses("@LOOP")) {  // two symbolic links naming each other
     fs::create_directories(tmp);
     fs::create_symlink("loop_b", tmp / "loop");
@@ -329,6 +372,7 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
       for (const auto& [token, value] :
            std::vector<std::pair<std::string, std::string>>{{"@OUT", out.string()},
                                                             {"@SCNS", (tmp / "scenarios").string()},
+                                                            {"@SCN2", (tmp / "scenarios" / "copy2").string()},
                                                             {"@SCN", scn.string()},
                                                             {"@FL", (kScenarios / "follow_leader").string()},
                                                             {"@CROSS", (kScenarios / "crossing").string()},
@@ -336,7 +380,9 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
                                                             {"@EMPTY", (tmp / "empty").string()},
                                                             {"@SUITE_A", (tmp / "suite_a").string()},
                                                             {"@SUITE_B", (tmp / "suite_b").string()},
+                                                            {"@SWEEP_TWIN", (tmp / "sweep_twin").string()},
                                                             {"@SWEEP", (tmp / "sweep").string()},
+                                                            {"@SUITE_TWIN", (tmp / "suite_twin").string()},
                                                             {"@BADJSON", (tmp / "badjson").string()},
                                                             {"@LOOP", (tmp / "loop").string()},
                                                             {"@TMP", tmp.string()}})
@@ -384,6 +430,169 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(BadInput, BadInputCatalogue, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<Case>& row) { return std::string(row.param.name); });
+
+// --- compare: a broken NEW is a regression (exit 1), named in compare.md -----------------------
+// Each row starts from two copies of one output (BASE = NEW) and breaks NEW: failed runs, a checked
+// metric missing, null or not a number, a scenario gone. The comparison must exit 1 and compare.md
+// and compare.json must name what broke. Rows with exit 0 are the controls: what is not broken.
+using testing::json;
+
+json read_json_file(const fs::path& file) {
+  json j;
+  std::ifstream(file) >> j;
+  return j;
+}
+void edit_json(const fs::path& file, const std::function<void(json&)>& edit) {
+  json j = read_json_file(file);
+  edit(j);
+  testing::write_json(file, j);
+}
+
+enum class Layout { suite, one_seed, sweep };
+
+struct BrokenNew {
+  const char* name;
+  Layout layout;
+  std::function<void(const fs::path& new_dir)> edit_new;
+  std::vector<std::string> expect;  // substrings of compare.md
+  int exit_code = 1;
+  std::function<void(const fs::path& base_dir)> base_edit = nullptr;
+};
+void PrintTo(const BrokenNew& c, std::ostream* os) { *os << c.name; }
+
+// Two scenarios, three seeds; alpha's checks name grid.dynamic_fpr and objects.leader.speed_mae_kmh.
+std::vector<testing::SyntheticScenario> two_scenarios() {
+  return {{"alpha", {{"grid.dynamic_fpr", {0.1, 0.11, 0.12}}, {"objects.leader.speed_mae_kmh", {1.5, 1.6, 1.4}}},
+           {"grid.dynamic_fpr", "objects.leader.speed_mae_kmh"}},
+          {"beta", {{"grid.dynamic_tpr", {0.8, 0.81, 0.82}}}, {"grid.dynamic_tpr"}}};
+}
+
+// Every run of every scenario of a multi-seed summary.json: an error and no metrics.
+void fail_runs(json& j, const std::string& only = "", std::size_t first = 0, std::size_t last = 99) {
+  for (auto& sc : j["scenarios"]) {
+    if (!only.empty() && sc["name"] != only) continue;
+    sc["status"] = "error";
+    for (std::size_t k = first; k < sc["runs"].size() && k <= last; ++k) {
+      auto& run = sc["runs"][k];
+      run["status"] = "error";
+      run["error"] = "pgt run died (signal 11)";
+      run["exit_code"] = -11;
+      run["metrics"] = json::object();
+      for (auto& [key, m] : sc["metrics"].items()) m["values"][k] = nullptr;
+    }
+  }
+}
+// One metric's values in every run of a scenario (multi-seed): set to `value`, or removed.
+void set_metric(json& j, const std::string& scenario, const std::string& metric, const std::optional<json>& value,
+                int only_seed = -1) {
+  for (auto& sc : j["scenarios"]) {
+    if (sc["name"] != scenario) continue;
+    for (std::size_t k = 0; k < sc["runs"].size(); ++k) {
+      if (only_seed >= 0 && static_cast<int>(k) != only_seed) continue;
+      if (value) sc["runs"][k]["metrics"][metric] = *value, sc["metrics"][metric]["values"][k] = *value;
+      else sc["runs"][k]["metrics"].erase(metric), sc["metrics"][metric]["values"][k] = nullptr;
+    }
+    if (!value && only_seed < 0) sc["metrics"].erase(metric);
+  }
+}
+
+// clang-format off
+const std::vector<BrokenNew> kBrokenNew = {
+  // Failed runs in NEW.
+  {"every_run_failed", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { fail_runs(j); }); },
+   {"2 broken in NEW", "**alpha**: 3 of 3 run(s) failed in NEW", "**beta**: 3 of 3 run(s) failed in NEW", "signal 11"}},
+  {"one_scenario_failed", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { fail_runs(j, "beta"); }); },
+   {"1 broken in NEW", "**beta**: 3 of 3 run(s) failed in NEW"}},
+  {"one_seed_of_three_failed", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { fail_runs(j, "alpha", 2, 2); }); },
+   {"**alpha**: 1 of 3 run(s) failed in NEW", "seed 3: error: pgt run died"}},
+  {"one_seed_suite_scenario_error", Layout::one_seed, [](const fs::path& d) {
+     edit_json(d / "summary.json", [](json& j) { j["scenarios"][0]["status"] = "error"; j["scenarios"][0]["error"] = "no sumo"; });
+     fs::remove(d / "alpha" / "metrics.json"); },
+   {"**alpha**: 1 of 1 run(s) failed in NEW", "error: no sumo"}},
+  {"sweep_point_unfinished", Layout::sweep, [](const fs::path& d) { fs::remove(d / "points" / "1" / "point.json"); },
+   {"point 1: not finished"}},
+  {"sweep_point_crashed", Layout::sweep, [](const fs::path& d) { testing::write_json(d / "points" / "0" / "point.json", {{"sweep", "abc123"}, {"index", 0}, {"exit_code", 134}}); },
+   {"point 0: exit code 134"}},
+  // Checked metrics without a number in NEW.
+  {"checked_metric_null", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { set_metric(j, "alpha", "grid.dynamic_fpr", json(nullptr)); }); },
+   {"**alpha** grid.dynamic\\_fpr: checked metric has no number in NEW"}},
+  {"checked_metric_a_string", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { set_metric(j, "alpha", "grid.dynamic_fpr", json("0.1")); }); },
+   {"**alpha** grid.dynamic\\_fpr: checked metric has no number in NEW"}},
+  {"checked_metric_missing", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { set_metric(j, "alpha", "objects.leader.speed_mae_kmh", std::nullopt); }); },
+   {"**alpha** objects.leader.speed\\_mae\\_kmh: checked metric has no number in NEW"}},
+  {"checked_metric_null_on_one_seed", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { set_metric(j, "beta", "grid.dynamic_tpr", json(nullptr), 1); }); },
+   {"**beta** grid.dynamic\\_tpr: checked metric missing, null or not a number in 1 of 3 finished run(s) of NEW"}},
+  {"one_seed_checked_metric_a_string", Layout::one_seed, [](const fs::path& d) {
+     edit_json(d / "alpha" / "metrics.json", [](json& j) { j["grid"]["dynamic_fpr"] = "n/a"; }); },
+   {"**alpha** grid.dynamic\\_fpr: checked metric has no number in NEW"}},
+  {"sweep_checked_metric_null", Layout::sweep, [](const fs::path& d) {
+     edit_json(d / "points" / "0" / "metrics.json", [](json& j) { j["grid"]["dynamic_fpr"] = nullptr; }); },
+   {"grid.dynamic\\_fpr: checked metric missing, null or not a number in 1 of 2 finished run(s) of NEW"}},
+  // Scenarios gone from NEW.
+  {"scenario_missing", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { j["scenarios"].erase(1); }); },
+   {"**beta**: scenario of BASE missing in NEW"}},
+  {"no_scenario_at_all", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { j["scenarios"] = json::array(); }); },
+   {"**alpha**: scenario of BASE missing in NEW", "**beta**: scenario of BASE missing in NEW"}},
+  {"sweep_scenario_missing", Layout::sweep, [](const fs::path& d) { edit_json(d / "sweep.json", [](json& j) { j["points"].erase(2); }); },
+   {"beta \\[tracker.seed=1\\]**: scenario of BASE missing in NEW"}},
+  // Controls: not broken.
+  {"control_same", Layout::suite, [](const fs::path&) {}, {"0 regressed (0 checked)"}, 0},
+  {"control_scenario_only_in_new", Layout::suite, [](const fs::path& d) {
+     edit_json(d / "summary.json", [](json& j) { json extra = j["scenarios"][1]; extra["name"] = "gamma"; j["scenarios"].push_back(extra); }); },
+   {"Only in NEW (not compared): gamma"}, 0},
+  {"control_same_share_missing_as_base", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { set_metric(j, "beta", "grid.dynamic_tpr", json(nullptr), 1); }); },
+   {"0 regressed (0 checked)"}, 0,
+   [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { set_metric(j, "beta", "grid.dynamic_tpr", json(nullptr), 0); }); }},
+  {"control_unchecked_metric_null", Layout::suite, [](const fs::path& d) { edit_json(d / "summary.json", [](json& j) { set_metric(j, "alpha", "grid.nees_mean", json(nullptr)); }); },
+   {"0 regressed (0 checked)"}, 0},
+};
+// clang-format on
+
+class BrokenNewCatalogue : public ::testing::TestWithParam<BrokenNew> {};
+
+TEST_P(BrokenNewCatalogue, IsARegressionNamedInCompareMd) {
+  const BrokenNew& c = GetParam();
+  const fs::path tmp = testing::scratch_dir("broken_new", c.name);
+  auto write = [&](const fs::path& dir) {
+    switch (c.layout) {
+      case Layout::suite: {
+        auto scenarios = two_scenarios();
+        scenarios[0].metrics["grid.nees_mean"] = {2.1, 2.2, 2.0};
+        testing::write_suite(dir, {1, 2, 3}, scenarios);
+        break;
+      }
+      case Layout::one_seed: testing::write_one_seed_suite(dir, 1, two_scenarios()); break;
+      case Layout::sweep: {
+        const std::vector<std::pair<std::string, std::string>> p = {{"tracker.seed", "1"}};
+        testing::write_sweep(dir, "abc123",
+                             {{"alpha", p, 1, {{"grid.dynamic_fpr", 0.1}}, {"grid.dynamic_fpr"}},
+                              {"alpha", p, 2, {{"grid.dynamic_fpr", 0.12}}, {"grid.dynamic_fpr"}},
+                              {"beta", p, 1, {{"grid.dynamic_tpr", 0.8}}, {"grid.dynamic_tpr"}}});
+        break;
+      }
+    }
+  };
+  write(tmp / "base");
+  write(tmp / "new");
+  if (c.base_edit) c.base_edit(tmp / "base");
+  c.edit_new(tmp / "new");
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const int code = pgt_main({"compare", (tmp / "base").string(), (tmp / "new").string(), "--out", (tmp / "cmp").string()});
+  const std::string out = ::testing::internal::GetCapturedStdout(), err = ::testing::internal::GetCapturedStderr();
+  const std::string md = testing::read_text(tmp / "cmp" / "compare.md");
+  SCOPED_TRACE("stdout:\n" + out + "stderr:\n" + err + "compare.md:\n" + md);
+  EXPECT_EQ(code, c.exit_code);
+  EXPECT_TRUE(err.empty());
+  for (const auto& piece : c.expect) EXPECT_NE(md.find(piece), std::string::npos) << "missing '" << piece << "'";
+  const json j = read_json_file(tmp / "cmp" / "compare.json");
+  EXPECT_EQ(j["exit_code"], c.exit_code);
+  EXPECT_EQ(j["broken"].empty(), c.exit_code == 0);
+  EXPECT_EQ(out.find("broken in NEW") != std::string::npos, c.exit_code == 1) << "the summary line says so";
+}
+
+INSTANTIATE_TEST_SUITE_P(BrokenNew, BrokenNewCatalogue, ::testing::ValuesIn(kBrokenNew),
+                         [](const ::testing::TestParamInfo<BrokenNew>& row) { return std::string(row.param.name); });
 
 }  // namespace
 }  // namespace pgt::eval

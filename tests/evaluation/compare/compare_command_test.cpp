@@ -120,17 +120,33 @@ TEST(CompareCommand, UncheckedRegressionsAndTimingExitZero) {
   EXPECT_EQ(j["summary"]["regressed_checked"], 0);
 }
 
-TEST(CompareCommand, DifferentScenarioSetsExitTwoAndWriteNothing) {
+TEST(CompareCommand, ScenarioMissingInNewExitsOneAndIsNamed) {
   const fs::path root = scratch("mismatch");
   testing::write_suite(root / "base", {1, 2, 3}, baseline());
   auto fewer = baseline();
   fewer[1].name = "urban_mixed";
   testing::write_suite(root / "new", {1, 2, 3}, fewer);
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(pgt_main({"compare", (root / "base").string(), (root / "new").string()}), 1);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("1 broken in NEW"), std::string::npos) << out;
+  const std::string md = testing::read_text(root / "new" / "compare" / "compare.md");
+  EXPECT_NE(md.find("- **crossing\\_135**: scenario of BASE missing in NEW"), std::string::npos) << md;
+  EXPECT_NE(md.find("Only in NEW (not compared): urban\\_mixed"), std::string::npos) << md;
+}
+
+TEST(CompareCommand, NoScenarioInCommonExitsTwoAndWritesNothing) {
+  const fs::path root = scratch("disjoint");
+  testing::write_suite(root / "base", {1, 2, 3}, baseline());
+  auto other = baseline();
+  other[0].name = "urban_mixed";
+  other[1].name = "highway";
+  testing::write_suite(root / "new", {1, 2, 3}, other);
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(pgt_main({"compare", (root / "base").string(), (root / "new").string()}), 2);
   const std::string err = ::testing::internal::GetCapturedStderr();
-  EXPECT_NE(err.find("only in BASE (" + (root / "base").string() + "): crossing_135"), std::string::npos) << err;
-  EXPECT_NE(err.find("only in NEW (" + (root / "new").string() + "): urban_mixed"), std::string::npos) << err;
+  EXPECT_NE(err.find("only in BASE (" + (root / "base").string() + "): crossing_135, follow_leader"), std::string::npos) << err;
+  EXPECT_NE(err.find("only in NEW (" + (root / "new").string() + "): highway, urban_mixed"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(root / "new" / "compare"));
 }

@@ -143,24 +143,68 @@ TEST(CompareOutputs, UncheckedTimingNeverFails) {
   EXPECT_EQ(comparison_exit_code(c), 0);
 }
 
-TEST(CompareOutputs, DifferentScenarioSetsAreNamed) {
+TEST(CompareOutputs, NoScenarioInCommonIsBadInput) {
   OutputSamples base, now;
   base.dir = "/b";
   now.dir = "/n";
   base.scenarios = {samples("a", {}), samples("b", {})};
-  now.scenarios = {samples("a", {}), samples("c", {})};
+  now.scenarios = {samples("c", {})};
   try {
     compare_outputs(base, now);
     FAIL() << "no error";
   } catch (const CompareInputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("only in BASE (/b): b"), std::string::npos) << what;
+    EXPECT_NE(what.find("none in common"), std::string::npos) << what;
+    EXPECT_NE(what.find("only in BASE (/b): a, b"), std::string::npos) << what;
     EXPECT_NE(what.find("only in NEW (/n): c"), std::string::npos) << what;
     EXPECT_EQ(what.find('\n'), std::string::npos);
   }
   now.kind = OutputSamples::Kind::sweep;
   now.scenarios = base.scenarios;
   EXPECT_THROW(compare_outputs(base, now), CompareInputError);
+}
+
+TEST(CompareOutputs, ScenarioMissingInNewIsARegression) {
+  OutputSamples base, now;
+  base.scenarios = {samples("a", {{"grid.dynamic_fpr", {0.1, 0.1}}}), samples("b", {})};
+  now.scenarios = {samples("a", {{"grid.dynamic_fpr", {0.1, 0.1}}}), samples("c", {})};
+  const Comparison c = compare_outputs(base, now);
+  ASSERT_EQ(c.broken.size(), 1u);
+  EXPECT_EQ(c.broken[0].scenario, "b");
+  EXPECT_EQ(c.broken[0].what, "scenario of BASE missing in NEW");
+  EXPECT_EQ(c.only_new, (std::vector<std::string>{"c"}));
+  EXPECT_EQ(count_verdicts(c).broken, 1);
+  EXPECT_EQ(comparison_exit_code(c), 1);
+}
+
+TEST(CompareOutputs, FailedRunsAndCheckedMetricsWithoutANumberAreRegressions) {
+  OutputSamples base, now;
+  auto with_runs = [](ScenarioSamples s, int runs, int failed) {
+    s.runs = runs;
+    s.failed = failed;
+    for (int k = 0; k < failed; ++k) s.failures.push_back("seed " + std::to_string(k + 1) + ": error: boom");
+    return s;
+  };
+  base.scenarios = {with_runs(samples("a", {{"grid.dynamic_fpr", {0.1, 0.1, 0.1}}, {"x.unchecked", {1, 1, 1}}},
+                                      {"grid.dynamic_fpr"}), 3, 0),
+                    with_runs(samples("b", {{"grid.dynamic_tpr", {0.8, 0.8}}}, {"grid.dynamic_tpr"}), 3, 1)};
+  // a: every run failed; b: as many failures as BASE, but its checked metric in one run fewer.
+  now.scenarios = {with_runs(samples("a", {}, {"grid.dynamic_fpr"}), 3, 3),
+                   with_runs(samples("b", {{"grid.dynamic_tpr", {0.8}}}, {"grid.dynamic_tpr"}), 3, 1)};
+  const Comparison c = compare_outputs(base, now);
+  ASSERT_EQ(c.broken.size(), 2u);
+  EXPECT_EQ(c.broken[0].scenario, "a");
+  EXPECT_EQ(c.broken[0].metric, "");  // the checked metric is not named again: no run finished
+  EXPECT_EQ(c.broken[0].what, "3 of 3 run(s) failed in NEW; first: seed 1: error: boom");
+  EXPECT_EQ(c.broken[1].scenario, "b");
+  EXPECT_EQ(c.broken[1].metric, "grid.dynamic_tpr");
+  EXPECT_EQ(c.broken[1].what, "checked metric missing, null or not a number in 1 of 2 finished run(s) of NEW");
+  EXPECT_EQ(comparison_exit_code(c), 1);
+  // The same failures as BASE, and the same metric values: not broken.
+  now.scenarios[0] = base.scenarios[0];
+  now.scenarios[1] = base.scenarios[1];
+  EXPECT_TRUE(compare_outputs(base, now).broken.empty());
+  EXPECT_EQ(comparison_exit_code(compare_outputs(base, now)), 0);
 }
 
 fs::path scratch(const std::string& name) { return testing::scratch_dir("compare", name); }
