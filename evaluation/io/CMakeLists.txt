@@ -1,7 +1,10 @@
-# Text, files and external processes: quoting, atomic writes, running gnuplot/ffmpeg/Slurm tools.
+# Text, files and external processes: quoting, atomic writes, running gnuplot/ffmpeg/Slurm tools;
+# bounded YAML input (yaml_input.h).
 add_library(eval_io STATIC
   process.cpp
   text_tools.cpp
+  yaml_input.cpp
 )
 target_include_directories(eval_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eval_io PUBLIC yaml-cpp)
 pgt_set_compiler_options(eval_io)

@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "evaluation/io/yaml_input.h"
 #include "evaluation/pipeline/parameters.h"
 #include "evaluation/pipeline/scenario_generator.h"
 
@@ -126,12 +127,13 @@ void check_unique_keys(const YAML::Node& node, const std::filesystem::path& file
   }
 }
 
+// Bounded (io/yaml_input.h: size, nesting, alias cycles and expansion) before any walk below.
 YAML::Node load_yaml(const std::filesystem::path& file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    root = load_yaml_bounded(file);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(e.what());
   }
   check_unique_keys(root, file, "");
   return root;

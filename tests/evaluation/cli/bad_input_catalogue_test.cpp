@@ -63,6 +63,23 @@ std::string Y(const std::string& more) { return kBase + more; }
 // Line 2 replaced (the sumo block).
 std::string S(const std::string& sumo_line) { return "name: copy\n" + sumo_line + "\nframes: 12\ndt: 0.05\n"; }
 const std::string kCheck = Y("checks:\n");  // a check item on line 6
+// Nine aliases a level from line `first`: 9^levels nodes (a billion-laughs file at 9 levels).
+std::string laughs(int levels) {
+  std::string t = "l0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+  for (int k = 1; k < levels; ++k) {
+    const std::string prev = "l" + std::to_string(k - 1), name = "l" + std::to_string(k);
+    t += name + ": &" + name + " [";
+    for (int i = 0; i < 9; ++i) t += (i ? ", *" : "*") + prev;
+    t += "]\n";
+  }
+  return t;
+}
+std::string nested_block(int levels) {
+  std::string t;
+  for (int i = 0; i < levels; ++i) t += std::string(2 * i, ' ') + "k" + std::to_string(i) + ":\n";
+  return t + std::string(2 * levels, ' ') + "v: 1\n";
+}
+const std::string kSpace = "parameters:\n  tracker.particles_per_cell: { min: 10, max: 20, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n";
 
 // Rows leave their trailing fields out (no scenario copy, no --params file, no known defect).
 #pragma GCC diagnostic push
@@ -114,6 +131,24 @@ const std::vector<Case> kCases = {
   {"run_yaml_map_as_a_key", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5:", "bad conversion"}, Y("? ego: [[0, 5.5]]\n")},
   {"run_yaml_panel_frame_beyond_int", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5:", "panel_frames", "[0, 1e9]"}, Y("panel_frames: [40, 1e65]\n")},
   {"run_params_is_a_folder", {"run", "@FL", "--params", "@EMPTY", "--out", "@OUT"}, {"empty: a folder, not a file"}},
+  // --- run: YAML structure bounded before the tree is walked (io/yaml_input.h) -----------------
+  {"run_yaml_alias_cycle", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: an alias to a node that holds it (an alias cycle)"}, Y("x: &x [*x]\n")},
+  {"run_yaml_alias_cycle_in_a_block", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:6: an alias to a node that holds it"}, Y("tracker: &t\n  seed: *t\n")},
+  {"run_yaml_billion_laughs", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:", "more than 100000 nodes with aliases expanded"}, Y(laughs(9))},
+  {"run_yaml_laughs_in_checks", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:", "nodes with aliases expanded"}, Y(laughs(7) + "checks: [*l6, *l6, *l6, *l6, *l6, *l6, *l6, *l6, *l6]\n")},
+  {"run_yaml_deep_flow_nesting", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: nested deeper than 64 levels"}, Y("tracker: " + std::string(1000, '[') + std::string(1000, ']') + "\n")},
+  {"run_yaml_deep_block_nesting", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:69: nested deeper than 64 levels"}, Y(nested_block(100))},
+  {"run_yaml_huge_file", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml: ", "bytes: larger than the 4194304 bytes a YAML input may hold"}, Y("# " + std::string(5 << 20, 'x') + "\n")},
+  {"run_params_alias_cycle", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1: an alias to a node that holds it"}, {}, "tracker: &t { seed: *t }\n"},
+  {"run_params_billion_laughs", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:", "nodes with aliases expanded"}, {}, laughs(9)},
+  {"run_params_deep_nesting", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1: nested deeper than 64 levels"}, {}, "tracker: " + std::string(200, '{') + std::string(200, '}') + "\n"},
+  {"run_params_huge_file", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml: ", "bytes: larger than"}, {}, "# " + std::string(5 << 20, 'x') + "\n"},
+  {"suite_yaml_alias_cycle", {"suite", "@SCNS", "--out", "@OUT"}, {"scenario.yaml:5: an alias to a node that holds it"}, Y("x: &x [*x]\n")},
+  {"truth_yaml_billion_laughs", {"truth", "@SCN", "--out", "@OUT"}, {"scenario.yaml:", "nodes with aliases expanded"}, Y(laughs(9))},
+  {"tune_space_alias_cycle", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:5: an alias to a node that holds it"}, {}, kSpace + "x: &x [*x]\n"},
+  {"tune_space_billion_laughs", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:", "nodes with aliases expanded"}, {}, kSpace + laughs(9)},
+  {"tune_space_deep_nesting", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml:5: nested deeper than 64 levels"}, {}, kSpace + "x: " + std::string(500, '[') + std::string(500, ']') + "\n"},
+  {"tune_space_huge_file", {"tune", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"aux.yaml: ", "bytes: larger than"}, {}, kSpace + "# " + std::string(5 << 20, 'x') + "\n"},
   // --- run: --params files --------------------------------------------------------------------
   {"run_params_unknown_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:2: tracker.particles_per_cel"}, {}, "tracker:\n  particles_per_cel: 3\n"},
   {"run_params_duplicate_key", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:3: tracker.seed: given twice"}, {}, "tracker.seed: 1\ntracker:\n  seed: 2\n"},
