@@ -5,6 +5,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
+#include "evaluation/io/text_tools.h"
 #include "evaluation/run/run.h"
 
 namespace pgt::eval {
@@ -34,7 +35,7 @@ int run_command(const std::vector<std::string>& args) {
   }
   const Scenario scenario = line.scenario();
   RunOptions options;
-  options.out = line.out.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(line.out);
+  options.out = line.out.empty() ? std::filesystem::path("out") / safe_file_name(scenario.name) : std::filesystem::path(line.out);
   options.frames = line.frames;
   options.seed = line.seed;
   options.sets = line.overrides();

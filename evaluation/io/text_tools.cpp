@@ -127,6 +127,20 @@ void write_text_file(const fs::path& file, const std::string& text) {
   }
 }
 
+std::string safe_file_name(const std::string& text, std::size_t max_bytes) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const bool kept = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+                      (c == '.' && !out.empty());
+    out += kept ? c : '_';
+  }
+  if (out.empty()) out = "_";
+  constexpr std::size_t kHash = 17;  // '-' and 16 hex digits
+  if (out.size() > max_bytes) out = out.substr(0, max_bytes > kHash ? max_bytes - kHash : 0) + "-" + fnv1a_hex(text);
+  return out;
+}
+
 std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : text) {

@@ -2,6 +2,7 @@
 // Small text and external-tool helpers shared by the reports (report.cpp, sweep.cpp, the suite):
 // quoting for CSV, gnuplot, the shell and HTML, base64 for embedded images. Programs are started
 // through process.h.
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +23,17 @@ void write_text_file(const std::filesystem::path& file, const std::string& text)
 std::string base64(const std::string& bytes);
 // FNV-1a, 64 bit, as 16 hex digits: a stable id for the same text on every machine (sweep and tuning ids).
 std::string fnv1a_hex(const std::string& text);
+
+// The one way a file or folder name is made from input (a scenario's name, a SUMO id, a parameter
+// value, a metric key): the result is one path component that stays inside the folder it is
+// joined to. Letters, digits, '_', '-' and '.' stay; every other byte (a separator '/' or '\\', a
+// control character, a space, each byte of a UTF-8 character) becomes '_', and so does a leading
+// '.' (no "..", no hidden file); empty text is "_". A result longer than max_bytes is cut and ends
+// in '-' and the text's fnv1a_hex, so long names stay distinct and within the file system's 255
+// bytes with room for a prefix and an extension (speed_<id>.png). safe_file_name(x) == x says x is
+// already such a name.
+constexpr std::size_t kMaxFileNameBytes = 128;
+std::string safe_file_name(const std::string& text, std::size_t max_bytes = kMaxFileNameBytes);
 
 // Removes the listed files when it goes out of scope (temporary scripts, data, logs).
 struct TempFiles {

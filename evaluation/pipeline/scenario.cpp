@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "evaluation/io/text_tools.h"
 #include "evaluation/io/yaml_input.h"
 #include "evaluation/pipeline/parameters.h"
 #include "evaluation/pipeline/scenario_generator.h"
@@ -51,7 +52,19 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
         },
         [member](const S& s) { return s.*member; });
   };
-  const auto name = text(&S::name);
+  // The name goes into file and folder names (out/<name>, compare keys): a name safe_file_name
+  // would change is refused, so no name leads out of --out.
+  const auto name = std::make_pair(
+      [](S& s, std::string_view v) -> std::optional<std::string> {
+        const std::string wanted(v);
+        const std::string safe = safe_file_name(wanted);
+        if (safe != wanted)
+          return "'" + wanted + "': a name goes into file names: letters, digits, '_', '-' and '.' only, not first '.', at most " +
+                 std::to_string(kMaxFileNameBytes) + " bytes (e.g. '" + safe + "')";
+        s.name = wanted;
+        return std::nullopt;
+      },
+      [](const S& s) { return s.name; });
   const auto ego = text(&S::ego);
   static const params::ParameterTable<S> table({
       params::custom<S>("name", "text", "", "-", "the scenario's name in outputs; default: its folder's", name.first,
@@ -178,7 +191,7 @@ class Reader {
     Scenario s;
     YAML::Node parameters;  // read once the generator is known, wherever the block stands
     s.dir = dir;
-    s.name = std::filesystem::weakly_canonical(std::filesystem::absolute(dir)).filename().string();
+    s.name = safe_file_name(std::filesystem::weakly_canonical(std::filesystem::absolute(dir)).filename().string());
     if (!root.IsDefined() || root.IsNull()) throw ScenarioError(file_.string() + ":1: empty scenario file");
     require_map(root, "(top level)");
     for (const auto& entry : root) {
@@ -425,7 +438,7 @@ void require_distinct_names(const std::vector<std::filesystem::path>& dirs, cons
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego) {
   if (auto problem = file_problem(cfg)) throw ScenarioError(cfg.string() + ": " + *problem);
   Scenario s;
-  s.name = cfg.stem().string();
+  s.name = safe_file_name(cfg.stem().string());
   s.dir = cfg.parent_path().empty() ? "." : cfg.parent_path();
   s.sumocfg = cfg;
   s.ego = ego.empty() ? "auto" : ego;

@@ -634,7 +634,8 @@ std::vector<Figure> write_tradeoff_plots(const SweepPlan& plan, const std::vecto
         f.titles.push_back(param.key.empty() ? "all points" : param.key);
       }
       if (f.data.empty()) continue;
-      f.png = dir / "plots" / ("tradeoff_" + sanitize_id(scenarios[s]) + "_" + sanitize_id(metric) + ".png");
+      // One name from two inputs: bounded as a whole (a 250-byte scenario name and a metric key).
+      f.png = dir / "plots" / (safe_file_name("tradeoff_" + sanitize_id(scenarios[s]) + "_" + sanitize_id(metric)) + ".png");
       script << "set output " << gp_quote(f.png.filename().string()) << "\n"
              << "set title " << gp_quote(scenarios[s] + ": " + metric) << "\n"
              << "set xlabel " << gp_quote(std::string(kTimeAxis) + " (median ms per frame)") << "\n"

@@ -116,6 +116,18 @@ const std::vector<Case> kCases = {
   {"run_yaml_empty_file", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: empty scenario file"}, "# nothing here\n"},
   {"run_yaml_panel_frame_beyond_frames", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: panel_frames"}, Y("panel_frames: [3, 50]\n")},
   {"run_yaml_no_sumo_config", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: sumo.config"}, "name: copy\nframes: 12\n"},
+  // --- run: a name goes into file names and must stay inside --out (io/text_tools.h: safe_file_name)
+  {"run_yaml_name_absolute_path", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: '/tmp/victim': a name goes into file names", "e.g. '_tmp_victim'"}, "name: /tmp/victim\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"run_yaml_name_parent_folders", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: '../../x'"}, "name: ../../x\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"run_yaml_name_leading_dot", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: '.hidden'"}, "name: .hidden\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"run_yaml_name_dot_dot", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: '..'"}, "name: \"..\"\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"run_yaml_name_control_character", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: 'a\\tb'"}, "name: \"a\\tb\"\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"run_yaml_name_backslash", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: 'a\\b'"}, "name: a\\b\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"run_yaml_name_too_long", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: ", "at most 128 bytes"}, "name: " + std::string(300, 'n') + "\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"run_set_name_with_a_separator", {"run", "@FL", "--set", "name=../victim", "--out", "@OUT"}, {"--set name: '../victim': a name goes into file names"}},
+  {"run_set_name_without_out", {"run", "@FL", "--set", "name=/tmp/victim"}, {"--set name: '/tmp/victim'"}},
+  {"sweep_yaml_name_parent_folders", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenario.yaml:1: name: '../x'"}, "name: ../x\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"suite_yaml_name_absolute_path", {"suite", "@SCNS", "--out", "@OUT"}, {"scenario.yaml:1: name: '/x'"}, "name: /x\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
   // --- run: missing files ---------------------------------------------------------------------
   {"run_missing_scenario_yaml", {"run", "@TMP/nowhere", "--out", "@OUT"}, {"nowhere/scenario.yaml: no such file"}},
   {"run_missing_sumocfg_in_yaml", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.config", "missing.sumocfg"}, S("sumo: { config: missing.sumocfg, ego: ego }")},
