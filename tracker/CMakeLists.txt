@@ -1,6 +1,6 @@
 add_subdirectory(grid)
 if(NOT PGT_GRID_ONLY)
-  foreach(stage IN ITEMS stereo reconstruction)
+  foreach(stage IN ITEMS stereo reconstruction objects)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
       add_subdirectory(${stage})
     endif()

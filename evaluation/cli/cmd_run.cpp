@@ -16,7 +16,7 @@ const char* const kRunUsage =
     "Runs SUMO -> render -> stereo (or ideal) -> tracker -> reconstruction -> evaluation and writes\n"
     "metrics.json, frames.csv, plots, panels, panels.mp4 and report.html into DIR (default\n"
     "out/<scenario>). Exit 0: every check passed; 1: a check failed; 2: bad input or a fault.\n"
-    "--set takes tracker.*, stereo.*, reconstruction.*, evaluation.*, camera.*, odometry.*, sensor,\n"
+    "--set takes tracker.*, stereo.*, reconstruction.*, objects.*, evaluation.*, camera.*, odometry.*, sensor,\n"
     "frames, dt, sumo.seed, param.* (e.g. --set tracker.particles_per_cell=25 --set sensor=ideal);\n"
     "--params FILE a YAML file of such keys, applied before --set (`pgt params` lists every key).\n"
     "Sensor replay: what comes before the tracker is recorded once per key (SUMO files, world seed,\n"

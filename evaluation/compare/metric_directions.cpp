@@ -15,7 +15,15 @@ const std::vector<MetricDirection>& metric_directions() {
         {"timing_ms", "measurement", B::lower, 0, "ms per frame, measurement grid"},
         {"timing_ms", "tracking", B::lower, 0, "ms per frame, particle tracker"},
         {"timing_ms", "reconstruction", B::lower, 0, "ms per frame, cuboid reconstruction"},
+        {"timing_ms", "objects", B::lower, 0, "ms per frame, object tracks"},
         {"timing_ms", "total", B::lower, 0, "ms per frame, all stages"},
+        // tracks.*: the object layer against the moving truth objects (CLEAR MOT, IDF1).
+        {"tracks", "mota", B::higher, 0, "1 - (misses + false tracks + id switches) / truth detections"},
+        {"tracks", "motp_m", B::lower, 0, "centre distance of matched track and truth, m"},
+        {"tracks", "idf1", B::higher, 0, "identity F1 of truth and track identities"},
+        {"tracks", "false_tracks_per_frame", B::lower, 0, "moving tracks that stand for no actor, per frame"},
+        {"tracks", "missed_fraction", B::lower, 0, "moving truth detections without a track"},
+        {"tracks", "id_switches", B::lower, 0, "frames whose track differs from the last one, all moving objects"},
         // particles.*: a cost that buys accuracy; neither way is better by itself.
         {"particles", "mean", B::none, 0, "particle count, a budget not a quality"},
         {"particles", "max", B::none, 0, "particle count, a budget not a quality"},
@@ -59,9 +67,18 @@ const std::vector<MetricDirection>& metric_directions() {
         {"", "frames_associated", B::higher, 0, "visible frames with an associated cuboid"},
         {"", "static_label_fraction", B::higher, 0, "its occupied cells labelled static (a static object)"},
         {"", "dynamic_label_fraction", B::higher, 0, "its occupied cells labelled dynamic (a moving object)"},
+        // objects.<id>.track.*: the same readings from its object track.
+        {"track", "speed_lag_frames", B::lower, 0, "frames until the track speed is within 2 km/h for 10 frames"},
+        {"track", "speed_mae_kmh", B::lower, 0, "track speed error after the lag, km/h"},
+        {"track", "speed_mae_all_kmh", B::lower, 0, "track speed error over every visible frame from the second, km/h"},
+        {"track", "speed_converge_frames", B::lower, 0, "frames until the track's speed and orientation converge"},
+        {"track", "orientation_mae_deg", B::lower, 0, "track motion orientation error after convergence, deg"},
+        {"track", "id_switches", B::lower, 0, "changes of its track"},
+        {"track", "fragments", B::lower, 0, "times its tracking resumed after a gap"},
+        {"track", "frames_tracked", B::higher, 0, "visible frames with a track"},
     };
     for (auto o : objects) {
-      o.group = "objects";
+      o.group = o.group == "track" ? "objects.track" : "objects";
       t.push_back(std::move(o));
     }
     return t;
@@ -74,7 +91,11 @@ std::optional<MetricDirection> direction_of(const std::string& metric) {
   std::string group = dot == std::string::npos ? "" : metric.substr(0, dot);
   const std::string leaf = dot == std::string::npos ? metric : metric.substr(dot + 1);
   // objects.<id>.<field>: the id (everything between the first and the last dot) is not part of the key.
-  if (group.rfind("objects.", 0) == 0 && group.size() > 8) group = "objects";
+  const std::string track = ".track";
+  if (group.rfind("objects.", 0) == 0 && group.size() > 8 + track.size() &&
+      group.compare(group.size() - track.size(), track.size(), track) == 0)
+    group = "objects.track";
+  else if (group.rfind("objects.", 0) == 0 && group.size() > 8) group = "objects";
   else if (group == "objects") return std::nullopt;  // objects.<field> without an id
   for (const auto& d : metric_directions())
     if (d.group == group && d.leaf == leaf) return d;

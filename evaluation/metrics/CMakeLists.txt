@@ -5,6 +5,7 @@ add_library(eval_metrics STATIC
   metrics.cpp
   object_metrics.cpp
   stereo_quality.cpp
+  track_matching.cpp
 )
 target_include_directories(eval_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eval_metrics PUBLIC eval_pipeline)

@@ -8,6 +8,7 @@
 #include "evaluation/metrics/footprint_truth.h"
 #include "evaluation/metrics/object_metrics.h"
 #include "evaluation/metrics/stereo_quality.h"
+#include "evaluation/metrics/track_matching.h"
 
 namespace pgt::eval {
 namespace {
@@ -87,7 +88,15 @@ const std::set<std::string>& object_fields() {
                                           "frames_visible",
                                           "frames_associated",
                                           "static_label_fraction",
-                                          "dynamic_label_fraction"};
+                                          "dynamic_label_fraction",
+                                          "track.speed_mae_kmh",
+                                          "track.speed_lag_frames",
+                                          "track.speed_mae_all_kmh",
+                                          "track.speed_converge_frames",
+                                          "track.orientation_mae_deg",
+                                          "track.id_switches",
+                                          "track.fragments",
+                                          "track.frames_tracked"};
   return f;
 }
 const std::set<std::string>& global_metrics() {
@@ -96,7 +105,8 @@ const std::set<std::string>& global_metrics() {
       "grid.occupancy_precision", "grid.occupancy_recall", "grid.occupancy_precision_visible",
       "grid.occupancy_recall_visible", "grid.nees_mean", "timing_ms.sim", "timing_ms.render",
       "timing_ms.stereo", "timing_ms.measurement", "timing_ms.tracking", "timing_ms.reconstruction",
-      "timing_ms.total", "particles.mean", "particles.max", "reconstruction.close_pair_frames",
+      "timing_ms.total", "timing_ms.objects", "tracks.mota", "tracks.motp_m", "tracks.idf1",
+      "tracks.false_tracks_per_frame", "tracks.missed_fraction", "tracks.id_switches", "particles.mean", "particles.max", "reconstruction.close_pair_frames",
       "reconstruction.close_pairs_separated", "reconstruction.close_pairs_separated_no_motion"};
   return f;
 }
@@ -107,9 +117,17 @@ bool is_measurement_metric(const std::string& m) {
   return false;
 }
 
-std::string object_of(const std::string& metric) {  // objects.<id>.<field> -> id (ids may hold dots)
+// objects.<id>.<field> or objects.<id>.track.<field>: the field (ids may hold dots).
+std::string field_of(const std::string& metric) {
   const auto last = metric.rfind('.');
-  return metric.substr(8, last - 8);
+  const std::string field = metric.substr(last + 1);
+  const std::string track = ".track.";
+  if (last >= 8 + track.size() && metric.compare(last - track.size() + 1, track.size(), track) == 0)
+    return "track." + field;
+  return field;
+}
+std::string object_of(const std::string& metric) {  // -> id
+  return metric.substr(8, metric.size() - field_of(metric).size() - 9);
 }
 
 }  // namespace
@@ -178,7 +196,8 @@ void validate_check_metrics(const std::vector<CheckSpec>& checks) {
   for (const auto& c : checks) {
     const std::string& m = c.metric;
     bool known = global_metrics().count(m) || is_measurement_metric(m);
-    if (!known && m.rfind("objects.", 0) == 0 && m.rfind('.') > 8) known = object_fields().count(m.substr(m.rfind('.') + 1)) > 0;
+    if (!known && m.rfind("objects.", 0) == 0 && m.rfind('.') > 8)
+      known = object_fields().count(field_of(m)) > 0 && m.size() > field_of(m).size() + 9;
     if (!known)
       throw ScenarioError("scenario.yaml:" + std::to_string(c.line) + ": checks: unknown metric '" + m + "'");
   }
@@ -299,8 +318,41 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     }
     return best;
   };
+  // The object layer's reported tracks against every actor in range (track_matching.h).
+  std::vector<TrackFrame> tracks;
+  if (out.tracks)
+    for (const objects::Track& t : *out.tracks) {
+      if (!t.reported()) continue;
+      TrackFrame tf;
+      tf.id = t.id;
+      tf.x_m = t.position().x(), tf.z_m = t.position().y();
+      tf.vx_mps = t.velocity().x(), tf.vz_mps = t.velocity().y();
+      tf.speed_mps = t.speed_mps();
+      tf.orientation_deg = t.orientation_deg(ev.dynamic_speed_mps);
+      for (const Eigen::Vector2d& c : t.corners()) tf.corners_xz.emplace_back(c.x(), c.y());
+      tf.coasting = t.status == objects::TrackStatus::kCoasting;
+      tracks.push_back(std::move(tf));
+    }
+  std::vector<int> track_of_actor(frame.actors.size(), -1);
+  {
+    std::vector<MatchBox> truth_boxes, track_boxes;
+    for (const auto& actor : frame.actors)
+      truth_boxes.push_back({actor.centre_ego, rectangle(actor.centre_ego, actor.heading_ego_rad, actor.length_m, actor.width_m)});
+    for (const TrackFrame& t : tracks) {
+      MatchBox b{{t.x_m, t.z_m}, {}};
+      for (const auto& [x, z] : t.corners_xz) b.corners.emplace_back(x, z);
+      track_boxes.push_back(std::move(b));
+    }
+    for (const auto& [a, t] : match_tracks(truth_boxes, track_boxes, ev.track_gate_m)) {
+      track_of_actor[static_cast<std::size_t>(a)] = t;
+      tracks[static_cast<std::size_t>(t)].truth_id = frame.actors[static_cast<std::size_t>(a)].id;
+    }
+  }
+  std::vector<TrackTally::Truth> moving_truth;
+
   std::vector<std::pair<const sim::Actor*, ObjectFrame*>> visible;
-  for (const auto& actor : frame.actors) {
+  for (std::size_t a = 0; a < frame.actors.size(); ++a) {
+    const sim::Actor& actor = frame.actors[a];
     ObjectSeries& series = record_.objects[actor.id];
     series.id = actor.id;
     series.type = sim::to_string(actor.type);
@@ -331,9 +383,22 @@ void MetricsAccumulator::add(const FrameOutput& out) {
         f.geometry_orientation_deg = c.geometry_orientation_deg;
       }
     }
+    if (const int t = track_of_actor[a]; t >= 0) {
+      const TrackFrame& tf = tracks[static_cast<std::size_t>(t)];
+      f.track_id = tf.id;
+      f.track_speed_mps = tf.speed_mps;
+      f.track_orientation_deg = tf.orientation_deg;
+      f.track_distance_m = (actor.centre_ego - Eigen::Vector2d(tf.x_m, tf.z_m)).norm();
+    }
+    if (f.visible && actor.speed_mps > ev.dynamic_speed_mps)
+      moving_truth.push_back({actor.id, f.track_id, f.track_distance_m.value_or(0.0)});
     series.frames.push_back(f);
     if (f.visible) visible.emplace_back(&actor, &series.frames.back());
   }
+  int false_tracks = 0;  // moving tracks that stand for no actor
+  for (const TrackFrame& t : tracks) false_tracks += t.truth_id.empty() && t.speed_mps > ev.dynamic_speed_mps;
+  track_tally_.add_frame(moving_truth, false_tracks);
+
   for (const auto& [key, cells] : static_cells) {
     auto& tally = static_tally_[by_key.at(key)->id];
     tally.first += cells.first;
@@ -385,12 +450,14 @@ void MetricsAccumulator::add(const FrameOutput& out) {
   s.ego_yaw_rate_rps = frame.ego.yaw_rate_rps;
   s.particles = out.particles;
   s.cuboids = static_cast<int>(out.objects->objects.size());
+  s.tracks = std::move(tracks);
   s.sim_ms = out.timings.sim;
   s.render_ms = out.timings.render;
   s.stereo_ms = out.timings.stereo;
   s.measurement_ms = out.timings.measurement;
   s.tracking_ms = out.timings.tracking;
   s.reconstruction_ms = out.timings.reconstruction;
+  s.objects_ms = out.timings.objects;
   s.total_ms = out.timings.total();
   record_.frame_summaries.push_back(s);
   ++index_;
@@ -401,7 +468,7 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
   r.frames = index_;
   auto& m = r.metrics;
 
-  std::vector<double> sim, render, stereo_ms, measurement, tracking, reconstruction, total, particles;
+  std::vector<double> sim, render, stereo_ms, measurement, tracking, reconstruction, objects_ms, total, particles;
   for (const auto& f : r.frame_summaries) {
     sim.push_back(f.sim_ms);
     render.push_back(f.render_ms);
@@ -409,6 +476,7 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
     measurement.push_back(f.measurement_ms);
     tracking.push_back(f.tracking_ms);
     reconstruction.push_back(f.reconstruction_ms);
+    objects_ms.push_back(f.objects_ms);
     total.push_back(f.total_ms);
     particles.push_back(static_cast<double>(f.particles));
   }
@@ -418,6 +486,7 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
   m["timing_ms.measurement"] = median(measurement);
   m["timing_ms.tracking"] = median(tracking);
   m["timing_ms.reconstruction"] = median(reconstruction);
+  m["timing_ms.objects"] = median(objects_ms);
   m["timing_ms.total"] = median(total);
   m["particles.mean"] = particles.empty() ? kNaN : mean_std(particles).mean;
   m["particles.max"] = particles.empty() ? kNaN : *std::max_element(particles.begin(), particles.end());
@@ -442,6 +511,9 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
     m["measurement.reference_cells_" + band] = sums[2];
   }
 
+  if (configs_.objects.enabled)
+    for (const auto& [key, value] : track_tally_.metrics()) m[key] = value;
+
   const double dynamic_speed = configs_.evaluation.dynamic_speed_mps;
   for (const auto& [id, series] : r.objects) {
     const std::string p = "objects." + id + ".";
@@ -456,6 +528,20 @@ RunRecord MetricsAccumulator::finish(const std::vector<CheckSpec>& checks) {
     m[p + "speed_converge_frames"] = speed.speed_converge_frames;
     m[p + "speed_mae_all_kmh"] = speed.speed_mae_all_kmh;
     m[p + "orientation_motion_mae_deg"] = speed.orientation_motion_mae_deg;
+    if (configs_.objects.enabled) {
+      const ObjectSpeedFigures track = object_speed_figures(series, dynamic_speed, Estimate::kTrack);
+      const TrackContinuity continuity = track_continuity(series);
+      int tracked = 0;
+      for (const ObjectFrame* f : vis) tracked += f->track_id >= 0;
+      m[p + "track.speed_mae_kmh"] = track.speed_mae_kmh;
+      m[p + "track.speed_lag_frames"] = track.speed_lag_frames;
+      m[p + "track.speed_mae_all_kmh"] = track.speed_mae_all_kmh;
+      m[p + "track.speed_converge_frames"] = track.speed_converge_frames;
+      m[p + "track.orientation_mae_deg"] = track.orientation_mae_converged_deg;
+      m[p + "track.id_switches"] = continuity.id_switches;
+      m[p + "track.fragments"] = continuity.fragments;
+      m[p + "track.frames_tracked"] = tracked;
+    }
     int associated = 0;
     std::vector<double> truth_deg, motion_diff, geometry_diff;
     for (const ObjectFrame* f : vis) {

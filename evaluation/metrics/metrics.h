@@ -11,6 +11,7 @@
 
 #include "evaluation/pipeline/pipeline.h"
 #include "evaluation/metrics/run_record.h"
+#include "evaluation/metrics/track_matching.h"
 
 namespace pgt::eval {
 
@@ -50,6 +51,7 @@ class MetricsAccumulator {
   StageConfigs configs_;
   RunRecord record_;
   Counts counts_;
+  TrackTally track_tally_;
   std::map<std::string, std::pair<long, long>> static_tally_;    // id -> (occupied cells, labelled static)
   std::map<std::string, std::pair<long, long>> dynamic_tally_;   // id -> (occupied cells while moving, labelled dynamic)
   std::map<std::string, std::array<double, 4>> quality_sums_;   // band -> measured, matched, reference, matched

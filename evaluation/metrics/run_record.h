@@ -28,6 +28,20 @@ struct ObjectFrame {
   std::optional<double> geometry_orientation_deg;  // [0, 180), always when a cuboid is associated
   int cuboid = -1;                 // index into the frame's cuboids (with motion), -1: none
   int cuboid_no_motion = -1;       // the same with motion switched off in labelling
+  // From the object layer: the reported track matched to it in this frame (track_matching.h).
+  int track_id = -1;               // -1: none
+  std::optional<double> track_speed_mps, track_orientation_deg;
+  std::optional<double> track_distance_m;  // of the track's centre from the true centre
+};
+
+// One reported track (confirmed or coasting) in one frame, for the panels and the run metrics.
+struct TrackFrame {
+  int id = 0;
+  double x_m = 0, z_m = 0, vx_mps = 0, vz_mps = 0;
+  double speed_mps = 0, orientation_deg = 0;
+  std::vector<std::pair<double, double>> corners_xz;  // its box, counter-clockwise
+  std::string truth_id;            // the actor matched to it, empty: none
+  bool coasting = false;
 };
 
 struct ObjectSeries {
@@ -41,9 +55,10 @@ struct FrameSummary {
   double ego_speed_mps = 0, ego_yaw_rate_rps = 0;
   std::size_t particles = 0;
   int cuboids = 0;
+  std::vector<TrackFrame> tracks;  // the reported tracks
   // Wall time of each stage, ms.
   double sim_ms = 0, render_ms = 0, stereo_ms = 0, measurement_ms = 0, tracking_ms = 0, reconstruction_ms = 0,
-         total_ms = 0;
+         objects_ms = 0, total_ms = 0;
 };
 
 struct CheckResult {

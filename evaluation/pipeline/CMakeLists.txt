@@ -1,7 +1,7 @@
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the sensor cache keys
-# The scenario file, the stage chain (sim -> render -> stereo -> tracker -> reconstruction), the
-# conversions between the stages' plain data, and the sensor cache that records and replays the
-# stages before the tracker.
+# The scenario file, the stage chain (sim -> render -> stereo -> tracker -> reconstruction -> object
+# tracks), the conversions between the stages' plain data, and the sensor cache that records and
+# replays the stages before the tracker.
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -44,6 +44,6 @@ add_dependencies(eval_pipeline eval_pipeline_stage_build)
 target_include_directories(eval_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(eval_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(eval_pipeline
-  PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction eval_io opencv_core
+  PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction tracker_objects eval_io opencv_core
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgcodecs ZLIB::ZLIB Threads::Threads OpenSSL::Crypto)
 pgt_set_compiler_options(eval_pipeline)

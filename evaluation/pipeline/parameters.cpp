@@ -24,6 +24,8 @@ const params::ParameterTable<EvaluationConfig>& evaluation_parameters() {
              "frames between stereo-versus-ideal quality samples; 0: none"),
       number("evaluation.video_every", &C::video_every, "[0, inf)", "frames", "frames between video panels; 0: no video"),
       number("evaluation.close_pair_m", &C::close_pair_m, "(0, inf)", "m", "objects closer than this form a pair for separation"),
+      number("evaluation.track_gate_m", &C::track_gate_m, "(0, inf)", "m",
+             "a track stands for an actor when their centres are this close or their boxes overlap"),
       params::choice<C, ObjectSpeed>("evaluation.object_speed", &C::object_speed,
                                      {{"mean", ObjectSpeed::kMean}, {"information", ObjectSpeed::kInformation}},
                                      "an object's grid speed from its truth cells: mean (occupancy-weighted, the paper's) or "
@@ -36,6 +38,7 @@ std::optional<params::ParameterError> validate(const EvaluationConfig& config) {
 
 bool is_stage_key(std::string_view key) {
   return starts_with(key, "tracker.") || starts_with(key, "stereo.") || starts_with(key, "reconstruction.") ||
+         starts_with(key, "objects.") ||
          starts_with(key, "evaluation.");
 }
 
@@ -44,6 +47,7 @@ std::optional<params::ParameterError> set_stage_parameter(const StageParameters&
   if (starts_with(key, "tracker.")) return grid::tracker_parameters().set(s.tracker, key, value);
   if (starts_with(key, "stereo.")) return stereo::stereo_parameters().set(s.stereo, key, value);
   if (starts_with(key, "reconstruction.")) return recon::reconstruction_parameters().set(s.reconstruction, key, value);
+  if (starts_with(key, "objects.")) return objects::object_parameters().set(s.objects, key, value);
   if (starts_with(key, "evaluation.")) return evaluation_parameters().set(s.evaluation, key, value);
   return params::ParameterError{std::string(key), "unknown key"};
 }
@@ -52,6 +56,7 @@ std::optional<params::ParameterError> validate(const StageParameters& s) {
   if (auto e = grid::validate(s.tracker)) return e;
   if (auto e = stereo::validate(s.stereo)) return e;
   if (auto e = recon::validate(s.reconstruction)) return e;
+  if (auto e = objects::validate(s.objects)) return e;
   return validate(s.evaluation);
 }
 
@@ -60,6 +65,7 @@ std::vector<params::ParameterInfo> stage_parameter_infos() {
   append(out, grid::tracker_parameters());
   append(out, stereo::stereo_parameters());
   append(out, recon::reconstruction_parameters());
+  append(out, objects::object_parameters());
   append(out, evaluation_parameters());
   return out;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The evaluation's own parameters and the one dispatcher from a dotted key to the stage whose
-// table declares it (tracker., stereo., reconstruction., evaluation.). Each stage's keys are
+// table declares it (tracker., stereo., reconstruction., objects., evaluation.). Each stage's keys are
 // declared in that stage's config (tracker/grid/tracker_config.cpp, ...); nothing here repeats them.
 #include <optional>
 #include <string_view>
@@ -8,6 +8,7 @@
 
 #include "tracker/grid/parameter_table.h"
 #include "tracker/grid/tracker_config.h"
+#include "tracker/objects/object_config.h"
 #include "tracker/reconstruction/reconstruction_config.h"
 #include "tracker/stereo/stereo_config.h"
 
@@ -27,6 +28,7 @@ struct EvaluationConfig {
   int measurement_every = 5;          // frames between stereo-versus-ideal quality samples
   int video_every = 2;                // frames between video panels (0: no video)
   double close_pair_m = 2.0;          // objects closer than this form a pair for separation
+  double track_gate_m = 2.5;          // a track stands for an actor when their centres are this close or their boxes overlap
   ObjectSpeed object_speed = ObjectSpeed::kMean;
 };
 
@@ -38,10 +40,11 @@ struct StageParameters {
   grid::TrackerConfig& tracker;
   stereo::StereoConfig& stereo;
   recon::ReconstructionConfig& reconstruction;
+  objects::ObjectConfig& objects;
   EvaluationConfig& evaluation;
 };
 
-// True for keys under tracker., stereo., reconstruction. and evaluation.
+// True for keys under tracker., stereo., reconstruction., objects. and evaluation.
 bool is_stage_key(std::string_view key);
 
 // Sets one stage key through its stage's table: nullopt, or the error (unknown key, unreadable
@@ -49,7 +52,7 @@ bool is_stage_key(std::string_view key);
 std::optional<params::ParameterError> set_stage_parameter(const StageParameters& stages, std::string_view key,
                                                           std::string_view value);
 
-// The first rule any of the four configs breaks.
+// The first rule any of the five configs breaks.
 std::optional<params::ParameterError> validate(const StageParameters& stages);
 
 // Every stage key's declaration (type, default, range, unit, doc), stage by stage.

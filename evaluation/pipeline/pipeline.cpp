@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "evaluation/pipeline/world_conversion.h"
+#include "tracker/objects/clusters.h"
 
 namespace pgt::eval {
 namespace {
@@ -55,12 +56,20 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   c.stereo.sensor = scenario.sensor == "ideal" ? stereo::Sensor::kIdeal : stereo::Sensor::kStereo;
   c.stereo.road_ransac_seed = static_cast<int>(seed % 2147483647);
 
-  const StageParameters stages{c.tracker, c.stereo, c.reconstruction, c.evaluation};
+  const StageParameters stages{c.tracker, c.stereo, c.reconstruction, c.objects, c.evaluation};
   for (const Setting& setting : scenario.settings)
     if (auto error = set_stage_parameter(stages, setting.key, setting.value)) throw ScenarioError(setting.error(error->message));
   if (auto error = stereo::validate(c.camera)) fail(scenario, *error);
   if (auto error = camera_fault_parameters().check(c.faults)) fail(scenario, *error);
   if (auto error = validate(stages)) fail(scenario, *error);
+  // The object layer sees what the stereo front end sees: the left camera's wedge less the first
+  // num_disparities columns (SGBM gives no depth there), out to the polar grid's range.
+  c.view.baseline_m = c.camera.baseline_m;
+  c.view.focal_px = c.camera.focal_px;
+  const int first_column = c.stereo.sensor == stereo::Sensor::kStereo ? c.stereo.num_disparities : 0;
+  c.view.tan_left = (first_column - c.camera.principal_u()) / c.camera.focal_px;
+  c.view.tan_right = (c.camera.width - 1 - c.camera.principal_u()) / c.camera.focal_px;
+  c.view.max_range_m = c.reconstruction.polar_max_range_m;
 
   c.settings.emplace_back("scenario", scenario.name);
   c.settings.emplace_back("seed", text(seed));
@@ -72,6 +81,7 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   list(c.settings, grid::tracker_parameters(), c.tracker);
   list(c.settings, stereo::stereo_parameters(), c.stereo);
   list(c.settings, recon::reconstruction_parameters(), c.reconstruction);
+  list(c.settings, objects::object_parameters(), c.objects);
   list(c.settings, evaluation_parameters(), c.evaluation);
   for (const auto& [name, value] : scenario.parameters) c.settings.emplace_back("param." + name, value);
   return c;
@@ -153,7 +163,11 @@ double longitudinal_acceleration(double previous_speed_mps, double speed_mps, do
 Pipeline::Pipeline(const StageConfigs& configs) : Pipeline(configs, live_sensors(configs)) {}
 
 Pipeline::Pipeline(const StageConfigs& configs, std::unique_ptr<SensorSource> sensors)
-    : configs_(configs), sensors_(std::move(sensors)), tracker_(configs.tracker), no_motion_(configs.reconstruction) {
+    : configs_(configs),
+      sensors_(std::move(sensors)),
+      tracker_(configs.tracker),
+      no_motion_(configs.reconstruction),
+      object_tracker_(configs.objects, configs.view) {
   no_motion_.use_motion = false;
 }
 
@@ -178,6 +192,12 @@ std::optional<FrameOutput> Pipeline::step() {
   const auto augmented = recon::augment_points(s.sensor.points.positions, estimates, configs_.reconstruction);
   objects_ = recon::reconstruct(augmented, configs_.reconstruction);
   out.timings.reconstruction = ms_since(t0);
+
+  if (configs_.objects.enabled) {
+    t0 = Clock::now();
+    tracks_ = object_tracker_.step(objects::clusters_from_reconstruction(augmented, objects_, configs_.objects.cell_m), odometry);
+    out.timings.objects = ms_since(t0);
+  }
   objects_no_motion_ = recon::reconstruct(augmented, no_motion_);  // the comparison run, not timed
 
   out.frame = &s.frame;
@@ -186,6 +206,7 @@ std::optional<FrameOutput> Pipeline::step() {
   out.estimates = &estimates;
   out.objects = &objects_;
   out.objects_no_motion = &objects_no_motion_;
+  out.tracks = &tracks_;
   out.particles = tracker_.particles().size();
   return out;
 }

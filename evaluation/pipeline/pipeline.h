@@ -1,6 +1,6 @@
 #pragma once
 // The bench's pipeline for one scenario: SUMO -> render -> stereo (or ideal) -> tracker ->
-// reconstruction, one frame per step, each stage timed. Plain data passes between stages; the
+// reconstruction -> object tracks, one frame per step, each stage timed. Plain data passes between stages; the
 // stages themselves know nothing of each other.
 #include <cstdint>
 #include <memory>
@@ -16,6 +16,7 @@
 #include "render/stereo_renderer.h"
 #include "sim/simulation.h"
 #include "tracker/grid/particle_grid.h"
+#include "tracker/objects/object_tracker.h"
 #include "tracker/reconstruction/reconstruction.h"
 #include "tracker/reconstruction/reconstruction_config.h"
 #include "tracker/stereo/front_end.h"
@@ -30,6 +31,8 @@ struct StageConfigs {
   stereo::StereoConfig stereo;
   grid::TrackerConfig tracker;
   recon::ReconstructionConfig reconstruction;
+  objects::ObjectConfig objects;
+  objects::SensorView view;     // the object layer's view of the sensor, from the camera and stereo
   EvaluationConfig evaluation;
   std::uint64_t seed = 1;  // the world's (SUMO, road fit, sensor noise) and, unless tracker.seed, the tracker's
   std::vector<std::pair<std::string, std::string>> settings;  // every parameter, for reports
@@ -43,8 +46,8 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed);
 
 // Wall time of each stage of one frame, ms.
 struct StageTimings {
-  double sim = 0, render = 0, stereo = 0, measurement = 0, tracking = 0, reconstruction = 0;
-  double total() const { return sim + render + stereo + measurement + tracking + reconstruction; }
+  double sim = 0, render = 0, stereo = 0, measurement = 0, tracking = 0, reconstruction = 0, objects = 0;
+  double total() const { return sim + render + stereo + measurement + tracking + reconstruction + objects; }
 };
 
 // What the stages before the tracker give one frame: the truth, the images and the sensor's
@@ -89,6 +92,7 @@ struct FrameOutput {
   const grid::CellEstimates* estimates = nullptr;
   const recon::ReconstructionResult* objects = nullptr;             // labelling with motion
   const recon::ReconstructionResult* objects_no_motion = nullptr;   // vicinity alone (Fig. 13)
+  const std::vector<objects::Track>* tracks = nullptr;              // the object layer's live tracks
   cv::Mat left, depth;  // views of images->left (empty when not replayed) and images->depth
   StageTimings timings;
   std::size_t particles = 0;
@@ -113,6 +117,8 @@ class Pipeline {
   grid::ParticleGrid tracker_;
   recon::ReconstructionConfig no_motion_;
   recon::ReconstructionResult objects_, objects_no_motion_;
+  objects::ObjectTracker object_tracker_;
+  std::vector<objects::Track> tracks_;  // empty when objects.enabled is false
 };
 
 }  // namespace pgt::eval

@@ -187,7 +187,7 @@ class Reader {
 
   Scenario read(const YAML::Node& root, const std::filesystem::path& dir) const {
     static const std::set<std::string> kBlocks = {"sumo",           "camera",     "odometry", "sim",       "tracker",
-                                                  "stereo",         "reconstruction", "evaluation"};
+                                                  "stereo",         "reconstruction", "objects", "evaluation"};
     Scenario s;
     YAML::Node parameters;  // read once the generator is known, wherever the block stands
     s.dir = dir;
@@ -459,8 +459,9 @@ void apply_override(Scenario& scenario, const Setting& setting) {
     grid::TrackerConfig tracker;
     stereo::StereoConfig stereo;
     recon::ReconstructionConfig reconstruction;
+    objects::ObjectConfig objects;
     EvaluationConfig evaluation;
-    if (auto e = set_stage_parameter({tracker, stereo, reconstruction, evaluation}, setting.key, setting.value))
+    if (auto e = set_stage_parameter({tracker, stereo, reconstruction, objects, evaluation}, setting.key, setting.value))
       throw ScenarioError(setting.error(e->message));
     scenario.settings.push_back(setting);
   } else {

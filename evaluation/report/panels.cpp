@@ -194,6 +194,49 @@ void draw_cuboid_footprints(cv::Mat& canvas, const cv::Rect& rect, const grid::G
   }
 }
 
+const cv::Scalar kTrackColour(189, 103, 148);  // BGR purple, as the track's line in speed_<id>.png
+
+std::string track_text(const objects::Track& t) {
+  char text[48];
+  std::snprintf(text, sizeof text, "#%d %.0f km/h", t.id, t.speed_mps() * 3.6);
+  return text;
+}
+
+// Reported tracks on a bird's-eye panel: box, velocity arrow over 0.5 s, id and speed.
+void draw_track_boxes(cv::Mat& canvas, const cv::Rect& rect, const grid::GridGeometry& g,
+                      const std::vector<objects::Track>& tracks) {
+  cv::Mat roi = canvas(rect);
+  auto pixel = [&](const Eigen::Vector2d& p) {
+    const cv::Point2d q = grid_pixel(rect, g, p.x(), p.y());
+    return cv::Point(cvRound(std::clamp(q.x, -1e4, 1e4)) - rect.x, cvRound(std::clamp(q.y, -1e4, 1e4)) - rect.y);
+  };
+  for (const objects::Track& t : tracks) {
+    if (!t.reported()) continue;
+    std::vector<cv::Point> polygon;
+    for (const Eigen::Vector2d& c : t.corners()) polygon.push_back(pixel(c));
+    const int thickness = t.status == objects::TrackStatus::kCoasting ? 1 : 2;
+    cv::polylines(roi, polygon, true, kTrackColour, thickness, cv::LINE_AA);
+    const cv::Point from = pixel(t.position()), to = pixel(t.position() + 0.5 * t.velocity());
+    if (from != to) cv::arrowedLine(roi, from, to, kTrackColour, 1, cv::LINE_AA, 0, 0.2);
+    put_text(roi, track_text(t), from + cv::Point(4, -4), 0.35, kTrackColour);
+  }
+}
+
+// Reported tracks named on the camera image, at their box centre on the road.
+void draw_track_names(cv::Mat& image, const std::vector<objects::Track>& tracks, const stereo::StereoCamera& camera) {
+  const Eigen::Isometry3f camera_from_ego = stereo::ego_from_left_camera(camera).inverse();
+  for (const objects::Track& t : tracks) {
+    if (!t.reported()) continue;
+    const Eigen::Vector3f p = camera_from_ego * Eigen::Vector3f(static_cast<float>(t.position().x()), 0.0f,
+                                                                static_cast<float>(t.position().y()));
+    if (p.z() < 1.0f) continue;
+    const double u = camera.principal_u() + camera.focal_px * p.x() / p.z();
+    const double v = camera.principal_v() + camera.focal_px * p.y() / p.z();
+    if (u < 0 || v < 0 || u >= image.cols || v >= image.rows) continue;
+    put_text(image, track_text(t), {cvRound(u), cvRound(v)}, 0.4, kTrackColour);
+  }
+}
+
 void swatch(cv::Mat& canvas, cv::Point at, const cv::Scalar& colour, const std::string& text) {
   cv::rectangle(canvas, {at.x, at.y - 9, 12, 12}, colour, cv::FILLED);
   cv::rectangle(canvas, {at.x, at.y - 9, 12, 12}, {120, 120, 120}, 1);
@@ -211,6 +254,7 @@ void draw_legend(cv::Mat& canvas, cv::Point at) {
   swatch(canvas, {at.x, y += 18}, label_colour(grid::SpeedLabel::kFree), "free");
   swatch(canvas, {at.x, y += 18}, kFreeHidden, "free, not in view");
   put_text(canvas, "boxes: cuboid motion", {at.x, y += 20}, 0.36, kText);
+  put_text(canvas, "purple: object tracks", {at.x, y += 16}, 0.36, kTrackColour);
   y += 30;
   put_text(canvas, "measurement", {at.x, y}, 0.42, kText);
   y += 20;
@@ -294,6 +338,7 @@ cv::Mat make_panel(const PanelInputs& in) {
     if (in.left->type() == CV_8UC1) cv::cvtColor(*in.left, roi, cv::COLOR_GRAY2BGR);
     else in.left->copyTo(roi);
     if (in.cuboids) draw_cuboids_on_image(roi, *in.cuboids, in.camera);
+    if (in.tracks) draw_track_names(roi, *in.tracks, in.camera);
   } else {
     draw_missing(canvas, l.image, "camera image");
   }
@@ -322,6 +367,7 @@ cv::Mat make_panel(const PanelInputs& in) {
       return label_colour(label);
     });
     if (in.cuboids) draw_cuboid_footprints(canvas, l.labels, g, *in.cuboids);
+    if (in.tracks) draw_track_boxes(canvas, l.occupancy, g, *in.tracks);
   } else {
     draw_missing(canvas, l.occupancy, "estimates");
     draw_missing(canvas, l.labels, "estimates");

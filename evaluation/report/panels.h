@@ -2,7 +2,9 @@
 // The paper's Fig. 10 panel for one frame: top, the left camera image with the reconstructed
 // cuboids drawn as projected 3-D boxes; bottom, three bird's-eye grid panels side by side (far
 // range at the top, x to the right): the raw measurement, the occupancy probability and the
-// speed labels (black static, red incoming, blue outgoing, yellow lateral).
+// speed labels (black static, red incoming, blue outgoing, yellow lateral). The object layer's
+// reported tracks are drawn on the occupancy panel (box, id and speed, a velocity arrow of 0.5 s)
+// and named on the camera image.
 #include <filesystem>
 #include <vector>
 
@@ -10,6 +12,7 @@
 
 #include "tracker/grid/cell_estimates.h"
 #include "tracker/grid/measurement.h"
+#include "tracker/objects/object_tracker.h"
 #include "tracker/reconstruction/reconstruction.h"
 #include "tracker/stereo/stereo_config.h"
 
@@ -21,6 +24,7 @@ struct PanelInputs {
   const grid::MeasurementGrid* measurement = nullptr;   // raw obstacle cells and in_view
   const grid::CellEstimates* estimates = nullptr;       // occupancy and speed labels
   const std::vector<recon::Cuboid>* cuboids = nullptr;  // ego frame
+  const std::vector<objects::Track>* tracks = nullptr;  // ego frame; the reported ones are drawn
   stereo::StereoCamera camera;                          // projects ego-frame points into `left`
   int frame = 0;
   double time_s = 0;

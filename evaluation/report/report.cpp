@@ -15,6 +15,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 
 namespace pgt::eval {
 namespace fs = std::filesystem;
@@ -78,19 +80,22 @@ std::string speed_title(const RunRecord& record, const ObjectSeries& s) {
   const std::string prefix = "objects." + s.id + ".";
   if (const auto mae = metric(record, prefix + "speed_mae_kmh")) title += format(", MAE %.2f km/h", *mae);
   if (const auto lag = metric(record, prefix + "speed_lag_frames")) title += format(" after a lag of %.0f frames", *lag);
+  if (const auto mae = metric(record, prefix + "track.speed_mae_kmh")) title += format("; track %.2f km/h", *mae);
+  if (const auto lag = metric(record, prefix + "track.speed_lag_frames")) title += format(", lag %.0f", *lag);
   return title;
 }
 
 Figure speed_figure(const RunRecord& record, const ObjectSeries& s, const std::map<int, const FrameSummary*>& frames) {
   Figure f;
   std::ostringstream data;
-  data << "# time_s truth_kmh grid_kmh cuboid_kmh ego_kmh\n";
+  data << "# time_s truth_kmh grid_kmh cuboid_kmh ego_kmh track_kmh\n";
   for (const ObjectFrame& o : s.frames) {
     const auto summary = frames.find(o.frame);
     const double ego = summary != frames.end() ? summary->second->ego_speed_mps * kKmhPerMps : NAN;
     data << dat_number(o.time_s) << ' ' << dat_number(o.truth_speed_mps * kKmhPerMps) << ' '
          << (o.visible ? dat_optional(o.grid_speed_mps, kKmhPerMps) : "NaN") << ' '
-         << (o.visible ? dat_optional(o.cuboid_speed_mps, kKmhPerMps) : "NaN") << ' ' << dat_number(ego) << '\n';
+         << (o.visible ? dat_optional(o.cuboid_speed_mps, kKmhPerMps) : "NaN") << ' ' << dat_number(ego) << ' '
+         << dat_optional(o.track_speed_mps, kKmhPerMps) << '\n';
   }
   f.data = data.str();
   std::ostringstream gp;
@@ -99,7 +104,8 @@ Figure speed_figure(const RunRecord& record, const ObjectSeries& s, const std::m
      << "plot DATA using 1:5 with lines lw 2 lc rgb '#1f5fbf' title 'ego speed', \\\n"
      << "     DATA using 1:2 with lines lw 2 dt 2 lc rgb '#222222' title 'truth', \\\n"
      << "     DATA using 1:3 with linespoints lw 1.5 pt 7 ps 0.4 lc rgb '#2ca02c' title 'grid cells estimate', \\\n"
-     << "     DATA using 1:4 with points pt 6 ps 0.6 lc rgb '#d62728' title 'cuboid estimate'\n";
+     << "     DATA using 1:4 with points pt 6 ps 0.6 lc rgb '#d62728' title 'cuboid estimate', \\\n"
+     << "     DATA using 1:6 with linespoints lw 1.5 pt 5 ps 0.4 lc rgb '#9467bd' title 'object track'\n";
   f.commands = gp.str();
   return f;
 }
@@ -266,7 +272,7 @@ std::string frames_csv_text(const RunRecord& record) {
   std::string out =
       "frame,time_s,id,type,visible,truth_cells,x_m,z_m,truth_speed_kmh,truth_speed_mps,truth_orientation_deg,"
       "grid_speed_kmh,grid_speed_mps,grid_orientation_deg,cuboid_speed_kmh,cuboid_speed_mps,"
-      "motion_orientation_deg,geometry_orientation_deg,ego_speed_kmh\n";
+      "motion_orientation_deg,geometry_orientation_deg,ego_speed_kmh,track_id,track_speed_kmh,track_orientation_deg\n";
   for (const auto& [frame, objects] : rows) {
     const auto summary = summaries.find(frame);
     const std::string ego =
@@ -279,7 +285,9 @@ std::string frames_csv_text(const RunRecord& record) {
              csv_optional(o->grid_speed_mps, kKmhPerMps) + ',' + csv_optional(o->grid_speed_mps) + ',' +
              csv_optional(o->grid_orientation_deg) + ',' + csv_optional(o->cuboid_speed_mps, kKmhPerMps) + ',' +
              csv_optional(o->cuboid_speed_mps) + ',' + csv_optional(o->motion_orientation_deg) + ',' +
-             csv_optional(o->geometry_orientation_deg) + ',' + ego + '\n';
+             csv_optional(o->geometry_orientation_deg) + ',' + ego + ',' +
+             (o->track_id >= 0 ? std::to_string(o->track_id) : std::string()) + ',' +
+             csv_optional(o->track_speed_mps, kKmhPerMps) + ',' + csv_optional(o->track_orientation_deg) + '\n';
     }
   }
   return out;
@@ -408,29 +416,38 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
     html << "</table>\n";
   }
 
-  // Per-object metrics: one row per object, one column per metric name.
-  std::map<std::string, std::map<std::string, double>> object_metrics;
-  std::set<std::string> columns;
+  // Per-object metrics: one row per object, one column per metric name; the grid's readings
+  // (objects.<id>.<name>) and the object track's (objects.<id>.track.<name>) in two tables.
+  std::map<std::string, std::map<std::string, double>> object_metrics, track_metrics;
+  std::set<std::string> object_columns, track_columns;
+  const std::string track_infix = ".track.";
   for (const auto& [key, value] : record.metrics) {
     if (key.rfind("objects.", 0) != 0) continue;
     const auto last = key.rfind('.');
     if (last <= 8) continue;
-    const std::string id = key.substr(8, last - 8), name = key.substr(last + 1);
-    object_metrics[id][name] = value;
-    columns.insert(name);
+    const std::string name = key.substr(last + 1);
+    const bool track = last > 8 + track_infix.size() - 1 &&
+                       key.compare(last - track_infix.size() + 1, track_infix.size(), track_infix) == 0;
+    const std::string id = key.substr(8, (track ? last - track_infix.size() + 1 : last) - 8);
+    (track ? track_metrics : object_metrics)[id][name] = value;
+    (track ? track_columns : object_columns).insert(name);
   }
-  html << "<h2>Objects</h2>\n";
-  if (object_metrics.empty()) {
-    html << "<p class=\"muted\">No per-object metrics.</p>\n";
-  } else {
+  for (const auto& [title, table, columns] :
+       {std::tuple{"Objects", &object_metrics, &object_columns}, std::tuple{"Object tracks", &track_metrics, &track_columns}}) {
+    const auto& metrics_of = *table;
+    html << "<h2>" << title << "</h2>\n";
+    if (metrics_of.empty()) {
+      html << "<p class=\"muted\">No per-object metrics.</p>\n";
+      continue;
+    }
     html << "<div style=\"overflow-x:auto\"><table><tr><th>id</th><th>type</th>";
-    for (const auto& c : columns) html << "<th>" << html_escape(c) << "</th>";
+    for (const auto& c : *columns) html << "<th>" << html_escape(c) << "</th>";
     html << "</tr>\n";
-    for (const auto& [id, values] : object_metrics) {
+    for (const auto& [id, values] : metrics_of) {
       const auto series = record.objects.find(id);
       html << "<tr><td>" << html_escape(id) << "</td><td>"
            << (series != record.objects.end() ? html_escape(series->second.type) : std::string()) << "</td>";
-      for (const auto& c : columns) {
+      for (const auto& c : *columns) {
         const auto v = values.find(c);
         html << "<td class=\"num\">" << (v != values.end() ? html_number(v->second) : std::string("&ndash;")) << "</td>";
       }
@@ -443,6 +460,7 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
   auto groups = metric_groups(record);
   const std::vector<std::pair<std::string, std::string>> known = {{"grid", "Grid (cells against the ideal sensor)"},
                                                                    {"measurement", "Measurement quality"},
+                                                                   {"tracks", "Object tracks (CLEAR MOT, IDF1; moving truth objects)"},
                                                                    {"timing_ms", "Timing (median ms per frame)"},
                                                                    {"particles", "Particles"},
                                                                    {"reconstruction", "Reconstruction (close pairs, paper Fig. 13-14)"}};

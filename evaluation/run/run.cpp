@@ -17,6 +17,7 @@
 #include <sstream>
 
 
+#include "evaluation/io/process.h"
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/report/panels.h"
@@ -153,6 +154,9 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   // A generated scenario: its parameters checked before anything is written, its SUMO inputs kept
   // with the outputs (OUT/sumo/).
   const std::optional<GeneratedWorld> world = plan_generated_world(scenario, configs.tracker.grid);
+  // SIGINT and SIGTERM end the run at the next frame or step, through the destructors below (the
+  // staging folder .pgt-partial-<pid>, the folders this run created), never in the middle of a write.
+  const InterruptGuard interrupt;
   CreatedOutput created(options.out);
   check_writable(options.out);
   Staging staging(options.out);
@@ -202,6 +206,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < scenario.frames; ++k) {
+    throw_if_interrupted("the run's partial outputs were removed");
     const std::optional<FrameOutput> next = pipeline.step();
     if (!next) break;  // the world ended for the ego (it left, or was teleported): the metrics cover the frames run
     const FrameOutput& frame = *next;
@@ -215,6 +220,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
       inputs.measurement = &frame.sensor->grid;
       inputs.estimates = frame.estimates;
       inputs.cuboids = &frame.objects->objects;
+      inputs.tracks = frame.tracks;
       inputs.camera = configs.camera;
       inputs.frame = k;
       inputs.time_s = frame.frame->time_s;
@@ -277,6 +283,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   }
   write_metrics_json(record, staging.path() / "metrics.json");
   outputs.push_back("metrics.json");
+  throw_if_interrupted("the run's partial outputs were removed");  // the last point before the folder changes
   remove_previous_outputs(options.out);  // metrics.json first: the folder is incomplete until its new one
   if (world) {
     fs::remove_all(options.out / "sumo");

@@ -86,7 +86,7 @@ TEST(MetricDirections, EveryBenchMetricIsDeclared) {
                                    "reconstruction.close_pairs_separated_no_motion",
                                    "particles.mean",
                                    "particles.max"};
-  for (const char* stage : {"sim", "render", "stereo", "measurement", "tracking", "reconstruction", "total"})
+  for (const char* stage : {"sim", "render", "stereo", "measurement", "tracking", "reconstruction", "objects", "total"})
     keys.push_back(std::string("timing_ms.") + stage);
   for (const char* what : {"precision", "recall", "measured_cells", "reference_cells"})
     for (const char* band : {"0_10m", "10_20m", "20_40m"}) keys.push_back(std::string("measurement.") + what + "_" + band);
@@ -96,6 +96,11 @@ TEST(MetricDirections, EveryBenchMetricIsDeclared) {
         "orientation_motion_mae_deg", "orientation_geometry_mean_deg", "orientation_geometry_std_deg",
         "frames_visible", "frames_associated", "static_label_fraction", "dynamic_label_fraction"})
     keys.push_back(std::string("objects.car_1.") + field);
+  for (const char* field : {"speed_lag_frames", "speed_mae_kmh", "speed_mae_all_kmh", "speed_converge_frames",
+                            "orientation_mae_deg", "id_switches", "fragments", "frames_tracked"})
+    keys.push_back(std::string("objects.car.1.track.") + field);  // an id with a dot
+  for (const char* field : {"mota", "motp_m", "idf1", "false_tracks_per_frame", "missed_fraction", "id_switches"})
+    keys.push_back(std::string("tracks.") + field);
   for (const auto& k : keys) EXPECT_TRUE(direction_of(k)) << k;
   EXPECT_EQ(metric_directions().size(), keys.size());  // and nothing the bench does not write
 }

@@ -200,7 +200,7 @@ TEST_F(ReportTest, FramesCsvHasOneRowPerFrameAndObject) {
   EXPECT_EQ(header,
             "frame,time_s,id,type,visible,truth_cells,x_m,z_m,truth_speed_kmh,truth_speed_mps,truth_orientation_deg,"
             "grid_speed_kmh,grid_speed_mps,grid_orientation_deg,cuboid_speed_kmh,cuboid_speed_mps,"
-            "motion_orientation_deg,geometry_orientation_deg,ego_speed_kmh");
+            "motion_orientation_deg,geometry_orientation_deg,ego_speed_kmh,track_id,track_speed_kmh,track_orientation_deg");
   int rows = 0;
   std::vector<std::string> all;
   while (std::getline(lines, line)) all.push_back(line), ++rows;
@@ -210,7 +210,7 @@ TEST_F(ReportTest, FramesCsvHasOneRowPerFrameAndObject) {
   EXPECT_EQ(all[0].substr(0, 17), "0,0.000000,\"a,b\",");
   EXPECT_EQ(all[1],
             "0,0.000000,leader,vehicle,1,200,0.000000,12.000000,36.000000,10.000000,90.000000,0.000000,0.000000,"
-            "90.000000,35.640000,9.900000,,95.000000,36.000000");
+            "90.000000,35.640000,9.900000,,95.000000,36.000000,,,");  // no track
   EXPECT_EQ(all[2].substr(0, 26), "0,0.000000,ped,pedestrian,");
   // The pedestrian has no estimates: empty cells.
   EXPECT_NE(all[2].find(",,,,,,,,"), std::string::npos);

@@ -1,0 +1,83 @@
+#include "tracker/objects/box_fit.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/tracker/objects/box_world.h"
+
+namespace pgt::objects {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double rad(double deg) { return deg * kPi / 180.0; }
+double mod90_difference_deg(double a_rad, double b_rad) {
+  double d = std::fmod(std::abs(a_rad - b_rad) * 180.0 / kPi, 90.0);
+  return std::min(d, 90.0 - d);
+}
+
+SensorView wide_view() {
+  SensorView v;
+  v.tan_left = -1.0, v.tan_right = 1.0;
+  return v;
+}
+
+TEST(BinPoints, KeepsTheMeanOfEachCellInOrder) {
+  const Cluster c = bin_points({{0.01, 0.02}, {0.03, 0.04}, {0.25, 0.05}}, 0.1);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].points, 2);
+  EXPECT_NEAR(c[0].xz.x(), 0.02, 1e-12);
+  EXPECT_NEAR(c[0].xz.y(), 0.03, 1e-12);
+  EXPECT_EQ(c[1].points, 1);
+}
+
+TEST(LShape, FindsTheHeadingOfTheVisibleL) {
+  for (const double heading : {0.0, 20.0, 45.0, 70.0, 135.0, 160.0}) {
+    test::BoxWorld car{{2.0, 15.0}, rad(heading)};
+    const Cluster c = bin_points(car.visible_points(wide_view(), 0.02), 0.05);
+    EXPECT_LT(mod90_difference_deg(l_shape_angle(c, 1.0), rad(heading)), 0.5) << heading;
+  }
+}
+
+TEST(Ends, TheFacingEndsAreSeenAndAnEndCutByTheViewIsNot) {
+  const SensorView view = wide_view();
+  ObjectConfig config;
+  // A car crossing 15 m ahead, side on (heading 180 deg): its near side faces the camera, so both
+  // ends along its length are seen; across it, only the near side (the lo end along a2 = +z) is.
+  test::BoxWorld car{{0.0, 15.0}, kPi};
+  const Cluster c = bin_points(car.visible_points(view, 0.02), 0.05);
+  const Box box = box_at(c, 0.0, 2, 0.05);  // a1 = +x (along the length), a2 = +z
+  const EndsSeen seen = ends_seen(c, box, view, config);
+  EXPECT_TRUE(seen.seen[0][0]);
+  EXPECT_TRUE(seen.seen[0][1]);
+  EXPECT_TRUE(seen.seen[1][0]);    // the near side, z = 14.1, faces the camera
+  EXPECT_FALSE(seen.seen[1][1]);   // the far side is hidden, and the camera faces neither end face
+
+  // The same car half out of the view on the right: its right end is cut by the view's edge.
+  SensorView narrow = view;
+  narrow.tan_right = 1.0 / 15.0;  // the edge at x = 1 m on z = 15
+  const Cluster cut = bin_points(car.visible_points(narrow, 0.02), 0.05);
+  const Box cut_box = box_at(cut, 0.0, 2, 0.05);
+  const EndsSeen cut_seen = ends_seen(cut, cut_box, narrow, config);
+  EXPECT_TRUE(cut_seen.seen[0][0]);
+  EXPECT_FALSE(cut_seen.seen[0][1]);
+}
+
+TEST(Reference, AnEndSeenAloneIsShiftedByTheKnownExtent) {
+  ObjectConfig config;
+  SensorView narrow = wide_view();
+  narrow.tan_right = 1.0 / 15.0;
+  test::BoxWorld car{{0.0, 15.0}, kPi};
+  const Cluster cut = bin_points(car.visible_points(narrow, 0.02), 0.05);
+  // Known extent 4.5 x 1.8: the left end (x = -2.25) is seen, the centre lies 2.25 m right of it.
+  const ReferenceMeasurement m = reference_measurement(cut, 0.0, {4.5, 1.8}, narrow, config);
+  EXPECT_EQ(m.anchor[0], -1);
+  EXPECT_NEAR(m.centre.x(), 0.0, 0.03);
+  EXPECT_NEAR(m.centre.y(), 15.0, 0.03);  // near side 14.1 + half the width
+  // Its noise is the stereo noise of one end: along x small, along z (depth) z^2 sigma_d / (b f).
+  const double depth_sigma = 14.1 * 14.1 * config.disparity_sigma_px / (narrow.baseline_m * narrow.focal_px);
+  EXPECT_NEAR(std::sqrt(m.covariance(1, 1)), std::hypot(depth_sigma, config.position_sigma_floor_m), 0.05);
+}
+
+}  // namespace
+}  // namespace pgt::objects

@@ -1,0 +1,178 @@
+#include "tracker/objects/object_tracker.h"
+
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "tests/tracker/objects/box_world.h"
+
+namespace pgt::objects {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDt = 0.05;
+
+// The reported track nearest to p, or nullptr.
+const Track* track_near(const std::vector<Track>& tracks, const Eigen::Vector2d& p, double within_m) {
+  const Track* best = nullptr;
+  for (const Track& t : tracks)
+    if (t.reported() && (t.position() - p).norm() < within_m && (!best || (t.position() - p).norm() < (best->position() - p).norm()))
+      best = &t;
+  return best;
+}
+
+double mean_abs(const std::vector<double>& v, std::size_t from) {
+  double sum = 0;
+  for (std::size_t k = from; k < v.size(); ++k) sum += std::abs(v[k]);
+  return v.size() > from ? sum / static_cast<double>(v.size() - from) : 0.0;
+}
+
+// A car crossing the view at `heading_deg` and `speed_mps` through (x0, z0) at frame 20, standing
+// ego, perfect sensor with the default view. Returns the speed error (m/s) and heading error (deg)
+// of the track on each frame the car is tracked, and the number of distinct track ids.
+struct CrossingResult {
+  std::vector<double> speed_error, heading_error_deg;
+  std::set<int> ids;
+  int frames_tracked = 0;
+};
+CrossingResult cross(double heading_deg, double speed_mps, Eigen::Vector2d through, int frames) {
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  const Eigen::Vector2d dir(std::cos(heading_deg * kPi / 180), std::sin(heading_deg * kPi / 180));
+  CrossingResult r;
+  for (int k = 0; k < frames; ++k) {
+    test::BoxWorld car{through + dir * speed_mps * kDt * (k - 20), heading_deg * kPi / 180};
+    const auto points = car.visible_points(view, 0.03);
+    std::vector<Cluster> clusters;
+    if (points.size() > 10) clusters.push_back(bin_points(points, config.cell_m));
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    if (const Track* t = track_near(tracks, car.centre, 3.0)) {
+      ++r.frames_tracked;
+      r.ids.insert(t->id);
+      r.speed_error.push_back(t->speed_mps() - speed_mps);
+      double d = std::fmod(std::abs(t->orientation_deg(0.5) - heading_deg), 360.0);
+      r.heading_error_deg.push_back(std::min(d, 360.0 - d));
+    }
+  }
+  return r;
+}
+
+TEST(ObjectTracker, ACrossingCarIsOneTrackWithItsSpeedWithinAFewFrames) {
+  // 40 km/h at the paper's 135 deg, 15 m ahead: entering from the right edge of the view.
+  const double v = 40 / 3.6;
+  const CrossingResult r = cross(135.0, v, {0.0, 15.0}, 40);
+  EXPECT_EQ(r.ids.size(), 1u);
+  ASSERT_GT(r.frames_tracked, 25);
+  // From the 8th tracked frame on, within 1 km/h and 1 deg, 0.3 km/h on average: the growing view
+  // does not move the track. (What is left is the lattice: an end moves by whole cells' means.)
+  EXPECT_LT(mean_abs(r.speed_error, 8) * 3.6, 0.3);
+  for (std::size_t k = 8; k < r.speed_error.size(); ++k) {
+    EXPECT_LT(std::abs(r.speed_error[k]) * 3.6, 1.0) << "tracked frame " << k;
+    EXPECT_LT(r.heading_error_deg[k], 1.0) << "tracked frame " << k;
+  }
+}
+
+TEST(ObjectTracker, EveryHeadingAtRoadSpeeds) {
+  for (const double heading : {0.0, 45.0, 180.0, 225.0}) {
+    for (const double kmh : {20.0, 60.0}) {
+      const CrossingResult r = cross(heading, kmh / 3.6, {0.0, 15.0}, 36);
+      EXPECT_EQ(r.ids.size(), 1u) << heading << " deg " << kmh << " km/h";
+      ASSERT_GT(r.speed_error.size(), 12u) << heading << " deg " << kmh << " km/h";
+      EXPECT_LT(mean_abs(r.speed_error, 10) * 3.6, 0.5) << heading << " deg " << kmh << " km/h";
+      for (std::size_t k = 10; k < r.speed_error.size(); ++k)
+        EXPECT_LT(std::abs(r.speed_error[k]) * 3.6, 1.0) << heading << " deg " << kmh << " km/h, tracked frame " << k;
+    }
+  }
+}
+
+TEST(ObjectTracker, AStaticBoxSeenFromATurningEgoStaysStatic) {
+  // The ego drives a circle (8 m/s, 0.3 rad/s); a parked car's track must stay at 0 m/s: the ego
+  // motion is compensated exactly.
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  Eigen::Vector2d ego(0, 0);
+  double ego_heading = kPi / 2;  // world: ego faces +y
+  const Eigen::Vector2d car_world(-3.0, 14.0);  // drifts from -12 to +14 deg of bearing as the ego turns left
+  const double v = 8.0, w = 0.3;
+  double worst = 0;
+  int tracked = 0;
+  for (int k = 0; k < 30; ++k) {
+    if (k > 0) {  // exact arc over dt
+      const double psi = w * kDt, chord = 2 * v * kDt * std::sin(psi / 2) / psi;
+      ego += chord * Eigen::Vector2d(std::cos(ego_heading + psi / 2), std::sin(ego_heading + psi / 2));
+      ego_heading += psi;
+    }
+    // The car in the ego frame: x right, z forward.
+    const Eigen::Vector2d d = car_world - ego;
+    const Eigen::Vector2d fwd(std::cos(ego_heading), std::sin(ego_heading)), right(fwd.y(), -fwd.x());
+    test::BoxWorld car{{d.dot(right), d.dot(fwd)}, 0.3 - (ego_heading - kPi / 2)};
+    const auto points = car.visible_points(view, 0.03);
+    std::vector<Cluster> clusters{bin_points(points, config.cell_m)};
+    const auto& tracks = tracker.step(clusters, grid::Odometry{v, w, kDt});
+    if (const Track* t = track_near(tracks, car.centre, 3.0); t && k > 10) {
+      ++tracked;
+      worst = std::max(worst, t->speed_mps());
+    }
+  }
+  // A rotation left out would move it by about yaw rate x range, 3 m/s.
+  EXPECT_GT(tracked, 10);
+  EXPECT_LT(worst, 0.2);
+}
+
+TEST(ObjectTracker, ASeededRunRepeatsAndTracksDieOutOfView) {
+  ObjectConfig config;
+  const SensorView view;
+  auto run = [&] {
+    ObjectTracker tracker(config, view);
+    std::vector<double> out;
+    for (int k = 0; k < 60; ++k) {
+      test::BoxWorld car{{4.0 - 0.6 * k, 12.0}, 0.0};  // 12 m/s to the left, leaves the view
+      std::vector<Cluster> clusters;
+      const auto points = car.visible_points(view, 0.03);
+      if (points.size() > 10) clusters.push_back(bin_points(points, config.cell_m));
+      const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+      for (const Track& t : tracks) out.push_back(t.state(0));
+      if (k == 59) {
+        EXPECT_TRUE(tracks.empty());
+      }
+    }
+    return out;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(ObjectTracker, TwoFragmentsOfOneCarAreOneMeasurement) {
+  // After the track is confirmed, the car's side splits into a front and a rear cluster: the track
+  // keeps its speed and no second track starts.
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  const double v = 2.0;  // m/s, to the right
+  std::set<int> ids;
+  double last_error = 1e9;
+  for (int k = 0; k < 30; ++k) {
+    const test::BoxWorld car{{-3.0 + v * kDt * k, 12.0}, 0.0};
+    const auto points = car.visible_points(view, 0.03);
+    std::vector<Eigen::Vector2d> front, rear;
+    for (const auto& p : points) (p.x() > car.centre.x() ? front : rear).push_back(p);
+    std::vector<Cluster> clusters;
+    if (k < 10) clusters.push_back(bin_points(points, config.cell_m));
+    else clusters = {bin_points(front, config.cell_m), bin_points(rear, config.cell_m)};
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    int reported = 0;
+    for (const Track& t : tracks) reported += t.reported();
+    if (k >= 10) {
+      EXPECT_EQ(reported, 1) << "frame " << k;
+    }
+    for (const Track& t : tracks)
+      if (t.reported()) ids.insert(t.id), last_error = std::abs(t.speed_mps() - 2.0);
+  }
+  EXPECT_EQ(ids.size(), 1u);
+  EXPECT_LT(last_error, 0.1);
+}
+
+}  // namespace
+}  // namespace pgt::objects

@@ -1,0 +1,202 @@
+#include "tracker/objects/box_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <utility>
+
+namespace pgt::objects {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double radians(double deg) { return deg * kPi / 180.0; }
+
+// Zhang et al.'s closeness score of the rectangle at angle theta: each axis keeps the edge its
+// cells lie nearer to as a whole (the two sides of the visible L), each cell scores 1 / its
+// distance to the nearer of those two edges (at least d0).
+double closeness(const Cluster& cluster, double theta) {
+  constexpr double kD0 = 0.01;  // m, Zhang et al.'s d0
+  const Eigen::Vector2d a1 = axis(theta, 0), a2 = axis(theta, 1);
+  double min1 = INFINITY, max1 = -INFINITY, min2 = INFINITY, max2 = -INFINITY;
+  for (const CellPoint& c : cluster) {
+    const double p1 = c.xz.dot(a1), p2 = c.xz.dot(a2);
+    min1 = std::min(min1, p1), max1 = std::max(max1, p1), min2 = std::min(min2, p2), max2 = std::max(max2, p2);
+  }
+  double to_max1 = 0, to_min1 = 0, to_max2 = 0, to_min2 = 0;  // squared norms of the distance vectors
+  for (const CellPoint& c : cluster) {
+    const double p1 = c.xz.dot(a1), p2 = c.xz.dot(a2);
+    to_max1 += (max1 - p1) * (max1 - p1), to_min1 += (p1 - min1) * (p1 - min1);
+    to_max2 += (max2 - p2) * (max2 - p2), to_min2 += (p2 - min2) * (p2 - min2);
+  }
+  const bool use_max1 = to_max1 < to_min1, use_max2 = to_max2 < to_min2;
+  double score = 0;
+  for (const CellPoint& c : cluster) {
+    const double p1 = c.xz.dot(a1), p2 = c.xz.dot(a2);
+    const double d1 = use_max1 ? max1 - p1 : p1 - min1, d2 = use_max2 ? max2 - p2 : p2 - min2;
+    score += 1.0 / std::max(std::min(d1, d2), kD0);
+  }
+  return score;
+}
+
+// The outermost values at either end that are supported: `support` more values follow within
+// 1.5 spacing each (a stray cell beyond the object's surface is skipped, at most a tenth of them).
+std::pair<double, double> supported_ends(std::vector<double>& v, int support, double spacing) {
+  std::sort(v.begin(), v.end());
+  const auto n = static_cast<std::ptrdiff_t>(v.size());
+  const std::ptrdiff_t k = std::min<std::ptrdiff_t>(support, n - 1), skip_max = n / 10;
+  const double reach = 1.5 * spacing * static_cast<double>(k);
+  std::ptrdiff_t lo = 0, hi = n - 1;
+  while (lo < skip_max && v[static_cast<std::size_t>(lo + k)] - v[static_cast<std::size_t>(lo)] > reach) ++lo;
+  while (n - 1 - hi < skip_max && v[static_cast<std::size_t>(hi)] - v[static_cast<std::size_t>(hi - k)] > reach) --hi;
+  return {v[static_cast<std::size_t>(lo)], v[static_cast<std::size_t>(hi)]};
+}
+
+}  // namespace
+
+Eigen::Vector2d axis(double angle_rad, int i) {
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  return i == 0 ? Eigen::Vector2d(c, s) : Eigen::Vector2d(-s, c);
+}
+
+Eigen::Vector2d Box::centre() const {
+  return 0.5 * (lo[0] + hi[0]) * axis(angle_rad, 0) + 0.5 * (lo[1] + hi[1]) * axis(angle_rad, 1);
+}
+
+Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m) {
+  std::map<std::pair<std::int64_t, std::int64_t>, CellPoint> cells;  // ordered: the same cluster every run
+  for (const Eigen::Vector2d& p : points_xz) {
+    const auto key = std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / cell_m)),
+                                    static_cast<std::int64_t>(std::floor(p.y() / cell_m)));
+    CellPoint& c = cells[key];
+    c.xz += p;
+    ++c.points;
+  }
+  Cluster out;
+  out.reserve(cells.size());
+  for (auto& [key, c] : cells) {
+    c.xz /= static_cast<double>(c.points);
+    out.push_back(c);
+  }
+  return out;
+}
+
+double l_shape_angle(const Cluster& cluster, double step_deg) {
+  if (cluster.size() < 2) return 0.0;
+  auto best_in = [&](double from, double to, double step) {
+    double best = from, best_score = -1;
+    for (double theta = from; theta < to; theta += step) {
+      const double score = closeness(cluster, theta);
+      if (score > best_score) best = theta, best_score = score;
+    }
+    return best;
+  };
+  const double step = radians(step_deg);
+  const double coarse = best_in(0.0, kPi / 2, step);
+  // Refine within one coarse step either side, at a fifth of it.
+  double fine = best_in(coarse - step, coarse + step, step / 5);
+  fine = std::fmod(fine, kPi / 2);
+  return fine < 0 ? fine + kPi / 2 : fine;
+}
+
+Box box_at(const Cluster& cluster, double angle_rad, int end_support_cells, double cell_m) {
+  Box box;
+  box.angle_rad = angle_rad;
+  if (cluster.empty()) return box;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector2d a = axis(angle_rad, i);
+    std::vector<double> p;
+    p.reserve(cluster.size());
+    for (const CellPoint& c : cluster) p.push_back(c.xz.dot(a));
+    std::tie(box.lo[static_cast<std::size_t>(i)], box.hi[static_cast<std::size_t>(i)]) =
+        supported_ends(p, end_support_cells, cell_m);
+  }
+  return box;
+}
+
+Eigen::Matrix2d stereo_covariance(const Eigen::Vector2d& p, const SensorView& view, const ObjectConfig& config) {
+  const double range = std::max(p.norm(), 0.5);
+  const Eigen::Vector2d ray = p / range, across(-ray.y(), ray.x());
+  const double depth = std::max(p.y(), 0.5);
+  const double sigma_ray = depth * depth * config.disparity_sigma_px / (view.baseline_m * view.focal_px);  // eq. 15
+  const double sigma_across = range * config.disparity_sigma_px / view.focal_px;
+  const double floor = config.position_sigma_floor_m * config.position_sigma_floor_m;
+  return (sigma_ray * sigma_ray) * ray * ray.transpose() + (sigma_across * sigma_across) * across * across.transpose() +
+         floor * Eigen::Matrix2d::Identity();
+}
+
+EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& view, const ObjectConfig& config) {
+  EndsSeen out;
+  const double margin = radians(config.view_edge_margin_deg);
+  const double left = std::atan(view.tan_left) + margin, right = std::atan(view.tan_right) - margin;
+  const double band = std::max(2.0 * config.cell_m, 0.2);  // cells within this of an end belong to it
+  const double range = std::max(box.centre().norm(), 0.5);
+  const double oblique = std::sin(radians(config.side_view_min_deg));
+  // Outward normals of the view's limits: its left and right edges, and its range (radial).
+  const Eigen::Vector2d out_left = Eigen::Vector2d(-1.0, view.tan_left).normalized();
+  const Eigen::Vector2d out_right = Eigen::Vector2d(1.0, -view.tan_right).normalized();
+  constexpr double kFacing = 0.2;  // an end is cut by a limit its direction points out of, by this cosine
+  for (int i = 0; i < 2; ++i) {
+    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(1 - i);
+    const Eigen::Vector2d a = axis(box.angle_rad, i);
+    bool cut_lo = false, cut_hi = false;
+    for (const CellPoint& c : cluster) {
+      const double p = c.xz.dot(a);
+      const bool at_lo = p <= box.lo[ui] + band, at_hi = p >= box.hi[ui] - band;
+      if (!at_lo && !at_hi) continue;
+      const double azimuth = std::atan2(c.xz.x(), c.xz.y());
+      // The limits this cell touches, and whether the end's direction (-a at lo, +a at hi) leaves through one.
+      auto leaves = [&](const Eigen::Vector2d& direction) {
+        return (azimuth < left && direction.dot(out_left) > kFacing) ||
+               (azimuth > right && direction.dot(out_right) > kFacing) ||
+               (c.xz.norm() > view.max_range_m - 1.0 && direction.dot(c.xz.normalized()) > kFacing);
+      };
+      if (at_lo && leaves(-a)) cut_lo = true;
+      if (at_hi && leaves(a)) cut_hi = true;
+    }
+    // The side along axis i that faces the camera lies at lo or hi of the other axis.
+    const bool side_seen = (box.lo[uj] > 0 && box.lo[uj] / range > oblique) || (box.hi[uj] < 0 && -box.hi[uj] / range > oblique);
+    out.seen[ui][0] = !cut_lo && (box.lo[ui] > 0 || side_seen);
+    out.seen[ui][1] = !cut_hi && (box.hi[ui] < 0 || side_seen);
+  }
+  return out;
+}
+
+ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
+                                           const SensorView& view, const ObjectConfig& config) {
+  ReferenceMeasurement m;
+  m.box = box_at(cluster, angle_rad, config.end_support_cells, config.cell_m);
+  m.ends = ends_seen(cluster, m.box, view, config);
+  m.covariance.setZero();
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  const Eigen::Vector2d mid = m.box.centre();
+  for (int i = 0; i < 2; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const Eigen::Vector2d a = axis(angle_rad, i), b = axis(angle_rad, 1 - i);
+    const double lo = m.box.lo[ui], hi = m.box.hi[ui];
+    const double e = std::max(extent[ui], hi - lo);
+    // Each end's noise is that of a point at the end, half way across the box.
+    auto end_variance = [&](double s) {
+      const Eigen::Vector2d p = s * a + mid.dot(b) * b;
+      return a.dot(stereo_covariance(p, view, config) * a);
+    };
+    m.end_variance[ui] = {end_variance(lo), end_variance(hi)};
+    const bool lo_seen = m.ends.seen[ui][0], hi_seen = m.ends.seen[ui][1];
+    double c = 0, var = 0;
+    if (lo_seen && hi_seen) {
+      c = 0.5 * (lo + hi), var = 0.25 * (end_variance(lo) + end_variance(hi));
+    } else if (lo_seen) {
+      c = lo + 0.5 * e, var = end_variance(lo), m.anchor[ui] = -1;
+    } else if (hi_seen) {
+      c = hi - 0.5 * e, var = end_variance(hi), m.anchor[ui] = 1;
+    } else {
+      c = 0.5 * (lo + hi), var = 0.25 * (end_variance(lo) + end_variance(hi)) + 0.25 * e * e;
+    }
+    centre += c * a;
+    m.covariance += var * a * a.transpose();
+  }
+  m.centre = centre;
+  return m;
+}
+
+}  // namespace pgt::objects

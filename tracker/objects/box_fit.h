@@ -1,0 +1,71 @@
+#pragma once
+// Bird's-eye geometry of one obstacle: its points binned on a lattice, the L-shape box that best
+// explains them, and the reference measurement a track takes from them (docs/tracks.md).
+//
+// Ego frame (x right, z forward), metres; the camera is at the origin. A box is given by the angle
+// of its first axis a1 = (cos, sin) in [0, pi) and its second axis a2 = (-sin, cos); extents,
+// ends and centres are along those axes.
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tracker/objects/object_config.h"
+
+namespace pgt::objects {
+
+// One occupied lattice cell of a cluster: its mean point and how many points fell in it.
+struct CellPoint {
+  Eigen::Vector2d xz = Eigen::Vector2d::Zero();
+  int points = 0;
+};
+using Cluster = std::vector<CellPoint>;
+
+// Bins bird's-eye points on a lattice of `cell_m` (each cell keeps the mean of its points).
+Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m);
+
+// The L-shape fit of Zhang et al. (IV 2017), search-based with the closeness criterion: the angle
+// in [0, pi/2) whose rectangle's edges the cells lie closest to. Returns that angle (rad).
+double l_shape_angle(const Cluster& cluster, double step_deg);
+
+// The rectangle of the cluster with first axis at angle_rad: along each axis, the outermost cells
+// with end_support_cells more cells within 1.5 cell_m each beyond them (stray cells are skipped).
+struct Box {
+  double angle_rad = 0;                    // a1's angle
+  std::array<double, 2> lo{}, hi{};        // ends along a1, a2 (m, projections of the cells)
+  Eigen::Vector2d centre() const;          // of the rectangle lo..hi
+  std::array<double, 2> span() const { return {hi[0] - lo[0], hi[1] - lo[1]}; }
+};
+Box box_at(const Cluster& cluster, double angle_rad, int end_support_cells, double cell_m);
+
+Eigen::Vector2d axis(double angle_rad, int i);  // a1 (i = 0) or a2 (i = 1)
+
+// Which ends of a box show the object's own boundary. An end is cut when its cells come within the
+// margin of an edge of the view (or of its range) that the end's direction points out of; the end that faces the camera is seen directly;
+// the far end is seen along the side that faces the camera, unless that side is seen more obliquely
+// than side_view_min_deg.
+struct EndsSeen {
+  std::array<std::array<bool, 2>, 2> seen{};  // [axis][0: lo end, 1: hi end]
+};
+EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& view, const ObjectConfig& config);
+
+// The track's reference measurement of a cluster: the centre of a box of the track's extents,
+// placed by the ends that are seen (both: their middle; one: that end shifted by half the extent;
+// none: the middle of the cells, with the extent as its uncertainty), with its covariance from the
+// stereo noise of the ends (eq. 15-17).
+struct ReferenceMeasurement {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
+  Box box;                                   // the cluster's box along the track's axes
+  EndsSeen ends;
+  std::array<int, 2> anchor{};               // per axis: -1 lo end, +1 hi end, 0 both or none
+  std::array<std::array<double, 2>, 2> end_variance{};  // [axis][lo, hi]: stereo noise along the axis, m^2
+};
+ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
+                                           const SensorView& view, const ObjectConfig& config);
+
+// Position noise (covariance, m^2) of a stereo point at p: along the ray z^2 sigma_d / (b f), across
+// it |p| sigma_px / f with the same pixel sigma, plus the floor in quadrature.
+Eigen::Matrix2d stereo_covariance(const Eigen::Vector2d& p, const SensorView& view, const ObjectConfig& config);
+
+}  // namespace pgt::objects

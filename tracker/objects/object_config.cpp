@@ -1,0 +1,62 @@
+#include "tracker/objects/object_config.h"
+
+namespace pgt::objects {
+
+using params::flag;
+using params::number;
+
+const params::ParameterTable<ObjectConfig>& object_parameters() {
+  using C = ObjectConfig;
+  static const params::ParameterTable<C> table({
+      flag("objects.enabled", &C::enabled, "track objects above the grid (docs/tracks.md); false: no tracks"),
+      number("objects.cell_m", &C::cell_m, "[0.01, 1]", "m", "bird's-eye lattice the cluster points are binned on"),
+      number("objects.fit_step_deg", &C::fit_step_deg, "[0.1, 10]", "deg", "L-shape search step over [0, 90) deg"),
+      number("objects.end_support_cells", &C::end_support_cells, "[0, 20]", "cells",
+             "an end of the box: the outermost cell with this many more within 1.5 cells each beyond it"),
+      number("objects.disparity_sigma_px", &C::disparity_sigma_px, "(0, 10]", "px",
+             "disparity noise of an end (eq. 15-17: depth sigma z^2 sigma_d / (b f))"),
+      number("objects.position_sigma_floor_m", &C::position_sigma_floor_m, "[0, 10]", "m",
+             "added in quadrature to every end's position noise"),
+      number("objects.view_edge_margin_deg", &C::view_edge_margin_deg, "[0, 10]", "deg",
+             "an end this close to an edge of the view is cut by it, not the object's"),
+      number("objects.side_view_min_deg", &C::side_view_min_deg, "[0, 45]", "deg",
+             "a side seen more obliquely shows neither end along it"),
+      params::choice<C, MotionModel>("objects.motion", &C::motion,
+                                     {{"cv", MotionModel::kConstantVelocity}, {"ca", MotionModel::kConstantAcceleration}},
+                                     "motion model: cv (constant velocity) or ca (constant acceleration)"),
+      number("objects.accel_sigma_mps2", &C::accel_sigma_mps2, "(0, 100]", "m/s^2",
+             "cv: white acceleration noise, per axis"),
+      number("objects.jerk_sigma_mps3", &C::jerk_sigma_mps3, "(0, 1000]", "m/s^3", "ca: white jerk noise, per axis"),
+      number("objects.init_speed_sigma_mps", &C::init_speed_sigma_mps, "(0, 200]", "m/s",
+             "a new track's velocity: 0 with this sigma per axis"),
+      number("objects.init_accel_sigma_mps2", &C::init_accel_sigma_mps2, "(0, 100]", "m/s^2",
+             "ca: a new track's acceleration sigma per axis"),
+      number("objects.init_extent_sigma_m", &C::init_extent_sigma_m, "(0, 100]", "m",
+             "a new track's extents are its first view's, with this sigma"),
+      number("objects.extent_diffusion_m_per_sqrt_s", &C::extent_diffusion_m_per_sqrt_s, "[0, 10]", "m/sqrt(s)",
+             "process noise of the extents"),
+      number("objects.heading_sigma_max_deg", &C::heading_sigma_max_deg, "(0, 90]", "deg",
+             "the box axes follow the velocity once its direction is known to this (1 sigma) ..."),
+      number("objects.heading_min_speed_mps", &C::heading_min_speed_mps, "[0, 100]", "m/s", "... and it is faster than this"),
+      number("objects.gate_chi2", &C::gate_chi2, "(0, 1000]", "-", "Mahalanobis gate on the reference point (chi2, 2 dof)"),
+      number("objects.gate_max_m", &C::gate_max_m, "(0, 100]", "m", "association never farther than this"),
+      number("objects.merge_margin_m", &C::merge_margin_m, "[0, 10]", "m",
+             "clusters mostly inside a confirmed track's box grown by this are one measurement"),
+      number("objects.merge_fraction", &C::merge_fraction, "(0, 1]", "-", "\"mostly\": this share of a cluster's cells"),
+      number("objects.confirm_hits", &C::confirm_hits, "[1, 100]", "frames", "a track is confirmed after this many hits ..."),
+      number("objects.confirm_window", &C::confirm_window, "[1, 100]", "frames", "... within this many frames of its birth"),
+      number("objects.max_misses", &C::max_misses, "[0, 1000]", "frames", "deleted after this many frames without a measurement"),
+      number("objects.min_cluster_cells", &C::min_cluster_cells, "[1, 100000]", "cells",
+             "clusters with fewer bird's-eye cells are not measured"),
+  });
+  return table;
+}
+
+std::optional<params::ParameterError> validate(const ObjectConfig& c) {
+  if (auto error = object_parameters().check(c)) return error;
+  if (c.confirm_hits > c.confirm_window)
+    return params::ParameterError{"objects.confirm_hits", "must not be above objects.confirm_window"};
+  return std::nullopt;
+}
+
+}  // namespace pgt::objects

@@ -1,0 +1,74 @@
+#pragma once
+// Parameters of the object layer (tracker/objects/, beyond the paper: docs/tracks.md). Every field
+// has a default; units are in the names. Each field is declared once more, with key, range, unit
+// and doc, in object_parameters(): `--set objects.<field>`, the scenario's `objects:` block,
+// validation and `pgt params objects.` read it.
+#include <optional>
+
+#include "tracker/grid/parameter_table.h"
+
+namespace pgt::objects {
+
+enum class MotionModel {
+  kConstantVelocity,      // x = (px, pz, vx, vz): white-noise acceleration
+  kConstantAcceleration,  // x = (px, pz, vx, vz, ax, az): white-noise jerk
+};
+
+struct ObjectConfig {
+  bool enabled = true;  // false: no object tracks (and no track metrics)
+
+  // --- Measurement: the box of a cluster's bird's-eye points and its reference point.
+  double cell_m = 0.1;                // points are binned on this bird's-eye lattice before fitting
+  double fit_step_deg = 1.0;          // L-shape search step over [0, 90) deg
+  int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
+  // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
+  double disparity_sigma_px = 0.25;
+  double position_sigma_floor_m = 0.05;        // added in quadrature to every end's noise
+  // An end whose points come this close to an edge of the sensor's view (SensorView) is cut by it.
+  double view_edge_margin_deg = 1.5;
+  double side_view_min_deg = 6.0;  // a side seen more obliquely than this shows neither end along it
+
+  // --- Motion (Kalman filter in the ego frame; ego motion compensated exactly).
+  MotionModel motion = MotionModel::kConstantVelocity;
+  double accel_sigma_mps2 = 2.0;   // constant velocity: white acceleration density
+  double jerk_sigma_mps3 = 4.0;    // constant acceleration: white jerk density
+  double init_speed_sigma_mps = 20.0;  // a new track's velocity: 0 with this sigma per axis
+  double init_accel_sigma_mps2 = 3.0;  // ... and its acceleration (constant acceleration)
+  // The extents along the box axes are in the state too: a new track's are its first view's, with
+  // this sigma (a view is a lower bound of the object), and they may change by this per sqrt(s).
+  double init_extent_sigma_m = 1.5;
+  double extent_diffusion_m_per_sqrt_s = 0.05;
+  // Heading of the box axes follows the velocity once its direction is known to this (1 sigma) ...
+  double heading_sigma_max_deg = 10.0;
+  double heading_min_speed_mps = 1.0;  // ... and the track moves faster than this
+
+  // --- Association.
+  double gate_chi2 = 13.8;      // Mahalanobis gate on the reference point (chi2, 2 dof, 99.9 %)
+  double gate_max_m = 4.0;      // and never farther than this (m)
+  double merge_margin_m = 0.5;  // clusters mostly inside a confirmed track's box grown by this are one measurement
+  double merge_fraction = 0.5;  // "mostly": this share of the cluster's cells
+
+  // --- Life cycle.
+  int confirm_hits = 3;         // confirmed after this many hits ...
+  int confirm_window = 5;       // ... within this many frames of its birth
+  int max_misses = 5;           // deleted after this many frames without a measurement
+  int min_cluster_cells = 3;    // clusters with fewer bird's-eye cells are not measured
+};
+
+// What the sensor is, as the pipeline derives it from the camera and the stereo front end: not
+// parameters of the object layer, so not in its table.
+struct SensorView {
+  double baseline_m = 0.30, focal_px = 600.0;
+  // The wedge x/z in [tan_left, tan_right] of the left camera with depth (SGBM gives none in the
+  // image's first num_disparities columns), and the farthest range a point is used at.
+  double tan_left = -0.4267, tan_right = 0.5333;
+  double max_range_m = 60.0;
+};
+
+// Every settable key, "objects.<field>".
+const params::ParameterTable<ObjectConfig>& object_parameters();
+
+// nullopt when valid: every field in its declared range, then the rules between fields.
+std::optional<params::ParameterError> validate(const ObjectConfig& config);
+
+}  // namespace pgt::objects

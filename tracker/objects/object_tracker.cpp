@@ -1,0 +1,385 @@
+#include "tracker/objects/object_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "tracker/objects/assignment.h"
+
+namespace pgt::objects {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double wrap_pi(double a) {  // [0, pi)
+  a = std::fmod(a, kPi);
+  return a < 0 ? a + kPi : a;
+}
+double wrap_half_pi(double a) {  // (-pi/2, pi/2]
+  a = wrap_pi(a);
+  return a > kPi / 2 ? a - kPi : a;
+}
+
+int motion_size(MotionModel model) { return model == MotionModel::kConstantAcceleration ? 6 : 4; }
+constexpr double kMinExtent_m = 0.05;
+
+// The state's extents (its last two entries), swapped or copied out.
+void swap_extents(Track& t) {
+  const auto n = t.state.size();
+  std::swap(t.state(n - 2), t.state(n - 1));
+  t.covariance.row(n - 2).swap(t.covariance.row(n - 1));
+  t.covariance.col(n - 2).swap(t.covariance.col(n - 1));
+}
+void copy_extents(Track& t) {
+  const auto n = t.state.size();
+  for (int i = 0; i < 2; ++i) {
+    t.state(n - 2 + i) = std::max(t.state(n - 2 + i), kMinExtent_m);
+    t.extent[static_cast<std::size_t>(i)] = t.state(n - 2 + i);
+  }
+}
+
+// One measurement: a cluster, or the fragments of one object merged inside a track's box.
+struct Measurement {
+  Cluster cells;
+  std::vector<int> clusters;  // indices into the frame's clusters, largest first
+  double fit_angle = 0;       // the L-shape angle of the cells, [0, pi/2)
+};
+
+// Rotates the track's box axes to `angle` (mod pi), keeping which extent lies along which side of
+// the object: a turn of more than 45 deg swaps the axes. The anchors follow the axes' directions
+// (a1 turned by pi, or a1 onto -a2, flips which end is lo).
+void realign(Track& t, double angle) {
+  const double b = wrap_pi(angle), a = t.axis_angle_rad;
+  if (std::abs(wrap_half_pi(b - a)) > kPi / 4) {
+    // new a1 = s * old a2 and new a2 = -s * old a1, s = +-1.
+    const int s = std::cos(b - (a + kPi / 2)) >= 0 ? 1 : -1;
+    swap_extents(t);
+    copy_extents(t);
+    t.anchor = {s * t.anchor[1], -s * t.anchor[0]};
+  } else if (std::cos(b - a) < 0) {
+    t.anchor = {-t.anchor[0], -t.anchor[1]};
+  }
+  t.axis_angle_rad = b;
+}
+
+
+}  // namespace
+
+const char* to_string(TrackStatus status) {
+  switch (status) {
+    case TrackStatus::kTentative: return "tentative";
+    case TrackStatus::kConfirmed: return "confirmed";
+    case TrackStatus::kCoasting: return "coasting";
+  }
+  return "?";
+}
+
+double Track::orientation_deg(double moving_mps) const {
+  const double a = speed_mps() > moving_mps ? std::atan2(state(3), state(2)) : axis_angle_rad;
+  const double d = std::fmod(a * 180.0 / kPi, 360.0);
+  return d < 0 ? d + 360.0 : d;
+}
+
+std::array<Eigen::Vector2d, 4> Track::corners() const {
+  const Eigen::Vector2d a = axis(axis_angle_rad, 0) * (0.5 * extent[0]), b = axis(axis_angle_rad, 1) * (0.5 * extent[1]);
+  const Eigen::Vector2d c = position();
+  return {c + a + b, c - a + b, c - a - b, c + a - b};
+}
+
+bool inside_box(const Track& t, const Eigen::Vector2d& p, double margin) {
+  const Eigen::Vector2d d = p - t.position();
+  return std::abs(d.dot(axis(t.axis_angle_rad, 0))) <= 0.5 * t.extent[0] + margin &&
+         std::abs(d.dot(axis(t.axis_angle_rad, 1))) <= 0.5 * t.extent[1] + margin;
+}
+
+ObjectTracker::ObjectTracker(const ObjectConfig& config, const SensorView& view) : config_(config), view_(view) {}
+
+bool ObjectTracker::heading_known(const Track& t) const {
+  const double speed = t.speed_mps();
+  if (speed <= config_.heading_min_speed_mps) return false;
+  const Eigen::Vector2d across(-t.state(3) / speed, t.state(2) / speed);
+  const double sigma_across = std::sqrt(std::max(0.0, across.dot(t.covariance.block<2, 2>(2, 2) * across)));
+  return std::atan2(sigma_across, speed) * 180.0 / kPi < config_.heading_sigma_max_deg;
+}
+
+bool ObjectTracker::in_view(const Track& t) const {
+  // Some of its box still inside the sensor's wedge and range.
+  for (const Eigen::Vector2d& c : t.corners()) {
+    if (c.y() <= 0.1 || c.norm() > view_.max_range_m + 5.0) continue;
+    const double tan = c.x() / c.y();
+    if (tan >= view_.tan_left && tan <= view_.tan_right) return true;
+  }
+  return false;
+}
+
+void ObjectTracker::predict(Track& t, const grid::Odometry& odometry) const {
+  const int n = static_cast<int>(t.state.size()) - 2;  // the motion part; the extents follow
+  const double dt = odometry.dt_s;
+  // Motion over dt in the old ego frame (white-noise acceleration or jerk, per axis) ...
+  Eigen::MatrixXd f = Eigen::MatrixXd::Identity(n, n), q = Eigen::MatrixXd::Zero(n, n);
+  const Eigen::Matrix2d i2 = Eigen::Matrix2d::Identity();
+  if (n == 4) {
+    f.block<2, 2>(0, 2) = dt * i2;
+    const double s = config_.accel_sigma_mps2 * config_.accel_sigma_mps2;
+    q.block<2, 2>(0, 0) = s * dt * dt * dt / 3 * i2;
+    q.block<2, 2>(0, 2) = q.block<2, 2>(2, 0) = s * dt * dt / 2 * i2;
+    q.block<2, 2>(2, 2) = s * dt * i2;
+  } else {
+    f.block<2, 2>(0, 2) = f.block<2, 2>(2, 4) = dt * i2;
+    f.block<2, 2>(0, 4) = 0.5 * dt * dt * i2;
+    const double s = config_.jerk_sigma_mps3 * config_.jerk_sigma_mps3;
+    const double d2 = dt * dt, d3 = d2 * dt, d4 = d3 * dt, d5 = d4 * dt;
+    q.block<2, 2>(0, 0) = s * d5 / 20 * i2;
+    q.block<2, 2>(0, 2) = q.block<2, 2>(2, 0) = s * d4 / 8 * i2;
+    q.block<2, 2>(0, 4) = q.block<2, 2>(4, 0) = s * d3 / 6 * i2;
+    q.block<2, 2>(2, 2) = s * d3 / 3 * i2;
+    q.block<2, 2>(2, 4) = q.block<2, 2>(4, 2) = s * d2 / 2 * i2;
+    q.block<2, 2>(4, 4) = s * dt * i2;
+  }
+  Eigen::MatrixXd full_f = Eigen::MatrixXd::Identity(n + 2, n + 2), full_q = Eigen::MatrixXd::Zero(n + 2, n + 2);
+  full_f.topLeftCorner(n, n) = f;
+  full_q.topLeftCorner(n, n) = q;
+  full_q.bottomRightCorner<2, 2>() =
+      config_.extent_diffusion_m_per_sqrt_s * config_.extent_diffusion_m_per_sqrt_s * dt * Eigen::Matrix2d::Identity();
+  t.state = full_f * t.state;
+  t.covariance = full_f * t.covariance * full_f.transpose() + full_q;
+  // ... then into the new ego frame: positions by the rigid motion, vectors by its rotation.
+  const grid::RigidMotion2 m = grid::ego_motion(odometry);
+  double x = 0, z = 0;
+  m.apply_point(t.state(0), t.state(1), x, z);
+  t.state(0) = x, t.state(1) = z;
+  for (int k = 2; k < n; k += 2) {
+    m.apply_vector(t.state(k), t.state(k + 1), x, z);
+    t.state(k) = x, t.state(k + 1) = z;
+  }
+  Eigen::Matrix2d r;
+  r << m.cos_psi, m.sin_psi, -m.sin_psi, m.cos_psi;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Identity(n + 2, n + 2);
+  for (int k = 0; k < n; k += 2) j.block<2, 2>(k, k) = r;
+  t.covariance = j * t.covariance * j.transpose();
+  t.axis_angle_rad = wrap_pi(t.axis_angle_rad - std::atan2(m.sin_psi, m.cos_psi));
+  ++t.age;
+}
+
+namespace {
+
+// The measurement a cluster gives a track whose axes are set: one row per end seen,
+// a_i . p -+ L_i / 2 = the end; an axis with neither end seen is measured at the middle of its
+// cells, uncertain by half the extent.
+struct EndRows {
+  Eigen::MatrixXd h;
+  Eigen::VectorXd z, r;  // values and their variances
+  ReferenceMeasurement reference;
+};
+EndRows end_rows(const Track& t, const Cluster& cells, const SensorView& view, const ObjectConfig& config) {
+  EndRows out;
+  out.reference = reference_measurement(cells, t.axis_angle_rad, t.extent, view, config);
+  const ReferenceMeasurement& m = out.reference;
+  const int n = static_cast<int>(t.state.size());
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(4, n);
+  Eigen::VectorXd z(4), r(4);
+  int rows = 0;
+  for (int i = 0; i < 2; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const Eigen::Vector2d a = axis(t.axis_angle_rad, i);
+    const bool lo = m.ends.seen[ui][0], hi = m.ends.seen[ui][1];
+    auto row = [&](double value, double half, double variance) {
+      h(rows, 0) = a.x(), h(rows, 1) = a.y(), h(rows, n - 2 + i) = half;
+      z(rows) = value, r(rows) = variance;
+      ++rows;
+    };
+    if (lo) row(m.box.lo[ui], -0.5, m.end_variance[ui][0]);
+    if (hi) row(m.box.hi[ui], 0.5, m.end_variance[ui][1]);
+    if (!lo && !hi)
+      row(0.5 * (m.box.lo[ui] + m.box.hi[ui]), 0.0,
+          0.25 * (m.end_variance[ui][0] + m.end_variance[ui][1]) + 0.25 * t.extent[ui] * t.extent[ui]);
+  }
+  out.h = h.topRows(rows);
+  out.z = z.head(rows);
+  out.r = r.head(rows);
+  return out;
+}
+
+// The chi-square gate for `dof` degrees of freedom at the tail probability that `gate_2dof` has
+// at two (where the tail is exp(-x/2)): Wilson-Hilferty, with the normal quantile of
+// Abramowitz-Stegun 26.2.23; close enough for a gate.
+double gate_for(double gate_2dof, int dof) {
+  const double p = std::exp(-0.5 * gate_2dof);
+  const double t = std::sqrt(-2.0 * std::log(p));
+  const double zq = t - (2.515517 + 0.802853 * t + 0.010328 * t * t) /
+                            (1 + 1.432788 * t + 0.189269 * t * t + 0.001308 * t * t * t);
+  const double k = dof, c = 2.0 / (9.0 * k);
+  return k * std::pow(1 - c + zq * std::sqrt(c), 3);
+}
+
+}  // namespace
+
+void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) const {
+  // The box axes: along the velocity once its direction is known, else along the L-shape fit.
+  realign(t, heading_known(t) ? std::atan2(t.state(3), t.state(2)) : fit_angle);
+  const EndRows e = end_rows(t, cells, view_, config_);
+  for (std::size_t i = 0; i < 2; ++i)
+    if (e.reference.anchor[i] != 0) t.anchor[i] = e.reference.anchor[i];
+  const int n = static_cast<int>(t.state.size()), rows = static_cast<int>(e.z.size());
+  const Eigen::MatrixXd rr = e.r.asDiagonal();
+  const Eigen::VectorXd innovation = e.z - e.h * t.state;
+  const Eigen::MatrixXd s = e.h * t.covariance * e.h.transpose() + rr;
+  const Eigen::MatrixXd k = t.covariance * e.h.transpose() * s.ldlt().solve(Eigen::MatrixXd::Identity(rows, rows));
+  t.state += k * innovation;
+  const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(n, n) - k * e.h;
+  t.covariance = ikh * t.covariance * ikh.transpose() + k * rr * k.transpose();  // Joseph form
+  // The view is a lower bound of the object: an extent below the span seen grows to it, and the
+  // centre moves by half the growth away from the end seen alone, so that end stays where it was
+  // measured (the velocity is not touched: the object did not move, more of it came into view).
+  for (int i = 0; i < 2; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const double growth = (e.reference.box.hi[ui] - e.reference.box.lo[ui]) - t.state(n - 2 + i);
+    const bool lo = e.reference.ends.seen[ui][0], hi = e.reference.ends.seen[ui][1];
+    if (growth <= 0 || lo == hi) continue;
+    t.state(n - 2 + i) += growth;
+    t.state.head<2>() += (lo ? 0.5 : -0.5) * growth * axis(t.axis_angle_rad, i);
+  }
+  copy_extents(t);
+  ++t.hits;
+  t.misses = 0;
+  if (t.status == TrackStatus::kCoasting || (t.status == TrackStatus::kTentative && t.hits >= config_.confirm_hits))
+    t.status = TrackStatus::kConfirmed;
+}
+
+Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
+  Track t;
+  t.id = next_id_++;
+  t.axis_angle_rad = fit_angle;
+  const Box box = box_at(cells, fit_angle, config_.end_support_cells, config_.cell_m);
+  const ReferenceMeasurement m = reference_measurement(cells, fit_angle, box.span(), view_, config_);
+  t.anchor = m.anchor;
+  const int motion = motion_size(config_.motion), n = motion + 2;
+  t.state = Eigen::VectorXd::Zero(n);
+  t.state.head<2>() = m.centre;
+  t.state.tail<2>() = Eigen::Vector2d(box.span()[0], box.span()[1]);
+  t.covariance = Eigen::MatrixXd::Zero(n, n);
+  t.covariance.block<2, 2>(0, 0) = m.covariance;
+  t.covariance.block<2, 2>(2, 2) = config_.init_speed_sigma_mps * config_.init_speed_sigma_mps * Eigen::Matrix2d::Identity();
+  if (motion == 6)
+    t.covariance.block<2, 2>(4, 4) = config_.init_accel_sigma_mps2 * config_.init_accel_sigma_mps2 * Eigen::Matrix2d::Identity();
+  t.covariance.bottomRightCorner<2, 2>() = config_.init_extent_sigma_m * config_.init_extent_sigma_m * Eigen::Matrix2d::Identity();
+  copy_extents(t);
+  t.hits = 1;
+  if (t.hits >= config_.confirm_hits) t.status = TrackStatus::kConfirmed;
+  return t;
+}
+
+const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& clusters, const grid::Odometry& odometry) {
+  for (Track& t : tracks_) {
+    predict(t, odometry);
+    t.measurement = -1;
+  }
+
+  // Fragments: a cluster mostly inside a confirmed track's box (grown by the margin) belongs to the
+  // track that holds most of it; the clusters of one track are one measurement.
+  std::vector<int> usable;
+  for (std::size_t k = 0; k < clusters.size(); ++k)
+    if (static_cast<int>(clusters[k].size()) >= config_.min_cluster_cells) usable.push_back(static_cast<int>(k));
+  std::vector<int> owner(clusters.size(), -1);
+  for (const int k : usable) {
+    int best = -1, best_inside = 0;
+    for (std::size_t t = 0; t < tracks_.size(); ++t) {
+      if (!tracks_[t].reported()) continue;
+      int inside = 0;
+      for (const CellPoint& c : clusters[static_cast<std::size_t>(k)]) inside += inside_box(tracks_[t], c.xz, config_.merge_margin_m);
+      if (inside > best_inside) best = static_cast<int>(t), best_inside = inside;
+    }
+    if (best >= 0 && best_inside >= config_.merge_fraction * static_cast<double>(clusters[static_cast<std::size_t>(k)].size()))
+      owner[static_cast<std::size_t>(k)] = best;
+  }
+  std::vector<Measurement> measurements;
+  std::vector<int> group_of_track(tracks_.size(), -1);
+  for (const int k : usable) {
+    const int t = owner[static_cast<std::size_t>(k)];
+    int g = t >= 0 ? group_of_track[static_cast<std::size_t>(t)] : -1;
+    if (g < 0) {
+      g = static_cast<int>(measurements.size());
+      measurements.emplace_back();
+      if (t >= 0) group_of_track[static_cast<std::size_t>(t)] = g;
+    }
+    Measurement& m = measurements[static_cast<std::size_t>(g)];
+    const Cluster& c = clusters[static_cast<std::size_t>(k)];
+    m.cells.insert(m.cells.end(), c.begin(), c.end());
+    const bool largest = m.clusters.empty() || c.size() > clusters[static_cast<std::size_t>(m.clusters.front())].size();
+    m.clusters.insert(largest ? m.clusters.begin() : m.clusters.end(), k);
+  }
+  for (Measurement& m : measurements) m.fit_angle = l_shape_angle(m.cells, config_.fit_step_deg);
+
+  // Global association: Mahalanobis distance of each measurement's reference point from each
+  // track's predicted centre (gated), solved by the Hungarian method.
+  std::vector<std::vector<double>> cost(tracks_.size(), std::vector<double>(measurements.size(), kInf));
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    const Track& track = tracks_[t];
+    const double reach = config_.gate_max_m + 0.5 * std::hypot(track.extent[0], track.extent[1]);
+    for (std::size_t k = 0; k < measurements.size(); ++k) {
+      const Measurement& m = measurements[k];
+      bool near = false;
+      for (const CellPoint& c : m.cells) near = near || (c.xz - track.position()).norm() < reach;
+      if (!near) continue;
+      Track aligned = track;
+      realign(aligned, heading_known(track) ? std::atan2(track.state(3), track.state(2)) : m.fit_angle);
+      const EndRows e = end_rows(aligned, m.cells, view_, config_);
+      // Gated twice: the box's centre within gate_max_m, and the ends' Mahalanobis distance.
+      if ((e.reference.centre - track.position()).norm() > config_.gate_max_m) continue;
+      const Eigen::VectorXd nu = e.z - e.h * aligned.state;
+      const Eigen::MatrixXd s = e.h * aligned.covariance * e.h.transpose() + Eigen::MatrixXd(e.r.asDiagonal());
+      const auto ldlt = s.ldlt();
+      const double d2 = nu.dot(ldlt.solve(nu));
+      if (d2 <= gate_for(config_.gate_chi2, static_cast<int>(nu.size())))
+        cost[t][k] = d2 + ldlt.vectorD().array().log().sum();
+    }
+  }
+  const auto pairs = assign(cost);
+  std::vector<char> measured(measurements.size(), 0), updated(tracks_.size(), 0);
+  for (const auto& [t, k] : pairs) {
+    Track& track = tracks_[static_cast<std::size_t>(t)];
+    update(track, measurements[static_cast<std::size_t>(k)].cells, measurements[static_cast<std::size_t>(k)].fit_angle);
+    track.measurement = measurements[static_cast<std::size_t>(k)].clusters.front();
+    measured[static_cast<std::size_t>(k)] = 1;
+    updated[static_cast<std::size_t>(t)] = 1;
+  }
+
+  // Life cycle: misses coast a confirmed track; too many, a lost confirmation window or leaving the
+  // view delete it.
+  std::vector<Track> alive;
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    Track& track = tracks_[t];
+    if (!updated[t]) {
+      ++track.misses;
+      if (track.status == TrackStatus::kConfirmed) track.status = TrackStatus::kCoasting;
+    }
+    const bool window_lost = track.status == TrackStatus::kTentative &&
+                             track.hits + std::max(0, config_.confirm_window - 1 - track.age) < config_.confirm_hits;
+    if (track.misses > config_.max_misses || window_lost || !in_view(track)) continue;
+    alive.push_back(std::move(track));
+  }
+  tracks_ = std::move(alive);
+
+  // New tracks from the measurements no track took, unless they lie inside an established track.
+  for (std::size_t k = 0; k < measurements.size(); ++k) {
+    if (measured[k]) continue;
+    const Measurement& m = measurements[k];
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (const CellPoint& c : m.cells) centroid += c.xz;
+    centroid /= static_cast<double>(m.cells.size());
+    bool inside = false;
+    for (const Track& t : tracks_) inside = inside || (t.reported() && inside_box(t, centroid, config_.merge_margin_m));
+    if (inside) continue;
+    Track t = start(m.cells, m.fit_angle);
+    t.measurement = m.clusters.front();
+    tracks_.push_back(std::move(t));
+  }
+  return tracks_;
+}
+
+}  // namespace pgt::objects

@@ -1,0 +1,73 @@
+#pragma once
+// The object layer (beyond the paper; docs/tracks.md): one Kalman track per obstacle, above the
+// particle grid. Each frame: predict every track and carry it into the new ego frame (the exact
+// rigid motion the grid uses), merge the fragments of one object inside a confirmed track's box,
+// associate tracks with measurements globally (Mahalanobis-gated Hungarian), update each matched
+// track with the ends of the object that are seen (box_fit.h: an end is the centre plus or minus
+// half the extent, and the extents are in the state, so a view that grows as the object comes into
+// sight moves the extent, not the track), then confirm, coast, delete and start tracks.
+//
+// Eigen only; plain data in (bird's-eye clusters, odometry), plain data out (tracks).
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tracker/grid/ego_motion.h"
+#include "tracker/objects/box_fit.h"
+#include "tracker/objects/object_config.h"
+
+namespace pgt::objects {
+
+enum class TrackStatus { kTentative, kConfirmed, kCoasting };
+const char* to_string(TrackStatus status);  // "tentative" | "confirmed" | "coasting"
+
+struct Track {
+  int id = 0;  // unique within a run, from 1
+  TrackStatus status = TrackStatus::kTentative;
+  // Ego frame of the current frame: (px, pz) the box centre, (vx, vz) its ground velocity in ego
+  // axes, (ax, az) with the constant-acceleration model, then the extents along the two box axes.
+  Eigen::VectorXd state;
+  Eigen::MatrixXd covariance;
+  double axis_angle_rad = 0;         // the box's first axis, [0, pi)
+  std::array<double, 2> extent{};    // the state's extents (a copy), m
+  std::array<int, 2> anchor{};       // per axis, the end last measured alone: -1 lo, +1 hi, 0 none
+  int age = 0;                       // frames since birth (0 in its first frame)
+  int hits = 0, misses = 0;          // measured frames; frames since the last measurement
+  int measurement = -1;              // index into this frame's clusters of the one it was updated with, -1: none
+
+  Eigen::Vector2d position() const { return state.head<2>(); }
+  Eigen::Vector2d velocity() const { return state.segment<2>(2); }
+  double speed_mps() const { return velocity().norm(); }
+  // atan2(vz, vx) in [0, 360) while it moves faster than moving_mps, else the box's first axis.
+  double orientation_deg(double moving_mps) const;
+  std::array<Eigen::Vector2d, 4> corners() const;  // of its box, counter-clockwise
+  bool reported() const { return status != TrackStatus::kTentative; }  // confirmed or coasting
+};
+
+class ObjectTracker {
+ public:
+  ObjectTracker(const ObjectConfig& config, const SensorView& view);  // config must pass validate()
+
+  // One frame: the clusters seen (bird's-eye, ego frame of this frame) after the ego moved by
+  // `odometry` since the last frame. Returns the live tracks (tentative ones included).
+  const std::vector<Track>& step(const std::vector<Cluster>& clusters, const grid::Odometry& odometry);
+  const std::vector<Track>& tracks() const { return tracks_; }
+
+ private:
+  void predict(Track& track, const grid::Odometry& odometry) const;
+  void update(Track& track, const Cluster& cells, double fit_angle) const;
+  Track start(const Cluster& cells, double fit_angle);
+  bool heading_known(const Track& track) const;
+  bool in_view(const Track& track) const;
+
+  ObjectConfig config_;
+  SensorView view_;
+  std::vector<Track> tracks_;
+  int next_id_ = 1;
+};
+
+// The box of a track grown by `margin` contains p (bird's-eye).
+bool inside_box(const Track& track, const Eigen::Vector2d& p, double margin);
+
+}  // namespace pgt::objects
