@@ -1,7 +1,9 @@
 #pragma once
 // The one way the bench starts another program (gnuplot, ffmpeg, the Slurm tools, pgt itself for
-// sweep and suite points): posix_spawn with the arguments as a vector, never a shell line, so a
-// path or a name is passed as one argument whatever characters it holds.
+// sweep and suite points): fork and execve with the arguments as a vector, never a shell line, so a
+// path or a name is passed as one argument whatever characters it holds. Every child dies with the
+// bench: it gets SIGTERM when its parent ends (PR_SET_PDEATHSIG), so a `pgt suite` killed with
+// kill -9 leaves no `pgt run` behind to write into a rerun's folders.
 #include <sys/types.h>
 
 #include <filesystem>
@@ -24,7 +26,8 @@ struct ProcessSpec {
 };
 
 // Starts the program with stdin from /dev/null. Throws std::runtime_error naming the program when
-// it cannot be started (not found on PATH, not executable) or a log file cannot be opened.
+// it cannot be started (not found on PATH, not executable) or a log file cannot be opened. Call it
+// from a thread that outlives the child (the death signal follows the thread that forked).
 pid_t spawn_process(const ProcessSpec& spec);
 
 // The exit status of a started process: its exit code, or 128 + the signal that ended it.
@@ -45,6 +48,21 @@ void run_tool(const std::vector<std::string>& argv, const std::filesystem::path&
 // std::runtime_error("interrupted by signal N"): no child outlives an interrupted bench.
 void run_parallel(std::size_t count, int parallel, const std::function<pid_t(std::size_t)>& start,
                   const std::function<void(std::size_t, int, double, int)>& finished);
+
+// While one lives, SIGINT and SIGTERM are noted instead of ending the process, so that the code
+// stops at a point of its choosing and cleans up (staging folders, children). Guards nest (the
+// outermost installs and restores the handlers); main thread only.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+};
+// The signal noted since the outermost guard began (0: none).
+int interrupted();
+// Throws std::runtime_error("interrupted by signal N; <what>") when one was noted.
+void throw_if_interrupted(const std::string& what = {});
 
 // Whether `argv` runs and exits 0 (stdout and stderr discarded); false when it cannot start.
 bool succeeds(const std::vector<std::string>& argv);

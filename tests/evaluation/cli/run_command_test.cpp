@@ -6,7 +6,13 @@
 #include <regex>
 #include <sstream>
 
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
 #include "evaluation/cli/commands.h"
+#include "evaluation/io/process.h"
 #include "tests/evaluation/test_files.h"
 
 namespace pgt::eval {
@@ -127,6 +133,37 @@ TEST(RunCommand, LeavesNoStaleStagingOrOutputs) {
   EXPECT_FALSE(fs::exists(out / "speed_ghost.png"));
   EXPECT_TRUE(fs::exists(out / "notes.txt")) << "files a run does not write stay";
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
+}
+
+
+// SIGTERM and SIGINT on `pgt run` end it at the next frame with exit 2 and one line, and remove its
+// staging folder (.pgt-partial-<pid>); the user's files in --out stay, nothing half-written appears.
+TEST(RunCommand, SigtermAndSigintRemoveThePartialOutputs) {
+  for (const int signal : {SIGTERM, SIGINT}) {
+    SCOPED_TRACE("signal " + std::to_string(signal));
+    const auto out = out_dir("signal_" + std::to_string(signal));
+    fs::create_directories(out);
+    std::ofstream(out / "notes.txt") << "the user's";
+    const fs::path log = out.parent_path() / ("signal_" + std::to_string(signal) + ".log");
+    const pid_t pid = spawn_process({{(fs::path(PGT_BINARY_DIR) / "pgt").string(), "run", (kScenarios / "follow_leader").string(),
+                                      "--no-cache", "--out", out.string()},
+                                     log, log});
+    const fs::path staging = out / (".pgt-partial-" + std::to_string(pid));
+    const auto start = std::chrono::steady_clock::now();
+    while (!fs::exists(staging) && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ASSERT_TRUE(fs::exists(staging)) << read(log);
+    ::kill(pid, signal);
+    const int code = wait_process(pid);
+    const std::string text = read(log);
+    EXPECT_EQ(code, 2) << text;
+    EXPECT_NE(text.find("pgt run: error: interrupted by signal " + std::to_string(signal) +
+                        "; the run's partial outputs were removed\n"),
+              std::string::npos)
+        << text;
+    EXPECT_FALSE(fs::exists(staging));
+    for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().filename(), "notes.txt");
+  }
 }
 
 }  // namespace
