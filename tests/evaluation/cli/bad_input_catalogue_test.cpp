@@ -126,6 +126,8 @@ const std::vector<Case> kCases = {
   {"run_yaml_name_too_long", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:1: name: ", "at most 128 bytes"}, "name: " + std::string(300, 'n') + "\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
   {"run_set_name_with_a_separator", {"run", "@FL", "--set", "name=../victim", "--out", "@OUT"}, {"--set name: '../victim': a name goes into file names"}},
   {"run_set_name_without_out", {"run", "@FL", "--set", "name=/tmp/victim"}, {"--set name: '/tmp/victim'"}},
+  {"sweep_yaml_name_250_bytes", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenario.yaml:1: name: ", "at most 128 bytes"}, "name: " + std::string(250, 's') + "\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  {"tune_yaml_name_with_a_separator", {"tune", "@SCN", "--space", "@AUX", "--out", "@OUT"}, {"scenario.yaml:1: name: 'a/b'"}, "name: a/b\nsumo: { config: follow_leader.sumocfg, ego: ego }\n", kSpace},
   {"sweep_yaml_name_parent_folders", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenario.yaml:1: name: '../x'"}, "name: ../x\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
   {"suite_yaml_name_absolute_path", {"suite", "@SCNS", "--out", "@OUT"}, {"scenario.yaml:1: name: '/x'"}, "name: /x\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
   // --- run: missing files ---------------------------------------------------------------------
