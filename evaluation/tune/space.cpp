@@ -181,8 +181,8 @@ std::string TuneParameter::value_at(double x) const {
 }
 
 TuneSpace read_space_file(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": no such file");
+  // A device or a FIFO would be read without end (or block): refused as --params files are.
+  if (auto problem = file_problem(file)) throw ScenarioError(file.string() + ": " + *problem);
   try {
     return parse_space(read_bounded_file(file), file);
   } catch (const std::invalid_argument& e) {
