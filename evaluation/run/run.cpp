@@ -18,7 +18,6 @@
 
 
 #include "evaluation/io/process.h"
-#include "evaluation/io/process.h"
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/report/panels.h"
@@ -158,9 +157,6 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   // SIGINT and SIGTERM end the run at the next frame or step, through the destructors below (the
   // staging folder .pgt-partial-<pid>, the folders this run created), never in the middle of a write.
   const InterruptGuard interrupt;
-  // SIGINT and SIGTERM end the run at the next frame or step, through the destructors below (the
-  // staging folder .pgt-partial-<pid>, the folders this run created), never in the middle of a write.
-  const InterruptGuard interrupt;
   CreatedOutput created(options.out);
   check_writable(options.out);
   Staging staging(options.out);
@@ -210,7 +206,6 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < scenario.frames; ++k) {
-    throw_if_interrupted("the run's partial outputs were removed");
     throw_if_interrupted("the run's partial outputs were removed");
     const std::optional<FrameOutput> next = pipeline.step();
     if (!next) break;  // the world ended for the ego (it left, or was teleported): the metrics cover the frames run
@@ -288,7 +283,6 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   }
   write_metrics_json(record, staging.path() / "metrics.json");
   outputs.push_back("metrics.json");
-  throw_if_interrupted("the run's partial outputs were removed");  // the last point before the folder changes
   throw_if_interrupted("the run's partial outputs were removed");  // the last point before the folder changes
   remove_previous_outputs(options.out);  // metrics.json first: the folder is incomplete until its new one
   if (world) {
