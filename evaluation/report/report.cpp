@@ -301,7 +301,7 @@ std::string sanitize_id(const std::string& id) {
     const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
     out += safe ? c : '_';
   }
-  return out.empty() ? std::string("_") : out;
+  return safe_file_name(out);  // short enough for the file system (a 300-character SUMO id broke gnuplot)
 }
 
 std::vector<fs::path> write_plots(const RunRecord& record, const fs::path& dir) {

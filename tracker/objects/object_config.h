@@ -12,6 +12,7 @@ namespace pgt::objects {
 enum class MotionModel {
   kConstantVelocity,      // x = (px, pz, vx, vz): white-noise acceleration
   kConstantAcceleration,  // x = (px, pz, vx, vz, ax, az): white-noise jerk
+  kInteracting,           // IMM of two constant-velocity models: steady (low noise) and manoeuvring (high)
 };
 
 struct ObjectConfig {
@@ -22,15 +23,18 @@ struct ObjectConfig {
   double fit_step_deg = 1.0;          // L-shape search step over [0, 90) deg
   int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
-  double disparity_sigma_px = 0.25;
+  double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
   double position_sigma_floor_m = 0.05;        // added in quadrature to every end's noise
   // An end whose points come this close to an edge of the sensor's view (SensorView) is cut by it.
   double view_edge_margin_deg = 1.5;
   double side_view_min_deg = 6.0;  // a side seen more obliquely than this shows neither end along it
 
   // --- Motion (Kalman filter in the ego frame; ego motion compensated exactly).
-  MotionModel motion = MotionModel::kConstantVelocity;
+  MotionModel motion = MotionModel::kConstantVelocity;  // measured against imm and ca (docs/tracks.md)
   double accel_sigma_mps2 = 2.0;   // constant velocity: white acceleration density
+  double imm_steady_accel_sigma_mps2 = 0.5;     // IMM: the steady model's acceleration noise ...
+  double imm_manoeuvre_accel_sigma_mps2 = 3.0;  // ... and the manoeuvring model's
+  double imm_switch_per_frame = 0.05;           // probability of changing model between two frames
   double jerk_sigma_mps3 = 4.0;    // constant acceleration: white jerk density
   double init_speed_sigma_mps = 20.0;  // a new track's velocity: 0 with this sigma per axis
   double init_accel_sigma_mps2 = 3.0;  // ... and its acceleration (constant acceleration)

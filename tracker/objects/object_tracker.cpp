@@ -28,19 +28,31 @@ double wrap_half_pi(double a) {  // (-pi/2, pi/2]
 int motion_size(MotionModel model) { return model == MotionModel::kConstantAcceleration ? 6 : 4; }
 constexpr double kMinExtent_m = 0.05;
 
-// The state's extents (its last two entries), swapped or copied out.
-void swap_extents(Track& t) {
-  const auto n = t.state.size();
-  std::swap(t.state(n - 2), t.state(n - 1));
-  t.covariance.row(n - 2).swap(t.covariance.row(n - 1));
-  t.covariance.col(n - 2).swap(t.covariance.col(n - 1));
-}
-void copy_extents(Track& t) {
-  const auto n = t.state.size();
-  for (int i = 0; i < 2; ++i) {
-    t.state(n - 2 + i) = std::max(t.state(n - 2 + i), kMinExtent_m);
-    t.extent[static_cast<std::size_t>(i)] = t.state(n - 2 + i);
+// The track's state and covariance: its hypotheses combined by their probabilities (IMM's
+// combination; one hypothesis is itself). The extents are copied out, kept above kMinExtent_m.
+void combine(Track& t) {
+  const auto n = t.hypotheses.front().state.size();
+  for (MotionHypothesis& h : t.hypotheses)
+    for (int i = 0; i < 2; ++i) h.state(n - 2 + i) = std::max(h.state(n - 2 + i), kMinExtent_m);
+  t.state = Eigen::VectorXd::Zero(n);
+  for (const MotionHypothesis& h : t.hypotheses) t.state += h.probability * h.state;
+  t.covariance = Eigen::MatrixXd::Zero(n, n);
+  for (const MotionHypothesis& h : t.hypotheses) {
+    const Eigen::VectorXd d = h.state - t.state;
+    t.covariance += h.probability * (h.covariance + d * d.transpose());
   }
+  t.extent = {t.state(n - 2), t.state(n - 1)};
+}
+
+// The extents (the state's last two entries) exchanged, in every hypothesis.
+void swap_extents(Track& t) {
+  for (MotionHypothesis& h : t.hypotheses) {
+    const auto n = h.state.size();
+    std::swap(h.state(n - 2), h.state(n - 1));
+    h.covariance.row(n - 2).swap(h.covariance.row(n - 1));
+    h.covariance.col(n - 2).swap(h.covariance.col(n - 1));
+  }
+  combine(t);
 }
 
 // One measurement: a cluster, or the fragments of one object merged inside a track's box.
@@ -59,7 +71,6 @@ void realign(Track& t, double angle) {
     // new a1 = s * old a2 and new a2 = -s * old a1, s = +-1.
     const int s = std::cos(b - (a + kPi / 2)) >= 0 ? 1 : -1;
     swap_extents(t);
-    copy_extents(t);
     t.anchor = {s * t.anchor[1], -s * t.anchor[0]};
   } else if (std::cos(b - a) < 0) {
     t.anchor = {-t.anchor[0], -t.anchor[1]};
@@ -118,50 +129,71 @@ bool ObjectTracker::in_view(const Track& t) const {
 }
 
 void ObjectTracker::predict(Track& t, const grid::Odometry& odometry) const {
+  // IMM mixing: each model starts from the mixture of all, weighted by the chance it came from each.
+  const std::size_t models = t.hypotheses.size();
+  if (models > 1) {
+    const double stay = 1.0 - config_.imm_switch_per_frame, move = config_.imm_switch_per_frame / static_cast<double>(models - 1);
+    std::vector<MotionHypothesis> mixed = t.hypotheses;
+    for (std::size_t j = 0; j < models; ++j) {
+      double c = 0;
+      for (std::size_t i = 0; i < models; ++i) c += (i == j ? stay : move) * t.hypotheses[i].probability;
+      mixed[j].state.setZero();
+      for (std::size_t i = 0; i < models; ++i)
+        mixed[j].state += (i == j ? stay : move) * t.hypotheses[i].probability / c * t.hypotheses[i].state;
+      mixed[j].covariance.setZero();
+      for (std::size_t i = 0; i < models; ++i) {
+        const Eigen::VectorXd d = t.hypotheses[i].state - mixed[j].state;
+        mixed[j].covariance +=
+            (i == j ? stay : move) * t.hypotheses[i].probability / c * (t.hypotheses[i].covariance + d * d.transpose());
+      }
+      mixed[j].probability = c;
+    }
+    t.hypotheses = std::move(mixed);
+  }
+
   const int n = static_cast<int>(t.state.size()) - 2;  // the motion part; the extents follow
   const double dt = odometry.dt_s;
-  // Motion over dt in the old ego frame (white-noise acceleration or jerk, per axis) ...
-  Eigen::MatrixXd f = Eigen::MatrixXd::Identity(n, n), q = Eigen::MatrixXd::Zero(n, n);
-  const Eigen::Matrix2d i2 = Eigen::Matrix2d::Identity();
-  if (n == 4) {
-    f.block<2, 2>(0, 2) = dt * i2;
-    const double s = config_.accel_sigma_mps2 * config_.accel_sigma_mps2;
-    q.block<2, 2>(0, 0) = s * dt * dt * dt / 3 * i2;
-    q.block<2, 2>(0, 2) = q.block<2, 2>(2, 0) = s * dt * dt / 2 * i2;
-    q.block<2, 2>(2, 2) = s * dt * i2;
-  } else {
-    f.block<2, 2>(0, 2) = f.block<2, 2>(2, 4) = dt * i2;
-    f.block<2, 2>(0, 4) = 0.5 * dt * dt * i2;
-    const double s = config_.jerk_sigma_mps3 * config_.jerk_sigma_mps3;
-    const double d2 = dt * dt, d3 = d2 * dt, d4 = d3 * dt, d5 = d4 * dt;
-    q.block<2, 2>(0, 0) = s * d5 / 20 * i2;
-    q.block<2, 2>(0, 2) = q.block<2, 2>(2, 0) = s * d4 / 8 * i2;
-    q.block<2, 2>(0, 4) = q.block<2, 2>(4, 0) = s * d3 / 6 * i2;
-    q.block<2, 2>(2, 2) = s * d3 / 3 * i2;
-    q.block<2, 2>(2, 4) = q.block<2, 2>(4, 2) = s * d2 / 2 * i2;
-    q.block<2, 2>(4, 4) = s * dt * i2;
-  }
-  Eigen::MatrixXd full_f = Eigen::MatrixXd::Identity(n + 2, n + 2), full_q = Eigen::MatrixXd::Zero(n + 2, n + 2);
-  full_f.topLeftCorner(n, n) = f;
-  full_q.topLeftCorner(n, n) = q;
-  full_q.bottomRightCorner<2, 2>() =
-      config_.extent_diffusion_m_per_sqrt_s * config_.extent_diffusion_m_per_sqrt_s * dt * Eigen::Matrix2d::Identity();
-  t.state = full_f * t.state;
-  t.covariance = full_f * t.covariance * full_f.transpose() + full_q;
-  // ... then into the new ego frame: positions by the rigid motion, vectors by its rotation.
   const grid::RigidMotion2 m = grid::ego_motion(odometry);
-  double x = 0, z = 0;
-  m.apply_point(t.state(0), t.state(1), x, z);
-  t.state(0) = x, t.state(1) = z;
-  for (int k = 2; k < n; k += 2) {
-    m.apply_vector(t.state(k), t.state(k + 1), x, z);
-    t.state(k) = x, t.state(k + 1) = z;
-  }
   Eigen::Matrix2d r;
   r << m.cos_psi, m.sin_psi, -m.sin_psi, m.cos_psi;
   Eigen::MatrixXd j = Eigen::MatrixXd::Identity(n + 2, n + 2);
   for (int k = 0; k < n; k += 2) j.block<2, 2>(k, k) = r;
-  t.covariance = j * t.covariance * j.transpose();
+  const Eigen::Matrix2d i2 = Eigen::Matrix2d::Identity();
+  for (MotionHypothesis& h : t.hypotheses) {
+    // Motion over dt in the old ego frame (white-noise acceleration or jerk, per axis) ...
+    Eigen::MatrixXd f = Eigen::MatrixXd::Identity(n + 2, n + 2), q = Eigen::MatrixXd::Zero(n + 2, n + 2);
+    const double s = h.noise * h.noise;
+    if (n == 4) {
+      f.block<2, 2>(0, 2) = dt * i2;
+      q.block<2, 2>(0, 0) = s * dt * dt * dt / 3 * i2;
+      q.block<2, 2>(0, 2) = q.block<2, 2>(2, 0) = s * dt * dt / 2 * i2;
+      q.block<2, 2>(2, 2) = s * dt * i2;
+    } else {
+      f.block<2, 2>(0, 2) = f.block<2, 2>(2, 4) = dt * i2;
+      f.block<2, 2>(0, 4) = 0.5 * dt * dt * i2;
+      const double d2 = dt * dt, d3 = d2 * dt, d4 = d3 * dt, d5 = d4 * dt;
+      q.block<2, 2>(0, 0) = s * d5 / 20 * i2;
+      q.block<2, 2>(0, 2) = q.block<2, 2>(2, 0) = s * d4 / 8 * i2;
+      q.block<2, 2>(0, 4) = q.block<2, 2>(4, 0) = s * d3 / 6 * i2;
+      q.block<2, 2>(2, 2) = s * d3 / 3 * i2;
+      q.block<2, 2>(2, 4) = q.block<2, 2>(4, 2) = s * d2 / 2 * i2;
+      q.block<2, 2>(4, 4) = s * dt * i2;
+    }
+    q.bottomRightCorner<2, 2>() =
+        config_.extent_diffusion_m_per_sqrt_s * config_.extent_diffusion_m_per_sqrt_s * dt * Eigen::Matrix2d::Identity();
+    h.state = f * h.state;
+    h.covariance = f * h.covariance * f.transpose() + q;
+    // ... then into the new ego frame: positions by the rigid motion, vectors by its rotation.
+    double x = 0, z = 0;
+    m.apply_point(h.state(0), h.state(1), x, z);
+    h.state(0) = x, h.state(1) = z;
+    for (int k = 2; k < n; k += 2) {
+      m.apply_vector(h.state(k), h.state(k + 1), x, z);
+      h.state(k) = x, h.state(k + 1) = z;
+    }
+    h.covariance = j * h.covariance * j.transpose();
+  }
+  combine(t);
   t.axis_angle_rad = wrap_pi(t.axis_angle_rad - std::atan2(m.sin_psi, m.cos_psi));
   ++t.age;
 }
@@ -227,24 +259,39 @@ void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) con
     if (e.reference.anchor[i] != 0) t.anchor[i] = e.reference.anchor[i];
   const int n = static_cast<int>(t.state.size()), rows = static_cast<int>(e.z.size());
   const Eigen::MatrixXd rr = e.r.asDiagonal();
-  const Eigen::VectorXd innovation = e.z - e.h * t.state;
-  const Eigen::MatrixXd s = e.h * t.covariance * e.h.transpose() + rr;
-  const Eigen::MatrixXd k = t.covariance * e.h.transpose() * s.ldlt().solve(Eigen::MatrixXd::Identity(rows, rows));
-  t.state += k * innovation;
-  const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(n, n) - k * e.h;
-  t.covariance = ikh * t.covariance * ikh.transpose() + k * rr * k.transpose();  // Joseph form
+  // Each hypothesis's Kalman update, and its likelihood of the measurement (IMM's model probabilities).
+  std::vector<double> log_likelihood;
+  for (MotionHypothesis& hyp : t.hypotheses) {
+    const Eigen::VectorXd innovation = e.z - e.h * hyp.state;
+    const Eigen::MatrixXd s = e.h * hyp.covariance * e.h.transpose() + rr;
+    const auto ldlt = s.ldlt();
+    const Eigen::MatrixXd k = hyp.covariance * e.h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(rows, rows));
+    hyp.state += k * innovation;
+    const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(n, n) - k * e.h;
+    hyp.covariance = ikh * hyp.covariance * ikh.transpose() + k * rr * k.transpose();  // Joseph form
+    log_likelihood.push_back(-0.5 * (innovation.dot(ldlt.solve(innovation)) + ldlt.vectorD().array().log().sum()));
+  }
+  if (t.hypotheses.size() > 1) {
+    const double top = *std::max_element(log_likelihood.begin(), log_likelihood.end());
+    double total = 0;
+    for (std::size_t j = 0; j < t.hypotheses.size(); ++j)
+      total += t.hypotheses[j].probability *= std::exp(log_likelihood[j] - top);
+    for (MotionHypothesis& hyp : t.hypotheses) hyp.probability = std::max(hyp.probability / total, 1e-6);
+  }
   // The view is a lower bound of the object: an extent below the span seen grows to it, and the
   // centre moves by half the growth away from the end seen alone, so that end stays where it was
   // measured (the velocity is not touched: the object did not move, more of it came into view).
   for (int i = 0; i < 2; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    const double growth = (e.reference.box.hi[ui] - e.reference.box.lo[ui]) - t.state(n - 2 + i);
+    const double growth = (e.reference.box.hi[ui] - e.reference.box.lo[ui]) - t.hypotheses.front().state(n - 2 + i);
     const bool lo = e.reference.ends.seen[ui][0], hi = e.reference.ends.seen[ui][1];
     if (growth <= 0 || lo == hi) continue;
-    t.state(n - 2 + i) += growth;
-    t.state.head<2>() += (lo ? 0.5 : -0.5) * growth * axis(t.axis_angle_rad, i);
+    for (MotionHypothesis& hyp : t.hypotheses) {
+      hyp.state(n - 2 + i) += growth;
+      hyp.state.head<2>() += (lo ? 0.5 : -0.5) * growth * axis(t.axis_angle_rad, i);
+    }
   }
-  copy_extents(t);
+  combine(t);
   ++t.hits;
   t.misses = 0;
   if (t.status == TrackStatus::kCoasting || (t.status == TrackStatus::kTentative && t.hits >= config_.confirm_hits))
@@ -268,7 +315,18 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
   if (motion == 6)
     t.covariance.block<2, 2>(4, 4) = config_.init_accel_sigma_mps2 * config_.init_accel_sigma_mps2 * Eigen::Matrix2d::Identity();
   t.covariance.bottomRightCorner<2, 2>() = config_.init_extent_sigma_m * config_.init_extent_sigma_m * Eigen::Matrix2d::Identity();
-  copy_extents(t);
+  // The hypotheses: one per motion model, from the same start.
+  std::vector<double> noises;
+  switch (config_.motion) {
+    case MotionModel::kConstantVelocity: noises = {config_.accel_sigma_mps2}; break;
+    case MotionModel::kConstantAcceleration: noises = {config_.jerk_sigma_mps3}; break;
+    case MotionModel::kInteracting:
+      noises = {config_.imm_steady_accel_sigma_mps2, config_.imm_manoeuvre_accel_sigma_mps2};
+      break;
+  }
+  for (const double noise : noises)
+    t.hypotheses.push_back({t.state, t.covariance, noise, 1.0 / static_cast<double>(noises.size())});
+  combine(t);
   t.hits = 1;
   if (t.hits >= config_.confirm_hits) t.status = TrackStatus::kConfirmed;
   return t;

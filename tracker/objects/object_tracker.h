@@ -22,13 +22,24 @@ namespace pgt::objects {
 enum class TrackStatus { kTentative, kConfirmed, kCoasting };
 const char* to_string(TrackStatus status);  // "tentative" | "confirmed" | "coasting"
 
+// One motion hypothesis of a track (the interacting multiple model's; a single one for cv and ca):
+// its state and covariance as Track's, its process noise and its probability.
+struct MotionHypothesis {
+  Eigen::VectorXd state;
+  Eigen::MatrixXd covariance;
+  double noise = 0;        // white acceleration (cv) or jerk (ca) density
+  double probability = 1;
+};
+
 struct Track {
   int id = 0;  // unique within a run, from 1
   TrackStatus status = TrackStatus::kTentative;
   // Ego frame of the current frame: (px, pz) the box centre, (vx, vz) its ground velocity in ego
-  // axes, (ax, az) with the constant-acceleration model, then the extents along the two box axes.
+  // axes, (ax, az) with the constant-acceleration model, then the extents along the two box axes:
+  // the probability-weighted combination of the hypotheses.
   Eigen::VectorXd state;
   Eigen::MatrixXd covariance;
+  std::vector<MotionHypothesis> hypotheses;
   double axis_angle_rad = 0;         // the box's first axis, [0, pi)
   std::array<double, 2> extent{};    // the state's extents (a copy), m
   std::array<int, 2> anchor{};       // per axis, the end last measured alone: -1 lo, +1 hi, 0 none
