@@ -38,6 +38,7 @@ struct CrossingResult {
 };
 CrossingResult cross(double heading_deg, double speed_mps, Eigen::Vector2d through, int frames) {
   ObjectConfig config;
+  config.disparity_sigma_px = 0.25;  // a perfect sensor: the filter is told of little noise
   const SensorView view;
   ObjectTracker tracker(config, view);
   const Eigen::Vector2d dir(std::cos(heading_deg * kPi / 180), std::sin(heading_deg * kPi / 180));
