@@ -17,15 +17,17 @@ camera: { width: 640, height: 480, focal_px: 600, baseline_m: 0.30, height_m: 1.
 odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50, grid.x_min_m: -9.6 }
 # The issue's bounds on the grid's estimates (stereo, median over seeds 1-5); the object layer's
-# track.* checks come with it.
+# track.* checks come with it. Measured with the default (journal) model, whose new particles are
+# born with forward ground speeds in [-20, 20] m/s; docs/models.md ("Births at road speeds") has
+# tracker.init_vz_around_ego, which widens that range by the ego's speed.
 checks:
   - { metric: objects.ahead.speed_mae_kmh, max: 2.0,
-      expect_fail: "new particles are born with forward speeds in [-20, 20] m/s, the car ahead moves at 27.8: no cell ever carries its speed (no estimate after the lag, seed 1)" }
+      expect_fail: "births in [-20, 20] m/s, the car moves at 27.8: no cell ever carries its speed, no estimate after a lag (seeds 1-5); with tracker.init_vz_around_ego=both_ways 0.37 km/h (0.26-0.40)" }
   - { metric: objects.ahead.speed_lag_frames, max: 20,
-      expect_fail: "never within 2 km/h (births in [-20, 20] m/s; seed 1)" }
+      expect_fail: "never within 2 km/h (births in [-20, 20] m/s; seeds 1-5); with init_vz_around_ego=both_ways 7 frames (5-10)" }
   - { metric: objects.overtaker.speed_mae_kmh, max: 2.0,
-      expect_fail: "births in [-20, 20] m/s against its 36.1 m/s: 72.6 km/h (seed 1)" }
+      expect_fail: "births in [-20, 20] m/s against its 36.1: median 71.7 km/h (70.8-73.4); with init_vz_around_ego=both_ways 1.45 (1.25-4.33)" }
   - { metric: objects.overtaker.speed_lag_frames, max: 20,
-      expect_fail: "never within 2 km/h (births in [-20, 20] m/s; seed 1)" }
+      expect_fail: "never within 2 km/h with births in [-20, 20] m/s; with init_vz_around_ego=both_ways 48-63 frames (never on seed 1): the grid speed runs 2-4 km/h slow for about 40 frames while the car passes the ego's side" }
   - { metric: objects.oncoming.speed_mae_all_kmh, max: 15,
-      expect_fail: "10 frames in view at 200 km/h closing speed, births in [-20, 20] m/s against its -27.8: 73.5 km/h (seed 1)" }
+      expect_fail: "11 frames in view at 200 km/h closing speed, the first 5 without an estimate (particles vote from their third cycle: about 45 km/h of the mean alone); median 73.6 km/h (72.1-76.7), with init_vz_around_ego=both_ways 59.6 (54.9-64.1)" }

@@ -588,23 +588,26 @@ int give_birth(const TrackerConfig& config, int row, int col, int n, std::uint32
 
 // The forward speeds new particles are drawn from this cycle: uniform in [vz_min, vz_max], plus
 // `shift` for each particle with probability 1/2 when shift != 0 (init_vz_around_ego).
+// With `added` != 0, as many particles again as the fixed range gets (up to N_C in all), in that
+// range shifted by `added`.
 struct InitSpeeds {
-  float vx_min, vx_max, vz_min, vz_max, shift = 0;
+  float vx_min, vx_max, vz_min, vz_max, shift = 0, added = 0;
 };
 InitSpeeds init_speeds(const TrackerConfig& config, double ego_speed_mps) {
   using Around = TrackerConfig::InitAroundEgo;
   const double v = ego_speed_mps;
-  double lo = config.init_vz_min_mps, hi = config.init_vz_max_mps, shift = 0;
+  double lo = config.init_vz_min_mps, hi = config.init_vz_max_mps, shift = 0, added = 0;
   if (v != 0.0) {
     switch (config.init_vz_around_ego) {
       case Around::kFixed: break;
       case Around::kSpanEgo: lo += std::min(0.0, v), hi += std::max(0.0, v); break;
       case Around::kSpanBothWays: lo -= std::abs(v), hi += std::abs(v); break;
       case Around::kMixtureEgo: shift = v; break;
+      case Around::kAddEgo: added = v; break;
     }
   }
   return {static_cast<float>(config.init_vx_min_mps), static_cast<float>(config.init_vx_max_mps), static_cast<float>(lo),
-          static_cast<float>(hi), static_cast<float>(shift)};
+          static_cast<float>(hi), static_cast<float>(shift), static_cast<float>(added)};
 }
 
 // Continuous initialisation (section VII) of the cell at (row, col): init_particles_per_cell new
@@ -616,16 +619,19 @@ int initialise(const TrackerConfig& config, const InitSpeeds& speeds, int row, i
   const float cell_size = static_cast<float>(g.cell_size_m);
   const float x0 = static_cast<float>(g.x_min_m) + static_cast<float>(col) * cell_size;  // the cell's corner, m
   const float z0 = static_cast<float>(g.z_min_m) + static_cast<float>(row) * cell_size;
-  for (int k = 0; k < config.init_particles_per_cell; ++k) {
+  const int fixed = config.init_particles_per_cell;
+  const int n = speeds.added != 0.0f ? std::min(2 * fixed, config.particles_per_cell) : fixed;
+  for (int k = 0; k < n; ++k) {
     Particle& p = out.particles[k];
     p.x_m = x0 + cell_size * rng.uniform01();
     p.z_m = z0 + cell_size * rng.uniform01();
     p.vx_mps = rng.uniform(speeds.vx_min, speeds.vx_max);
     p.vz_mps = rng.uniform(speeds.vz_min, speeds.vz_max);
     if (speeds.shift != 0.0f && rng.uniform01() < 0.5f) p.vz_mps += speeds.shift;
+    if (k >= fixed) p.vz_mps += speeds.added;
     out.births[k] = cycle;
   }
-  return config.init_particles_per_cell;
+  return n;
 }
 
 // Eq. 1 and 2 for cell i from its count and the velocity sums of its voting particles; writes

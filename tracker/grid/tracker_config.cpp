@@ -112,10 +112,11 @@ const params::ParameterTable<TrackerConfig>& tracker_parameters() {
                      {{"fixed", C::InitAroundEgo::kFixed},
                       {"span", C::InitAroundEgo::kSpanEgo},
                       {"both_ways", C::InitAroundEgo::kSpanBothWays},
-                      {"mixture", C::InitAroundEgo::kMixtureEgo}},
+                      {"mixture", C::InitAroundEgo::kMixtureEgo},
+                      {"add", C::InitAroundEgo::kAddEgo}},
                      "new particles' forward speed (m/s) and the ego's speed v: fixed, the init_vz range (the papers'); "
                      "span, widened to [min + min(0, v), max + max(0, v)]; both_ways, [min - |v|, max + |v|]; mixture, "
-                     "half of them shifted by v"),
+                     "half of them shifted by v; add, as many again shifted by v"),
       number("tracker.occupied_threshold", &C::occupied_threshold, "[0, 1]", "-",
              "occupancy (eq. 1) above which a cell gets a speed label"),
       number("tracker.dynamic_sigma_factor", &C::dynamic_sigma_factor, "[0, inf)", "sigma",

@@ -53,9 +53,10 @@ struct TrackerConfig {
   // range is ground speed, and a car the ego follows at 100 km/h moves at 27.8 m/s), that range
   // widened to span the static world and the ego's speed ([min + min(0, v), max + max(0, v)],
   // kSpanEgo), both ways ([min - |v|, max + |v|]: oncoming traffic too, kSpanBothWays), or half of
-  // the new particles shifted by v (around the static world or the ego's velocity, kMixtureEgo). A
-  // standing ego gets the fixed range whatever this says, draw for draw.
-  enum class InitAroundEgo { kFixed, kSpanEgo, kSpanBothWays, kMixtureEgo };
+  // the new particles shifted by v (around the static world or the ego's velocity, kMixtureEgo), or
+  // the fixed range's particles plus as many again shifted by v (kAddEgo). A standing ego gets the
+  // fixed range whatever this says, draw for draw.
+  enum class InitAroundEgo { kFixed, kSpanEgo, kSpanBothWays, kMixtureEgo, kAddEgo };
   InitAroundEgo init_vz_around_ego = InitAroundEgo::kFixed;
 
   // Cell estimates.

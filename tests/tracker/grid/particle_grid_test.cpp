@@ -624,7 +624,11 @@ TEST(InitAroundEgo, BirthRangesFollowTheEgoSpeed) {
   };
   const auto fixed = births(Around::kFixed, v), span = births(Around::kSpanEgo, v);
   const auto both = births(Around::kSpanBothWays, v), mixture = births(Around::kMixtureEgo, v);
+  const auto added = births(Around::kAddEgo, v);
   ASSERT_EQ(fixed.size(), 400u * 5);
+  ASSERT_EQ(added.size(), 400u * 10);  // 5 in the fixed range, 5 more shifted by v
+  EXPECT_GE(*std::min_element(added.begin(), added.end()), -20.0f);
+  EXPECT_NEAR(fraction_above(added, 20.0f), 0.5 * v / 40, 0.03);
   EXPECT_LE(*std::max_element(fixed.begin(), fixed.end()), 20.0f);
   EXPECT_GE(*std::min_element(span.begin(), span.end()), -20.0f);
   EXPECT_LE(*std::max_element(span.begin(), span.end()), 20.0f + v);
@@ -634,7 +638,7 @@ TEST(InitAroundEgo, BirthRangesFollowTheEgoSpeed) {
   EXPECT_NEAR(fraction_above(mixture, 20.0f), 0.5 * v / 40, 0.03);  // half of them in [7.8, 47.8]
   EXPECT_GE(*std::min_element(mixture.begin(), mixture.end()), -20.0f);
   // A standing ego: the fixed range, draw for draw.
-  for (const Around around : {Around::kSpanEgo, Around::kSpanBothWays, Around::kMixtureEgo})
+  for (const Around around : {Around::kSpanEgo, Around::kSpanBothWays, Around::kMixtureEgo, Around::kAddEgo})
     EXPECT_EQ(births(around, 0.0), births(Around::kFixed, 0.0));
 }
 
@@ -656,6 +660,7 @@ TEST(InitAroundEgo, FollowsACarAtTheEgosRoadSpeed) {
   EXPECT_NEAR(span, v, 1.5) << "span " << span << " m/s";
   EXPECT_NEAR(speed_after(Around::kSpanBothWays, 30), v, 1.5);
   EXPECT_NEAR(speed_after(Around::kMixtureEgo, 30), v, 1.5);
+  EXPECT_NEAR(speed_after(Around::kAddEgo, 30), v, 1.5);
 }
 
 }  // namespace
