@@ -14,12 +14,16 @@ using params::number;
 // speed MAE 0.33 -> 0.42); both: FPR 0.048 at TPR 0.942. Off here, measured worse or mixed: births
 // p_B 0.1 (FPR 0.039 but TPR 0.79, crossing_135 std up to 11.5 deg, lag 4 -> 9 frames) and
 // survival 0.98 (particles -15 %, tracking time -18 %, accuracy unchanged, crossing mean up to 136.8).
+// init_vz_around_ego both_ways (births widened by the ego's speed both ways; docs/models.md, "Births
+// at road speeds"): on noise_aware, highway's car ahead 0.47 km/h after a 10-frame lag (none
+// without), oncoming car 73.7 -> 62.5 km/h over all frames; elsewhere no checked metric moved
+// (oncoming's occupancy recall 0.20 -> 0.17). span, mixture and add measured worse on journal.
 struct Departures {
   double birth_probability, birth_speed_max_mps, survival_probability, dynamic_resolution_s,
       along_track_diffusion_mps_per_sqrt_s;
   C::InitAroundEgo init_vz_around_ego;
 };
-constexpr Departures kNoiseAware{0.0, 20.0, 1.0, 0.4, 1.5, C::InitAroundEgo::kFixed};
+constexpr Departures kNoiseAware{0.0, 20.0, 1.0, 0.4, 1.5, C::InitAroundEgo::kSpanBothWays};
 constexpr Departures kOff{0.0, 20.0, 1.0, 0.0, 0.0, C::InitAroundEgo::kFixed};
 
 void set_departures(C& c, const Departures& d) {
@@ -59,7 +63,8 @@ const params::ParameterTable<TrackerConfig>& tracker_parameters() {
   static const params::ParameterTable<C> table({
       params::custom<C>("tracker.model", "choice", "seed|journal|noise_aware", "-",
                         "seed: the seed paper's model; journal: occlusion, distance cue and particle age on; "
-                        "noise_aware: journal plus the stereo-noise dynamic test and along-track process noise "
+                        "noise_aware: journal plus the stereo-noise dynamic test, along-track process noise and births "
+                        "widened by the ego's speed (init_vz_around_ego=both_ways) "
                         "(custom when the switches differ)",
                         set_model, model_name),
       number("tracker.grid.rows", &C::grid, &G::rows, "[1, 20000]", "cells", "rows along z, row 0 nearest the camera"),

@@ -595,12 +595,14 @@ TEST(NoiseAwareModel, TrackerConfigSelectsAndNamesTheModel) {
   const TrackerConfig aware = noise_aware_config();
   EXPECT_GT(aware.dynamic_resolution_s, 0.0);
   EXPECT_GT(aware.along_track_diffusion_mps_per_sqrt_s, 0.0);
+  EXPECT_EQ(aware.init_vz_around_ego, TrackerConfig::InitAroundEgo::kSpanBothWays);
   EXPECT_TRUE(aware.use_visibility && aware.use_distance_cue && aware.use_particle_age);
   EXPECT_EQ(tracker_parameters().values(aware).front(), (std::pair<std::string, std::string>{"tracker.model", "noise_aware"}));
   TrackerConfig back = aware;
   EXPECT_FALSE(tracker_parameters().set(back, "tracker.model", "journal").has_value());
   EXPECT_EQ(back.dynamic_resolution_s, 0.0);
   EXPECT_EQ(back.along_track_diffusion_mps_per_sqrt_s, 0.0);
+  EXPECT_EQ(back.init_vz_around_ego, TrackerConfig::InitAroundEgo::kFixed);  // the papers' fixed range
   EXPECT_EQ(tracker_parameters().values(back).front().second, "journal");
   EXPECT_EQ(tracker_parameters().values(TrackerConfig{}).front().second, "journal");  // the default stays the journal's
 }
