@@ -331,6 +331,7 @@ void MetricsAccumulator::add(const FrameOutput& out) {
       tf.orientation_deg = t.orientation_deg(ev.dynamic_speed_mps);
       for (const Eigen::Vector2d& c : t.corners()) tf.corners_xz.emplace_back(c.x(), c.y());
       tf.coasting = t.status == objects::TrackStatus::kCoasting;
+      tf.moving = t.moving(ev.dynamic_speed_mps);
       tracks.push_back(std::move(tf));
     }
   std::vector<int> track_of_actor(frame.actors.size(), -1);
@@ -396,7 +397,7 @@ void MetricsAccumulator::add(const FrameOutput& out) {
     if (f.visible) visible.emplace_back(&actor, &series.frames.back());
   }
   int false_tracks = 0;  // moving tracks that stand for no actor
-  for (const TrackFrame& t : tracks) false_tracks += t.truth_id.empty() && t.speed_mps > ev.dynamic_speed_mps;
+  for (const TrackFrame& t : tracks) false_tracks += t.truth_id.empty() && t.moving;
   track_tally_.add_frame(moving_truth, false_tracks);
 
   for (const auto& [key, cells] : static_cells) {

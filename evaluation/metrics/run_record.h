@@ -42,6 +42,7 @@ struct TrackFrame {
   std::vector<std::pair<double, double>> corners_xz;  // its box, counter-clockwise
   std::string truth_id;            // the actor matched to it, empty: none
   bool coasting = false;
+  bool moving = false;             // faster than evaluation.dynamic_speed_mps and than 2 sigma of its speed
 };
 
 struct ObjectSeries {

@@ -15,25 +15,25 @@ double radians(double deg) { return deg * kPi / 180.0; }
 // Zhang et al.'s closeness score of the rectangle at angle theta: each axis keeps the edge its
 // cells lie nearer to as a whole (the two sides of the visible L), each cell scores 1 / its
 // distance to the nearer of those two edges (at least d0).
-double closeness(const Cluster& cluster, double theta) {
+double closeness(const Cluster& cluster, double theta, std::vector<Eigen::Vector2d>& projections) {
   constexpr double kD0 = 0.01;  // m, Zhang et al.'s d0
   const Eigen::Vector2d a1 = axis(theta, 0), a2 = axis(theta, 1);
+  projections.resize(cluster.size());
   double min1 = INFINITY, max1 = -INFINITY, min2 = INFINITY, max2 = -INFINITY;
-  for (const CellPoint& c : cluster) {
-    const double p1 = c.xz.dot(a1), p2 = c.xz.dot(a2);
+  for (std::size_t k = 0; k < cluster.size(); ++k) {
+    const double p1 = cluster[k].xz.dot(a1), p2 = cluster[k].xz.dot(a2);
+    projections[k] = {p1, p2};
     min1 = std::min(min1, p1), max1 = std::max(max1, p1), min2 = std::min(min2, p2), max2 = std::max(max2, p2);
   }
   double to_max1 = 0, to_min1 = 0, to_max2 = 0, to_min2 = 0;  // squared norms of the distance vectors
-  for (const CellPoint& c : cluster) {
-    const double p1 = c.xz.dot(a1), p2 = c.xz.dot(a2);
-    to_max1 += (max1 - p1) * (max1 - p1), to_min1 += (p1 - min1) * (p1 - min1);
-    to_max2 += (max2 - p2) * (max2 - p2), to_min2 += (p2 - min2) * (p2 - min2);
+  for (const Eigen::Vector2d& p : projections) {
+    to_max1 += (max1 - p.x()) * (max1 - p.x()), to_min1 += (p.x() - min1) * (p.x() - min1);
+    to_max2 += (max2 - p.y()) * (max2 - p.y()), to_min2 += (p.y() - min2) * (p.y() - min2);
   }
   const bool use_max1 = to_max1 < to_min1, use_max2 = to_max2 < to_min2;
   double score = 0;
-  for (const CellPoint& c : cluster) {
-    const double p1 = c.xz.dot(a1), p2 = c.xz.dot(a2);
-    const double d1 = use_max1 ? max1 - p1 : p1 - min1, d2 = use_max2 ? max2 - p2 : p2 - min2;
+  for (const Eigen::Vector2d& p : projections) {
+    const double d1 = use_max1 ? max1 - p.x() : p.x() - min1, d2 = use_max2 ? max2 - p.y() : p.y() - min2;
     score += 1.0 / std::max(std::min(d1, d2), kD0);
   }
   return score;
@@ -83,10 +83,11 @@ Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m)
 
 double l_shape_angle(const Cluster& cluster, double step_deg) {
   if (cluster.size() < 2) return 0.0;
+  std::vector<Eigen::Vector2d> projections;
   auto best_in = [&](double from, double to, double step) {
     double best = from, best_score = -1;
     for (double theta = from; theta < to; theta += step) {
-      const double score = closeness(cluster, theta);
+      const double score = closeness(cluster, theta, projections);
       if (score > best_score) best = theta, best_score = score;
     }
     return best;
@@ -128,7 +129,8 @@ Eigen::Matrix2d stereo_covariance(const Eigen::Vector2d& p, const SensorView& vi
 EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& view, const ObjectConfig& config) {
   EndsSeen out;
   const double margin = radians(config.view_edge_margin_deg);
-  const double left = std::atan(view.tan_left) + margin, right = std::atan(view.tan_right) - margin;
+  // x / z beyond these is within the margin of an edge (z > 0 in the view).
+  const double tan_left = std::tan(std::atan(view.tan_left) + margin), tan_right = std::tan(std::atan(view.tan_right) - margin);
   const double band = std::max(2.0 * config.cell_m, 0.2);  // cells within this of an end belong to it
   const double range = std::max(box.centre().norm(), 0.5);
   const double oblique = std::sin(radians(config.side_view_min_deg));
@@ -144,11 +146,10 @@ EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& vie
       const double p = c.xz.dot(a);
       const bool at_lo = p <= box.lo[ui] + band, at_hi = p >= box.hi[ui] - band;
       if (!at_lo && !at_hi) continue;
-      const double azimuth = std::atan2(c.xz.x(), c.xz.y());
+      const bool at_left = c.xz.x() < tan_left * c.xz.y(), at_right = c.xz.x() > tan_right * c.xz.y();
       // The limits this cell touches, and whether the end's direction (-a at lo, +a at hi) leaves through one.
       auto leaves = [&](const Eigen::Vector2d& direction) {
-        return (azimuth < left && direction.dot(out_left) > kFacing) ||
-               (azimuth > right && direction.dot(out_right) > kFacing) ||
+        return (at_left && direction.dot(out_left) > kFacing) || (at_right && direction.dot(out_right) > kFacing) ||
                (c.xz.norm() > view.max_range_m - 1.0 && direction.dot(c.xz.normalized()) > kFacing);
       };
       if (at_lo && leaves(-a)) cut_lo = true;

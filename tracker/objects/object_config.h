@@ -20,7 +20,7 @@ struct ObjectConfig {
 
   // --- Measurement: the box of a cluster's bird's-eye points and its reference point.
   double cell_m = 0.1;                // points are binned on this bird's-eye lattice before fitting
-  double fit_step_deg = 1.0;          // L-shape search step over [0, 90) deg
+  double fit_step_deg = 2.0;          // L-shape search step over [0, 90) deg, refined to a fifth of it
   int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
@@ -48,7 +48,9 @@ struct ObjectConfig {
 
   // --- Association.
   double gate_chi2 = 13.8;      // Mahalanobis gate on the reference point (chi2, 2 dof, 99.9 %)
-  double gate_max_m = 4.0;      // and never farther than this (m)
+  // and never farther than the fastest traffic goes in a frame, plus this (m)
+  double gate_max_m = 1.0;
+  double max_speed_mps = 60.0;  // the fastest object tracked (over the ground, either way: 216 km/h)
   double merge_margin_m = 0.5;  // clusters mostly inside a confirmed track's box grown by this are one measurement
   double merge_fraction = 0.5;  // "mostly": this share of the cluster's cells
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 #include <Eigen/Cholesky>
@@ -60,7 +61,19 @@ struct Measurement {
   Cluster cells;
   std::vector<int> clusters;  // indices into the frame's clusters, largest first
   double fit_angle = 0;       // the L-shape angle of the cells, [0, pi/2)
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // of the cells' bounding circle ...
+  double radius = 0;                                 // ... and its radius, m
 };
+
+// The circle around the cells (centroid, farthest cell): a cheap first test of nearness.
+std::pair<Eigen::Vector2d, double> bounding_circle(const Cluster& cells) {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const CellPoint& c : cells) centre += c.xz;
+  centre /= static_cast<double>(std::max<std::size_t>(cells.size(), 1));
+  double radius = 0;
+  for (const CellPoint& c : cells) radius = std::max(radius, (c.xz - centre).norm());
+  return {centre, radius};
+}
 
 // Rotates the track's box axes to `angle` (mod pi), keeping which extent lies along which side of
 // the object: a turn of more than 45 deg swaps the axes. The anchors follow the axes' directions
@@ -94,6 +107,14 @@ double Track::orientation_deg(double moving_mps) const {
   const double a = speed_mps() > moving_mps ? std::atan2(state(3), state(2)) : axis_angle_rad;
   const double d = std::fmod(a * 180.0 / kPi, 360.0);
   return d < 0 ? d + 360.0 : d;
+}
+
+double Track::speed_sigma_mps() const {
+  const double speed = speed_mps();
+  const Eigen::Matrix2d p = covariance.block<2, 2>(2, 2);
+  if (speed <= 0) return std::sqrt(0.5 * p.trace());
+  const Eigen::Vector2d u = velocity() / speed;
+  return std::sqrt(std::max(0.0, u.dot(p * u)));
 }
 
 std::array<Eigen::Vector2d, 4> Track::corners() const {
@@ -333,6 +354,7 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
 }
 
 const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& clusters, const grid::Odometry& odometry) {
+  const double dt_s = odometry.dt_s;
   for (Track& t : tracks_) {
     predict(t, odometry);
     t.measurement = -1;
@@ -346,8 +368,11 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   std::vector<int> owner(clusters.size(), -1);
   for (const int k : usable) {
     int best = -1, best_inside = 0;
+    const auto [centre, radius] = bounding_circle(clusters[static_cast<std::size_t>(k)]);
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
       if (!tracks_[t].reported()) continue;
+      const double reach = 0.5 * std::hypot(tracks_[t].extent[0], tracks_[t].extent[1]) + config_.merge_margin_m;
+      if ((centre - tracks_[t].position()).norm() > reach + radius) continue;  // no cell can be inside
       int inside = 0;
       for (const CellPoint& c : clusters[static_cast<std::size_t>(k)]) inside += inside_box(tracks_[t], c.xz, config_.merge_margin_m);
       if (inside > best_inside) best = static_cast<int>(t), best_inside = inside;
@@ -371,24 +396,29 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     const bool largest = m.clusters.empty() || c.size() > clusters[static_cast<std::size_t>(m.clusters.front())].size();
     m.clusters.insert(largest ? m.clusters.begin() : m.clusters.end(), k);
   }
-  for (Measurement& m : measurements) m.fit_angle = l_shape_angle(m.cells, config_.fit_step_deg);
+  for (Measurement& m : measurements) {
+    m.fit_angle = l_shape_angle(m.cells, config_.fit_step_deg);
+    std::tie(m.centre, m.radius) = bounding_circle(m.cells);
+  }
 
   // Global association: Mahalanobis distance of each measurement's reference point from each
   // track's predicted centre (gated), solved by the Hungarian method.
   std::vector<std::vector<double>> cost(tracks_.size(), std::vector<double>(measurements.size(), kInf));
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     const Track& track = tracks_[t];
-    const double reach = config_.gate_max_m + 0.5 * std::hypot(track.extent[0], track.extent[1]);
+    // The farthest its centre can be: the fastest traffic's travel in a frame (the ego's own motion
+    // is compensated), plus the margin. (Widening it with each missed frame was measured: on
+    // oncoming a coasting track then took clutter, 2 -> 5 id switches on seed 1.)
+    const double gate_m = config_.gate_max_m + config_.max_speed_mps * dt_s;
+    const double reach = gate_m + 0.5 * std::hypot(track.extent[0], track.extent[1]);
     for (std::size_t k = 0; k < measurements.size(); ++k) {
       const Measurement& m = measurements[k];
-      bool near = false;
-      for (const CellPoint& c : m.cells) near = near || (c.xz - track.position()).norm() < reach;
-      if (!near) continue;
+      if ((m.centre - track.position()).norm() > reach + m.radius) continue;  // no cell within reach
       Track aligned = track;
       realign(aligned, heading_known(track) ? std::atan2(track.state(3), track.state(2)) : m.fit_angle);
       const EndRows e = end_rows(aligned, m.cells, view_, config_);
       // Gated twice: the box's centre within gate_max_m, and the ends' Mahalanobis distance.
-      if ((e.reference.centre - track.position()).norm() > config_.gate_max_m) continue;
+      if ((e.reference.centre - track.position()).norm() > gate_m) continue;
       const Eigen::VectorXd nu = e.z - e.h * aligned.state;
       const Eigen::MatrixXd s = e.h * aligned.covariance * e.h.transpose() + Eigen::MatrixXd(e.r.asDiagonal());
       const auto ldlt = s.ldlt();

@@ -50,6 +50,10 @@ struct Track {
   Eigen::Vector2d position() const { return state.head<2>(); }
   Eigen::Vector2d velocity() const { return state.segment<2>(2); }
   double speed_mps() const { return velocity().norm(); }
+  // Its speed's standard deviation (along the velocity), m/s; and whether it moves: faster than
+  // `moving_mps` and than twice that deviation (the grid's 2-sigma test, for the whole object).
+  double speed_sigma_mps() const;
+  bool moving(double moving_mps) const { return speed_mps() > moving_mps && speed_mps() > 2.0 * speed_sigma_mps(); }
   // atan2(vz, vx) in [0, 360) while it moves faster than moving_mps, else the box's first axis.
   double orientation_deg(double moving_mps) const;
   std::array<Eigen::Vector2d, 4> corners() const;  // of its box, counter-clockwise
