@@ -17,8 +17,14 @@ tracker: { particles_per_cell: 50 }
 # (journal model, N_C = 50) when the scenario was added; README lists the other headings and speeds.
 checks:
   - { metric: objects.target.speed_mae_all_kmh, max: 1.0,
-      expect_fail: "the grid speed has no estimate for 3 frames, starts near 15 km/h and is still 2-4 km/h slow when the car leaves the view after 39 frames: median 12.3 km/h (12.2-12.8)" }
+      expect_fail: "the grid speed has no estimate for 3 frames, starts near 15 km/h and is still 2-4 km/h slow when the car leaves the view after 39 frames: median 12.1 km/h (11.5-14.3) over seeds 1-5, counted from its second frame" }
   - { metric: objects.target.speed_converge_frames, max: 10,
       expect_fail: "the speed never stays within 2 km/h of 40 km/h for 10 frames in the car's 39 frames in view (seeds 1-3: never)" }
   - { metric: objects.target.orientation_motion_mae_deg, max: 1.0,
       expect_fail: "the grid velocity's direction is off by a few degrees while the speed builds up: median 2.8 deg (2.3-11.6)" }
+# The object layer (docs/tracks.md): issue 25's bounds, stereo, median over seeds 1-5.
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0 }
+  - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
+  - { metric: objects.target.track.speed_converge_frames, max: 15 }
+  - { metric: objects.target.track.orientation_mae_deg, max: 1.5 }
+  - { metric: objects.target.track.id_switches, max: 0 }

@@ -11,4 +11,7 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.speed_mae_all_kmh, max: 1.5,
-      expect_fail: "the estimate starts at the ego's 40 km/h, reaches 47-48 km/h after 1.5 s and stays 2-3 km/h slow through the lane change: median 3.2 km/h over seeds 1-3 (2.7-4.2)" }
+      expect_fail: "the estimate starts at the ego's 40 km/h, reaches 47-48 km/h after 1.5 s and stays 2-3 km/h slow through the lane change: median 2.9 km/h (2.4-3.9) over seeds 1-5, counted from its second frame" }
+# The object layer (docs/tracks.md): issue 25's bounds, stereo, median over seeds 1-5.
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 1.5 }
+  - { metric: objects.target.track.id_switches, max: 0 }

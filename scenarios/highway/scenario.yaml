@@ -31,3 +31,12 @@ checks:
       expect_fail: "never within 2 km/h with births in [-20, 20] m/s; with init_vz_around_ego=both_ways 48-63 frames (never on seed 1): the grid speed runs 2-4 km/h slow for about 40 frames while the car passes the ego's side" }
   - { metric: objects.oncoming.speed_mae_all_kmh, max: 15,
       expect_fail: "11 frames in view at 200 km/h closing speed, the first 5 without an estimate (particles vote from their third cycle: about 45 km/h of the mean alone); median 73.6 km/h (72.1-76.7), with init_vz_around_ego=both_ways 59.6 (54.9-64.1)" }
+# The object layer (docs/tracks.md): issue 25's bounds, stereo, median over seeds 1-5.
+  - { metric: objects.ahead.track.speed_mae_kmh, max: 2.0 }
+  - { metric: objects.ahead.track.speed_lag_frames, max: 20 }
+  - { metric: objects.overtaker.track.speed_mae_kmh, max: 2.0 }
+  - { metric: objects.overtaker.track.speed_lag_frames, max: 20 }
+  - { metric: objects.oncoming.track.speed_mae_all_kmh, max: 15,
+      expect_fail: "in view for 11 frames at 200 km/h closing speed, 40 m down to 5 m, seen at its front face: a new track starts at 0 m/s (sigma 20 m/s, the car moves 27.8 over the ground) and needs most of those frames; 45.8 km/h (45.5-45.9) over seeds 1-5" }
+  - { metric: objects.ahead.track.id_switches, max: 0 }
+  - { metric: objects.overtaker.track.id_switches, max: 0 }

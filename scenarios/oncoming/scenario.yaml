@@ -11,4 +11,7 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.speed_mae_all_kmh, max: 1.5,
-      expect_fail: "approaching at 80 km/h closing speed the car is in view for 35 frames: 4 frames without an estimate, then 7-40 km/h, settling at 30-36 km/h: median 12.8 km/h over seeds 1-3 (11.1-14.2)" }
+      expect_fail: "approaching at 80 km/h closing speed the car is in view for 35 frames: 4 frames without an estimate, then 7-40 km/h, settling at 30-36 km/h: median 10.9 km/h (10.3-13.4) over seeds 1-5, counted from its second frame" }
+# The object layer (docs/tracks.md): issue 25's bounds, stereo, median over seeds 1-5.
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 10 }
+  - { metric: objects.target.track.id_switches, max: 0 }
