@@ -20,9 +20,10 @@ struct ObjectConfig {
 
   // --- Measurement: the box of a cluster's bird's-eye points and its reference point.
   double cell_m = 0.1;                // points are binned on this bird's-eye lattice before fitting
-  // L-shape search step over [0, 90) deg, refined to a fifth of it (2 deg measured: crossing's
-  // track.speed_mae_all_kmh 1.96 -> 2.01 over seeds 1-5)
-  double fit_step_deg = 1.0;
+  // L-shape search step over [0, 90) deg, refined to a fifth of it. Measured over seeds 1-5 against
+  // 1 deg: oncoming's track.speed_mae_all_kmh 11.0 -> 7.7 and its id switches 2 -> 0, urban_mixed
+  // in_1/in_2 track.speed_mae_kmh 4.7/10.2 -> 1.2/1.0; crossing 1.96 -> 2.01 (docs/tracks.md).
+  double fit_step_deg = 2.0;
   int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
