@@ -37,6 +37,6 @@ checks:
   - { metric: objects.overtaker.track.speed_mae_kmh, max: 2.0 }
   - { metric: objects.overtaker.track.speed_lag_frames, max: 20 }
   - { metric: objects.oncoming.track.speed_mae_all_kmh, max: 15,
-      expect_fail: "in view for 11 frames at 200 km/h closing speed, 40 m down to 5 m, seen at its front face: a new track starts at 0 m/s (sigma 20 m/s, the car moves 27.8 over the ground) and needs most of those frames; 45.8 km/h (45.5-45.9) over seeds 1-5" }
+      expect_fail: "in view for 11 frames at 200 km/h closing speed, 40 m down to 5 m, seen at its front face: a new track starts at 0 m/s (sigma 20 m/s, the car moves 27.8 over the ground) and needs most of those frames; 49.1 km/h (49.0-49.9) over seeds 1-5" }
   - { metric: objects.ahead.track.id_switches, max: 0 }
   - { metric: objects.overtaker.track.id_switches, max: 0 }
