@@ -52,8 +52,10 @@ TEST(Scenario, AllShippedScenariosLoad) {
     EXPECT_TRUE(s.speed_profiles.count("ego")) << name;
   }
   const Scenario f = load_scenario(kScenarios / "follow_leader");
-  ASSERT_EQ(f.checks.size(), 2u);
+  ASSERT_EQ(f.checks.size(), 5u);  // the grid's two, the object track's three
   EXPECT_EQ(f.checks[0].metric, "objects.leader.speed_lag_frames");
+  EXPECT_EQ(f.checks[2].metric, "objects.leader.track.speed_mae_kmh");
+  EXPECT_TRUE(f.checks[2].expect_fail.has_value());
   EXPECT_EQ(*f.checks[0].max, 10);
   EXPECT_FALSE(f.checks[0].min.has_value());
   EXPECT_GT(f.checks[0].line, 0);
