@@ -47,7 +47,7 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       number("objects.heading_sigma_max_deg", &C::heading_sigma_max_deg, "(0, 90]", "deg",
              "the box axes follow the velocity once its direction is known to this (1 sigma) ..."),
       number("objects.heading_min_speed_mps", &C::heading_min_speed_mps, "[0, 100]", "m/s", "... and it is faster than this"),
-      number("objects.gate_chi2", &C::gate_chi2, "(0, 1000]", "-", "Mahalanobis gate on the reference point (chi2, 2 dof)"),
+      number("objects.gate_chi2", &C::gate_chi2, "(0, 1000]", "-", "Mahalanobis gate on the measured ends (chi2 at 2 dof, carried to their count)"),
       number("objects.gate_max_m", &C::gate_max_m, "(0, 100]", "m",
              "association never farther than max_speed_mps covers in a frame, plus this"),
       number("objects.max_speed_mps", &C::max_speed_mps, "(0, 200]", "m/s", "the fastest object tracked, over the ground"),

@@ -50,7 +50,7 @@ struct ObjectConfig {
   double heading_min_speed_mps = 1.0;  // ... and the track moves faster than this
 
   // --- Association.
-  double gate_chi2 = 13.8;      // Mahalanobis gate on the reference point (chi2, 2 dof, 99.9 %)
+  double gate_chi2 = 13.8;      // Mahalanobis gate on the measured ends (chi2 at 2 dof, 99.9 %, carried to their count)
   // and never farther than the fastest traffic goes in a frame, plus this (m)
   double gate_max_m = 1.0;
   double max_speed_mps = 60.0;  // the fastest object tracked (over the ground, either way: 216 km/h)
