@@ -1,5 +1,6 @@
 #include "evaluation/pipeline/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -62,6 +63,16 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   if (auto error = stereo::validate(c.camera)) fail(scenario, *error);
   if (auto error = camera_fault_parameters().check(c.faults)) fail(scenario, *error);
   if (auto error = validate(stages)) fail(scenario, *error);
+  // Across stages: SGBM searches num_disparities columns to the left of each pixel, so the image
+  // must be wider (OpenCV aborts otherwise). Named by whichever key the user set.
+  if (c.stereo.sensor == stereo::Sensor::kStereo && c.stereo.num_disparities >= c.camera.width) {
+    const bool disparities_set = std::any_of(scenario.settings.begin(), scenario.settings.end(),
+                                             [](const Setting& s) { return s.key == "stereo.num_disparities"; });
+    const std::string disparities = std::to_string(c.stereo.num_disparities), width = std::to_string(c.camera.width);
+    if (disparities_set)
+      fail(scenario, {"stereo.num_disparities", disparities + " must be below camera.width (" + width + ")"});
+    throw ScenarioError("camera.width: " + width + " must be above stereo.num_disparities (" + disparities + ")");
+  }
   // The object layer sees what the stereo front end sees: the left camera's wedge less the first
   // num_disparities columns (SGBM gives no depth there), out to the polar grid's range.
   c.view.baseline_m = c.camera.baseline_m;

@@ -41,7 +41,14 @@ FrameResult StereoFrontEnd::process_stereo(const cv::Mat& left, const cv::Mat& r
   FrameResult result;
   result.sensor = Sensor::kStereo;
   Stopwatch clock;
-  result.disparity = matcher_.compute(left, right);
+  try {
+    result.disparity = matcher_.compute(left, right);
+  } catch (const cv::Exception& e) {
+    // OpenCV's text spans lines and names its own source; one line naming the stage instead.
+    std::string what = e.msg;
+    for (char& c : what) c = c == '\n' ? ' ' : c;
+    throw StereoError("stereo: SGBM refused the images (" + what + ")");
+  }
   result.timings.disparity_ms = clock.lap_ms();
   result.points = points_from_disparity(result.disparity, camera_, config_);
   result.timings.points_ms = clock.lap_ms();
