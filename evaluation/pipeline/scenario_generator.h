@@ -13,7 +13,7 @@
 // Each generator declares its parameters once (name, default, range, unit, one line of doc); the
 // scenario's `parameters:` block sets that scenario's defaults and `--set param.NAME=V` overrides
 // them. The world: the ego's front bumper at SUMO (0, 0) facing north at frame 0, so ego-frame x is
-// east and z north (DESIGN.md §3); the ego is vehicle "ego", the others are named by their generator
+// east and z north (the ego frame of sim/sim_types.h); the ego is vehicle "ego", the others are named by their generator
 // (straight_path and lane_change: "target"), all 4.5 x 1.8 x 1.5 m with scripted constant speeds
 // (sumo.speed_profiles).
 #include <filesystem>

@@ -76,21 +76,12 @@ std::pair<Eigen::Vector2d, double> bounding_circle(const Cluster& cells) {
 }
 
 // Rotates the track's box axes to `angle` (mod pi), keeping which extent lies along which side of
-// the object: a turn of more than 45 deg swaps the axes. The anchors follow the axes' directions
-// (a1 turned by pi, or a1 onto -a2, flips which end is lo).
+// the object: a turn of more than 45 deg swaps the axes.
 void realign(Track& t, double angle) {
-  const double b = wrap_pi(angle), a = t.axis_angle_rad;
-  if (std::abs(wrap_half_pi(b - a)) > kPi / 4) {
-    // new a1 = s * old a2 and new a2 = -s * old a1, s = +-1.
-    const int s = std::cos(b - (a + kPi / 2)) >= 0 ? 1 : -1;
-    swap_extents(t);
-    t.anchor = {s * t.anchor[1], -s * t.anchor[0]};
-  } else if (std::cos(b - a) < 0) {
-    t.anchor = {-t.anchor[0], -t.anchor[1]};
-  }
+  const double b = wrap_pi(angle);
+  if (std::abs(wrap_half_pi(b - t.axis_angle_rad)) > kPi / 4) swap_extents(t);
   t.axis_angle_rad = b;
 }
-
 
 }  // namespace
 
@@ -137,6 +128,10 @@ bool ObjectTracker::heading_known(const Track& t) const {
   const Eigen::Vector2d across(-t.state(3) / speed, t.state(2) / speed);
   const double sigma_across = std::sqrt(std::max(0.0, across.dot(t.covariance.block<2, 2>(2, 2) * across)));
   return std::atan2(sigma_across, speed) * 180.0 / kPi < config_.heading_sigma_max_deg;
+}
+
+double ObjectTracker::axis_angle_for(const Track& t, double fit_angle) const {
+  return heading_known(t) ? std::atan2(t.state(3), t.state(2)) : fit_angle;
 }
 
 bool ObjectTracker::in_view(const Track& t) const {
@@ -273,11 +268,8 @@ double gate_for(double gate_2dof, int dof) {
 }  // namespace
 
 void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) const {
-  // The box axes: along the velocity once its direction is known, else along the L-shape fit.
-  realign(t, heading_known(t) ? std::atan2(t.state(3), t.state(2)) : fit_angle);
+  realign(t, axis_angle_for(t, fit_angle));
   const EndRows e = end_rows(t, cells, view_, config_);
-  for (std::size_t i = 0; i < 2; ++i)
-    if (e.reference.anchor[i] != 0) t.anchor[i] = e.reference.anchor[i];
   const int n = static_cast<int>(t.state.size()), rows = static_cast<int>(e.z.size());
   const Eigen::MatrixXd rr = e.r.asDiagonal();
   // Each hypothesis's Kalman update, and its likelihood of the measurement (IMM's model probabilities).
@@ -325,7 +317,6 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
   t.axis_angle_rad = fit_angle;
   const Box box = box_at(cells, fit_angle, config_.end_support_cells, config_.cell_m);
   const ReferenceMeasurement m = reference_measurement(cells, fit_angle, box.span(), view_, config_);
-  t.anchor = m.anchor;
   const int motion = motion_size(config_.motion), n = motion + 2;
   t.state = Eigen::VectorXd::Zero(n);
   t.state.head<2>() = m.centre;
@@ -401,8 +392,8 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     std::tie(m.centre, m.radius) = bounding_circle(m.cells);
   }
 
-  // Global association: Mahalanobis distance of each measurement's reference point from each
-  // track's predicted centre (gated), solved by the Hungarian method.
+  // Global association: Mahalanobis distance of each measurement's seen ends from the track's
+  // predicted ones (gated), solved by the Hungarian method.
   std::vector<std::vector<double>> cost(tracks_.size(), std::vector<double>(measurements.size(), kInf));
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     const Track& track = tracks_[t];
@@ -415,7 +406,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       const Measurement& m = measurements[k];
       if ((m.centre - track.position()).norm() > reach + m.radius) continue;  // no cell within reach
       Track aligned = track;
-      realign(aligned, heading_known(track) ? std::atan2(track.state(3), track.state(2)) : m.fit_angle);
+      realign(aligned, axis_angle_for(track, m.fit_angle));
       const EndRows e = end_rows(aligned, m.cells, view_, config_);
       // Gated twice: the box's centre within gate_max_m, and the ends' Mahalanobis distance.
       if ((e.reference.centre - track.position()).norm() > gate_m) continue;
@@ -457,11 +448,8 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   for (std::size_t k = 0; k < measurements.size(); ++k) {
     if (measured[k]) continue;
     const Measurement& m = measurements[k];
-    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-    for (const CellPoint& c : m.cells) centroid += c.xz;
-    centroid /= static_cast<double>(m.cells.size());
-    bool inside = false;
-    for (const Track& t : tracks_) inside = inside || (t.reported() && inside_box(t, centroid, config_.merge_margin_m));
+    bool inside = false;  // its centroid (the bounding circle's centre) inside an established track
+    for (const Track& t : tracks_) inside = inside || (t.reported() && inside_box(t, m.centre, config_.merge_margin_m));
     if (inside) continue;
     Track t = start(m.cells, m.fit_angle);
     t.measurement = m.clusters.front();

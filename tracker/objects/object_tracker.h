@@ -42,7 +42,6 @@ struct Track {
   std::vector<MotionHypothesis> hypotheses;
   double axis_angle_rad = 0;         // the box's first axis, [0, pi)
   std::array<double, 2> extent{};    // the state's extents (a copy), m
-  std::array<int, 2> anchor{};       // per axis, the end last measured alone: -1 lo, +1 hi, 0 none
   int age = 0;                       // frames since birth (0 in its first frame)
   int hits = 0, misses = 0;          // measured frames; frames since the last measurement
   int measurement = -1;              // index into this frame's clusters of the one it was updated with, -1: none
@@ -74,6 +73,9 @@ class ObjectTracker {
   void update(Track& track, const Cluster& cells, double fit_angle) const;
   Track start(const Cluster& cells, double fit_angle);
   bool heading_known(const Track& track) const;
+  // The angle its box axes take with this measurement: the velocity's once its direction is known,
+  // else the L-shape fit's.
+  double axis_angle_for(const Track& track, double fit_angle) const;
   bool in_view(const Track& track) const;
 
   ObjectConfig config_;
