@@ -329,6 +329,9 @@ void MetricsAccumulator::add(const FrameOutput& out) {
       tf.vx_mps = t.velocity().x(), tf.vz_mps = t.velocity().y();
       tf.speed_mps = t.speed_mps();
       tf.orientation_deg = t.orientation_deg(ev.dynamic_speed_mps);
+      tf.speed_sigma_mps = t.speed_sigma_mps();
+      tf.length_m = t.extent[0], tf.width_m = t.extent[1];
+      tf.age = t.age, tf.hits = t.hits;
       for (const Eigen::Vector2d& c : t.corners()) tf.corners_xz.emplace_back(c.x(), c.y());
       tf.coasting = t.status == objects::TrackStatus::kCoasting;
       tf.moving = t.moving(ev.dynamic_speed_mps);
@@ -344,9 +347,18 @@ void MetricsAccumulator::add(const FrameOutput& out) {
       for (const auto& [x, z] : t.corners_xz) b.corners.emplace_back(x, z);
       track_boxes.push_back(std::move(b));
     }
-    for (const auto& [a, t] : match_tracks(truth_boxes, track_boxes, ev.track_gate_m)) {
+    std::vector<int> previous(frame.actors.size(), -1);  // each actor's track of the previous frame, by index
+    for (std::size_t a = 0; a < frame.actors.size(); ++a) {
+      const auto last = last_track_of_actor_.find(frame.actors[a].id);
+      if (last == last_track_of_actor_.end()) continue;
+      for (std::size_t t = 0; t < tracks.size(); ++t)
+        if (tracks[t].id == last->second) previous[a] = static_cast<int>(t);
+    }
+    last_track_of_actor_.clear();
+    for (const auto& [a, t] : match_tracks(truth_boxes, track_boxes, ev.track_gate_m, previous)) {
       track_of_actor[static_cast<std::size_t>(a)] = t;
       tracks[static_cast<std::size_t>(t)].truth_id = frame.actors[static_cast<std::size_t>(a)].id;
+      last_track_of_actor_[frame.actors[static_cast<std::size_t>(a)].id] = tracks[static_cast<std::size_t>(t)].id;
     }
   }
   std::vector<TrackTally::Truth> moving_truth;

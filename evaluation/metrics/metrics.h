@@ -52,6 +52,7 @@ class MetricsAccumulator {
   RunRecord record_;
   Counts counts_;
   TrackTally track_tally_;
+  std::map<std::string, int> last_track_of_actor_;  // actor id -> the track matched to it in the previous frame
   std::map<std::string, std::pair<long, long>> static_tally_;    // id -> (occupied cells, labelled static)
   std::map<std::string, std::pair<long, long>> dynamic_tally_;   // id -> (occupied cells while moving, labelled dynamic)
   std::map<std::string, std::array<double, 4>> quality_sums_;   // band -> measured, matched, reference, matched

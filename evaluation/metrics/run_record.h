@@ -39,6 +39,9 @@ struct TrackFrame {
   int id = 0;
   double x_m = 0, z_m = 0, vx_mps = 0, vz_mps = 0;
   double speed_mps = 0, orientation_deg = 0;
+  double speed_sigma_mps = 0;      // along its velocity
+  double length_m = 0, width_m = 0;  // its extents along the box's first and second axes
+  int age = 0, hits = 0;           // frames since its birth; frames it was measured in
   std::vector<std::pair<double, double>> corners_xz;  // its box, counter-clockwise
   std::string truth_id;            // the actor matched to it, empty: none
   bool coasting = false;

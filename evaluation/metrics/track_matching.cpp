@@ -16,14 +16,32 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 std::vector<std::pair<int, int>> match_tracks(const std::vector<MatchBox>& truth, const std::vector<MatchBox>& tracks,
-                                              double gate_m) {
-  std::vector<std::vector<double>> cost(truth.size(), std::vector<double>(tracks.size(), std::numeric_limits<double>::infinity()));
+                                              double gate_m, const std::vector<int>& previous) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(truth.size(), std::vector<double>(tracks.size(), kInf));
   for (std::size_t i = 0; i < truth.size(); ++i)
     for (std::size_t j = 0; j < tracks.size(); ++j) {
       const double d = (truth[i].centre - tracks[j].centre).norm();
       if (d < gate_m || convex_overlap_area(truth[i].corners, tracks[j].corners) > 0) cost[i][j] = d;
     }
-  return objects::assign(cost);
+  // The previous frame's pairs that are still allowed are kept; their rows and columns leave the
+  // assignment.
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<char> track_kept(tracks.size(), 0);
+  for (std::size_t i = 0; i < truth.size() && i < previous.size(); ++i) {
+    const int j = previous[i];
+    if (j < 0 || static_cast<std::size_t>(j) >= tracks.size() || track_kept[static_cast<std::size_t>(j)]) continue;
+    if (cost[i][static_cast<std::size_t>(j)] == kInf) continue;
+    pairs.emplace_back(static_cast<int>(i), j);
+    track_kept[static_cast<std::size_t>(j)] = 1;
+    std::fill(cost[i].begin(), cost[i].end(), kInf);
+  }
+  for (auto& row : cost)
+    for (std::size_t j = 0; j < tracks.size(); ++j)
+      if (track_kept[j]) row[j] = kInf;
+  for (const auto& pair : objects::assign(cost)) pairs.push_back(pair);
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
 }
 
 void TrackTally::add_frame(const std::vector<Truth>& moving, int false_tracks) {

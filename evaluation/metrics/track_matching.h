@@ -16,10 +16,14 @@ struct MatchBox {
   std::vector<Eigen::Vector2d> corners;  // bird's-eye outline
 };
 
-// One frame: truth boxes against track boxes, solved globally (Hungarian) on centre distance. A
-// pair is allowed when the centres are within gate_m or the boxes overlap. (truth, track) pairs.
+// One frame: truth boxes against track boxes. A pair is allowed when the centres are within gate_m
+// or the boxes overlap. As CLEAR MOT prescribes (Bernardin and Stiefelhagen 2008, 2.1.2), a truth's
+// track of the previous frame (`previous[truth]`, an index into `tracks`, -1: none; empty: no
+// previous frame) stays its match while that pair is allowed, even when another track has come
+// closer: a second track on one object is a false track, not a switch. The rest is solved globally
+// (Hungarian) on centre distance. (truth, track) pairs, by truth.
 std::vector<std::pair<int, int>> match_tracks(const std::vector<MatchBox>& truth, const std::vector<MatchBox>& tracks,
-                                              double gate_m);
+                                              double gate_m, const std::vector<int>& previous = {});
 
 // The run's tally over the frames, for the moving truth objects the camera sees.
 class TrackTally {

@@ -295,6 +295,31 @@ std::string frames_csv_text(const RunRecord& record) {
 
 void write_frames_csv(const RunRecord& record, const fs::path& file) { write_text_file(file, frames_csv_text(record)); }
 
+std::string tracks_csv_text(const RunRecord& record) {
+  std::string out =
+      "frame,time_s,track_id,status,truth_id,x_m,z_m,vx_mps,vz_mps,speed_kmh,speed_sigma_kmh,orientation_deg,"
+      "length_m,width_m,age,hits,moving\n";
+  std::vector<const FrameSummary*> frames;
+  for (const FrameSummary& s : record.frame_summaries) frames.push_back(&s);
+  std::stable_sort(frames.begin(), frames.end(), [](const FrameSummary* a, const FrameSummary* b) { return a->frame < b->frame; });
+  for (const FrameSummary* s : frames) {
+    std::vector<const TrackFrame*> tracks;
+    for (const TrackFrame& t : s->tracks) tracks.push_back(&t);
+    std::stable_sort(tracks.begin(), tracks.end(), [](const TrackFrame* a, const TrackFrame* b) { return a->id < b->id; });
+    for (const TrackFrame* t : tracks) {
+      out += std::to_string(s->frame) + ',' + csv_number(s->time_s) + ',' + std::to_string(t->id) + ',' +
+             (t->coasting ? "coasting" : "confirmed") + ',' + csv_field(t->truth_id) + ',' + csv_number(t->x_m) + ',' +
+             csv_number(t->z_m) + ',' + csv_number(t->vx_mps) + ',' + csv_number(t->vz_mps) + ',' +
+             csv_number(t->speed_mps * kKmhPerMps) + ',' + csv_number(t->speed_sigma_mps * kKmhPerMps) + ',' +
+             csv_number(t->orientation_deg) + ',' + csv_number(t->length_m) + ',' + csv_number(t->width_m) + ',' +
+             std::to_string(t->age) + ',' + std::to_string(t->hits) + ',' + (t->moving ? "1" : "0") + '\n';
+    }
+  }
+  return out;
+}
+
+void write_tracks_csv(const RunRecord& record, const fs::path& file) { write_text_file(file, tracks_csv_text(record)); }
+
 std::string sanitize_id(const std::string& id) {
   std::string out;
   for (const char c : id) {

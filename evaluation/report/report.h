@@ -22,6 +22,13 @@ namespace pgt::eval {
 std::string frames_csv_text(const RunRecord& record);
 void write_frames_csv(const RunRecord& record, const std::filesystem::path& file);
 
+// tracks.csv: one row per frame and reported object track (frames in order, tracks by id), columns
+//   frame,time_s,track_id,status,truth_id,x_m,z_m,vx_mps,vz_mps,speed_kmh,speed_sigma_kmh,
+//   orientation_deg,length_m,width_m,age,hits,moving
+// status: confirmed | coasting; truth_id: the actor matched to it (empty: a false track).
+std::string tracks_csv_text(const RunRecord& record);
+void write_tracks_csv(const RunRecord& record, const std::filesystem::path& file);
+
 // A file-name-safe form of an object id: [A-Za-z0-9_-] kept, anything else becomes '_'.
 std::string sanitize_id(const std::string& id);
 

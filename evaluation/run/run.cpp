@@ -63,7 +63,7 @@ void remove_previous_outputs(const fs::path& out) {
     const bool plot = name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0 &&
                       (name.rfind("speed_", 0) == 0 || name.rfind("orientation_", 0) == 0 ||
                        name.rfind("panel_", 0) == 0 || name == "timing.png" || name == "particles.png");
-    if (plot || name == "frames.csv" || name == "report.html" || name == "panels.mp4") fs::remove(entry.path(), error);
+    if (plot || name == "frames.csv" || name == "tracks.csv" || name == "report.html" || name == "panels.mp4") fs::remove(entry.path(), error);
   }
 }
 
@@ -265,7 +265,8 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
 
   // Everything into the staging folder, then moved in; metrics.json last.
   write_frames_csv(record, staging.path() / "frames.csv");
-  std::vector<fs::path> outputs = {"frames.csv"};
+  write_tracks_csv(record, staging.path() / "tracks.csv");
+  std::vector<fs::path> outputs = {"frames.csv", "tracks.csv"};
   if (options.report) {
     std::optional<fs::path> video;
     if (video_index > 0) {

@@ -34,7 +34,7 @@ TEST_P(HostilePath, RunsToTheEndAndRunsNothingFromThePath) {
   const int code = pgt_main({"run", (kScenarios / "follow_leader").string(), "--frames", "12", "--no-cache", "--out", out.string()});
   EXPECT_TRUE(code == 0 || code == 1) << "exit " << code;
   EXPECT_FALSE(fs::exists(marker)) << "the path ran as a command";
-  for (const char* f : {"metrics.json", "frames.csv", "report.html", "timing.png", "particles.png", "panels.mp4"})
+  for (const char* f : {"metrics.json", "frames.csv", "tracks.csv", "report.html", "timing.png", "particles.png", "panels.mp4"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
 }
 

@@ -26,6 +26,20 @@ TEST(MatchTracks, GlobalNotGreedyAndGated) {
   EXPECT_EQ(match_tracks({box(0, 10, 3.0)}, {box(0, 12.9, 0.5)}, 2.5).size(), 1u);
 }
 
+TEST(MatchTracks, KeepsThePreviousFramesPairWhileItHolds) {
+  // Track 0 matched the truth last frame; track 1 has come closer. CLEAR MOT keeps track 0 ...
+  const std::vector<MatchBox> truth = {box(0, 10)};
+  const std::vector<MatchBox> tracks = {box(1.5, 10, 0.5), box(0.2, 10, 0.5)};
+  EXPECT_EQ(match_tracks(truth, tracks, 2.5), (std::vector<std::pair<int, int>>{{0, 1}}));
+  EXPECT_EQ(match_tracks(truth, tracks, 2.5, {0}), (std::vector<std::pair<int, int>>{{0, 0}}));
+  // ... until the pair is no longer allowed (beyond the gate, no overlap): then the closest.
+  const std::vector<MatchBox> gone = {box(4.0, 10, 0.5), box(0.2, 10, 0.5)};
+  EXPECT_EQ(match_tracks(truth, gone, 2.5, {0}), (std::vector<std::pair<int, int>>{{0, 1}}));
+  // A kept track is not offered to another truth; the others are solved globally.
+  const std::vector<MatchBox> two = {box(0, 10), box(1.6, 10)};
+  EXPECT_EQ(match_tracks(two, tracks, 2.5, {0, -1}), (std::vector<std::pair<int, int>>{{0, 0}, {1, 1}}));
+}
+
 TEST(TrackTally, ClearMotAndIdf1OnAKnownSequence) {
   // Ten frames of car "a": track 1 in frames 0-5, missed in 6, track 2 in 7-9 (one switch).
   // Car "b" tracked by 3 throughout, at 0.5 m. One false track in frames 0 and 1.

@@ -219,6 +219,26 @@ TEST_F(ReportTest, FramesCsvHasOneRowPerFrameAndObject) {
   EXPECT_NE(csv.find("\n20,1.000000,pole.1,static_obstacle,1,"), std::string::npos);
 }
 
+TEST_F(ReportTest, TracksCsvHasOneRowPerFrameAndReportedTrack) {
+  RunRecord r = sample_record();
+  TrackFrame matched;
+  matched.id = 3, matched.truth_id = "leader", matched.x_m = 0.5, matched.z_m = 12, matched.vz_mps = 10;
+  matched.speed_mps = 10, matched.speed_sigma_mps = 0.5, matched.orientation_deg = 90, matched.length_m = 4.5;
+  matched.width_m = 1.8, matched.age = 7, matched.hits = 6, matched.moving = true;
+  TrackFrame ghost;
+  ghost.id = 1, ghost.truth_id = "a,b", ghost.coasting = true;
+  r.frame_summaries[2].tracks = {matched, ghost};  // out of id order: written by id
+  write_tracks_csv(r, dir_ / "tracks.csv");
+  const std::string csv = read(dir_ / "tracks.csv");
+  EXPECT_EQ(csv,
+            "frame,time_s,track_id,status,truth_id,x_m,z_m,vx_mps,vz_mps,speed_kmh,speed_sigma_kmh,orientation_deg,"
+            "length_m,width_m,age,hits,moving\n"
+            "2,0.100000,1,coasting,\"a,b\",0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,0.000000,"
+            "0.000000,0,0,0\n"
+            "2,0.100000,3,confirmed,leader,0.500000,12.000000,0.000000,10.000000,36.000000,1.800000,90.000000,"
+            "4.500000,1.800000,7,6,1\n");
+}
+
 TEST(SanitizeId, KeepsSafeCharacters) {
   EXPECT_EQ(sanitize_id("veh.1/a b"), "veh_1_a_b");
   EXPECT_EQ(sanitize_id("Leader-2_x"), "Leader-2_x");
