@@ -23,8 +23,7 @@ checks:
   - { metric: objects.target.orientation_motion_mae_deg, max: 1.0,
       expect_fail: "the grid velocity's direction is off by a few degrees while the speed builds up: median 2.8 deg (2.3-11.6)" }
 # The object layer (docs/tracks.md): issue 25's bounds, stereo, median over seeds 1-5.
-  - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
-      expect_fail: "2.01 km/h (1.95-2.08) over seeds 1-5 with the L-shape searched in 2 deg steps; 1 deg steps give 1.96 but lose the oncoming car's and urban_mixed's incoming cars' tracks (docs/tracks.md): the first frames, while the car enters the view cut by its edge, carry most of the error" }
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0 }
   - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
   - { metric: objects.target.track.speed_converge_frames, max: 15 }
   - { metric: objects.target.track.orientation_mae_deg, max: 1.5 }

@@ -58,7 +58,11 @@ struct ObjectConfig {
   double merge_fraction = 0.5;  // "mostly": this share of the cluster's cells
 
   // --- Life cycle.
-  int confirm_hits = 3;         // confirmed after this many hits ...
+  // Confirmed after this many hits ... Measured over seeds 1-5 against 3: crossing's
+  // track.speed_mae_all_kmh 2.01 -> 1.43 (its second visible frame had no track), cut_in's
+  // 1.20 -> 1.05, tracks.mota up on crossing, cut_in, oncoming, follow_leader, down 0.02 on highway
+  // (false tracks 0.12 -> 0.17 per frame) and 0.01 on urban_mixed (docs/tracks.md).
+  int confirm_hits = 2;
   int confirm_window = 5;       // ... within this many frames of its birth
   int max_misses = 5;           // deleted after this many frames without a measurement
   int min_cluster_cells = 3;    // clusters with fewer bird's-eye cells are not measured

@@ -22,17 +22,22 @@ const Track* track_near(const std::vector<Track>& tracks, const Eigen::Vector2d&
   return best;
 }
 
-double mean_abs(const std::vector<double>& v, std::size_t from) {
+// The mean of |v| over the tracked frames whose track is at least `min_age` frames old.
+double mean_abs(const std::vector<double>& v, const std::vector<int>& age, int min_age) {
   double sum = 0;
-  for (std::size_t k = from; k < v.size(); ++k) sum += std::abs(v[k]);
-  return v.size() > from ? sum / static_cast<double>(v.size() - from) : 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (age[k] >= min_age) sum += std::abs(v[k]), ++n;
+  return n > 0 ? sum / n : 0.0;
 }
 
 // A car crossing the view at `heading_deg` and `speed_mps` through (x0, z0) at frame 20, standing
 // ego, perfect sensor with the default view. Returns the speed error (m/s) and heading error (deg)
-// of the track on each frame the car is tracked, and the number of distinct track ids.
+// of the track on each frame the car is tracked, with the track's age (frames since its first
+// view), and the number of distinct track ids.
 struct CrossingResult {
   std::vector<double> speed_error, heading_error_deg;
+  std::vector<int> age;
   std::set<int> ids;
   int frames_tracked = 0;
 };
@@ -53,6 +58,7 @@ CrossingResult cross(double heading_deg, double speed_mps, Eigen::Vector2d throu
       ++r.frames_tracked;
       r.ids.insert(t->id);
       r.speed_error.push_back(t->speed_mps() - speed_mps);
+      r.age.push_back(t->age);
       double d = std::fmod(std::abs(t->orientation_deg(0.5) - heading_deg), 360.0);
       r.heading_error_deg.push_back(std::min(d, 360.0 - d));
     }
@@ -66,12 +72,14 @@ TEST(ObjectTracker, ACrossingCarIsOneTrackWithItsSpeedWithinAFewFrames) {
   const CrossingResult r = cross(135.0, v, {0.0, 15.0}, 40);
   EXPECT_EQ(r.ids.size(), 1u);
   ASSERT_GT(r.frames_tracked, 25);
-  // From the 8th tracked frame on, within 1 km/h and 1 deg, 0.3 km/h on average: the growing view
-  // does not move the track. (What is left is the lattice: an end moves by whole cells' means.)
-  EXPECT_LT(mean_abs(r.speed_error, 8) * 3.6, 0.3);
-  for (std::size_t k = 8; k < r.speed_error.size(); ++k) {
-    EXPECT_LT(std::abs(r.speed_error[k]) * 3.6, 1.0) << "tracked frame " << k;
-    EXPECT_LT(r.heading_error_deg[k], 1.0) << "tracked frame " << k;
+  // From 10 frames (0.5 s) after its first view on, within 1 km/h and 1 deg, 0.3 km/h on average:
+  // the growing view does not move the track. (What is left is the lattice: an end moves by whole
+  // cells' means.)
+  EXPECT_LT(mean_abs(r.speed_error, r.age, 10) * 3.6, 0.3);
+  for (std::size_t k = 0; k < r.speed_error.size(); ++k) {
+    if (r.age[k] < 10) continue;
+    EXPECT_LT(std::abs(r.speed_error[k]) * 3.6, 1.0) << "age " << r.age[k];
+    EXPECT_LT(r.heading_error_deg[k], 1.0) << "age " << r.age[k];
   }
 }
 
@@ -81,9 +89,10 @@ TEST(ObjectTracker, EveryHeadingAtRoadSpeeds) {
       const CrossingResult r = cross(heading, kmh / 3.6, {0.0, 15.0}, 36);
       EXPECT_EQ(r.ids.size(), 1u) << heading << " deg " << kmh << " km/h";
       ASSERT_GT(r.speed_error.size(), 12u) << heading << " deg " << kmh << " km/h";
-      EXPECT_LT(mean_abs(r.speed_error, 10) * 3.6, 0.5) << heading << " deg " << kmh << " km/h";
-      for (std::size_t k = 10; k < r.speed_error.size(); ++k)
-        EXPECT_LT(std::abs(r.speed_error[k]) * 3.6, 1.0) << heading << " deg " << kmh << " km/h, tracked frame " << k;
+      EXPECT_LT(mean_abs(r.speed_error, r.age, 12) * 3.6, 0.5) << heading << " deg " << kmh << " km/h";
+      for (std::size_t k = 0; k < r.speed_error.size(); ++k)
+        if (r.age[k] >= 12)
+          EXPECT_LT(std::abs(r.speed_error[k]) * 3.6, 1.0) << heading << " deg " << kmh << " km/h, age " << r.age[k];
     }
   }
 }
