@@ -4,7 +4,7 @@
 // over the configuration without rendering (sim/simulation.h: record_tracks).
 //
 // The count is a proxy of what the camera sees: for each step and candidate vehicle, the other
-// moving actors (vehicles and walking persons faster than ViewCone::min_speed_mps, DESIGN's dynamic
+// moving actors (vehicles and walking persons faster than ViewCone::min_speed_mps, the bench's dynamic
 // threshold: a queue at a red light is not worth following) whose box centre lies ahead of its front bumper within
 // range and inside the horizontal field of view, summed over the steps. Occlusion, actor size and
 // the camera's offset from the bumper are ignored.

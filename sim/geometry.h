@@ -1,5 +1,5 @@
 #pragma once
-// Pure frame conversions between SUMO's conventions and the ego frame (DESIGN.md §3).
+// Pure frame conversions between SUMO's conventions and the ego frame (docs/architecture.md, "Frames, units, conventions").
 // No libsumo: tested against closed-form answers.
 #include <optional>
 #include <vector>

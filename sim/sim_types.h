@@ -2,7 +2,7 @@
 // Plain-data ground truth produced by the SUMO adapter. No libsumo here: every consumer
 // (renderer, tracker evaluation, the pgt command) sees only these structs.
 //
-// Frames (DESIGN.md §3): world = SUMO's x east, y north, metres; headings are radians
+// Frames (docs/architecture.md, "Frames, units, conventions"): world = SUMO's x east, y north, metres; headings are radians
 // counter-clockwise from east. Ego frame: x right, z forward, origin on the road directly
 // below the left camera.
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// From pipeline frames to the bench's numbers (DESIGN.md section 5): ground-truth cells from the
+// From pipeline frames to the bench's numbers (docs/outputs.md): ground-truth cells from the
 // rendered depth and actor ids, per-object speed and orientation series (grid and cuboid),
 // grid metrics, timings, and the scenario's checks.
 #include <array>

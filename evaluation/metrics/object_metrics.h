@@ -1,6 +1,6 @@
 #pragma once
-// Per-object speed and orientation figures from one object's series (DESIGN.md §5 definitions,
-// README "Metric definitions"). Pure: a series in, numbers out (NaN where a figure cannot be
+// Per-object speed and orientation figures from one object's series (docs/outputs.md,
+// "metrics.json keys"). Pure: a series in, numbers out (NaN where a figure cannot be
 // computed), so each definition is tested on synthetic series with exact answers.
 //
 // Every figure reads one estimate against the truth, over the frames where the object is visible:

@@ -17,7 +17,7 @@ namespace pgt::eval {
 // The evaluation's own parameters (`evaluation.<field>` in the scenario or --set).
 // How an object's speed is read from the grid cells that truth attributes to it.
 enum class ObjectSpeed {
-  kMean,         // DESIGN.md §5, the seed paper's follow-the-leader method: occupancy-weighted mean velocity
+  kMean,         // docs/outputs.md, the seed paper's follow-the-leader method: occupancy-weighted mean velocity
   kInformation,  // occupancy x inverse velocity covariance weighted: each cell counts along the
                  // directions its particles constrain (a car's side says little about speed along it)
 };

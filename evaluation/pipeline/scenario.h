@@ -1,5 +1,5 @@
 #pragma once
-// The scenario.yaml contract (DESIGN.md §5), parsed into plain data. yaml-cpp stays in
+// The scenario.yaml contract (docs/scenario-file.md), parsed into plain data. yaml-cpp stays in
 // scenario.cpp; every error is a ScenarioError whose message reads "FILE:LINE: KEY: what" for
 // scenario.yaml and --params files, "--set KEY: what" for the command line.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Sensor replay (DESIGN.md §5): everything before the tracker (SUMO, rendering, stereo, elevation
+// Sensor replay (docs/regression.md, "Sensor replay"): everything before the tracker (SUMO, rendering, stereo, elevation
 // map, the raw measurement grid, and what the metrics, the reconstruction and the panels read of
 // it) is recorded once per key and replayed when the key matches.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// metrics.json (DESIGN.md §5 contract): the run's flattened metrics as nested JSON objects,
+// metrics.json (docs/outputs.md, "metrics.json keys"): the run's flattened metrics as nested JSON objects,
 // with the scenario, frame count and seed first and the check results last.
 #include <filesystem>
 #include <string>

@@ -23,7 +23,7 @@ constexpr int kTitle = 20;       // grid panel titles
 constexpr int kGap = 10;         // between panels
 constexpr int kLegendWidth = 150;
 constexpr double kNearClipM = 0.2;        // box edges are clipped in front of the camera
-constexpr double kStaticSpeedMps = 0.5;   // DESIGN §5: slower is static (as the truth's rule)
+constexpr double kStaticSpeedMps = 0.5;   // slower is static, as the truth's rule (docs/outputs.md: moving)
 constexpr double kRangeTickM = 10.0;      // distance lines on the grid panels
 
 const cv::Scalar kBackground(255, 255, 255);

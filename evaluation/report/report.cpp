@@ -119,7 +119,7 @@ Figure orientation_figure(const RunRecord& record, const ObjectSeries& s) {
     truth = truth ? nearest_equivalent(o.truth_orientation_deg, *truth, 360.0) : o.truth_orientation_deg;
     const double motion = o.visible && o.motion_orientation_deg
                               ? nearest_equivalent(*o.motion_orientation_deg, *truth, 360.0) : NAN;
-    // Geometry has a 180° ambiguity (DESIGN §3): shown as the nearer of θ and θ + 180°.
+    // Geometry has a 180° ambiguity (docs/architecture.md, frames): shown as the nearer of θ and θ + 180°.
     const double geometry = o.visible && o.geometry_orientation_deg
                                 ? nearest_equivalent(*o.geometry_orientation_deg, *truth, 180.0) : NAN;
     data << o.frame << ' ' << dat_number(*truth) << ' ' << dat_number(motion) << ' ' << dat_number(geometry) << '\n';

@@ -1,7 +1,7 @@
 #pragma once
-// What a user of `pgt run` reads (DESIGN.md §5): frames.csv, the gnuplot plots (paper Fig. 11,
+// What a user of `pgt run` reads (docs/outputs.md): frames.csv, the gnuplot plots (paper Fig. 11,
 // 12 and 16, plus timings and particle counts), the panel video and the self-contained
-// report.html. metrics.json is in json_writer.h, the panels (Fig. 10) in panels.h.
+// report.html. metrics.json is in metrics_json.h, the panels (Fig. 10) in panels.h.
 // Every writer goes through a temporary file and a rename, so an interrupted run never leaves
 // a file that looks complete; errors are std::runtime_error naming the file or the tool.
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// One scenario end to end with every output of DESIGN.md section 5, shared by `pgt run` and
+// One scenario end to end with every output of docs/outputs.md, shared by `pgt run` and
 // `pgt suite`.
 #include <cstdint>
 #include <filesystem>

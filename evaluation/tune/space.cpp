@@ -85,7 +85,7 @@ MetricRef parse_metric(const Errors& e, const YAML::Node& node, const std::strin
   try {
     validate_check_metrics({probe});
   } catch (const ScenarioError&) {
-    e.fail(node, where, "unknown metric '" + m.key + "' (see DESIGN.md: outputs of pgt run)");
+    e.fail(node, where, "unknown metric '" + m.key + "' (see docs/outputs.md)");
   }
   return m;
 }

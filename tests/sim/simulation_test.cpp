@@ -67,7 +67,7 @@ TEST(Simulation, FollowLeaderMatchesTheScriptedState) {
 }
 
 // Circle: yaw rate v/R within 1%, and a static pole seen from the moving ego obeys the exact
-// rigid 2-D motion from (speed, yaw rate) over dt (DESIGN §3, the physical test).
+// rigid 2-D motion from (speed, yaw rate) over dt (docs/architecture.md, frames: the physical test).
 TEST(Simulation, CircleYawRateAndRigidMotion) {
   const double radius = 35, v_front = 5.5556, half_baseline = 0.15;
   Simulation sim(circular());

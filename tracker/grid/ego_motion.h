@@ -5,7 +5,7 @@
 // and its origin travels the chord d = 2 v dt sin(psi/2) / psi (eq. 4) of the arc, at angle
 // psi/2 from the old forward axis. The paper's eq. 5-6 write d cos(psi) and d sin(psi) for the x
 // and z displacements, which with x to the right and z forward would move a car driving straight
-// sideways; DESIGN.md section 3 notes this. Here the chord direction is (-sin(psi/2), cos(psi/2))
+// sideways; docs/architecture.md (frames) notes this. Here the chord direction is (-sin(psi/2), cos(psi/2))
 // and a point p in the old frame is at R(-psi) (p - t) in the new one: a static point stays static.
 #include <cmath>
 

@@ -23,7 +23,7 @@ struct MotionSignature {
 //      walking past a parked car);
 //  (c) both move -> join when the orientations differ by less than
 //      max_orientation_difference_deg and the speeds by less than
-//      max_speed_difference_fraction of the larger (DESIGN §4: 30°, 30%).
+//      max_speed_difference_fraction of the larger (the journal version: 30°, 30%).
 // With use_motion false every vicinity candidate joins (Fig. 13).
 bool may_join(const MotionSignature& obstacle, const MotionSignature& candidate,
               const ReconstructionConfig& config);

@@ -17,7 +17,7 @@ struct ReconstructionConfig {
 
   // --- Motion of a point, from its tracking-grid cell (eq. 2).
   // A cell slower than this is static (no motion), whatever its velocity says.
-  float static_speed_mps = 0.5f;  // the bench's truth threshold for "dynamic" (DESIGN §5)
+  float static_speed_mps = 0.5f;  // the bench's truth threshold for "dynamic" (docs/outputs.md: moving)
   // When true, a cell must also carry the tracker's 2-sigma dynamic flag to count as moving.
   bool require_dynamic_flag = false;
 
@@ -34,7 +34,7 @@ struct ReconstructionConfig {
   // A polar cell moves when at least this fraction of its points move.
   float cell_moving_fraction = 0.5f;
 
-  // --- Labelling (Fig. 7, DESIGN §4).
+  // --- Labelling (Fig. 7; the journal version's neighbours).
   bool use_motion = true;        // false: vicinity alone (Fig. 13); true: vicinity + motion (Fig. 14)
   int neighbour_reach_cells = 2; // grid distance < 3 in angle and range indices (journal version)
   // Depth coherency: the mean point ranges of two neighbouring cells may differ by at most

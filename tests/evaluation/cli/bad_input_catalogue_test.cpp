@@ -1,5 +1,6 @@
-// The bad-input catalogue (DESIGN.md §5): one row per bad command line or input file, across every
-// command, through pgt_main (the executable's code path). Each row asserts
+// The bad-input catalogue (exit 2, one line on stderr naming the file, key or line): one row per
+// bad command line or input file, across every command, through pgt_main (the executable's code
+// path). Each row asserts
 //   - exit code 2;
 //   - stderr is one error line: its FIRST line is "pgt CMD: error: MESSAGE" with a non-empty
 //     MESSAGE, and everything after it is either nothing or exactly the command's usage text (a

@@ -69,7 +69,7 @@ TEST(MetricDirections, OneEntryEachWithADoc) {
   }
 }
 
-// Every key metrics.cpp (MetricsAccumulator::finish) and DESIGN.md §5 name: a metric dropped from the
+// Every key metrics.cpp (MetricsAccumulator::finish) and docs/outputs.md name: a metric dropped from the
 // table would lose its verdict silently, so this list fails first.
 TEST(MetricDirections, EveryBenchMetricIsDeclared) {
   std::vector<std::string> keys = {"frames",

@@ -145,7 +145,7 @@ struct MovingCase {
 class MovingObject : public ::testing::TestWithParam<MovingCase> {};
 
 struct Convergence {
-  int lag = -1;                   // frames, DESIGN.md's definition with a 2 km/h band
+  int lag = -1;                   // frames, docs/outputs.md's speed_lag_frames, a 2 km/h band
   double bias_x = 0, bias_z = 0;  // mean error after the lag, km/h
   double mae = 0;                 // mean absolute error after the lag, km/h
 };

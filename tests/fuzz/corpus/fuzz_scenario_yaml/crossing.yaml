@@ -1,5 +1,5 @@
 # A car crossing the view on a straight road, from a standing or moving ego (the issue's
-# "moving objects" family; DESIGN.md §3 frames). The SUMO inputs are generated from the
+# "moving objects" family; frames: docs/architecture.md). The SUMO inputs are generated from the
 # parameters at run time (evaluation/pipeline/scenario_generator.h, straight_path): the car passes
 # the point (offset_m, distance_m) of the ego frame heading heading_deg; the run lasts from its
 # front entering the view to its rear leaving it. Default case: the paper's crossing heading
