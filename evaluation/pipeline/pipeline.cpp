@@ -80,6 +80,7 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   const int first_column = c.stereo.sensor == stereo::Sensor::kStereo ? c.stereo.num_disparities : 0;
   c.view.tan_left = (first_column - c.camera.principal_u()) / c.camera.focal_px;
   c.view.tan_right = (c.camera.width - 1 - c.camera.principal_u()) / c.camera.focal_px;
+  c.view.tan_image_left = -c.camera.principal_u() / c.camera.focal_px;
   c.view.max_range_m = c.reconstruction.polar_max_range_m;
 
   c.settings.emplace_back("scenario", scenario.name);

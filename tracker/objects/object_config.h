@@ -39,7 +39,10 @@ struct ObjectConfig {
   double imm_manoeuvre_accel_sigma_mps2 = 3.0;  // ... and the manoeuvring model's
   double imm_switch_per_frame = 0.05;           // probability of changing model between two frames
   double jerk_sigma_mps3 = 4.0;    // constant acceleration: white jerk density
-  double init_speed_sigma_mps = 20.0;  // a new track's velocity: 0 with this sigma per axis
+  // A new track's velocity: 0 with this sigma per axis. 40 was measured (seeds 1-5): highway's
+  // ahead lag 19 -> 10 frames and crossing's track.speed_mae_all_kmh 1.43 -> 1.19, but urban_mixed's
+  // in_2 track.speed_mae_kmh 0.97 -> 12.1, oncoming's 7.6 -> 9.1 and cut_in's tracks.mota 0.95 -> 0.90.
+  double init_speed_sigma_mps = 20.0;
   double init_accel_sigma_mps2 = 3.0;  // ... and its acceleration (constant acceleration)
   // The extents along the box axes are in the state too: a new track's are its first view's, with
   // this sigma (a view is a lower bound of the object), and they may change by this per sqrt(s).
@@ -75,6 +78,10 @@ struct SensorView {
   // The wedge x/z in [tan_left, tan_right] of the left camera with depth (SGBM gives none in the
   // image's first num_disparities columns), and the farthest range a point is used at.
   double tan_left = -0.4267, tan_right = 0.5333;
+  // The image's own left edge (at or left of tan_left): an established track whose box has left the
+  // depth wedge but not the image coasts there (the camera still sees the object, without depth)
+  // until it leaves the image or misses too often.
+  double tan_image_left = -0.5325;
   double max_range_m = 60.0;
 };
 

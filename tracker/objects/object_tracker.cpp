@@ -135,11 +135,18 @@ double ObjectTracker::axis_angle_for(const Track& t, double fit_angle) const {
 }
 
 bool ObjectTracker::in_view(const Track& t) const {
-  // Some of its box still inside the sensor's wedge and range.
+  // Some of its box still inside the sensor's wedge and range. An established track (measured in
+  // at least as many frames as the confirmation window) is still in view in the image's columns
+  // left of the wedge, which have no depth: it coasts there on its velocity. (Letting every track
+  // coast there was measured: a 4-hit ghost beside the crossing car coasted 5 frames more,
+  // crossing's tracks.false_tracks_per_frame 0.10 -> 0.15; the velocity's heading known to 10 deg
+  // as the test ends a slow car's coasting within two frames, its uncertainty growing.)
+  const bool established = t.hits >= config_.confirm_window;
+  const double tan_left = established ? std::min(view_.tan_image_left, view_.tan_left) : view_.tan_left;
   for (const Eigen::Vector2d& c : t.corners()) {
     if (c.y() <= 0.1 || c.norm() > view_.max_range_m + 5.0) continue;
     const double tan = c.x() / c.y();
-    if (tan >= view_.tan_left && tan <= view_.tan_right) return true;
+    if (tan >= tan_left && tan <= view_.tan_right) return true;
   }
   return false;
 }

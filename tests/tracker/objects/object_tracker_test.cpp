@@ -122,7 +122,9 @@ TEST(ObjectTracker, AStaticBoxSeenFromATurningEgoStaysStatic) {
     const auto points = car.visible_points(view, 0.03);
     std::vector<Cluster> clusters{bin_points(points, config.cell_m)};
     const auto& tracks = tracker.step(clusters, grid::Odometry{v, w, kDt});
-    if (const Track* t = track_near(tracks, car.centre, 3.0); t && k > 10) {
+    // Tracks of at least 5 frames: a track started as the car passes the camera at 2 m (frame 29,
+    // its earlier track lost there) has only its first two views' velocity.
+    if (const Track* t = track_near(tracks, car.centre, 3.0); t && k > 10 && t->age >= 5) {
       ++tracked;
       worst = std::max(worst, t->speed_mps());
     }
@@ -152,6 +154,37 @@ TEST(ObjectTracker, ASeededRunRepeatsAndTracksDieOutOfView) {
     return out;
   };
   EXPECT_EQ(run(), run());
+}
+
+TEST(ObjectTracker, ATrackCoastsThroughTheColumnsWithoutDepthAndDiesAtTheImagesEdge) {
+  // A car driving left at 6 m/s, 12 m ahead: it leaves the depth wedge (x/z < tan_left) while the
+  // image still sees it (x/z >= tan_image_left, 1.3 m of its path); there the track coasts on its
+  // velocity.
+  ObjectConfig config;
+  config.max_misses = 100;  // only the view ends it
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  int coasted_in_image = 0;
+  bool deleted_beyond_image = false;
+  for (int k = 0; k < 60; ++k) {
+    test::BoxWorld car{{4.0 - 0.3 * k, 12.0}, 0.0};
+    std::vector<Cluster> clusters;
+    const auto points = car.visible_points(view, 0.03);
+    if (points.size() > 10) clusters.push_back(bin_points(points, config.cell_m));
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    double right_edge_tan = -1e9;  // the car's rightmost corner, as the camera sees it
+    for (const Eigen::Vector2d& c : car.corners()) right_edge_tan = std::max(right_edge_tan, c.x() / c.y());
+    const bool beyond_depth = right_edge_tan < view.tan_left, beyond_image = right_edge_tan < view.tan_image_left - 0.05;
+    if (beyond_depth && !beyond_image && !tracks.empty()) {
+      ASSERT_EQ(tracks.size(), 1u);
+      EXPECT_EQ(tracks[0].status, TrackStatus::kCoasting);
+      EXPECT_NEAR(tracks[0].position().x(), car.centre.x(), 0.3) << "frame " << k;
+      ++coasted_in_image;
+    }
+    if (beyond_image) deleted_beyond_image = tracks.empty();
+  }
+  EXPECT_GE(coasted_in_image, 3);
+  EXPECT_TRUE(deleted_beyond_image);
 }
 
 TEST(ObjectTracker, TwoFragmentsOfOneCarAreOneMeasurement) {
