@@ -1,6 +1,6 @@
 # The SUMO adapter: the only target that includes libsumo. Its public headers are plain data.
 find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
-find_package(EXPAT REQUIRED)  # the `height` attributes of the additional files (scenery.cpp)
+find_package(EXPAT REQUIRED)  # the `height` attributes of the additional files (scenery.cpp), output options (sumo_outputs.cpp)
 
 add_library(sim STATIC
   ego_choice.cpp
@@ -8,6 +8,7 @@ add_library(sim STATIC
   odometry.cpp
   scenery.cpp
   simulation.cpp
+  sumo_outputs.cpp
   vehicle_pitch.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 
 #include "sim/geometry.h"
 #include "sim/scenery.h"
+#include "sim/sumo_outputs.h"
 
 namespace pgt::sim {
 namespace {
@@ -112,15 +113,49 @@ std::uint64_t sumo_seed(std::uint64_t seed) {
   return seed <= kMax ? seed : (seed ^ (seed >> 31)) % kMax;
 }
 
-// Loads SUMO for config with SUMO's error log in error_log; throws SimulationError with what SUMO said.
-void load_sumo(const SimulationConfig& config, const std::filesystem::path& error_log) {
+// A private folder per SUMO load, removed with everything in it when the load ends: SUMO's error
+// log and what an output that writes many files would write (sim/sumo_outputs.h).
+class ScratchDir {
+ public:
+  ScratchDir()
+      : path_(std::filesystem::temp_directory_path() /
+              ("pgt_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(g_run_counter++))) {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+    std::filesystem::create_directory(path_, ec);
+    if (ec) throw SimulationError(path_.string() + ": cannot create SUMO's scratch folder: " + ec.message());
+    std::filesystem::permissions(path_, std::filesystem::perms::owner_all, ec);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path error_log() const { return path_ / "error.log"; }
+ private:
+  std::filesystem::path path_;
+};
+
+// Loads SUMO for config with SUMO's error log and any file an output option would write in
+// scratch; throws SimulationError with what SUMO said. Every option of the configuration and of
+// config.extra_sumo_options that writes a file is overridden first (sim/sumo_outputs.h).
+void load_sumo(const SimulationConfig& config, const ScratchDir& scratch) {
+  const std::filesystem::path error_log = scratch.error_log();
+  std::vector<std::string> silenced;
+  try {
+    silenced = silenced_sumo_options(config.sumocfg, config.extra_sumo_options, scratch.path());
+  } catch (const std::runtime_error& e) {
+    throw SimulationError(e.what());
+  }
   std::vector<std::string> args = {"-c", config.sumocfg.string(),
                                    "--step-length", std::to_string(config.dt_s),
                                    "--seed", std::to_string(sumo_seed(config.seed)),
                                    "--error-log", error_log.string(),
                                    "--no-step-log", "true", "--no-warnings", "true",
                                    "--duration-log.disable", "true"};
-  args.insert(args.end(), config.extra_sumo_options.begin(), config.extra_sumo_options.end());
+  args.insert(args.end(), silenced.begin(), silenced.end());
   std::string load_error;
   {
     StderrCapture capture(error_log.string() + ".stderr");
@@ -183,6 +218,7 @@ std::string SimulationConfig::validate() const {
 
 struct Simulation::State {
   SimulationConfig config;
+  std::unique_ptr<ScratchDir> scratch;
   std::filesystem::path error_log;
   std::string ego;
   RoadGeometry road;
@@ -542,10 +578,9 @@ Simulation::Simulation(const SimulationConfig& config) {
   try {
     state_ = std::make_unique<State>(config);
     state_->ego = config.ego_id;
-    state_->error_log = std::filesystem::temp_directory_path() /
-                        ("pgt_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(g_run_counter++) + ".log");
-    std::filesystem::remove(state_->error_log);
-    load_sumo(config, state_->error_log);
+    state_->scratch = std::make_unique<ScratchDir>();
+    state_->error_log = state_->scratch->error_log();
+    load_sumo(config, *state_->scratch);
     try {
       state_->read_road();
       state_->read_scenery();
@@ -560,7 +595,7 @@ Simulation::Simulation(const SimulationConfig& config) {
       if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
     } catch (...) {
     }
-    if (state_) std::filesystem::remove(state_->error_log);
+    state_.reset();  // its scratch folder with it
     g_simulation_active = false;
     throw;
   }
@@ -572,8 +607,7 @@ Simulation::~Simulation() {
   } catch (...) {
     // Closing a simulation that SUMO already ended: nothing left to release.
   }
-  std::error_code ec;
-  std::filesystem::remove(state_->error_log, ec);
+  state_.reset();  // SUMO closed: its scratch folder can go
   g_simulation_active = false;
 }
 
@@ -614,23 +648,20 @@ TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, d
   if (g_simulation_active.exchange(true)) {
     throw SimulationError("another Simulation is still open (libsumo runs one simulation per process)");
   }
-  const std::filesystem::path error_log =
-      std::filesystem::temp_directory_path() /
-      ("pgt_sumo_" + std::to_string(::getpid()) + "_" + std::to_string(g_run_counter++) + ".log");
-  struct Closer {  // closes SUMO and frees the slot however this ends
-    std::filesystem::path log;
+  struct Closer {  // closes SUMO, removes its scratch folder and frees the slot however this ends
+    std::unique_ptr<ScratchDir> scratch;
     ~Closer() {
       try {
         if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
       } catch (...) {
       }
-      std::error_code ec;
-      std::filesystem::remove(log, ec);
+      scratch.reset();
       g_simulation_active = false;
     }
-  } closer{error_log};
-  std::filesystem::remove(error_log);
-  load_sumo(config, error_log);
+  } closer;
+  closer.scratch = std::make_unique<ScratchDir>();
+  const std::filesystem::path error_log = closer.scratch->error_log();
+  load_sumo(config, *closer.scratch);
   TrackRecording out;
   try {
     const double end = libsumo::Simulation::getEndTime();

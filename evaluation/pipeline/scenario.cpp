@@ -17,6 +17,7 @@
 #include "evaluation/io/yaml_input.h"
 #include "evaluation/pipeline/parameters.h"
 #include "evaluation/pipeline/scenario_generator.h"
+#include "sim/sumo_outputs.h"
 
 namespace pgt::eval {
 
@@ -78,6 +79,11 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
           [](S& s, std::string_view v) -> std::optional<std::string> {
             const std::filesystem::path path = s.dir / std::string(v);
             if (auto problem = file_problem(path)) return *problem + ": " + path.string();
+            try {
+              sim::check_sumo_outputs(path);
+            } catch (const std::runtime_error& e) {
+              return std::string(e.what());
+            }
             s.sumocfg = path;
             return std::nullopt;
           },
@@ -437,6 +443,11 @@ void require_distinct_names(const std::vector<std::filesystem::path>& dirs, cons
 
 Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::string& ego) {
   if (auto problem = file_problem(cfg)) throw ScenarioError(cfg.string() + ": " + *problem);
+  try {
+    sim::check_sumo_outputs(cfg);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(e.what());
+  }
   Scenario s;
   s.name = safe_file_name(cfg.stem().string());
   s.dir = cfg.parent_path().empty() ? "." : cfg.parent_path();

@@ -5,6 +5,7 @@ add_executable(sim_tests
   scenery_test.cpp
   vehicle_pitch_test.cpp
   simulation_test.cpp
+  sumo_outputs_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ${PGT_TEST_DEFINITIONS})

@@ -49,6 +49,7 @@ struct Case {
   std::string aux;                  // contents of @AUX (a --params file)
   const char* known_defect = nullptr;
   bool twin = false;                // @SCN2: a second copy of @SCN (scenarios/copy2), the same scenario.yaml
+  std::string sumocfg;              // non-empty: @SCN's follow_leader.sumocfg instead of the real one
 };
 
 // gtest names a failing row by its name, not its bytes.
@@ -81,6 +82,12 @@ std::string nested_block(int levels) {
   return t + std::string(2 * levels, ' ') + "v: 1\n";
 }
 const std::string kSpace = "parameters:\n  tracker.particles_per_cell: { min: 10, max: 20, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n";
+
+// A copy of follow_leader.sumocfg with `more` inside <configuration>, from line 3 on.
+std::string cfg(const std::string& more) {
+  return "<configuration>\n  <input><net-file value=\"follow_leader.net.xml\"/><route-files value=\"follow_leader.rou.xml\"/></input>\n" +
+         more + "</configuration>\n";
+}
 
 // Rows leave their trailing fields out (no scenario copy, no --params file, no known defect).
 #pragma GCC diagnostic push
@@ -138,6 +145,19 @@ const std::vector<Case> kCases = {
   {"tune_yaml_name_with_a_separator", {"tune", "@SCN", "--space", "@AUX", "--out", "@OUT"}, {"scenario.yaml:1: name: 'a/b'"}, "name: a/b\nsumo: { config: follow_leader.sumocfg, ego: ego }\n", kSpace},
   {"sweep_yaml_name_parent_folders", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"scenario.yaml:1: name: '../x'"}, "name: ../x\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
   {"suite_yaml_name_absolute_path", {"suite", "@SCNS", "--out", "@OUT"}, {"scenario.yaml:1: name: '/x'"}, "name: /x\nsumo: { config: follow_leader.sumocfg, ego: ego }\n"},
+  // --- SUMO writes nothing (sim/sumo_outputs.h): an option that makes SUMO write a file and stop is refused
+  {"run_sumocfg_saves_its_configuration", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.config", "follow_leader.sumocfg:3: <save-configuration>: SUMO would write that file and stop"}, kBase, {}, nullptr, false,
+   cfg("  <save-configuration value=\"/tmp/pgt_victim.sumocfg\"/>\n")},
+  {"run_sumocfg_saves_by_synonym", {"run", "@SCN", "--out", "@OUT"}, {"follow_leader.sumocfg:4: <save-configuration>"}, kBase, {}, nullptr, false,
+   cfg("  <output>\n  <C v=\"saved.sumocfg\"/></output>\n")},
+  {"truth_sumocfg_saves_a_template", {"truth", "--sumocfg", "@SCN/follow_leader.sumocfg", "--out", "@OUT"}, {"follow_leader.sumocfg:3: <save-template>"}, kBase, {}, nullptr, false,
+   cfg("  <save-template>/tmp/pgt_victim.xml</save-template>\n")},
+  {"render_sumocfg_saves_a_schema", {"render", "--sumocfg", "@SCN/follow_leader.sumocfg", "--frame", "3", "--out", "@OUT"}, {"follow_leader.sumocfg:3: <save-schema>"}, kBase, {}, nullptr, false,
+   cfg("  <save-schema value=\"/tmp/pgt_victim.xsd\"/>\n")},
+  {"sweep_sumocfg_saves_its_configuration", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"follow_leader.sumocfg:3: <save-configuration>"}, kBase, {}, nullptr, false,
+   cfg("  <save-config value=\"x.sumocfg\"/>\n")},
+  {"run_sumocfg_not_well_formed", {"run", "--sumocfg", "@SCN/follow_leader.sumocfg", "--ego", "ego", "--out", "@OUT"}, {"follow_leader.sumocfg:5: not well-formed XML (mismatched tag)"}, kBase, {}, nullptr, false,
+   cfg("  <output>\n  <tripinfo-output value=\"t.xml\">\n")},
   // --- run: missing files ---------------------------------------------------------------------
   {"run_missing_scenario_yaml", {"run", "@TMP/nowhere", "--out", "@OUT"}, {"nowhere/scenario.yaml: no such file"}},
   {"run_missing_sumocfg_in_yaml", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:2: sumo.config", "missing.sumocfg"}, S("sumo: { config: missing.sumocfg, ego: ego }")},
@@ -387,6 +407,7 @@ TEST_P(BadInputCatalogue, ExitsTwoWithOneLineAndWritesNothing) {
       if (entry.path().extension() == ".xml" || entry.path().extension() == ".sumocfg")
         fs::copy_file(entry.path(), scn / entry.path().filename());
     std::ofstream(scn / "scenario.yaml") << *c.yaml;
+    if (!c.sumocfg.empty()) std::ofstream(scn / "follow_leader.sumocfg") << c.sumocfg;
     if (c.twin) fs::copy(scn, tmp / "scenarios" / "copy2", fs::copy_options::recursive);
   }
   if (!c.aux.empty()) std::ofstream(tmp / "aux.yaml") << c.aux;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,48 @@ TEST(FullDisk, IsAFaultAndLeavesNothing) {
     for (const auto& entry : fs::directory_iterator(out, ignored)) left.push_back(entry.path().filename().string());
   EXPECT_EQ(code, 2);
   EXPECT_TRUE(left.empty()) << left.front();
+}
+
+}  // namespace
+}  // namespace pgt::eval
+
+namespace pgt::eval {
+namespace {
+
+// SUMO runs for its state (sim/sumo_outputs.h): a configuration naming outputs at absolute paths,
+// beside itself and behind an output prefix makes no command write any of them: not run (with the
+// sensor cache), truth, nor render with the automatic ego's pre-pass.
+TEST(SumoOutputs, NoCommandWritesWhatTheConfigurationNames) {
+  const fs::path root = testing::scratch_dir("hostile", "sumo_outputs");
+  const fs::path elsewhere = root / "elsewhere", cfg_dir = root / "cfg";
+  fs::create_directories(elsewhere);
+  fs::create_directories(cfg_dir);
+  const fs::path fl = kScenarios / "follow_leader", cfg = cfg_dir / "city.sumocfg";
+  std::ofstream(cfg) << "<configuration>\n  <input>\n    <net-file value=\"" << (fl / "follow_leader.net.xml").string()
+                     << "\"/>\n    <route-files value=\"" << (fl / "follow_leader.rou.xml").string() << "\"/>\n  </input>\n"
+                     << "  <output>\n    <summary-output value=\"" << (elsewhere / "summary.xml").string() << "\"/>\n"
+                     << "    <tripinfo-output value=\"" << (elsewhere / "trips.xml").string() << "\"/>\n"
+                     << "    <fcd-output value=\"" << (elsewhere / "fcd.xml").string() << "\"/>\n"
+                     << "    <vehroutes value=\"routes_beside.xml\"/>\n"
+                     << "    <output-prefix value=\"P_\"/>\n"
+                     << "    <statistic-output value=\"stats.xml\"/>\n"
+                     << "    <save-state.times value=\"1\"/>\n    <save-state.prefix value=\"" << (elsewhere / "state").string() << "\"/>\n"
+                     << "  </output>\n  <report><log value=\"" << (elsewhere / "sumo.log").string() << "\"/>\n"
+                     << "    <message-log value=\"" << (elsewhere / "messages.log").string() << "\"/></report>\n"
+                     << "  <time><end value=\"30\"/></time>\n</configuration>\n";
+  const std::vector<std::vector<std::string>> commands = {
+      {"run", "--sumocfg", cfg.string(), "--ego", "ego", "--frames", "4", "--no-report", "--out", (root / "run").string()},
+      {"truth", "--sumocfg", cfg.string(), "--ego", "ego", "--frames", "4", "--out", (root / "truth").string()},
+      {"render", "--sumocfg", cfg.string(), "--frame", "3", "--out", (root / "render").string()},
+  };
+  for (const auto& command : commands) {
+    EXPECT_EQ(pgt_main(command), 0) << command.front();
+    std::vector<std::string> written;
+    for (const auto& e : fs::recursive_directory_iterator(elsewhere)) written.push_back(e.path().string());
+    for (const auto& e : fs::recursive_directory_iterator(cfg_dir))
+      if (e.path() != cfg) written.push_back(e.path().string());
+    EXPECT_TRUE(written.empty()) << command.front() << " wrote " << written.front();
+  }
 }
 
 }  // namespace
