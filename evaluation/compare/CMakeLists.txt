@@ -6,5 +6,5 @@ add_library(eval_compare STATIC
   metric_directions.cpp
 )
 target_include_directories(eval_compare PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eval_compare PUBLIC eval_io eval_stats PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(eval_compare PUBLIC eval_io eval_stats PRIVATE eval_metrics_reader nlohmann_json::nlohmann_json)
 pgt_set_compiler_options(eval_compare)

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluation/io/json_file.h"
 #include "evaluation/io/json_numbers.h"
+#include "evaluation/report/metrics_reader.h"
 #include "evaluation/stats/welch.h"
 
 namespace pgt::eval {
@@ -16,33 +18,15 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// A file of the output as JSON; its errors as CompareInputError naming the file.
 json read_json(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CompareInputError(file.string() + ": cannot read");
   try {
-    return json::parse(in);
+    return read_json_file<json>(file);
   } catch (const json::exception& e) {
     throw CompareInputError(file.string() + ": not valid JSON (" + e.what() + ")");
+  } catch (const std::runtime_error& e) {
+    throw CompareInputError(e.what());
   }
-}
-
-void flatten(const json& node, const std::string& prefix, std::map<std::string, double>& out) {
-  for (const auto& [name, value] : node.items()) {
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (value.is_object()) flatten(value, key, out);
-    else if (value.is_number() && std::isfinite(value.get<double>())) out[key] = value.get<double>();
-  }
-}
-
-// The caller checks that root is an object.
-std::map<std::string, double> flatten_root(const json& root) {
-  std::map<std::string, double> out;
-  for (const auto& [name, value] : root.items()) {
-    if (name == "scenario" || name == "seed" || name == "checks") continue;
-    if (value.is_object()) flatten(value, name, out);
-    else if (value.is_number() && std::isfinite(value.get<double>())) out[name] = value.get<double>();
-  }
-  return out;
 }
 
 // A run's identity, not one of its metrics.
@@ -63,15 +47,16 @@ void add_checks(const json& scenario_or_metrics, std::set<std::string>& checked)
 
 // DIR/<name>/metrics.json of a one-seed suite, or a sweep point's: appended as one more run.
 void add_run(const fs::path& file, ScenarioSamples& s) {
-  const json root = read_json(file);
-  if (!root.is_object()) throw CompareInputError(file.string() + ": not a metrics.json (not a JSON object)");
+  MetricsFile m;
   try {
-    for (const auto& [key, value] : flatten_root(root)) s.metrics[key].push_back(value);
-    if (root.contains("seed") && root["seed"].is_number_unsigned()) s.seeds.push_back(root["seed"].get<std::uint64_t>());
-    add_checks(root, s.checked);
-  } catch (const json::exception& e) {
-    throw CompareInputError(file.string() + ": not a metrics.json (" + e.what() + ")");
+    m = read_metrics_json(file);
+  } catch (const MetricsJsonError& e) {
+    throw CompareInputError(e.what());
   }
+  for (const auto& [key, value] : m.metrics) s.metrics[key].push_back(value);
+  if (m.seed) s.seeds.push_back(*m.seed);
+  if (m.checks)
+    for (const MetricsCheck& c : *m.checks) s.checked.insert(c.metric);
 }
 
 // A run's failure in a few words: "seed 3: error: no sumo".
@@ -243,16 +228,6 @@ std::vector<double> distances(const std::vector<double>& values, double target) 
 }
 
 }  // namespace
-
-std::map<std::string, double> flatten_metrics(const std::string& json_text) {
-  try {
-    const json root = json::parse(json_text);
-    if (!root.is_object()) throw CompareInputError("metrics.json: not a JSON object");
-    return flatten_root(root);
-  } catch (const json::exception& e) {
-    throw CompareInputError(std::string("metrics.json: ") + e.what());
-  }
-}
 
 OutputSamples read_output(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw CompareInputError(dir.string() + ": no such folder");

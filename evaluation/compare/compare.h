@@ -2,7 +2,8 @@
 // `pgt compare`: two bench outputs (suite or sweep folders) metric by metric across seeds.
 //
 // Reading (read_output) turns a folder into plain samples: per scenario, per flattened metric key,
-// one value per run that has it (null and non-finite values are left out). Comparing
+// one value per run that has it (null and non-finite values are left out; a run's metrics.json
+// through report/metrics_reader.h, the reader suite, sweep and tune use too). Comparing
 // (compare_outputs, compare_metric) is pure: samples in, rows out.
 //
 // Statistics and verdict rules, per scenario and metric present in both outputs:
@@ -74,9 +75,6 @@ struct OutputSamples {
 // and metrics.json; unfinished points are left out). Throws CompareInputError naming the file.
 OutputSamples read_output(const std::filesystem::path& dir);
 
-// metrics.json's nested objects back to flattened dotted keys; only finite numbers; the top-level
-// scenario, seed and checks are not metrics.
-std::map<std::string, double> flatten_metrics(const std::string& json_text);
 
 enum class Verdict { improved, regressed, unchanged, changed, not_applicable };
 std::string to_string(Verdict verdict);  // "improved", "regressed", "unchanged", "changed", "n/a"

@@ -5,5 +5,5 @@ add_library(eval_suite STATIC
   suite_report.cpp
 )
 target_include_directories(eval_suite PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eval_suite PUBLIC eval_metrics eval_stats eval_io eval_pipeline PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(eval_suite PUBLIC eval_metrics eval_stats eval_io eval_pipeline PRIVATE eval_metrics_reader nlohmann_json::nlohmann_json)
 pgt_set_compiler_options(eval_suite)

@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evaluation/io/json_numbers.h"
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
+#include "evaluation/report/metrics_reader.h"
 
 namespace pgt::eval {
 namespace {
@@ -29,15 +29,6 @@ double excess(const CheckSpec& c, double v) {
   return e;
 }
 
-// Dotted keys of every number in a metrics.json object (nested objects joined with '.').
-void flatten(const Json& node, const std::string& prefix, std::map<std::string, double>& out) {
-  for (const auto& [key, value] : node.items()) {
-    const std::string name = prefix.empty() ? key : prefix + "." + key;
-    if (value.is_object()) flatten(value, name, out);
-    else if (value.is_number()) out[name] = value.get<double>();
-  }
-}
-
 std::string last_line(const fs::path& log) {
   std::ifstream in(log);
   std::string line, last;
@@ -48,23 +39,18 @@ std::string last_line(const fs::path& log) {
 
 // Reads a finished run's metrics.json into `run`; false (with run.error) when it cannot.
 bool read_run(const fs::path& dir, std::size_t check_count, SuiteRun& run) {
+  const fs::path file = dir / "metrics.json";
   try {
-    std::ifstream in(dir / "metrics.json");
-    if (!in) throw std::runtime_error("no metrics.json");
-    const Json j = Json::parse(in);
-    for (const auto& [key, value] : j.items()) {
-      if (key == "checks" || key == "seed" || key == "scenario") continue;
-      if (value.is_object()) flatten(value, key, run.metrics);
-      else if (value.is_number()) run.metrics[key] = value.get<double>();
-    }
-    run.run_seed = require_whole_number<std::uint64_t>(j.at("seed"), "seed");
-    const Json& checks = j.at("checks");
-    if (checks.size() != check_count) throw std::runtime_error("its checks differ from the scenario's");
-    for (const auto& c : checks)
-      run.check_values.push_back(c.at("value").is_number() ? std::optional<double>(c.at("value").get<double>()) : std::nullopt);
+    MetricsFile m = read_metrics_json(file);
+    if (!m.seed) throw std::runtime_error(file.string() + ": seed: expected a whole number");
+    if (!m.checks || m.checks->size() != check_count)
+      throw std::runtime_error(file.string() + ": its checks differ from the scenario's");
+    run.metrics = std::move(m.metrics);
+    run.run_seed = *m.seed;
+    for (const MetricsCheck& c : *m.checks) run.check_values.push_back(c.value);
     return true;
   } catch (const std::exception& e) {
-    run.error = (dir / "metrics.json").string() + ": " + e.what();
+    run.error = e.what();
     return false;
   }
 }

@@ -17,13 +17,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluation/io/json_file.h"
 #include "evaluation/io/json_numbers.h"
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/pipeline/pipeline.h"
 #include "evaluation/pipeline/scenario.h"
-#include "evaluation/report/metrics_json.h"
+#include "evaluation/report/metrics_reader.h"
 #include "evaluation/report/report.h"
 #include "evaluation/stats/summary.h"
 
@@ -75,12 +76,6 @@ std::string optional_text(const std::optional<T>& v) {
   return v ? std::to_string(*v) : "null";
 }
 
-Json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read");
-  return Json::parse(in);
-}
-
 std::uint64_t parse_u64(const std::string& text, const std::string& what) {
   std::string why;
   const auto value = params::parse_value<std::uint64_t>(text, why);
@@ -125,46 +120,29 @@ std::string point_key(const SweepPlan& plan, const SweepPoint& p) {
   return fnv1a_hex(s.str());
 }
 
-// metrics.json flattened back to its dotted keys (null: absent), plus the checks.
+// A point's metrics.json as the merge uses it: the flattened metrics, each check's metric and
+// whether it counts as passed, the seed.
 struct PointMetrics {
   std::map<std::string, double> values;
   std::vector<std::pair<std::string, bool>> checks;  // metric, pass
   std::uint64_t seed = 0;
 };
 
-void flatten(const Json& node, const std::string& prefix, std::map<std::string, double>& out) {
-  for (const auto& [name, value] : node.items()) {
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (value.is_object()) flatten(value, key, out);
-    else if (value.is_number()) out[key] = value.get<double>();  // strings and nulls are not numbers
-  }
-}
-
 std::optional<PointMetrics> read_point_metrics(const fs::path& file) {
   try {
     if (!fs::exists(file)) return std::nullopt;
-    const Json root = read_json(file);
-    if (!root.is_object() || !root.contains("checks") || !root.contains("seed")) return std::nullopt;
-    PointMetrics m;
-    m.seed = require_whole_number<std::uint64_t>(root.at("seed"), "seed");
-    for (const auto& [key, value] : root.items()) {
-      if (key == "checks" || key == "scenario" || key == "frames" || key == "seed") continue;
-      if (value.is_object()) flatten(value, key, m.values);
-    }
+    MetricsFile m = read_metrics_json(file);
+    if (!m.checks || !m.seed) return std::nullopt;
+    PointMetrics p;
+    p.seed = *m.seed;
+    p.values = std::move(m.metrics);
     // An expected failure (expect_fail) does not fail the point.
-    for (const auto& c : root.at("checks"))
-      m.checks.emplace_back(c.at("metric").get<std::string>(),
-                            c.at("pass").get<bool>() || c.value("status", std::string()) == "xfail");
-    return m;
+    for (const MetricsCheck& c : *m.checks) p.checks.emplace_back(c.metric, c.pass || c.status == "xfail");
+    return p;
   } catch (const std::exception&) {
     return std::nullopt;  // unreadable or half-written: not finished
   }
 }
-
-
-
-
-
 
 std::string number_text(double v) {
   if (!std::isfinite(v)) return "";
@@ -318,7 +296,7 @@ std::string plan_json(const SweepPlan& plan) {
 SweepPlan read_plan(const fs::path& file, const fs::path& out) {
   Json root;
   try {
-    root = read_json(file);
+    root = read_json_file(file);
   } catch (const Json::parse_error& e) {
     throw ScenarioError(file.string() + ": not a sweep plan (" + e.what() + ")");
   } catch (const std::exception&) {
@@ -364,7 +342,7 @@ void claim_sweep_folder(const SweepPlan& plan) {
   if (fs::exists(file)) {
     std::string id;
     try {
-      id = read_json(file).at("id").get<std::string>();
+      id = read_json_file(file).at("id").get<std::string>();
     } catch (const std::exception&) {
       throw ScenarioError(file.string() + ": unreadable; remove it or use another --out");
     }
@@ -382,7 +360,7 @@ std::optional<int> point_exit_code(const SweepPlan& plan, const SweepPoint& poin
   const fs::path dir = point_dir(plan, point.index);
   try {
     if (!fs::exists(dir / "point.json") || !read_point_metrics(dir / "metrics.json")) return std::nullopt;
-    const Json p = read_json(dir / "point.json");
+    const Json p = read_json_file(dir / "point.json");
     const int code = require_whole_number<int>(p.at("exit_code"), "exit_code");
     if (p.at("sweep").get<std::string>() != plan.id || p.at("key").get<std::string>() != point_key(plan, point) ||
         (code != 0 && code != 1))

@@ -10,5 +10,5 @@ add_library(eval_tune STATIC
 )
 target_include_directories(eval_tune PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eval_tune PUBLIC eval_sweep eval_compare eval_stats eval_io
-                      PRIVATE Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
+                      PRIVATE eval_metrics_reader Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json)
 pgt_set_compiler_options(eval_tune)

@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluation/compare/compare.h"
+#include "evaluation/io/json_file.h"
 #include "evaluation/io/json_numbers.h"
 #include "evaluation/io/text_tools.h"
+#include "evaluation/report/metrics_reader.h"
 #include "evaluation/stats/summary.h"
 
 namespace pgt::eval {
@@ -28,12 +30,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // slope towards feasibility (CMA-ES and NSGA-II only rank fitness values).
 constexpr double kInfeasible = 1e6;
 
-
-Json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read");
-  return Json::parse(in);
-}
 
 // Everything that defines the tuning, in one canonical text: its hash is the id.
 std::string spec_text(const Tuning& t) {
@@ -182,7 +178,7 @@ void claim_tune_folder(const Tuning& tuning) {
   if (fs::exists(file)) {
     Json stored;
     try {
-      stored = read_json(file);
+      stored = read_json_file(file);
       (void)stored.at("id").get<std::string>();
     } catch (const std::exception&) {
       throw ScenarioError(file.string() + ": unreadable; remove it or use another --out");
@@ -215,7 +211,7 @@ Tuning read_tuning(const fs::path& dir) {
   TuneSpec spec;
   std::string id;
   try {
-    const Json j = read_json(file);
+    const Json j = read_json_file(file);
     if (!j.is_object() || !j.contains("pgt_tune") || whole_number<int>(j.at("pgt_tune")) != 1)
       throw ScenarioError(file.string() + ": not a pgt tuning");
     id = j.at("id").get<std::string>();
@@ -256,7 +252,7 @@ std::optional<TrialResult> finished_trial(const Tuning& tuning, const Trial& tri
   const fs::path file = trial_dir(tuning, trial.number) / "trial.json";
   try {
     if (!fs::exists(file)) return std::nullopt;
-    const Json j = read_json(file);
+    const Json j = read_json_file(file);
     if (j.at("tune").get<std::string>() != tuning.id || j.at("key").get<std::string>() != trial_key(tuning, trial))
       return std::nullopt;
     TrialResult r;
@@ -426,7 +422,7 @@ std::optional<TrialResult> run_trial(const Tuning& tuning, const Trial& trial, c
     const fs::path pdir = point_dir(plan, p.index);
     const std::string where = p.scenario_name + (p.seed ? " seed " + std::to_string(*p.seed) : std::string());
     if (point_finished(plan, p)) {
-      runs[p.scenario_name].push_back(flatten_metrics(read_file(pdir / "metrics.json")));
+      runs[p.scenario_name].push_back(read_metrics_json(pdir / "metrics.json").metrics);
       continue;
     }
     const auto code = exit_codes.find(p.index);
@@ -464,7 +460,7 @@ std::string tune_plan_json(const Tuning& tuning, const TuneState& state) {
 TunePlan read_tune_plan(const fs::path& file) {
   Json root;
   try {
-    root = read_json(file);
+    root = read_json_file(file);
   } catch (const std::exception& e) {
     throw ScenarioError(file.string() + ": not a tuning plan (" + e.what() + ")");
   }

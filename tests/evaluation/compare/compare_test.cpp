@@ -317,15 +317,6 @@ TEST(ReadOutput, BadInputNamesTheFile) {
   EXPECT_NE(message(dir).find("'a' appears twice"), std::string::npos) << message(dir);
 }
 
-TEST(FlattenMetrics, NestedKeysBack) {
-  const auto m = flatten_metrics(
-      R"({"scenario": "s", "frames": 400, "seed": 3, "timing_ms": {"total": 40.5}, "grid": {"nees_mean": null},
-          "objects": {"car.1": {"speed_mae_kmh": 1.5}}, "warnings": ["x"], "checks": [{"metric": "frames"}]})");
-  EXPECT_EQ(m, (std::map<std::string, double>{{"frames", 400}, {"objects.car.1.speed_mae_kmh", 1.5}, {"timing_ms.total", 40.5}}));
-  EXPECT_THROW(flatten_metrics("[1, 2]"), CompareInputError);
-  EXPECT_THROW(flatten_metrics("{"), CompareInputError);
-}
-
 // Five seeds a side: the verdict is the rank test's, so a lag that jumps on three seeds of five
 // regresses although Welch's t (p = 0.061) would call it unchanged.
 TEST(CompareMetric, FiveSeedsUseTheRankTest) {

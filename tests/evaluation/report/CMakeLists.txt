@@ -1,1 +1,2 @@
-pgt_evaluation_tests(report panels_test.cpp report_test.cpp)
+pgt_evaluation_tests(report metrics_reader_test.cpp panels_test.cpp report_test.cpp)
+target_link_libraries(report_tests PRIVATE eval_metrics_reader)
