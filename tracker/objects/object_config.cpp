@@ -24,9 +24,11 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       params::choice<C, MotionModel>("objects.motion", &C::motion,
                                      {{"cv", MotionModel::kConstantVelocity},
                                       {"ca", MotionModel::kConstantAcceleration},
-                                      {"imm", MotionModel::kInteracting}},
-                                     "motion model: cv (constant velocity), ca (constant acceleration) or imm "
-                                     "(interacting multiple models: a steady and a manoeuvring constant velocity)"),
+                                      {"imm", MotionModel::kInteracting},
+                                      {"imm_cv_ca", MotionModel::kInteractingVelocityAcceleration}},
+                                     "motion model: cv (constant velocity), ca (constant acceleration), imm "
+                                     "(interacting multiple models: a steady and a manoeuvring constant velocity) or "
+                                     "imm_cv_ca (constant velocity and constant acceleration)"),
       number("objects.accel_sigma_mps2", &C::accel_sigma_mps2, "(0, 100]", "m/s^2",
              "cv: white acceleration noise, per axis"),
       number("objects.imm_steady_accel_sigma_mps2", &C::imm_steady_accel_sigma_mps2, "(0, 100]", "m/s^2",

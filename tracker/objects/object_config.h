@@ -13,6 +13,9 @@ enum class MotionModel {
   kConstantVelocity,      // x = (px, pz, vx, vz): white-noise acceleration
   kConstantAcceleration,  // x = (px, pz, vx, vz, ax, az): white-noise jerk
   kInteracting,           // IMM of two constant-velocity models: steady (low noise) and manoeuvring (high)
+  // IMM of constant velocity (accel_sigma_mps2) and constant acceleration (jerk_sigma_mps3), in the
+  // constant-acceleration state; the constant-velocity model holds its acceleration at 0.
+  kInteractingVelocityAcceleration,
 };
 
 struct ObjectConfig {

@@ -26,7 +26,9 @@ double wrap_half_pi(double a) {  // (-pi/2, pi/2]
   return a > kPi / 2 ? a - kPi : a;
 }
 
-int motion_size(MotionModel model) { return model == MotionModel::kConstantAcceleration ? 6 : 4; }
+int motion_size(MotionModel model) {
+  return model == MotionModel::kConstantAcceleration || model == MotionModel::kInteractingVelocityAcceleration ? 6 : 4;
+}
 constexpr double kMinExtent_m = 0.05;
 
 // The track's state and covariance: its hypotheses combined by their probabilities (IMM's
@@ -186,8 +188,9 @@ void ObjectTracker::predict(Track& t, const grid::Odometry& odometry) const {
     // Motion over dt in the old ego frame (white-noise acceleration or jerk, per axis) ...
     Eigen::MatrixXd f = Eigen::MatrixXd::Identity(n + 2, n + 2), q = Eigen::MatrixXd::Zero(n + 2, n + 2);
     const double s = h.noise * h.noise;
-    if (n == 4) {
+    if (n == 4 || h.zero_acceleration) {
       f.block<2, 2>(0, 2) = dt * i2;
+      if (n == 6) f.block<2, 2>(4, 4).setZero();  // constant velocity in the acceleration state
       q.block<2, 2>(0, 0) = s * dt * dt * dt / 3 * i2;
       q.block<2, 2>(0, 2) = q.block<2, 2>(2, 0) = s * dt * dt / 2 * i2;
       q.block<2, 2>(2, 2) = s * dt * i2;
@@ -336,15 +339,25 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
   t.covariance.bottomRightCorner<2, 2>() = config_.init_extent_sigma_m * config_.init_extent_sigma_m * Eigen::Matrix2d::Identity();
   // The hypotheses: one per motion model, from the same start.
   std::vector<double> noises;
+  bool first_zero_acceleration = false;
   switch (config_.motion) {
     case MotionModel::kConstantVelocity: noises = {config_.accel_sigma_mps2}; break;
     case MotionModel::kConstantAcceleration: noises = {config_.jerk_sigma_mps3}; break;
     case MotionModel::kInteracting:
       noises = {config_.imm_steady_accel_sigma_mps2, config_.imm_manoeuvre_accel_sigma_mps2};
       break;
+    case MotionModel::kInteractingVelocityAcceleration:
+      noises = {config_.accel_sigma_mps2, config_.jerk_sigma_mps3};
+      first_zero_acceleration = true;
+      break;
   }
-  for (const double noise : noises)
-    t.hypotheses.push_back({t.state, t.covariance, noise, 1.0 / static_cast<double>(noises.size())});
+  for (std::size_t i = 0; i < noises.size(); ++i) {
+    MotionHypothesis h{t.state, t.covariance, noises[i], 1.0 / static_cast<double>(noises.size())};
+    h.zero_acceleration = i == 0 && first_zero_acceleration;
+    if (h.zero_acceleration) h.covariance.block<2, 2>(4, 4).setZero(), h.covariance.block<2, 4>(4, 0).setZero(),
+                             h.covariance.block<4, 2>(0, 4).setZero();
+    t.hypotheses.push_back(std::move(h));
+  }
   combine(t);
   t.hits = 1;
   if (t.hits >= config_.confirm_hits) t.status = TrackStatus::kConfirmed;

@@ -29,6 +29,9 @@ struct MotionHypothesis {
   Eigen::MatrixXd covariance;
   double noise = 0;        // white acceleration (cv) or jerk (ca) density
   double probability = 1;
+  // In a constant-acceleration state: this hypothesis moves at constant velocity, its acceleration
+  // held at 0 (imm_cv_ca's first model).
+  bool zero_acceleration = false;
 };
 
 struct Track {

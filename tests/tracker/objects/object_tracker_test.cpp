@@ -97,6 +97,39 @@ TEST(ObjectTracker, EveryHeadingAtRoadSpeeds) {
   }
 }
 
+// The mean speed error (m/s) of the track on a car 15 m ahead of a standing ego, driving away
+// along z at 8 m/s and accelerating at `accel_mps2` from frame 20, over frames 30-79.
+double ramp_error(MotionModel motion, double accel_mps2) {
+  ObjectConfig config;
+  config.motion = motion;
+  config.disparity_sigma_px = 0.25;  // a perfect sensor
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < 80; ++k) {
+    const double t = k * kDt, t0 = 20 * kDt, ramp = std::max(0.0, t - t0);
+    const double z = 15.0 + 8.0 * t + 0.5 * accel_mps2 * ramp * ramp, speed = 8.0 + accel_mps2 * ramp;
+    test::BoxWorld car{{0.0, z}, kPi / 2};
+    std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    const Track* track = track_near(tracks, car.centre, 3.0);
+    if (k >= 30 && track) sum += std::abs(track->speed_mps() - speed), ++n;
+  }
+  EXPECT_EQ(n, 50);
+  return n > 0 ? sum / n : 1e9;
+}
+
+TEST(ObjectTracker, TheImmOfConstantVelocityAndAccelerationFollowsARamp) {
+  // A car accelerating at 1.5 m/s^2 (the follow_leader scenario's ramps): constant velocity lags
+  // it, the IMM with a constant-acceleration model does not, at half the error or better ...
+  const double cv = ramp_error(MotionModel::kConstantVelocity, 1.5);
+  const double imm = ramp_error(MotionModel::kInteractingVelocityAcceleration, 1.5);
+  EXPECT_LT(imm, 0.5 * cv) << "cv " << cv << " m/s, imm_cv_ca " << imm << " m/s";
+  // ... and at constant speed it is as steady as constant velocity alone, within 0.1 km/h.
+  EXPECT_LT(ramp_error(MotionModel::kInteractingVelocityAcceleration, 0.0) * 3.6, 0.1);
+}
+
 TEST(ObjectTracker, AStaticBoxSeenFromATurningEgoStaysStatic) {
   // The ego drives a circle (8 m/s, 0.3 rad/s); a parked car's track must stay at 0 m/s: the ego
   // motion is compensated exactly.
