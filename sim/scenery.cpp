@@ -119,6 +119,18 @@ std::vector<fs::path> sumocfg_files(const fs::path& sumocfg, const std::vector<s
   return files;
 }
 
+std::vector<fs::path> xml_includes(const fs::path& file) {
+  std::vector<fs::path> out;
+  parse_xml(file, [&](const std::string& name, const std::map<std::string, std::string>& a, long) {
+    if (name != "include") return;
+    const auto href = a.find("href");
+    if (href == a.end() || trim(href->second).empty()) return;
+    const fs::path path(trim(href->second));
+    out.push_back(path.is_absolute() ? path : file.parent_path() / path);
+  });
+  return out;
+}
+
 std::vector<fs::path> sumocfg_additional_files(const fs::path& sumocfg) {
   return sumocfg_files(sumocfg, {"additional-files"});
 }

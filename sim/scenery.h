@@ -50,6 +50,10 @@ std::vector<std::filesystem::path> sumocfg_files(const std::filesystem::path& su
 // sumocfg_files(sumocfg, {"additional-files"}): the files that can carry polygons and POIs.
 std::vector<std::filesystem::path> sumocfg_additional_files(const std::filesystem::path& sumocfg);
 
+// The files an XML file includes (`<include href="a.xml"/>`, SUMO's route and additional files),
+// relative to its folder, in document order. SceneryError when it cannot be parsed.
+std::vector<std::filesystem::path> xml_includes(const std::filesystem::path& file);
+
 // A height text ("12", "7.5") as metres, nullopt unless a whole number > 0 and finite.
 std::optional<double> parse_height_m(const std::string& text);
 

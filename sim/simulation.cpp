@@ -643,7 +643,8 @@ const Scenery& Simulation::scenery() const { return state_->scenery; }
 const std::string& Simulation::ego_id() const { return state_->ego; }
 const SimulationConfig& Simulation::config() const { return state_->config; }
 
-TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, double horizon_if_no_end_s) {
+TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, double horizon_if_no_end_s,
+                             std::size_t max_actor_samples) {
   if (auto error = config.validate(); !error.empty()) throw SimulationError(error);
   if (g_simulation_active.exchange(true)) {
     throw SimulationError("another Simulation is still open (libsumo runs one simulation per process)");
@@ -670,9 +671,25 @@ TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, d
     double limit = out.end_time_s;  // < 0: none yet
     const double eps = 1e-6;
     bool started = false;
+    std::size_t samples = 0;
+    const double begin = libsumo::Simulation::getTime();
     std::map<std::string, std::size_t> departure;
     while (true) {
-      if (limit >= 0 && libsumo::Simulation::getTime() + config.dt_s > limit + eps) break;
+      if (limit >= 0 && libsumo::Simulation::getTime() + config.dt_s > limit + eps) {
+        out.horizon_reached = out.end_time_s < 0 || limit < out.end_time_s - eps;
+        break;
+      }
+      if (!started && libsumo::Simulation::getTime() - begin > config.max_wait_for_ego_s + eps) {
+        out.limit_reached = "no vehicle or person appeared in the first " + seconds_text(config.max_wait_for_ego_s) +
+                            " s (sumo.max_wait_for_ego_s)";
+        break;
+      }
+      if (samples > max_actor_samples) {
+        out.limit_reached = "the pre-pass stopped at t=" + seconds_text(libsumo::Simulation::getTime()) + " s after " +
+                            std::to_string(samples) + " actor-steps (limit " + std::to_string(max_actor_samples) +
+                            ": docs/limits.md)";
+        break;
+      }
       libsumo::Simulation::step();
       TrackStep step;
       step.time_s = libsumo::Simulation::getTime();
@@ -698,6 +715,7 @@ TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, d
         started = true;
         if (std::isfinite(horizon)) limit = limit >= 0 ? std::min(limit, step.time_s + horizon) : step.time_s + horizon;
       }
+      samples += step.actors.size();
       out.steps.push_back(std::move(step));
       if (libsumo::Simulation::getMinExpectedNumber() == 0) break;
     }

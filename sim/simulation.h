@@ -104,14 +104,21 @@ class Simulation {
 struct TrackRecording {
   std::vector<TrackStep> steps;  // one per simulation step, after it (as Simulation's frames)
   double end_time_s = -1;        // the configuration's <end>; < 0: none given
+  bool horizon_reached = false;  // stopped at horizon_s before the configuration's end
+  // Non-empty when a bound of the pre-pass stopped it (the actor-steps kept, the wait for a first
+  // actor): one line saying which, when, and the limit.
+  std::string limit_reached;
 };
 
 // One bounded SUMO run of config's file with its seed, step length and extra options (its ego,
 // speed profiles and static obstacles play no part): every vehicle and walking person after each
 // step, until the configuration's end time and at most horizon_s after the first actor appears
 // (horizon_if_no_end_s when the configuration has no end), stopping early once no vehicle or
-// person is left or expected. Opens and closes its own simulation: throws SimulationError when a
-// Simulation is open, or on SUMO errors.
-TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, double horizon_if_no_end_s);
+// person is left or expected. Bounded whatever the configuration says: it stops once it holds
+// max_actor_samples actor-steps (memory: a city's thousands of vehicles over hours), or when no actor
+// has appeared within config.max_wait_for_ego_s; limit_reached says so. Opens and closes its own
+// simulation: throws SimulationError when a Simulation is open, or on SUMO errors.
+TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, double horizon_if_no_end_s,
+                             std::size_t max_actor_samples);
 
 }  // namespace pgt::sim

@@ -1,6 +1,7 @@
 # The pgt command line: a thin main dispatching to one function per subcommand.
 add_library(eval_cli STATIC
   arguments.cpp
+  cmd_cache.cpp
   cmd_compare.cpp
   cmd_params.cpp
   cmd_render.cpp

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "evaluation/pipeline/work_limits.h"
 #include "tracker/grid/parameter_table.h"
 
 namespace pgt::eval {
@@ -15,6 +16,12 @@ int parse_int(const std::string& flag, const std::string& text, int minimum) {
   if (!value) throw UsageError(flag + ": " + why);
   if (*value < minimum) throw UsageError(flag + ": must be >= " + std::to_string(minimum) + ", got " + text);
   return *value;
+}
+
+int parse_frames(const std::string& flag, const std::string& text) {
+  const int frames = parse_int(flag, text, 1);
+  if (auto beyond = frames_beyond_limit(frames)) throw UsageError(flag + ": " + *beyond);
+  return frames;
 }
 
 std::uint64_t parse_seed(const std::string& flag, const std::string& text) {
@@ -46,7 +53,7 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
     else if (a == "--sumocfg") o.sumocfg = value();
     else if (a == "--ego") o.ego = value(), o.ego_given = true;
     else if (a == "--out") o.out = value();
-    else if (a == "--frames") o.frames = parse_int(a, value(), 1);
+    else if (a == "--frames") o.frames = parse_frames(a, value());
     else if (a == "--seed") o.seed = parse_seed(a, value());
     else if (a == "--params") o.params_files.push_back(value());
     else if (a == "--set") o.sets.push_back(parse_set(value()));

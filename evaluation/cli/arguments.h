@@ -54,6 +54,8 @@ CommandLine parse_command_line(const std::vector<std::string>& args, const std::
 
 // A flag's value through the parameter table's parser. Throws UsageError naming the flag.
 int parse_int(const std::string& flag, const std::string& text, int minimum);
+// --frames N: an int >= 1 within the documented limit (pipeline/work_limits.h), else UsageError.
+int parse_frames(const std::string& flag, const std::string& text);
 std::uint64_t parse_seed(const std::string& flag, const std::string& text);
 // --set KEY=VALUE.
 Setting parse_set(const std::string& key_value);

@@ -52,11 +52,12 @@ int render_command(const std::vector<std::string>& args) {
   if (o.frames) scenario.frames = *o.frames, scenario.frames_set = true;
   if (o.seed) scenario.sumo_seed = *o.seed;
   // One frame needs no run to the configuration's end: with an ego given, frames stop at it (an
-  // ego that leaves before says so); --ego auto still takes its bounded pre-pass.
+  // ego that leaves before says so); --ego auto's pre-pass covers a window around the frame only.
   if (scenario.bare_sumocfg && !scenario.frames_set && scenario.ego != "auto")
     scenario.frames = frame_index + 1, scenario.frames_set = true;
-  resolve_sumocfg_defaults(scenario, scenario.sumo_seed,
-                           [](const std::string& text) { std::cerr << "pgt render: " << text << "\n"; });
+  resolve_sumocfg_defaults(
+      scenario, scenario.sumo_seed, [](const std::string& text) { std::cerr << "pgt render: " << text << "\n"; },
+      frame_index);
   const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
   if (frame_index >= scenario.frames)
     throw std::runtime_error("--frame " + std::to_string(frame_index) + " is beyond the scenario's " +

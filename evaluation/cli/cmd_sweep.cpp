@@ -109,7 +109,7 @@ int sweep_command(const std::vector<std::string>& args) {
     else if (a == "--seeds") {
       if (!spec.seeds.empty()) throw UsageError("--seeds given twice");
       spec.seeds = parse_seeds(value());
-    } else if (a == "--frames") spec.frames = parse_int(a, value(), 1);
+    } else if (a == "--frames") spec.frames = parse_frames(a, value());
     else if (a == "--params") params_files.push_back(value());
     else if (a == "--set") sets.push_back(parse_set(value()));
     else if (a == "--out") out = value();

@@ -112,7 +112,7 @@ int tune_command(const std::vector<std::string>& args) {
       if (seeds_given) throw UsageError("--seeds given twice");
       spec.seeds = parse_seeds(value());
       seeds_given = true;
-    } else if (a == "--frames") spec.frames = parse_int(a, value(), 1);
+    } else if (a == "--frames") spec.frames = parse_frames(a, value());
     else if (a == "--budget") budget = parse_int(a, value(), 1);
     else if (a == "--population") population = parse_int(a, value(), 1);
     else if (a == "--seed") seed = parse_seed(a, value());

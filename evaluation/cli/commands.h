@@ -44,6 +44,10 @@ extern const char* const kCompareUsage;
 int render_command(const std::vector<std::string>& args);
 extern const char* const kRenderUsage;
 
+// pgt cache [size | list | trim [--max-size SIZE] | clear] [--cache DIR]: the sensor cache.
+int cache_command(const std::vector<std::string>& args);
+extern const char* const kCacheUsage;
+
 // pgt params [PREFIX]: every settable key with type, default, range, unit and doc.
 int params_command(const std::vector<std::string>& args);
 extern const char* const kParamsUsage;

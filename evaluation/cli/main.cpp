@@ -27,6 +27,7 @@ const Command kCommands[] = {
     {"sweep", sweep_command, &kSweepUsage, "parameter sweep: scenarios x values x seeds, sweep.csv and report.html (Slurm-ready)"},
     {"tune", tune_command, &kTuneUsage, "parameter search (pagmo CMA-ES / NSGA-II): trials.csv, best.yaml, report.html (Slurm-ready)"},
     {"compare", compare_command, &kCompareUsage, "compare two suite or sweep outputs across seeds: compare.json, compare.md, compare.html"},
+    {"cache", cache_command, &kCacheUsage, "the sensor cache: its size and recordings (list), trim to a size, clear"},
     {"params", params_command, &kParamsUsage, "list every settable key with type, default, range, unit and doc"},
     {"truth", truth_command, &kTruthUsage, "write a scenario's ground truth and odometry (truth.csv, odometry.csv)"},
     {"render", render_command, &kRenderUsage, "render one frame: left.png, right.png, depth.tiff, ids.png"},

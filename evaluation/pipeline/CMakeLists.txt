@@ -28,9 +28,20 @@ add_custom_target(eval_pipeline_stage_build
   BYPRODUCTS ${pgt_stage_build_header}
   COMMENT "sensor cache: hash of the pre-tracker stages' code"
   VERBATIM)
+# The whole bench's code, for sweep and tune resumes (input_digest.h: bench_build).
+set(pgt_bench_build_header ${CMAKE_CURRENT_BINARY_DIR}/generated/evaluation/pipeline/bench_build.h)
+add_custom_target(eval_pipeline_bench_build
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=sim,render,tracker,evaluation,cmake
+          -DFILES=CMakeLists.txt,scenarios/CMakeLists.txt "-DINFO=${pgt_stage_build_info}" -DVERSION=${PROJECT_VERSION}
+          -DNAME=PGT_BENCH_BUILD -DOUT=${pgt_bench_build_header} -P ${CMAKE_CURRENT_SOURCE_DIR}/stage_build_hash.cmake
+  BYPRODUCTS ${pgt_bench_build_header}
+  COMMENT "sweep and tune resumes: hash of the bench's code"
+  VERBATIM)
 
 add_library(eval_pipeline STATIC
+  cache_store.cpp
   camera_faults.cpp
+  input_digest.cpp
   parameters.cpp
   pipeline.cpp
   scenario.cpp
@@ -38,9 +49,10 @@ add_library(eval_pipeline STATIC
   sensor_cache.cpp
   sha256.cpp
   sumocfg_defaults.cpp
+  work_limits.cpp
   world_conversion.cpp
 )
-add_dependencies(eval_pipeline eval_pipeline_stage_build)
+add_dependencies(eval_pipeline eval_pipeline_stage_build eval_pipeline_bench_build)
 target_include_directories(eval_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(eval_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(eval_pipeline

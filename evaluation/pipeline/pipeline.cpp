@@ -4,6 +4,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "evaluation/pipeline/work_limits.h"
 #include "evaluation/pipeline/world_conversion.h"
 #include "tracker/objects/clusters.h"
 
@@ -26,10 +27,14 @@ void list(std::vector<std::pair<std::string, std::string>>& out, const params::P
   for (auto& entry : table.values(config)) out.push_back(std::move(entry));
 }
 
-// A rule broken across fields names the key: the last setting of that key says where it came from.
+// A rule broken across fields names the key: the last setting of that key says where it came from;
+// when the user did not set it, the last setting of another key the message names (rows + cols
+// broken by a --set tracker.grid.cols names that --set).
 [[noreturn]] void fail(const Scenario& scenario, const params::ParameterError& error) {
   for (auto it = scenario.settings.rbegin(); it != scenario.settings.rend(); ++it)
     if (it->key == error.key) throw ScenarioError(it->error(error.message));
+  for (auto it = scenario.settings.rbegin(); it != scenario.settings.rend(); ++it)
+    if (error.message.find(it->key) != std::string::npos) throw ScenarioError(it->error(error.text()));
   throw ScenarioError(error.text());
 }
 
@@ -63,6 +68,8 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   if (auto error = stereo::validate(c.camera)) fail(scenario, *error);
   if (auto error = camera_fault_parameters().check(c.faults)) fail(scenario, *error);
   if (auto error = validate(stages)) fail(scenario, *error);
+  if (auto beyond = frames_beyond_limit(scenario.frames)) throw ScenarioError("frames: " + *beyond);
+  if (auto error = work_beyond_limits(c.camera, c.stereo, c.tracker)) fail(scenario, *error);
   // Across stages: SGBM searches num_disparities columns to the left of each pixel, so the image
   // must be wider (OpenCV aborts otherwise). Named by whichever key the user set.
   if (c.stereo.sensor == stereo::Sensor::kStereo && c.stereo.num_disparities >= c.camera.width) {

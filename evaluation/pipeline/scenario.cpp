@@ -17,6 +17,7 @@
 #include "evaluation/io/yaml_input.h"
 #include "evaluation/pipeline/parameters.h"
 #include "evaluation/pipeline/scenario_generator.h"
+#include "evaluation/pipeline/work_limits.h"
 #include "sim/sumo_outputs.h"
 
 namespace pgt::eval {
@@ -40,6 +41,22 @@ namespace {
 using params::number;
 
 bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+
+// frames, at most WorkLimits::kMaxFrames: beyond, the message gives the time and cache it would take.
+params::Parameter<Scenario> frames_parameter() {
+  params::Parameter<Scenario> p = number("frames", &Scenario::frames, "(0, inf)", "frames",
+                                         "frames simulated at dt (at most 100000: docs/limits.md)");
+  p.set = [set = p.set](Scenario& s, std::string_view v) -> std::optional<std::string> {
+    const int before = s.frames;
+    if (auto error = set(s, v)) return error;
+    if (auto beyond = frames_beyond_limit(s.frames)) {
+      s.frames = before;
+      return beyond;
+    }
+    return std::nullopt;
+  };
+  return p;
+}
 
 // The scenario's own keys (camera.* is the stereo camera's table, the stages' keys their tables).
 const params::ParameterTable<Scenario>& scenario_parameters() {
@@ -70,7 +87,7 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
   static const params::ParameterTable<S> table({
       params::custom<S>("name", "text", "", "-", "the scenario's name in outputs; default: its folder's", name.first,
                         name.second),
-      number("frames", &S::frames, "(0, inf)", "frames", "frames simulated at dt"),
+      frames_parameter(),
       number("dt", &S::dt, "(0, inf)", "s", "frame period"),
       params::choice<S, std::string>("sensor", &S::sensor, {{"stereo", "stereo"}, {"ideal", "ideal"}},
                                      "stereo: SGBM on the rendered pair; ideal: the rendered depth (stereo.sensor)"),
@@ -121,6 +138,11 @@ void apply_scenario_key(Scenario& s, const Setting& setting) {
   else if (starts_with(setting.key, "camera.")) error = stereo::camera_parameters().set(s.camera, setting.key, setting.value);
   else error = scenario_parameters().set(s, setting.key, setting.value);
   if (error) throw ScenarioError(setting.error(error->message));
+  // Named by the setting that makes the image too large (make_stage_configs checks again with the
+  // run's disparities).
+  if (starts_with(setting.key, "camera."))
+    if (auto beyond = pixels_beyond_limit(s.camera, stereo::StereoConfig{}.num_disparities))
+      throw ScenarioError(setting.error(*beyond));
 }
 
 // The line of a YAML node (1-based; 0 when yaml-cpp has none).

@@ -282,6 +282,11 @@ class ReplaySensors : public SensorSource {
       throw std::runtime_error("sensor cache: " + file.string() + ": " + e.what() + " (delete " +
                                recording_.string() + " to record it again)");
     }
+    // Each frame carries its own index: a file copied or renamed over another is not replayed.
+    if (current_.frame.index != index_)
+      throw std::runtime_error("sensor cache: " + file.string() + ": holds frame " + std::to_string(current_.frame.index) +
+                               ", not frame " + std::to_string(index_) + " (delete " + recording_.string() +
+                               " to record it again)");
     // The points, as the front end makes them (tracker/stereo/front_end.cpp) from what it read.
     stereo::FrameResult& s = current_.sensor;
     if (s.sensor == stereo::Sensor::kIdeal) {
@@ -316,13 +321,6 @@ class ReplaySensors : public SensorSource {
 }  // namespace
 
 std::string stage_build() { return std::string(PGT_SENSOR_STAGES_BUILD) + " pgt " + PGT_VERSION; }
-
-std::vector<fs::path> sumo_input_files(const fs::path& sumocfg) {
-  std::vector<fs::path> files = {sumocfg};
-  for (fs::path& file : sim::sumocfg_files(sumocfg, {"net-file", "route-files", "additional-files", "weight-files"}))
-    files.push_back(std::move(file));
-  return files;
-}
 
 SensorKeyInputs sensor_key_inputs(const Scenario& scenario, const StageConfigs& c) {
   SensorKeyInputs in;

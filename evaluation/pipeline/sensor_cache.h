@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "evaluation/pipeline/input_digest.h"  // sumo_input_files: the files in the key
 #include "evaluation/pipeline/pipeline.h"
 #include "evaluation/pipeline/scenario.h"
 
@@ -39,9 +40,6 @@ struct SensorKeyInputs {
 // evaluation/pipeline/ and the grid headers they use, the compiler, its flags and the OpenCV,
 // SUMO and OSMesa versions, computed at build time; with the pgt version.
 std::string stage_build();
-
-// The SUMO files a sumocfg reads: itself and its net, route, additional and weight files.
-std::vector<std::filesystem::path> sumo_input_files(const std::filesystem::path& sumocfg);
 
 // The inputs of the key for a run of `scenario` with these configurations (from make_stage_configs).
 // Throws std::runtime_error when a SUMO file cannot be read.

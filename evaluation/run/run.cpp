@@ -21,6 +21,7 @@
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/report/panels.h"
+#include "evaluation/pipeline/cache_store.h"
 #include "evaluation/pipeline/pipeline.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/pipeline/sensor_cache.h"
@@ -169,11 +170,15 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   // live (and recorded when the cache is on).
   std::unique_ptr<SensorSource> sensors;
   std::unique_ptr<SensorRecorder> recorder;
+  std::unique_ptr<RecordingLock> replaying;  // the recording replayed stays whole while this run reads it
+  const std::uint64_t cache_cap = options.cache ? cache_max_bytes() : 0;
   if (options.cache) {
     const fs::path cache = sensor_cache_dir(options);
     const SensorKeyInputs key_inputs = sensor_key_inputs(scenario, configs);
     const std::string key = sensor_key(key_inputs);
-    if (const auto recording = find_recording(cache, key, scenario.frames)) {
+    const auto recording = find_recording(cache, key, scenario.frames);
+    if (recording) replaying = RecordingLock::acquire(*recording);  // null: evicted since it was found
+    if (replaying) {
       sensors = replay_sensors(*recording, configs, options.report);
       if (options.note) options.note("sensor cache: replaying " + key.substr(0, 12) + " from " + recording->string());
     } else {
@@ -247,7 +252,18 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   }
   if (options.progress) std::cerr << "\n";
   const std::vector<sim::WorldEvent> events = pipeline.events();
-  to_recorder([&](SensorRecorder& r) { r.commit(events); });
+  to_recorder([&](SensorRecorder& r) {
+    // The cache's cap (cache_store.h): the least recently used recordings go, never this one.
+    const fs::path recording = r.commit(events);
+    const auto evicted = trim_cache(sensor_cache_dir(options), cache_cap, recording);
+    if (options.note && !evicted.empty()) {
+      std::uint64_t bytes = 0;
+      for (const auto& e : evicted) bytes += e.bytes;
+      options.note("sensor cache: evicted " + std::to_string(evicted.size()) + " least recently used recording" +
+                   (evicted.size() == 1 ? "" : "s") + " (" + size_text(bytes) + ") to stay under " + size_text(cache_cap) +
+                   " (PGT_CACHE_MAX_SIZE)");
+    }
+  });
 
   RunRecord record = metrics.finish(scenario.checks);
   for (const auto& e : events) {

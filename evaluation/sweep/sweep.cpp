@@ -22,6 +22,7 @@
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
+#include "evaluation/pipeline/input_digest.h"
 #include "evaluation/pipeline/pipeline.h"
 #include "evaluation/pipeline/scenario.h"
 #include "evaluation/report/metrics_reader.h"
@@ -114,6 +115,8 @@ std::string spec_text(const SweepSpec& spec) {
 std::string point_key(const SweepPlan& plan, const SweepPoint& p) {
   std::ostringstream s;
   s << plan.id << "\n" << p.index << "\n" << p.scenario.string() << "\n";
+  const auto contents = plan.contents.find(p.scenario.string());
+  s << "contents\t" << (contents == plan.contents.end() ? "-" : contents->second) << "\n";
   for (const auto& [k, v] : p.params) s << k << "\t" << v << "\n";
   s << "seed\t" << optional_text(p.seed) << "\nframes\t" << optional_text(plan.spec.frames) << "\n";
   for (const auto& set : plan.spec.sets) s << "set\t" << set.key << "\t" << set.value << "\n";
@@ -236,6 +239,11 @@ SweepPlan make_plan(SweepSpec spec) {
       }
     }
     names.push_back(base.name);
+    try {
+      plan.contents[path.string()] = scenario_input_digest(base);
+    } catch (const std::runtime_error& e) {
+      throw ScenarioError(path.string() + ": " + e.what());
+    }
   }
   require_distinct_names(spec.scenarios, names);  // points, rows and compare keys carry the name alone
   spec.out = fs::absolute(spec.out).lexically_normal();

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -45,6 +46,10 @@ struct SweepPoint {
 struct SweepPlan {
   std::string id;                   // 16 hex digits
   SweepSpec spec;
+  // Scenario folder -> scenario_input_digest (pipeline/input_digest.h) as the plan was made: a point
+  // finished on other contents (an edited scenario.yaml, route file or include) or by another build
+  // of the bench is not finished.
+  std::map<std::string, std::string> contents;
   std::vector<SweepPoint> points;   // scenarios outermost, then parameters in order, seeds innermost
 };
 

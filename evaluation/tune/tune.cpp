@@ -14,6 +14,7 @@
 #include "evaluation/io/json_file.h"
 #include "evaluation/io/json_numbers.h"
 #include "evaluation/io/text_tools.h"
+#include "evaluation/pipeline/input_digest.h"
 #include "evaluation/report/metrics_reader.h"
 #include "evaluation/stats/summary.h"
 
@@ -80,6 +81,7 @@ std::vector<double> numbers_of(const Json& j) {
 std::string trial_key(const Tuning& tuning, const Trial& trial) {
   std::ostringstream s;
   s << tuning.id << "\n" << trial.number << "\n" << trial.generation << "\n" << trial.index << "\n";
+  for (const auto& digest : tuning.contents) s << "contents\t" << digest << "\n";
   s << std::setprecision(17);
   for (double x : trial.x) s << x << "\n";
   for (const auto& [k, v] : trial.params) s << k << "\t" << v << "\n";
@@ -163,6 +165,13 @@ Tuning make_tuning(TuneSpec spec) {
   if (spec.budget < t.search.population)
     throw ScenarioError("--budget " + std::to_string(spec.budget) + ": less than one generation of " +
                         std::to_string(t.search.population) + " trials");
+  for (const auto& path : spec.scenarios) {
+    try {
+      t.contents.push_back(scenario_input_digest(load_scenario(path)));
+    } catch (const std::runtime_error& e) {
+      throw ScenarioError(path.string() + ": " + e.what());
+    }
+  }
   t.spec = std::move(spec);
   t.id = fnv1a_hex(spec_text(t));
   return t;

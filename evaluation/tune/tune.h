@@ -46,6 +46,9 @@ struct Tuning {
   std::string id;                          // 16 hex digits
   TuneSpec spec;                           // paths absolute
   std::vector<std::string> scenario_names; // in the order given
+  // scenario_input_digest of each scenario, in order: a trial finished on other contents or by
+  // another build of the bench is not finished.
+  std::vector<std::string> contents;
   SearchSettings search;
   int generations() const { return spec.budget / search.population; }
 };

@@ -93,7 +93,7 @@ TEST(SumoOutputs, NothingIsWrittenBySimulationOrThePrePass) {
     Simulation sim(c);
     for (int i = 0; i < 40; ++i) sim.next();
   }
-  const TrackRecording tracks = record_tracks(c, 10, 10);
+  const TrackRecording tracks = record_tracks(c, 10, 10, 1000000);
   EXPECT_FALSE(tracks.steps.empty());
   EXPECT_EQ(listing(out), std::vector<std::string>{});
   EXPECT_EQ(listing(cfg_dir), std::vector<std::string>{"hostile.sumocfg"});
@@ -166,6 +166,50 @@ TEST(SumoOutputs, TheTableCoversEveryFileOptionSumoLists) {
     EXPECT_EQ(synonyms, listed[o.name]) << o.name;
   }
   for (const std::string& f : files) EXPECT_TRUE(inputs.count(f) || table.count(f)) << f << " writes a file and is not silenced";
+}
+
+}  // namespace
+}  // namespace pgt::sim
+
+namespace pgt::sim {
+namespace {
+
+// A configuration that ends at t = 1e9 s with a flow that never stops, its first vehicle departing
+// at `first_depart_s`.
+fs::path endless_config(const fs::path& dir, double first_depart_s) {
+  const fs::path fl = kScenarios / "follow_leader";
+  write(dir / "endless.rou.xml",
+        "<routes>\n  <vType id=\"car\" length=\"4.5\" sigma=\"0\"/>\n  <route id=\"r\" edges=\"road\"/>\n"
+        "  <flow id=\"f\" type=\"car\" route=\"r\" begin=\"" + std::to_string(first_depart_s) + "\" end=\"1e9\" period=\"1\"/>\n</routes>\n");
+  write(dir / "endless.sumocfg", "<configuration>\n  <input><net-file value=\"" + (fl / "follow_leader.net.xml").string() +
+                                     "\"/><route-files value=\"endless.rou.xml\"/></input>\n  <time><end value=\"1e9\"/></time>\n</configuration>\n");
+  return dir / "endless.sumocfg";
+}
+
+// The ego pre-pass stops at its horizon (the configuration's end is far), at its bound of
+// actor-steps, and when no actor appears within the wait for the ego; each says so.
+TEST(PrePassBounds, HorizonActorStepsAndWaitBoundAnEndlessConfiguration) {
+  const fs::path dir = fresh_dir("endless");
+  SimulationConfig c;
+  c.sumocfg = endless_config(dir, 0);
+  const TrackRecording horizon = record_tracks(c, 5.0, 5.0, 1'000'000);
+  EXPECT_TRUE(horizon.horizon_reached);
+  EXPECT_TRUE(horizon.limit_reached.empty()) << horizon.limit_reached;
+  EXPECT_NEAR(horizon.steps.back().time_s, horizon.steps.front().time_s + 5.0, 0.051);
+  const TrackRecording samples = record_tracks(c, 1e6, 1e6, 200);
+  EXPECT_FALSE(samples.horizon_reached);
+  EXPECT_NE(samples.limit_reached.find("actor-steps (limit 200: docs/limits.md)"), std::string::npos) << samples.limit_reached;
+  std::size_t kept = 0;
+  for (const auto& step : samples.steps) kept += step.actors.size();
+  EXPECT_GT(kept, 200u);
+  EXPECT_LT(kept, 300u);  // one step past the bound at most (a few vehicles a step here)
+
+  SimulationConfig late;
+  late.sumocfg = endless_config(fresh_dir("endless_late"), 500);
+  late.max_wait_for_ego_s = 20;
+  const TrackRecording waited = record_tracks(late, 1e6, 1e6, 1'000'000);
+  EXPECT_NE(waited.limit_reached.find("no vehicle or person appeared in the first 20 s"), std::string::npos) << waited.limit_reached;
+  EXPECT_LE(waited.steps.size(), 402u);
 }
 
 }  // namespace

@@ -151,6 +151,11 @@ std::optional<params::ParameterError> validate(const TrackerConfig& c) {
   // 16 M cells (a 400 m x 400 m grid at 0.1 m) already holds 800 M particles at N_C = 50.
   if (static_cast<long long>(c.grid.rows) * c.grid.cols > 16'000'000LL)
     return fail("tracker.grid.rows", "rows x cols must be at most 16 000 000 cells");
+  // The nearest-obstacle transform (measurement_model.cpp) packs cell coordinates in 16 bits.
+  if (c.grid.rows + c.grid.cols >= 16000)
+    return params::ParameterError{"tracker.grid.rows", std::to_string(c.grid.rows) + " + tracker.grid.cols " +
+                                                           std::to_string(c.grid.cols) +
+                                                           " must be below 16000 (the nearest-obstacle transform's 16-bit coordinates)"};
   if (c.init_particles_per_cell > c.particles_per_cell)
     return fail("tracker.init_particles_per_cell", "must be in [1, particles_per_cell]");
   if (c.init_vx_min_mps > c.init_vx_max_mps) return fail("tracker.init_vx_min_mps", "must not be above init_vx_max_mps");

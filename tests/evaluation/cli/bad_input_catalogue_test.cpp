@@ -230,6 +230,29 @@ const std::vector<Case> kCases = {
   {"run_set_camera_too_big", {"run", "@FL", "--set", "camera.width=16384", "--out", "@OUT"}, {"--set", "camera.width"}},
   {"run_set_zero_frames", {"run", "@FL", "--set", "frames=0", "--out", "@OUT"}, {"--set", "frames"}},
   {"run_set_bad_sensor", {"run", "@FL", "--set", "sensor=laser", "--out", "@OUT"}, {"--set", "sensor"}},
+  // --- work beyond a documented limit (docs/limits.md): the key, the limit and an estimate ----
+  {"run_set_frames_a_billion", {"run", "@FL", "--set", "frames=1000000000", "--out", "@OUT"}, {"--set frames: 1000000000 frames is beyond the limit of 100000 (docs/limits.md): about", "years", "of sensor cache"}},
+  {"run_yaml_frames_beyond_limit", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:3: frames: 100001 frames is beyond the limit of 100000"}, "name: copy\nsumo: { config: follow_leader.sumocfg, ego: ego }\nframes: 100001\n"},
+  {"run_params_frames_beyond_limit", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:1: frames: 5000000 frames is beyond the limit"}, {}, "frames: 5000000\n"},
+  {"run_frames_flag_beyond_limit", {"run", "@FL", "--frames", "200000", "--out", "@OUT"}, {"--frames: 200000 frames is beyond the limit of 100000"}},
+  {"sweep_frames_flag_beyond_limit", {"sweep", "@FL", "--param", "tracker.seed=1,2", "--frames", "2000000000", "--out", "@OUT"}, {"--frames: 2000000000 frames is beyond the limit"}},
+  {"tune_frames_flag_beyond_limit", {"tune", "@FL", "--space", "@AUX", "--frames", "100001", "--out", "@OUT"}, {"--frames: 100001 frames is beyond the limit"}, {}, kSpace},
+  {"truth_sumocfg_frames_beyond_limit", {"truth", "--sumocfg", "@FL/follow_leader.sumocfg", "--set", "frames=300000", "--out", "@OUT"}, {"--set frames: 300000 frames is beyond the limit"}},
+  {"run_set_camera_8192_square", {"run", "@FL", "--set", "camera.width=8192", "--set", "camera.height=8192", "--out", "@OUT"},
+   {"--set camera.height: camera.width 8192 x camera.height 8192 = 67108864 pixels is beyond the limit of 4194304 (docs/limits.md): about", "a frame"}},
+  {"render_set_camera_8192_square", {"render", "@FL", "--frame", "0", "--set", "camera.height=8192", "--set", "camera.width=8192", "--out", "@OUT"}, {"--set camera.height: camera.width 640 x camera.height 8192", "limit of 4194304"}},
+  {"run_yaml_camera_tall", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: camera.height: camera.width 640 x camera.height 8000", "limit of 4194304"}, Y("camera: { height: 8000 }\n")},
+  {"run_set_ransac_two_billion", {"run", "@FL", "--set", "stereo.road_ransac_iterations=2000000000", "--out", "@OUT"},
+   {"--set stereo.road_ransac_iterations: 2000000000 x stereo.road_ransac_sample_points 2000", "beyond the limit of 1000000000 (docs/limits.md): about", "a frame"}},
+  {"run_set_ransac_sample_points_huge", {"run", "@FL", "--set", "stereo.road_ransac_sample_points=2000000000", "--out", "@OUT"}, {"--set stereo.road_ransac_sample_points: stereo.road_ransac_iterations: 100 x", "limit of 1000000000"}},
+  {"run_set_particles_beyond_limit", {"run", "@FL", "--set", "tracker.particles_per_cell=2000", "--out", "@OUT"}, {"--set tracker.particles_per_cell: 2000 x tracker.grid.rows 400 x tracker.grid.cols 128", "limit of 100000000", "of memory"}},
+  {"sweep_param_particles_beyond_limit", {"sweep", "@FL", "--param", "tracker.particles_per_cell=50,5000", "--out", "@OUT"}, {"tracker.particles_per_cell", "limit of 100000000"}},
+  // --- parameter combinations: both keys named ------------------------------------------------
+  {"run_set_grid_rows_plus_cols", {"run", "@FL", "--set", "tracker.grid.rows=15000", "--set", "tracker.grid.cols=1000", "--out", "@OUT"}, {"--set tracker.grid.rows: 15000 + tracker.grid.cols 1000 must be below 16000"}},
+  {"run_set_grid_cols_alone", {"run", "@FL", "--set", "tracker.grid.cols=15700", "--out", "@OUT"}, {"--set tracker.grid.cols: tracker.grid.rows: 400 + tracker.grid.cols 15700 must be below 16000"}},
+  {"run_params_grid_rows_plus_cols", {"run", "@FL", "--params", "@AUX", "--out", "@OUT"}, {"aux.yaml:3: tracker.grid.rows: 15999 + tracker.grid.cols 1 must be below 16000"}, {},
+   "tracker:\n  grid:\n    rows: 15999\n    cols: 1\n"},
+  {"run_set_camera_narrower_than_its_disparities", {"run", "@FL", "--set", "camera.width=32", "--out", "@OUT"}, {"camera.width: 32 must be above stereo.num_disparities (64)"}},
   // --- run: flags -----------------------------------------------------------------------------
   {"run_frames_zero", {"run", "@FL", "--frames", "0", "--out", "@OUT"}, {"--frames", "must be >= 1"}},
   {"run_frames_letters", {"run", "@FL", "--frames", "abc", "--out", "@OUT"}, {"--frames"}},
@@ -356,6 +379,13 @@ const std::vector<Case> kCases = {
    "parameters:\n  tracker.particles_per_cell: { min: 10, max: 20, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n", nullptr, true},
   {"tune_same_scenario_twice", {"tune", "@FL", "@FL", "--space", "@AUX", "--out", "@OUT"}, {"follow_leader given twice"}, {},
    "parameters:\n  tracker.particles_per_cell: { min: 10, max: 20, type: int }\nobjective:\n  - { metric: grid.velocity_rmse_mps }\n"},
+  // --- cache ----------------------------------------------------------------------------------
+  {"cache_unknown_action", {"cache", "purge"}, {"unknown action 'purge' (size, list, trim, clear)"}},
+  {"cache_max_size_not_a_size", {"cache", "trim", "--max-size", "lots"}, {"--max-size: 'lots' is not a size"}},
+  {"cache_max_size_negative", {"cache", "trim", "--max-size", "-1G"}, {"--max-size: '-1G' is not a size"}},
+  {"cache_max_size_without_trim", {"cache", "list", "--max-size", "1G"}, {"--max-size goes with trim"}},
+  {"cache_dir_is_a_file", {"cache", "clear", "--cache", "@AUX"}, {"aux.yaml: not a folder"}, {}, "x: 1\n"},
+  {"cache_two_actions", {"cache", "list", "clear"}, {"unexpected argument 'clear'"}},
   // --- params ---------------------------------------------------------------------------------
   {"params_unknown_prefix", {"params", "trakcer."}, {"no key starts with 'trakcer.'"}},
   {"params_two_prefixes", {"params", "tracker.", "camera."}, {"unexpected argument 'camera.'"}},
@@ -366,7 +396,8 @@ const std::vector<Case> kCases = {
 
 const std::map<std::string, const char*> kUsage = {
     {"run", kRunUsage},         {"suite", kSuiteUsage},   {"sweep", kSweepUsage},   {"truth", kTruthUsage},
-    {"render", kRenderUsage},   {"compare", kCompareUsage}, {"params", kParamsUsage}, {"tune", kTuneUsage}};
+    {"render", kRenderUsage},   {"compare", kCompareUsage}, {"params", kParamsUsage}, {"tune", kTuneUsage},
+    {"cache", kCacheUsage}};
 
 // Every file under dir (relative path -> contents; folders as "/"), to see that nothing changed.
 // Every file (its bytes), folder and symbolic link (its target, never followed: @LOOP) below dir.

@@ -198,6 +198,34 @@ TEST(SensorReplay, IncompleteRecordingIsNotUsedAndIsRebuilt) {
   const auto third = run_into("third");
   EXPECT_EQ(third.first, 2);
   EXPECT_NE(third.second.find("frame_000003.bin"), std::string::npos) << third.second;
+
+  // Each frame carries its index: a whole, valid frame file in another's place is refused.
+  fs::copy_file(recording / "frame_000002.bin", recording / "frame_000001.bin", fs::copy_options::overwrite_existing);
+  const auto fourth = run_into("fourth");
+  EXPECT_EQ(fourth.first, 2);
+  EXPECT_NE(fourth.second.find("frame_000001.bin: holds frame 2, not frame 1"), std::string::npos) << fourth.second;
+}
+
+// The cache's cap (PGT_CACHE_MAX_SIZE): a run that records evicts the least recently used
+// recordings, never its own; replaying one marks it used.
+TEST(SensorReplay, TheCapEvictsTheLeastRecentlyUsedRecording) {
+  const fs::path root = testing::scratch_dir("sensor_replay", "cap");
+  const std::string scenario = short_scenario(root).string();
+  const std::string cache = (root / "cache").string();
+  auto run_with = [&](const std::string& out, const std::string& set) {
+    return run({scenario, "--frames", "3", "--no-report", "--set", set, "--cache", cache, "--out", (root / out).string()});
+  };
+  ASSERT_NE(run_with("a", "stereo.num_disparities=48").first, 2);
+  ASSERT_NE(run_with("b", "stereo.num_disparities=32").first, 2);
+  ASSERT_EQ(recordings(cache).size(), 2u);
+  ASSERT_NE(run_with("a2", "stereo.num_disparities=48").first, 2);  // a replayed: b is now the least recently used
+  ::setenv("PGT_CACHE_MAX_SIZE", "1", 1);
+  const auto c = run_with("c", "stereo.num_disparities=16");
+  ::unsetenv("PGT_CACHE_MAX_SIZE");
+  EXPECT_NE(c.second.find("sensor cache: evicted 2 least recently used recordings"), std::string::npos) << c.second;
+  const auto left = recordings(cache);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_NE(read(left[0] / "key.txt").find("stereo.num_disparities = 16"), std::string::npos);
 }
 
 TEST(SensorReplay, NoCacheWritesNoCache) {

@@ -72,6 +72,27 @@ TEST(SensorKey, ReadsTheSumocfgAsXml) {
   EXPECT_EQ(sumo_input_files(dir / "x.sumocfg"), expected);
 }
 
+// Files SUMO reads through another (<include href>, relative to the including file, nested, a
+// cycle read once) are in the key: an edited include records afresh.
+TEST(SensorKey, FollowsIncludesAndTheirEdits) {
+  const fs::path dir = scenario_copy("includes");
+  const std::string routes = testing::read_text(dir / "follow_leader.rou.xml");
+  std::ofstream(dir / "follow_leader.rou.xml") << "<routes>\n  <include href=\"more/vehicles.xml\"/>\n</routes>\n";
+  fs::create_directories(dir / "more");
+  std::string body = routes.substr(routes.find("<routes>") + 8);
+  body = body.substr(0, body.find("</routes>"));
+  std::ofstream(dir / "more" / "vehicles.xml") << "<routes>" << body << "<include href=\"types.xml\"/></routes>\n";
+  std::ofstream(dir / "more" / "types.xml") << "<routes><include href=\"vehicles.xml\"/></routes>\n";  // a cycle
+  const auto files = sumo_input_files(dir / "follow_leader.sumocfg");
+  ASSERT_EQ(files.size(), 5u);
+  EXPECT_EQ(files[3], dir / "more" / "vehicles.xml");
+  EXPECT_EQ(files[4], dir / "more" / "types.xml");
+  const std::string before = key_of(load_scenario(dir));
+  std::ofstream(dir / "more" / "types.xml", std::ios::app) << "<!-- edited -->\n";
+  EXPECT_NE(key_of(load_scenario(dir)), before);
+  EXPECT_NE(scenario_input_digest(load_scenario(dir)), scenario_input_digest(load_scenario(kScenarios / "follow_leader")));
+}
+
 TEST(SensorKey, SameInputsSameKeyWhereverTheScenarioLies) {
   const std::string base = key_of(load_scenario(kScenarios / "follow_leader"));
   EXPECT_EQ(base.size(), 64u);

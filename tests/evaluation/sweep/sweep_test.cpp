@@ -241,6 +241,45 @@ TEST(SweepRun, RunsMergesAndResumes) {
   EXPECT_EQ(merge_sweep(out).finished, 4);
 }
 
+// A resume trusts contents, not names: a point finished before scenario.yaml, a route file or a
+// file it includes changed is not finished (issue 26: a sweep reported "4 already finished" with
+// the old numbers after sensor: stereo became ideal); the same bytes again make it finished again.
+TEST(SweepRun, APointDoneOnOtherContentsIsNotFinished) {
+  ASSERT_TRUE(fs::exists(kPgt)) << kPgt;
+  const fs::path out = out_dir("contents");
+  const fs::path scn = out_dir("contents_scenario") / "follow_leader";
+  fs::create_directories(scn);
+  for (const auto& e : fs::directory_iterator(kScenarios / "follow_leader"))
+    if (e.is_regular_file()) fs::copy_file(e.path(), scn / e.path().filename());
+  // The routes through an include, as SUMO reads them.
+  const std::string routes = read(scn / "follow_leader.rou.xml");
+  std::ofstream(scn / "follow_leader.rou.xml") << "<routes>\n  <include href=\"vehicles.xml\"/>\n</routes>\n";
+  std::string vehicles = routes.substr(routes.find("<routes>") + 8);
+  vehicles = vehicles.substr(0, vehicles.find("</routes>"));
+  std::ofstream(scn / "vehicles.xml") << "<routes>" << vehicles << "</routes>\n";
+  SweepSpec spec;
+  spec.scenarios = {scn};
+  spec.parameters = {{"tracker.particles_per_cell", {"10"}}};
+  spec.frames = 3;
+  spec.out = out;
+  const SweepPlan plan = make_plan(spec);
+  claim_sweep_folder(plan);
+  SweepRunOptions options;
+  options.exe = kPgt;
+  ASSERT_EQ(run_sweep(plan, options).ran, 1);
+  ASSERT_TRUE(point_finished(make_plan(spec), plan.points[0]));
+  const std::string yaml = read(scn / "scenario.yaml");
+  const auto sensor = yaml.find("sensor: stereo");
+  ASSERT_NE(sensor, std::string::npos);
+  std::ofstream(scn / "scenario.yaml") << std::string(yaml).replace(sensor, 14, "sensor: ideal");
+  EXPECT_FALSE(point_finished(make_plan(spec), plan.points[0])) << "scenario.yaml changed";
+  std::ofstream(scn / "scenario.yaml") << yaml;
+  EXPECT_TRUE(point_finished(make_plan(spec), plan.points[0])) << "the same bytes again";
+  std::ofstream(scn / "vehicles.xml", std::ios::app) << "<!-- edited -->\n";
+  EXPECT_FALSE(point_finished(make_plan(spec), plan.points[0])) << "an included route file changed";
+  EXPECT_EQ(run_sweep(make_plan(spec), options).ran, 1);
+}
+
 TEST(SweepRun, FailedAndKilledPointsAreRecordedAndRerun) {
   ASSERT_TRUE(fs::exists(kPgt)) << kPgt;
   const fs::path out = out_dir("failing");
