@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluation/io/html_page.h"
 #include "evaluation/io/text_tools.h"
 
 namespace pgt::eval {
@@ -171,13 +172,11 @@ std::string compare_markdown(const Comparison& comparison, bool all_rows, int ma
 }
 
 std::string compare_html(const Comparison& comparison) {
-  std::string h =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pgt compare</title>\n<style>\n"
-      "body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;font-size:0.9em}\n"
-      "th,td{border:1px solid #ccc;padding:2px 8px}td.n{text-align:right;font-family:monospace}\n"
-      "tr.regressed td{background:#f8d0d0}tr.improved td{background:#d4f0d4}\n"
-      "tr.changed td{background:#fbeec8}tr.na td{color:#888}tr.checked td.m{font-weight:bold}\n"
-      "</style></head><body>\n<h1>pgt compare</h1>\n";
+  std::string h = html_page_begin("pgt compare",
+                                  "body{margin:1.5em}td.n{text-align:right;font-family:monospace}\n"
+                                  "tr.regressed td{background:#f8d0d0}tr.improved td{background:#d4f0d4}\n"
+                                  "tr.changed td{background:#fbeec8}tr.na td{color:#888}tr.checked td.m{font-weight:bold}\n") +
+                  "<h1>pgt compare</h1>\n";
   h += "<p>BASE: <code>" + html_escape(comparison.base_dir.string()) + "</code><br>NEW: <code>" +
        html_escape(comparison.new_dir.string()) + "</code></p>\n";
   h += "<p><b>" + html_escape(summary_line(comparison)) + "</b>. Exit code " +
@@ -226,7 +225,7 @@ std::string compare_html(const Comparison& comparison) {
     if (!s.only_new.empty()) h += ")";
     h += "</p>\n";
   }
-  return h + "</body></html>\n";
+  return h + html_page_end();
 }
 
 void write_comparison(const Comparison& comparison, const fs::path& dir, bool all_rows) {

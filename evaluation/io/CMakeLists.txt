@@ -1,6 +1,7 @@
 # Text, files and external processes: quoting, atomic writes, running gnuplot/ffmpeg/Slurm tools;
-# bounded YAML input (yaml_input.h).
+# the HTML page skeleton every report shares (html_page.h); bounded YAML input (yaml_input.h).
 add_library(eval_io STATIC
+  html_page.cpp
   process.cpp
   text_tools.cpp
   yaml_input.cpp

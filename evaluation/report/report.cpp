@@ -1,5 +1,6 @@
 #include "evaluation/report/report.h"
 
+#include "evaluation/io/html_page.h"
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 
@@ -197,15 +198,14 @@ int visible_frames(const ObjectSeries& s) {
 // --- HTML -------------------------------------------------------------------------------------
 
 constexpr const char* kCss = R"(
-body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; margin: 0; color: #222; background: #f6f7f9; }
+body { margin: 0; }
 header { background: #1d2a3a; color: #fff; padding: 18px 32px; }
 header h1 { margin: 0 0 4px 0; font-size: 22px; }
 header .meta { color: #c8d2de; font-size: 14px; }
 main { padding: 8px 32px 40px 32px; max-width: 1400px; }
 h2 { font-size: 18px; margin: 28px 0 10px 0; border-bottom: 1px solid #d5d9df; padding-bottom: 4px; }
-table { border-collapse: collapse; background: #fff; font-size: 13px; box-shadow: 0 1px 2px rgba(0,0,0,.08); }
-th, td { padding: 5px 10px; border: 1px solid #e1e4e8; text-align: left; }
-th { background: #eef1f5; font-weight: 600; }
+table { box-shadow: 0 1px 2px rgba(0,0,0,.08); }
+th, td { padding: 5px 10px; text-align: left; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; font-family: ui-monospace, monospace; }
 td.pass { background: #dff3e2; color: #176b2c; font-weight: 600; }
 td.fail { background: #fbe0e0; color: #a1161b; font-weight: 600; }
@@ -409,8 +409,7 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
   else badge = "<span class=\"badge fail\">" + std::to_string(failed) + " of " + std::to_string(record.checks.size()) +
                " checks fail</span>";
 
-  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>pgt report: "
-       << html_escape(record.scenario) << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n"
+  html << html_page_begin("pgt report: " + record.scenario, kCss)
        << "<header><h1>" << html_escape(record.scenario) << badge << "</h1>\n<div class=\"meta\">" << record.frames
        << " frames &middot; seed " << record.seed << " &middot; " << record.objects.size() << " objects</div></header>\n<main>\n";
 
@@ -530,7 +529,7 @@ fs::path write_report_html(const RunRecord& record, const fs::path& dir, const s
        << "<table><tr><th>key</th><th>value</th></tr>\n";
   for (const auto& [key, value] : record.settings)
     html << "<tr><td>" << html_escape(key) << "</td><td>" << html_escape(value) << "</td></tr>\n";
-  html << "</table></details>\n</main>\n</body>\n</html>\n";
+  html << "</table></details>\n</main>\n" << html_page_end();
 
   std::error_code ec;
   fs::create_directories(dir, ec);

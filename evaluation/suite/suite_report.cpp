@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "evaluation/io/html_page.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/suite/suite.h"
 
@@ -141,13 +142,12 @@ std::string suite_report_html(const SuiteResult& result, const std::filesystem::
     seeds = "seeds ";
     for (std::size_t k = 0; k < result.seeds.size(); ++k) seeds += (k ? ", " : "") + std::to_string(result.seeds[k]);
   }
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>pgt suite</title>\n<style>"
-    << "body{font-family:system-ui,sans-serif;margin:24px;background:#f6f7f9;color:#1d2330}"
-    << "table{border-collapse:collapse;background:#fff;font-size:13px}th,td{padding:4px 9px;border:1px solid #e1e4e8;"
-    << "text-align:left;vertical-align:middle}th{background:#eef1f5}td.num{text-align:right;font-family:ui-monospace,monospace}"
-    << ".pass{background:#dff3e2;color:#176b2c;font-weight:600}.fail{background:#fbe0e0;color:#a1161b;font-weight:600}"
-    << ".xfail{background:#fdf0d5;color:#8a5a00;font-weight:600}.xpass{background:#e0ecfb;color:#1a4f8a;font-weight:600}"
-    << ".error{background:#fbe0e0;color:#a1161b}.why{color:#6b7280;font-size:12px}</style>\n</head>\n<body>\n"
+  h << html_page_begin("pgt suite",
+                       "body{margin:24px;color:#1d2330}th,td{text-align:left;vertical-align:middle}"
+                       "td.num{text-align:right;font-family:ui-monospace,monospace}"
+                       ".pass{background:#dff3e2;color:#176b2c;font-weight:600}.fail{background:#fbe0e0;color:#a1161b;font-weight:600}"
+                       ".xfail{background:#fdf0d5;color:#8a5a00;font-weight:600}.xpass{background:#e0ecfb;color:#1a4f8a;font-weight:600}"
+                       ".error{background:#fbe0e0;color:#a1161b}.why{color:#6b7280;font-size:12px}\n")
     << "<h1>pgt suite: " << (result.errors() ? "errors" : unexpected ? "failed" : "passed") << "</h1>\n<p>"
     << result.scenarios.size() << " scenarios, " << html_escape(seeds) << ". " << total << " checks: " << unexpected
     << " failed unexpectedly, " << xfail << " failed as expected, " << xpass
@@ -181,7 +181,7 @@ std::string suite_report_html(const SuiteResult& result, const std::filesystem::
         h << html_escape(r.dir.generic_string());
       h << " (" << format("%.1f", r.seconds) << " s)</li>\n";
     }
-  h << "</ul>\n</body>\n</html>\n";
+  h << "</ul>\n" << html_page_end();
   return h.str();
 }
 

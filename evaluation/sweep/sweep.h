@@ -6,7 +6,8 @@
 //
 // A sweep folder DIR holds sweep.json (the plan, whose id names the sweep), points/<i>/ (one
 // `pgt run --no-report` each, its run.log, and point.json written last once the run finished)
-// and, after a merge, sweep.csv, report.html and plots/.
+// and, after a merge, sweep.csv, sweep.md, report.html and plots/ (written by sweep_report.h).
+// This room may use the pipeline (to check a plan's settings), the metrics reader and io.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "evaluation/io/html_page.h"
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/compare/metric_directions.h"
@@ -164,10 +165,7 @@ std::string report_html(const Tuning& tuning, const TuneState& state, const std:
                         const TrialResult* best, const TrialResult* baseline) {
   const TuneSpace& space = tuning.spec.space;
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>pgt tune " << tuning.id << "</title>\n<style>"
-    << "body{font-family:sans-serif;margin:2em;max-width:1600px}table{border-collapse:collapse;margin:1em 0}"
-    << "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th{background:#eee}td.l,th.l{text-align:left}"
-    << ".bad{color:#b00}.good{color:#070}</style></head><body>\n";
+  h << html_page_begin("pgt tune " + tuning.id, std::string(kNumberTablesCss) + ".bad{color:#b00}.good{color:#070}\n");
   int feasible = 0;
   for (const auto& r : state.finished) feasible += r.feasible && r.trial.number > 0 ? 1 : 0;
   const int search_trials = static_cast<int>(state.finished.size()) - (baseline ? 1 : 0);
@@ -249,7 +247,7 @@ std::string report_html(const Tuning& tuning, const TuneState& state, const std:
       h << "</table>\n";
     }
   }
-  h << "</body></html>\n";
+  h << html_page_end();
   return h.str();
 }
 
