@@ -1,5 +1,5 @@
 #pragma once
-// Declared parameters (STYLE.md): each configuration field is declared once, beside the others of
+// Declared parameters: each configuration field is declared once, beside the others of
 // its struct, with its dotted key, type, range, unit and one line of doc. Parsing from text (one
 // parser for every number), range checks, listing of current values and the `pgt params` text all
 // come from that declaration; the default is the member's initializer, read from a
