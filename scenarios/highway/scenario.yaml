@@ -37,6 +37,6 @@ checks:
   - { metric: objects.overtaker.track.speed_mae_kmh, max: 2.0 }
   - { metric: objects.overtaker.track.speed_lag_frames, max: 20 }
   - { metric: objects.oncoming.track.speed_mae_all_kmh, max: 15,
-      expect_fail: "38.7 km/h (38.4-39.3) over seeds 1-5. Visible for 11 frames at 200 km/h closing speed, but the overtaker hides it until 37 m (with camera.max_range_m=60 it is seen at 58 m, then hidden from 56 m): its first measurement is its second visible frame, so the frame before the track is confirmed (2 hits) has no estimate, 10 km/h of the mean alone, and the 7 frames after start from 0 m/s (objects.init_speed_sigma_mps=40 gives 42.1 without coasting, but costs urban_mixed and oncoming)" }
+      expect_fail: "38.7 km/h (38.4-39.3) over seeds 1-5. Visible for 11 frames at 200 km/h closing speed, but the overtaker hides it until 37 m (with camera.max_range_m=60 it is seen at 58 m, then hidden from 56 m): its first measurement is its second visible frame, so the frame before the track is confirmed (2 hits) has no estimate, 10 km/h of the mean alone, and the 7 frames after start from 0 m/s (objects.init_speed_sigma_mps=40 gives 42.1 without coasting, but costs urban_mixed and oncoming). A measured floor: an unbiased least-squares fit of its near face's 9 measured positions (35 to 13 m) with the measured face noise of 0.3 px has an expected mean error of 39 km/h over these frames, 21 with 0.1 px (docs/tracks.md)" }
   - { metric: objects.ahead.track.id_switches, max: 0 }
   - { metric: objects.overtaker.track.id_switches, max: 0 }

@@ -120,7 +120,7 @@ Eigen::Matrix2d stereo_covariance(const Eigen::Vector2d& p, const SensorView& vi
   const Eigen::Vector2d ray = p / range, across(-ray.y(), ray.x());
   const double depth = std::max(p.y(), 0.5);
   const double sigma_ray = depth * depth * config.disparity_sigma_px / (view.baseline_m * view.focal_px);  // eq. 15
-  const double sigma_across = range * config.disparity_sigma_px / view.focal_px;
+  const double sigma_across = range * config.edge_sigma_px / view.focal_px;
   const double floor = config.position_sigma_floor_m * config.position_sigma_floor_m;
   return (sigma_ray * sigma_ray) * ray * ray.transpose() + (sigma_across * sigma_across) * across * across.transpose() +
          floor * Eigen::Matrix2d::Identity();
@@ -176,22 +176,25 @@ ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_
     const Eigen::Vector2d a = axis(angle_rad, i), b = axis(angle_rad, 1 - i);
     const double lo = m.box.lo[ui], hi = m.box.hi[ui];
     const double e = std::max(extent[ui], hi - lo);
-    // Each end's noise is that of a point at the end, half way across the box.
-    auto end_variance = [&](double s) {
+    // Each end's noise is that of a point at the end, half way across the box; an end that faces
+    // the camera is a face, whose depth is the mean of many pixels' disparities.
+    ObjectConfig face = config;
+    face.disparity_sigma_px = config.face_disparity_sigma_px;
+    auto end_variance = [&](double s, bool facing) {
       const Eigen::Vector2d p = s * a + mid.dot(b) * b;
-      return a.dot(stereo_covariance(p, view, config) * a);
+      return a.dot(stereo_covariance(p, view, facing ? face : config) * a);
     };
-    m.end_variance[ui] = {end_variance(lo), end_variance(hi)};
+    m.end_variance[ui] = {end_variance(lo, lo > 0), end_variance(hi, hi < 0)};
     const bool lo_seen = m.ends.seen[ui][0], hi_seen = m.ends.seen[ui][1];
     double c = 0, var = 0;
     if (lo_seen && hi_seen) {
-      c = 0.5 * (lo + hi), var = 0.25 * (end_variance(lo) + end_variance(hi));
+      c = 0.5 * (lo + hi), var = 0.25 * (m.end_variance[ui][0] + m.end_variance[ui][1]);
     } else if (lo_seen) {
-      c = lo + 0.5 * e, var = end_variance(lo), m.anchor[ui] = -1;
+      c = lo + 0.5 * e, var = m.end_variance[ui][0], m.anchor[ui] = -1;
     } else if (hi_seen) {
-      c = hi - 0.5 * e, var = end_variance(hi), m.anchor[ui] = 1;
+      c = hi - 0.5 * e, var = m.end_variance[ui][1], m.anchor[ui] = 1;
     } else {
-      c = 0.5 * (lo + hi), var = 0.25 * (end_variance(lo) + end_variance(hi)) + 0.25 * e * e;
+      c = 0.5 * (lo + hi), var = 0.25 * (m.end_variance[ui][0] + m.end_variance[ui][1]) + 0.25 * e * e;
     }
     centre += c * a;
     m.covariance += var * a * a.transpose();

@@ -30,6 +30,8 @@ struct ObjectConfig {
   int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
+  double face_disparity_sigma_px = 1.0;  // an end that faces the camera
+  double edge_sigma_px = 1.0;       // lateral: the image column where the object's silhouette ends
   double position_sigma_floor_m = 0.05;        // added in quadrature to every end's noise
   // An end whose points come this close to an edge of the sensor's view (SensorView) is cut by it.
   double view_edge_margin_deg = 1.5;

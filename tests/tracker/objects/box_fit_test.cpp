@@ -79,5 +79,35 @@ TEST(Reference, AnEndSeenAloneIsShiftedByTheKnownExtent) {
   EXPECT_NEAR(std::sqrt(m.covariance(1, 1)), std::hypot(depth_sigma, config.position_sigma_floor_m), 0.05);
 }
 
+TEST(Reference, AnEndFacingTheCameraHasTheFaceDisparityNoise) {
+  ObjectConfig config;
+  config.disparity_sigma_px = 1.0, config.face_disparity_sigma_px = 0.3, config.edge_sigma_px = 2.0;
+  const SensorView view = wide_view();
+  test::BoxWorld car{{3.0, 14.25}, kPi / 2};  // ahead to the right: its rear (z = 12) and left side face the camera
+  const Cluster cells = bin_points(car.visible_points(view, 0.02), 0.05);
+  const ReferenceMeasurement m = reference_measurement(cells, kPi / 2, {4.5, 1.8}, view, config);
+  ASSERT_TRUE(m.ends.seen[0][0]);
+  ASSERT_NEAR(m.box.lo[0], 12.0, 0.05);
+  // The end's noise is a point's at the middle of the face (x of the box's centre), along the axis (z).
+  const Eigen::Vector2d a = axis(kPi / 2, 0);
+  const Eigen::Vector2d face_point(m.box.centre().x(), m.box.lo[0]), far_point(m.box.centre().x(), m.box.hi[0]);
+  ObjectConfig face = config;
+  face.disparity_sigma_px = 0.3;
+  EXPECT_NEAR(m.end_variance[0][0], a.dot(stereo_covariance(face_point, view, face) * a), 1e-12);
+  // The far end does not face the camera: the disparity noise of a point on a side.
+  EXPECT_NEAR(m.end_variance[0][1], a.dot(stereo_covariance(far_point, view, config) * a), 1e-12);
+  EXPECT_LT(m.end_variance[0][0], 0.2 * m.end_variance[0][1]);
+}
+
+TEST(Reference, AcrossTheRayAPointHasTheEdgeNoiseOfTheImageColumn) {
+  ObjectConfig config;
+  config.disparity_sigma_px = 0.5, config.edge_sigma_px = 2.0, config.position_sigma_floor_m = 0.0;
+  const SensorView view;
+  const Eigen::Matrix2d c = stereo_covariance({0.0, 20.0}, view, config);
+  EXPECT_NEAR(std::sqrt(c(0, 0)), 20.0 * 2.0 / view.focal_px, 1e-12);                                  // across: z sigma_e / f
+  EXPECT_NEAR(std::sqrt(c(1, 1)), 20.0 * 20.0 * 0.5 / (view.baseline_m * view.focal_px), 1e-12);     // along: z^2 sigma_d / (b f)
+  EXPECT_NEAR(c(0, 1), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace pgt::objects

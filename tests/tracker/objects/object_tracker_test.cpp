@@ -43,7 +43,7 @@ struct CrossingResult {
 };
 CrossingResult cross(double heading_deg, double speed_mps, Eigen::Vector2d through, int frames) {
   ObjectConfig config;
-  config.disparity_sigma_px = 0.25;  // a perfect sensor: the filter is told of little noise
+  config.disparity_sigma_px = config.face_disparity_sigma_px = config.edge_sigma_px = 0.25;  // a perfect sensor: the filter is told of little noise
   const SensorView view;
   ObjectTracker tracker(config, view);
   const Eigen::Vector2d dir(std::cos(heading_deg * kPi / 180), std::sin(heading_deg * kPi / 180));
@@ -102,7 +102,7 @@ TEST(ObjectTracker, EveryHeadingAtRoadSpeeds) {
 double ramp_error(MotionModel motion, double accel_mps2) {
   ObjectConfig config;
   config.motion = motion;
-  config.disparity_sigma_px = 0.25;  // a perfect sensor
+  config.disparity_sigma_px = config.face_disparity_sigma_px = config.edge_sigma_px = 0.25;  // a perfect sensor
   const SensorView view;
   ObjectTracker tracker(config, view);
   double sum = 0;
