@@ -177,11 +177,16 @@ ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_
     const double lo = m.box.lo[ui], hi = m.box.hi[ui];
     const double e = std::max(extent[ui], hi - lo);
     // Each end's noise is that of a point at the end, half way across the box; an end that faces
-    // the camera is a face, whose depth is the mean of many pixels' disparities.
+    // the camera head-on is a face whose pixels share one disparity, and SGBM's subpixel depth of
+    // it is better than of a face seen obliquely (block matching assumes fronto-parallel patches).
+    // Measured on 2,800 ends of seed 1's vehicles (docs/tracks.md, "Measurement noise"): faces
+    // within 20 deg of head-on 0.17-0.28 px rms, oblique faces 0.38-1.27 px.
+    constexpr double kHeadOnCos = 0.94;  // cos 20 deg
     ObjectConfig face = config;
     face.disparity_sigma_px = config.face_disparity_sigma_px;
     auto end_variance = [&](double s, bool facing) {
       const Eigen::Vector2d p = s * a + mid.dot(b) * b;
+      facing = facing && std::abs(a.dot(p.normalized())) >= kHeadOnCos;
       return a.dot(stereo_covariance(p, view, facing ? face : config) * a);
     };
     m.end_variance[ui] = {end_variance(lo, lo > 0), end_variance(hi, hi < 0)};
