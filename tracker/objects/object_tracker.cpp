@@ -87,6 +87,29 @@ void realign(Track& t, double angle) {
 
 }  // namespace
 
+Cluster ObjectTracker::cells_of_track(const Track& t, const Cluster& cells) const {
+  // An established track knows its extents: cells of the measurement beyond its predicted box by
+  // more than the merge margin and three sigma of the box's end along each axis belong to something else
+  // (the reconstruction joins a car with the walker beside it, or two cars). A view still growing
+  // the box (an extent not yet measured, its sigma large) keeps every cell.
+  if (!t.reported() || t.hits < config_.confirm_window || !heading_known(t)) return cells;
+  const auto n = t.state.size();
+  std::array<double, 2> reach{};
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector2d a = axis(t.axis_angle_rad, i);
+    const double position_var = a.dot(t.covariance.block<2, 2>(0, 0) * a);
+    const double extent_var = 0.25 * t.covariance(static_cast<Eigen::Index>(n) - 2 + i, static_cast<Eigen::Index>(n) - 2 + i);
+    reach[static_cast<std::size_t>(i)] = 0.5 * t.extent[static_cast<std::size_t>(i)] + config_.merge_margin_m + 3.0 * std::sqrt(position_var + extent_var);
+  }
+  Cluster inside;
+  for (const CellPoint& c : cells) {
+    const Eigen::Vector2d d = c.xz - t.position();
+    if (std::abs(d.dot(axis(t.axis_angle_rad, 0))) <= reach[0] && std::abs(d.dot(axis(t.axis_angle_rad, 1))) <= reach[1])
+      inside.push_back(c);
+  }
+  return static_cast<int>(inside.size()) >= config_.min_cluster_cells ? inside : cells;
+}
+
 const char* to_string(TrackStatus status) {
   switch (status) {
     case TrackStatus::kTentative: return "tentative";
@@ -415,6 +438,8 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   // Global association: Mahalanobis distance of each measurement's seen ends from the track's
   // predicted ones (gated), solved by the Hungarian method.
   std::vector<std::vector<double>> cost(tracks_.size(), std::vector<double>(measurements.size(), kInf));
+  // The cells each pair is measured with (an established track's box takes only its own) and their angle.
+  std::vector<std::vector<std::pair<Cluster, double>>> pair_cells(tracks_.size(), std::vector<std::pair<Cluster, double>>(measurements.size()));
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     const Track& track = tracks_[t];
     // The farthest its centre can be: the fastest traffic's travel in a frame (the ego's own motion
@@ -425,9 +450,12 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     for (std::size_t k = 0; k < measurements.size(); ++k) {
       const Measurement& m = measurements[k];
       if ((m.centre - track.position()).norm() > reach + m.radius) continue;  // no cell within reach
+      auto& [cells, fit_angle] = pair_cells[t][k];
+      cells = cells_of_track(track, m.cells);
+      fit_angle = cells.size() == m.cells.size() ? m.fit_angle : l_shape_angle(cells, config_.fit_step_deg);
       Track aligned = track;
-      realign(aligned, axis_angle_for(track, m.fit_angle));
-      const EndRows e = end_rows(aligned, m.cells, view_, config_);
+      realign(aligned, axis_angle_for(track, fit_angle));
+      const EndRows e = end_rows(aligned, cells, view_, config_);
       // Gated twice: the box's centre within gate_max_m, and the ends' Mahalanobis distance.
       if ((e.reference.centre - track.position()).norm() > gate_m) continue;
       const Eigen::VectorXd nu = e.z - e.h * aligned.state;
@@ -440,12 +468,33 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   }
   const auto pairs = assign(cost);
   std::vector<char> measured(measurements.size(), 0), updated(tracks_.size(), 0);
+  std::vector<Measurement> leftovers;  // cells of a taken measurement outside its track's box
   for (const auto& [t, k] : pairs) {
     Track& track = tracks_[static_cast<std::size_t>(t)];
-    update(track, measurements[static_cast<std::size_t>(k)].cells, measurements[static_cast<std::size_t>(k)].fit_angle);
-    track.measurement = measurements[static_cast<std::size_t>(k)].clusters.front();
+    const Measurement& m = measurements[static_cast<std::size_t>(k)];
+    const auto& [cells, fit_angle] = pair_cells[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
+    if (cells.size() < m.cells.size()) {
+      Measurement rest;
+      std::size_t next = 0;  // the track's cells are a subsequence of the measurement's
+      for (const CellPoint& c : m.cells) {
+        if (next < cells.size() && cells[next].xz == c.xz) ++next;
+        else rest.cells.push_back(c);
+      }
+      if (static_cast<int>(rest.cells.size()) >= config_.min_cluster_cells) {
+        rest.clusters = m.clusters;
+        rest.fit_angle = l_shape_angle(rest.cells, config_.fit_step_deg);
+        std::tie(rest.centre, rest.radius) = bounding_circle(rest.cells);
+        leftovers.push_back(std::move(rest));
+      }
+    }
+    update(track, cells, fit_angle);
+    track.measurement = m.clusters.front();
     measured[static_cast<std::size_t>(k)] = 1;
     updated[static_cast<std::size_t>(t)] = 1;
+  }
+  for (Measurement& rest : leftovers) {
+    measurements.push_back(std::move(rest));
+    measured.push_back(0);
   }
 
   // Life cycle: misses coast a confirmed track; too many, a lost confirmation window or leaving the

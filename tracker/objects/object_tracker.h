@@ -80,6 +80,8 @@ class ObjectTracker {
   // else the L-shape fit's.
   double axis_angle_for(const Track& track, double fit_angle) const;
   bool in_view(const Track& track) const;
+  // The cells of a measurement an established track is measured with: those inside its predicted box.
+  Cluster cells_of_track(const Track& track, const Cluster& cells) const;
 
   ObjectConfig config_;
   SensorView view_;

@@ -130,6 +130,42 @@ TEST(ObjectTracker, TheImmOfConstantVelocityAndAccelerationFollowsARamp) {
   EXPECT_LT(ramp_error(MotionModel::kInteractingVelocityAcceleration, 0.0) * 3.6, 0.1);
 }
 
+TEST(ObjectTracker, ACarPassingAPostJoinedToItInOneClusterKeepsItsBox) {
+  // A car drives away along z at 8 m/s, 2 m right of the camera; a 0.5 m post stands 0.8 m beside
+  // its left side, and while the car passes it the reconstruction gives one cluster of both. The
+  // car's track is established (its heading known): the cells beyond its predicted box are the
+  // post's, not the car's, so its width stays 1.8 m and its velocity along z.
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  const double post_z = 24.0;
+  const test::BoxWorld post{{2.0 - 0.9 - 0.8 - 0.25, post_z}, 0.0, 0.5, 0.5};
+  int merged = 0;
+  for (int k = 0; k < 60; ++k) {
+    const test::BoxWorld car{{2.0, 12.0 + 8.0 * kDt * k}, kPi / 2};
+    std::vector<Eigen::Vector2d> points = car.visible_points(view, 0.03);
+    std::vector<Cluster> clusters;
+    const bool beside = std::abs(car.centre.y() - post_z) < 2.25 + 0.25;
+    if (beside) {
+      const auto more = post.visible_points(view, 0.03);
+      points.insert(points.end(), more.begin(), more.end());
+      ++merged;
+    } else {
+      clusters.push_back(bin_points(post.visible_points(view, 0.03), config.cell_m));
+    }
+    clusters.push_back(bin_points(points, config.cell_m));
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    if (k < 20) continue;  // established
+    const Track* t = track_near(tracks, car.centre, 2.0);
+    ASSERT_NE(t, nullptr) << "frame " << k;
+    EXPECT_NEAR(t->position().x(), 2.0, 0.15) << "frame " << k << (beside ? ", beside the post" : "");
+    EXPECT_NEAR(t->velocity().x(), 0.0, 0.3) << "frame " << k << (beside ? ", beside the post" : "");
+    EXPECT_NEAR(t->velocity().y(), 8.0, 0.3) << "frame " << k << (beside ? ", beside the post" : "");
+    EXPECT_LT(std::min(t->extent[0], t->extent[1]), 2.0) << "frame " << k << (beside ? ", beside the post" : "");
+  }
+  EXPECT_GT(merged, 8);
+}
+
 TEST(ObjectTracker, AStaticBoxSeenFromATurningEgoStaysStatic) {
   // The ego drives a circle (8 m/s, 0.3 rad/s); a parked car's track must stay at 0 m/s: the ego
   // motion is compensated exactly.
