@@ -9,6 +9,7 @@ add_library(sim STATIC
   scenery.cpp
   simulation.cpp
   sumo_outputs.cpp
+  sumo_staging.cpp
   vehicle_pitch.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,7 @@
 #include "sim/geometry.h"
 #include "sim/scenery.h"
 #include "sim/sumo_outputs.h"
+#include "sim/sumo_staging.h"
 
 namespace pgt::sim {
 namespace {
@@ -140,12 +141,16 @@ class ScratchDir {
 
 // Loads SUMO for config with SUMO's error log and any file an output option would write in
 // scratch; throws SimulationError with what SUMO said. Every option of the configuration and of
-// config.extra_sumo_options that writes a file is overridden first (sim/sumo_outputs.h).
+// config.extra_sumo_options that writes a file is overridden first (sim/sumo_outputs.h), and every
+// input file that names an output is read from a staged copy that writes nowhere (sim/sumo_staging.h).
 void load_sumo(const SimulationConfig& config, const ScratchDir& scratch) {
   const std::filesystem::path error_log = scratch.error_log();
   std::vector<std::string> silenced;
   try {
-    silenced = silenced_sumo_options(config.sumocfg, config.extra_sumo_options, scratch.path());
+    // Outputs named inside the input files first (staged copies in scratch), then the options.
+    const std::vector<std::string> staged =
+        staged_sumo_inputs(config.sumocfg, config.extra_sumo_options, scratch.path() / "inputs");
+    silenced = silenced_sumo_options(config.sumocfg, staged, scratch.path());
   } catch (const std::runtime_error& e) {
     throw SimulationError(e.what());
   }

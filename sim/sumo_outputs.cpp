@@ -1,4 +1,5 @@
 #include "sim/sumo_outputs.h"
+#include "sim/sumo_staging.h"
 
 #include <expat.h>
 
@@ -193,6 +194,9 @@ std::vector<std::string> silenced_sumo_options(const fs::path& sumocfg, const st
   return out;
 }
 
-void check_sumo_outputs(const fs::path& sumocfg) { silenced_sumo_options(sumocfg, {}, {}); }
+void check_sumo_outputs(const fs::path& sumocfg) {
+  silenced_sumo_options(sumocfg, {}, {});
+  outputs_in_sumo_inputs(sumocfg);  // what the input files would make unreadable or unsafe to stage
+}
 
 }  // namespace pgt::sim

@@ -43,8 +43,9 @@ std::vector<std::string> silenced_sumo_options(const std::filesystem::path& sumo
                                                const std::vector<std::string>& extra,
                                                const std::filesystem::path& scratch);
 
-// The configuration's part of silenced_sumo_options, to refuse a configuration before anything
-// starts: throws what it throws, returns nothing.
+// The configuration's part of silenced_sumo_options and the scan of its input files for outputs
+// (sim/sumo_staging.h: malformed XML, external entities, include cycles), to refuse a configuration
+// before anything starts: throws what they throw, returns nothing.
 void check_sumo_outputs(const std::filesystem::path& sumocfg);
 
 }  // namespace pgt::sim

@@ -6,6 +6,7 @@ add_executable(sim_tests
   vehicle_pitch_test.cpp
   simulation_test.cpp
   sumo_outputs_test.cpp
+  sumo_staging_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ${PGT_TEST_DEFINITIONS})

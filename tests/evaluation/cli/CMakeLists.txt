@@ -1,6 +1,6 @@
 pgt_evaluation_tests(cli bad_input_catalogue_test.cpp ego_auto_test.cpp hostile_paths_test.cpp params_command_test.cpp render_command_test.cpp render_images_test.cpp
                      outputs_doc_test.cpp run_command_test.cpp sensor_replay_test.cpp sumo_faults_test.cpp
-                     truth_command_test.cpp)
+                     sumo_input_outputs_test.cpp truth_command_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests pgt)
 

@@ -156,6 +156,13 @@ const std::vector<Case> kCases = {
    cfg("  <save-schema value=\"/tmp/pgt_victim.xsd\"/>\n")},
   {"sweep_sumocfg_saves_its_configuration", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"follow_leader.sumocfg:3: <save-configuration>"}, kBase, {}, nullptr, false,
    cfg("  <save-config value=\"x.sumocfg\"/>\n")},
+  // --- outputs named inside SUMO's input files are staged (sim/sumo_staging.h); what it cannot check is refused
+  {"run_sumocfg_additional_include_cycle", {"run", "@SCN", "--out", "@OUT"}, {"follow_leader.sumocfg:4: <include href>: includes", "which includes it again"}, kBase, {}, nullptr, false,
+   cfg("  <input><additional-files value=\"follow_leader.sumocfg\"/></input>\n  <include href=\"follow_leader.sumocfg\"/>\n")},
+  {"sweep_sumocfg_external_entity", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"follow_leader.sumocfg:3: <!ENTITY outputs SYSTEM \"outputs.xml\">: an external entity"}, kBase, {}, nullptr, false,
+   "<?xml version=\"1.0\"?>\n<!DOCTYPE configuration [\n<!ENTITY outputs SYSTEM \"outputs.xml\">\n]>\n" + cfg("  &outputs;\n")},
+  {"truth_sumocfg_external_dtd", {"truth", "--sumocfg", "@SCN/follow_leader.sumocfg", "--out", "@OUT"}, {"follow_leader.sumocfg:2: <!DOCTYPE", "an external DTD"}, kBase, {}, nullptr, false,
+   "<?xml version=\"1.0\"?>\n<!DOCTYPE configuration SYSTEM \"defaults.dtd\">\n" + cfg("")},
   {"run_sumocfg_not_well_formed", {"run", "--sumocfg", "@SCN/follow_leader.sumocfg", "--ego", "ego", "--out", "@OUT"}, {"follow_leader.sumocfg:5: not well-formed XML (mismatched tag)"}, kBase, {}, nullptr, false,
    cfg("  <output>\n  <tripinfo-output value=\"t.xml\">\n")},
   // --- run: missing files ---------------------------------------------------------------------

@@ -72,8 +72,9 @@ TEST(SensorKey, ReadsTheSumocfgAsXml) {
   EXPECT_EQ(sumo_input_files(dir / "x.sumocfg"), expected);
 }
 
-// Files SUMO reads through another (<include href>, relative to the including file, nested, a
-// cycle read once) are in the key: an edited include records afresh.
+// Files SUMO reads through another (<include href>, relative to the including file, nested; a
+// cycle is listed once) are in the key: an edited include records afresh. A scenario whose includes
+// cycle is refused when it is read (sim/sumo_staging.h: SUMO 1.15 itself overflows its stack on one).
 TEST(SensorKey, FollowsIncludesAndTheirEdits) {
   const fs::path dir = scenario_copy("includes");
   const std::string routes = testing::read_text(dir / "follow_leader.rou.xml");
@@ -87,6 +88,8 @@ TEST(SensorKey, FollowsIncludesAndTheirEdits) {
   ASSERT_EQ(files.size(), 5u);
   EXPECT_EQ(files[3], dir / "more" / "vehicles.xml");
   EXPECT_EQ(files[4], dir / "more" / "types.xml");
+  EXPECT_THROW(load_scenario(dir), ScenarioError);
+  std::ofstream(dir / "more" / "types.xml") << "<routes/>\n";  // nested, no cycle
   const std::string before = key_of(load_scenario(dir));
   std::ofstream(dir / "more" / "types.xml", std::ios::app) << "<!-- edited -->\n";
   EXPECT_NE(key_of(load_scenario(dir)), before);
