@@ -188,15 +188,45 @@ CacheContents cache_contents(const fs::path& cache) {
   return out;
 }
 
+namespace {
+
+// Removes the staging and aside folders of this host's dead runs (a run killed while it recorded or
+// evicted): they count towards the cap, and no live run will remove them.
+void remove_dead_runs_leftovers(const fs::path& cache) {
+  std::error_code ec;
+  for (fs::directory_iterator keys(cache, ec), end; !ec && keys != end; keys.increment(ec)) {
+    std::error_code inner, kind;
+    if (!keys->is_directory(kind)) continue;
+    std::vector<fs::path> dead;
+    for (fs::directory_iterator it(keys->path(), inner), stop; !inner && it != stop; it.increment(inner))
+      if (of_dead_run(it->path().filename().string())) dead.push_back(it->path());
+    std::error_code ignored;
+    for (const fs::path& d : dead) fs::remove_all(d, ignored);
+    if (!dead.empty()) fs::remove(keys->path(), ignored);  // only when empty
+  }
+}
+
+}  // namespace
+
 std::vector<CachedRecording> trim_cache(const fs::path& cache, std::uint64_t max_bytes, const fs::path& keep) {
   std::vector<CachedRecording> removed;
   if (max_bytes == 0) return removed;
+  remove_dead_runs_leftovers(cache);
   const CacheContents contents = cache_contents(cache);
   std::uint64_t total = contents.total();
   std::error_code ec;
+  // The recording kept goes first when it alone is beyond the cap: no trim could make room for it,
+  // and the others need not make way for it.
+  const CachedRecording* kept = nullptr;
+  for (const CachedRecording& r : contents.recordings)
+    if (!keep.empty() && fs::equivalent(r.folder, keep, ec)) kept = &r;
+  if (kept && kept->bytes > max_bytes && evict(*kept)) {
+    total -= std::min(total, kept->bytes);
+    removed.push_back(*kept);
+  }
   for (const CachedRecording& r : contents.recordings) {
     if (total <= max_bytes) break;
-    if (!keep.empty() && fs::equivalent(r.folder, keep, ec)) continue;
+    if (&r == kept) continue;
     if (!evict(r)) continue;
     total -= std::min(total, r.bytes);
     removed.push_back(r);

@@ -2,7 +2,8 @@
 // The sensor cache's size (sensor_cache.h holds the recordings): a cap with least-recently-used
 // eviction, as ccache's max_size. A recording's last use is its manifest's modification time (set
 // when it is written and each time a run replays it). After each new recording the cache is trimmed
-// to its cap, oldest use first, never the recording just written and never one a run is replaying:
+// to its cap, oldest use first, never one a run is replaying and the recording just written only
+// when it alone is beyond the cap:
 // a replaying run holds a shared lock (flock) on the recording's manifest, eviction takes the
 // exclusive lock without waiting, renames the folder aside while holding it, then removes it. So a
 // reader either keeps its recording whole or finds it gone before it starts (and records afresh).
@@ -48,7 +49,9 @@ struct CacheContents {
 CacheContents cache_contents(const std::filesystem::path& cache);
 
 // Removes recordings, least recently used first, until the cache holds at most max_bytes (0: no cap),
-// skipping `keep` and recordings in use. Returns the removed ones.
+// skipping `keep` and recordings in use; `keep` itself goes when it alone holds more than max_bytes
+// (it could never fit). First removes this host's dead runs' staging and aside folders. Returns the
+// removed recordings.
 std::vector<CachedRecording> trim_cache(const std::filesystem::path& cache, std::uint64_t max_bytes,
                                         const std::filesystem::path& keep = {});
 

@@ -253,9 +253,16 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   if (options.progress) std::cerr << "\n";
   const std::vector<sim::WorldEvent> events = pipeline.events();
   to_recorder([&](SensorRecorder& r) {
-    // The cache's cap (cache_store.h): the least recently used recordings go, never this one.
+    // The cache's cap (cache_store.h): the least recently used recordings go; this one only when it
+    // alone is beyond the cap.
     const fs::path recording = r.commit(events);
-    const auto evicted = trim_cache(sensor_cache_dir(options), cache_cap, recording);
+    auto evicted = trim_cache(sensor_cache_dir(options), cache_cap, recording);
+    if (!evicted.empty() && evicted.front().folder.lexically_normal() == recording.lexically_normal()) {  // beyond the cap alone
+      if (options.note)
+        options.note("sensor cache: this run's recording (" + size_text(evicted.front().bytes) + ") is larger than the cap of " +
+                     size_text(cache_cap) + " (PGT_CACHE_MAX_SIZE): not kept");
+      evicted.erase(evicted.begin());
+    }
     if (options.note && !evicted.empty()) {
       std::uint64_t bytes = 0;
       for (const auto& e : evicted) bytes += e.bytes;

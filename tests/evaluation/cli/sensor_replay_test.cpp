@@ -1,6 +1,7 @@
 // Sensor replay end to end through `pgt run` (run_command, in-process): a replayed run's outputs
 // equal a fresh run's, an incomplete recording is never used, --no-cache writes no cache.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "evaluation/cli/commands.h"
+#include "evaluation/pipeline/cache_store.h"
 #include "tests/evaluation/test_files.h"
 
 namespace pgt::eval {
@@ -219,13 +221,41 @@ TEST(SensorReplay, TheCapEvictsTheLeastRecentlyUsedRecording) {
   ASSERT_NE(run_with("b", "stereo.num_disparities=32").first, 2);
   ASSERT_EQ(recordings(cache).size(), 2u);
   ASSERT_NE(run_with("a2", "stereo.num_disparities=48").first, 2);  // a replayed: b is now the least recently used
-  ::setenv("PGT_CACHE_MAX_SIZE", "1", 1);
+  // Room for one recording and a half (they differ by a few per cent): a and b go for c.
+  const std::string cap = std::to_string(cache_contents(cache).recordings.front().bytes * 3 / 2);
+  ::setenv("PGT_CACHE_MAX_SIZE", cap.c_str(), 1);
   const auto c = run_with("c", "stereo.num_disparities=16");
   ::unsetenv("PGT_CACHE_MAX_SIZE");
   EXPECT_NE(c.second.find("sensor cache: evicted 2 least recently used recordings"), std::string::npos) << c.second;
   const auto left = recordings(cache);
   ASSERT_EQ(left.size(), 1u);
   EXPECT_NE(read(left[0] / "key.txt").find("stereo.num_disparities = 16"), std::string::npos);
+  // A cap below one recording: the run's own goes too (it could never fit), and it says so.
+  ::setenv("PGT_CACHE_MAX_SIZE", "1", 1);
+  const auto d = run_with("d", "stereo.num_disparities=32");
+  ::unsetenv("PGT_CACHE_MAX_SIZE");
+  EXPECT_NE(d.second.find("sensor cache: evicted 1 least recently used recording"), std::string::npos) << d.second;
+  EXPECT_NE(d.second.find("is larger than the cap of 1 B (PGT_CACHE_MAX_SIZE): not kept"), std::string::npos) << d.second;
+  EXPECT_TRUE(recordings(cache).empty());
+  EXPECT_LE(cache_contents(cache).total(), 1u);
+}
+
+// The other writers: a sweep's, suite's or tune's runs are `pgt run` children, each trimming after
+// its recording. Two seeds at -j 2 under a cap below one recording leave the cache at most at its
+// cap once the sweep is done (the children inherit PGT_CACHE_MAX_SIZE).
+TEST(SensorReplay, ASweepsRunsKeepTheCacheUnderItsCap) {
+  const fs::path root = testing::scratch_dir("sensor_replay", "sweep_cap");
+  const std::string scenario = short_scenario(root).string();
+  const fs::path cache = root / "cache";
+  const fs::path log = root / "sweep.log";
+  const std::string command = "PGT_CACHE_MAX_SIZE=10k '" + (fs::path(PGT_BINARY_DIR) / "pgt").string() + "' sweep '" + scenario +
+                              "' --param tracker.seed=1,2 --seeds 1-2 --frames 3 -j 2 --cache '" + cache.string() +
+                              "' --out '" + (root / "sweep").string() + "' >'" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string err = read(log);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 2) << err;
+  EXPECT_TRUE(fs::exists(root / "sweep" / "points" / "3" / "metrics.json")) << err;
+  EXPECT_LE(cache_contents(cache).total(), 10'000u);
 }
 
 TEST(SensorReplay, NoCacheWritesNoCache) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <fstream>
 #include <string>
@@ -88,6 +90,30 @@ TEST(CacheStore, TrimEvictsLeastRecentlyUsedFirstButNeverTheOneKeptOrInUse) {
   ASSERT_EQ(trim_cache(cache, 15'000).size(), 1u);  // k5 (the oldest use) now that nothing is kept
   EXPECT_FALSE(fs::exists(kept));
   EXPECT_TRUE(fs::exists(in_use));
+}
+
+// The cap holds at rest: the recording kept goes when it alone is beyond the cap, and a dead run's
+// staging folder (a run killed while it recorded) is removed rather than counted for ever.
+TEST(CacheStore, TrimDropsAKeptRecordingBeyondTheCapAndDeadRunsLeftovers) {
+  const fs::path cache = testing::scratch_dir("cache_store", "beyond");
+  const fs::path small = add_recording(cache, "k1", 10, 1'000, std::chrono::minutes(100));
+  const fs::path big = add_recording(cache, "k2", 10, 50'000, std::chrono::minutes(1));
+  char name[256] = {};
+  ::gethostname(name, sizeof name - 1);
+  std::string host = name;  // as the cache writes it
+  for (char& c : host)
+    if (c == '-' || c == '/' || c == '.') c = '_';
+  // pid 2^22 + 1 is beyond Linux's pid_max: no such process.
+  const fs::path dead = cache / "k3" / (".staging-" + host + "-4194305-0");
+  fs::create_directories(dead);
+  std::ofstream(dead / "frame_000000.bin", std::ios::binary) << std::string(30'000, 'x');
+  const auto removed = trim_cache(cache, 20'000, big);
+  ASSERT_EQ(removed.size(), 1u);
+  EXPECT_EQ(removed[0].key, "k2");
+  EXPECT_FALSE(fs::exists(big));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(small));  // the leftover's bytes did not push it out
+  EXPECT_LE(cache_contents(cache).total(), 20'000u);
 }
 
 TEST(CacheStore, ClearRemovesEveryRecordingButOneInUseAndALockOnAnEvictedOneFails) {
