@@ -70,11 +70,16 @@ std::vector<std::string> split(const std::string& text, char sep) {
   }
 }
 
-// Everything that defines the sweep, in one canonical text: its hash is the sweep id.
-std::string spec_text(const SweepSpec& spec) {
+// Everything that defines the sweep, in one canonical text: its hash is the sweep id. A scenario
+// counts by its name (what the rows carry) and its contents (scenario_input_digest: scenario.yaml,
+// every SUMO file it reads, the bench's build), not by the path it was given by: the same scenario
+// moved, or given as a relative or an absolute path, is the same sweep; an edited one is another.
+std::string spec_text(const SweepSpec& spec, const std::vector<std::string>& names,
+                      const std::map<std::string, std::string>& contents) {
   std::ostringstream s;
-  s << "pgt-sweep-1\n";
-  for (const auto& sc : spec.scenarios) s << "scenario\t" << sc.string() << "\n";
+  s << "pgt-sweep-2\n";
+  for (std::size_t i = 0; i < spec.scenarios.size(); ++i)
+    s << "scenario\t" << names.at(i) << "\t" << contents.at(spec.scenarios[i].string()) << "\n";
   for (const auto& p : spec.parameters) {
     s << "param\t" << p.key;
     for (const auto& v : p.values) s << "\t" << v;
@@ -89,7 +94,7 @@ std::string spec_text(const SweepSpec& spec) {
 // What a point's point.json must name for its results to count as this point's.
 std::string point_key(const SweepPlan& plan, const SweepPoint& p) {
   std::ostringstream s;
-  s << plan.id << "\n" << p.index << "\n" << p.scenario.string() << "\n";
+  s << plan.id << "\n" << p.index << "\n" << p.scenario_name << "\n";
   const auto contents = plan.contents.find(p.scenario.string());
   s << "contents\t" << (contents == plan.contents.end() ? "-" : contents->second) << "\n";
   for (const auto& [k, v] : p.params) s << k << "\t" << v << "\n";
@@ -205,7 +210,7 @@ SweepPlan make_plan(SweepSpec spec) {
   }
   require_distinct_names(spec.scenarios, names);  // points, rows and compare keys carry the name alone
   spec.out = fs::absolute(spec.out).lexically_normal();
-  plan.id = fnv1a_hex(spec_text(spec));
+  plan.id = fnv1a_hex(spec_text(spec, names, plan.contents));
 
   // The Cartesian product: scenarios outermost, then the parameters in order, seeds innermost.
   std::size_t combos = 1;
@@ -294,8 +299,8 @@ SweepPlan read_plan(const fs::path& file, const fs::path& out) {
     throw ScenarioError(file.string() + ": " + e.what());
   }
   if (plan.id != id)
-    throw ScenarioError(file.string() + ": the plan's id " + id + " does not match its contents (" + plan.id +
-                        "): edited or damaged");
+    throw ScenarioError(file.string() + ": the plan's id " + id + " does not match what it reads now (" + plan.id +
+                        "): the plan, a scenario's files or the bench's build changed since it was made");
   return plan;
 }
 
@@ -314,7 +319,8 @@ void claim_sweep_folder(const SweepPlan& plan) {
     }
     if (id != plan.id)
       throw ScenarioError(dir.string() + " holds sweep " + id + ", not this plan's " + plan.id +
-                          " (a plan from another sweep; use its own folder)");
+                          ": other scenarios or scenario contents (scenario.yaml, a SUMO file, an include), another "
+                          "build of the bench, or other parameters, seeds, frames or sets; use another --out");
     return;
   }
   write_text_file(file, plan_json(plan));

@@ -35,8 +35,11 @@ constexpr double kInfeasible = 1e6;
 // Everything that defines the tuning, in one canonical text: its hash is the id.
 std::string spec_text(const Tuning& t) {
   std::ostringstream s;
-  s << "pgt-tune-1\n";
-  for (const auto& sc : t.spec.scenarios) s << "scenario\t" << sc.string() << "\n";
+  s << "pgt-tune-2\n";
+  // A scenario counts by its name and contents (scenario_input_digest), not by its path, as a
+  // sweep's (sweep.cpp).
+  for (std::size_t i = 0; i < t.spec.scenarios.size(); ++i)
+    s << "scenario\t" << t.scenario_names.at(i) << "\t" << t.contents.at(i) << "\n";
   s << "space\t" << t.spec.space.text.size() << "\n" << t.spec.space.text << "\n";
   for (auto seed : t.spec.seeds) s << "seed\t" << seed << "\n";
   s << "frames\t" << (t.spec.frames ? std::to_string(*t.spec.frames) : "-") << "\n";
@@ -195,7 +198,8 @@ void claim_tune_folder(const Tuning& tuning) {
     const std::string id = stored.at("id").get<std::string>();
     if (id != tuning.id)
       throw ScenarioError(dir.string() + " holds tuning " + id + ", not this one (" + tuning.id +
-                          "): other scenarios, space, seeds, frames, sets, population or seed; use another --out");
+                          "): other scenarios or scenario contents (scenario.yaml, a SUMO file, an include), another build of the "
+                          "bench, or another space, seeds, frames, sets, population or seed; use another --out");
     if (stored.contains("budget") && whole_number<int>(stored.at("budget")) == tuning.spec.budget) return;
   }
   Json j;

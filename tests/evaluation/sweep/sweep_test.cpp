@@ -9,7 +9,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <cstdlib>
+#include <regex>
 #include <sstream>
+
+#include <sys/wait.h>
 
 #include "evaluation/cli/commands.h"
 #include "tests/evaluation/test_files.h"
@@ -343,6 +347,90 @@ TEST(SweepRun, ModelTableWhenTheModelIsSwept) {
   EXPECT_EQ(rows[1].rfind("0,follow_leader,seed,1,", 0), 0u);
   EXPECT_EQ(rows[2].rfind("1,follow_leader,journal,1,", 0), 0u);
   EXPECT_GT(cell(rows, 2, "particles.mean"), cell(rows, 1, "particles.mean"));
+}
+
+}  // namespace
+}  // namespace pgt::eval
+
+namespace pgt::eval {
+namespace {
+
+// A copy of follow_leader at `dir`/follow_leader (its name: stays follow_leader).
+fs::path copy_follow_leader(const fs::path& dir) {
+  const fs::path scn = dir / "follow_leader";
+  fs::create_directories(scn);
+  for (const auto& e : fs::directory_iterator(kScenarios / "follow_leader"))
+    if (e.is_regular_file()) fs::copy_file(e.path(), scn / e.path().filename());
+  return scn;
+}
+
+// The sweep id is its folder's identity (sweep.json) and covers contents, not paths: the same
+// scenario moved to another folder (given by another path) is the same sweep and its finished points
+// count; an edited scenario.yaml makes another sweep, whose plan the old folder refuses (exit 2 on
+// the command line), so no old result is reused; a folder renamed without name: is another
+// scenario name and so another sweep.
+TEST(SweepPlan, TheIdFollowsContentsNotPaths) {
+  ASSERT_TRUE(fs::exists(kPgt)) << kPgt;
+  const fs::path root = out_dir("id_contents");
+  const fs::path here = copy_follow_leader(root / "here");
+  SweepSpec spec;
+  spec.scenarios = {here};
+  spec.parameters = {{"tracker.particles_per_cell", {"10"}}};
+  spec.frames = 3;
+  spec.out = root / "sweep";
+  const SweepPlan plan = make_plan(spec);
+  claim_sweep_folder(plan);
+  SweepRunOptions options;
+  options.exe = kPgt;
+  ASSERT_EQ(run_sweep(plan, options).ran, 1);
+
+  // Moved: the same id, the point finished; claiming the folder again is a resume.
+  fs::rename(root / "here", root / "there");
+  SweepSpec moved = spec;
+  moved.scenarios = {root / "there" / "follow_leader"};
+  const SweepPlan moved_plan = make_plan(moved);
+  EXPECT_EQ(moved_plan.id, plan.id);
+  EXPECT_NO_THROW(claim_sweep_folder(moved_plan));
+  EXPECT_TRUE(point_finished(moved_plan, moved_plan.points[0]));
+  EXPECT_EQ(run_sweep(moved_plan, options).ran, 0);
+
+  // Edited: another sweep; the folder holding the old one refuses it, naming what differs.
+  const fs::path yaml = root / "there" / "follow_leader" / "scenario.yaml";
+  const std::string text = read(yaml);
+  std::ofstream(yaml) << std::string(text).replace(text.find("sensor: stereo"), 14, "sensor: ideal");
+  const SweepPlan edited = make_plan(moved);
+  EXPECT_NE(edited.id, plan.id);
+  try {
+    claim_sweep_folder(edited);
+    ADD_FAILURE() << "the old folder took the edited sweep";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds sweep " + plan.id + ", not this plan's " + edited.id +
+                                         ": other scenarios or scenario contents"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(point_finished(edited, edited.points[0]));
+  // The same bytes again: the same sweep.
+  std::ofstream(yaml) << text;
+  EXPECT_EQ(make_plan(moved).id, plan.id);
+
+  // Renamed without a name: key, the folder's name is the scenario's: another sweep.
+  std::ofstream(yaml) << std::regex_replace(text, std::regex("\nname: follow_leader\n"), "\n");
+  const SweepPlan unnamed = make_plan(moved);
+  fs::rename(root / "there" / "follow_leader", root / "there" / "leader2");
+  moved.scenarios = {root / "there" / "leader2"};
+  const SweepPlan renamed = make_plan(moved);
+  EXPECT_EQ(renamed.points[0].scenario_name, "leader2");
+  EXPECT_NE(renamed.id, unnamed.id);
+
+  // On the command line: the edited scenario into the old folder is exit 2, one line.
+  std::ofstream(root / "there" / "leader2" / "scenario.yaml") << std::string(text).replace(text.find("sensor: stereo"), 14, "sensor: ideal");
+  const std::string command = "'" + kPgt.string() + "' sweep '" + (root / "there" / "leader2").string() +
+                              "' --param tracker.particles_per_cell=10 --frames 3 --out '" + (root / "sweep").string() +
+                              "' >'" + (root / "cli.log").string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << read(root / "cli.log");
+  EXPECT_NE(read(root / "cli.log").find("holds sweep " + plan.id), std::string::npos) << read(root / "cli.log");
 }
 
 }  // namespace

@@ -375,3 +375,49 @@ TEST(Tune, ParetoFrontAndBest) {
 
 }  // namespace
 }  // namespace pgt::eval
+
+namespace pgt::eval {
+namespace {
+
+// A tuning's id (its folder's identity, tune.json) covers contents, not paths, as a sweep's: the
+// same scenario moved is the same tuning; an edited scenario.yaml is another, which the old folder
+// refuses naming what may differ.
+TEST(Tune, TheIdFollowsContentsNotPaths) {
+  const fs::path root = out_dir("id_contents");
+  const fs::path scn = root / "here" / "follow_leader";
+  fs::create_directories(scn);
+  for (const auto& e : fs::directory_iterator(kScenarios / "follow_leader"))
+    if (e.is_regular_file()) fs::copy_file(e.path(), scn / e.path().filename());
+  TuneSpec spec;
+  spec.scenarios = {scn};
+  spec.space = parse_space(kTwoParameterSpace, root / "space.yaml");
+  spec.frames = 3;
+  spec.budget = 6;
+  spec.population = 6;
+  spec.out = root / "tune";
+  const Tuning tuning = make_tuning(spec);
+  claim_tune_folder(tuning);
+  fs::rename(root / "here", root / "there");
+  TuneSpec moved = spec;
+  moved.scenarios = {root / "there" / "follow_leader"};
+  const Tuning moved_tuning = make_tuning(moved);
+  EXPECT_EQ(moved_tuning.id, tuning.id);
+  EXPECT_NO_THROW(claim_tune_folder(moved_tuning));
+  const fs::path yaml = root / "there" / "follow_leader" / "scenario.yaml";
+  const std::string text = testing::read_text(yaml);
+  std::ofstream(yaml) << std::string(text).replace(text.find("sensor: stereo"), 14, "sensor: ideal");
+  const Tuning edited = make_tuning(moved);
+  EXPECT_NE(edited.id, tuning.id);
+  try {
+    claim_tune_folder(edited);
+    ADD_FAILURE() << "the old folder took the edited tuning";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds tuning " + tuning.id + ", not this one (" + edited.id +
+                                         "): other scenarios or scenario contents"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pgt::eval
