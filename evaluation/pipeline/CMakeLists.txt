@@ -50,6 +50,7 @@ add_library(eval_pipeline STATIC
   sha256.cpp
   sumocfg_defaults.cpp
   work_limits.cpp
+  input_limits.cpp
   world_conversion.cpp
 )
 add_dependencies(eval_pipeline eval_pipeline_stage_build eval_pipeline_bench_build)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "evaluation/pipeline/input_limits.h"
 #include "evaluation/pipeline/work_limits.h"
 #include "evaluation/pipeline/world_conversion.h"
 #include "tracker/objects/clusters.h"
@@ -80,6 +81,7 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
       fail(scenario, {"stereo.num_disparities", disparities + " must be below camera.width (" + width + ")"});
     throw ScenarioError("camera.width: " + width + " must be above stereo.num_disparities (" + disparities + ")");
   }
+  if (auto error = input_beyond_limits(scenario, c.camera, c.stereo, c.tracker)) fail(scenario, *error);
   // The object layer sees what the stereo front end sees: the left camera's wedge less the first
   // num_disparities columns (SGBM gives no depth there), out to the polar grid's range.
   c.view.baseline_m = c.camera.baseline_m;

@@ -213,10 +213,16 @@ SweepPlan make_plan(SweepSpec spec) {
   plan.id = fnv1a_hex(spec_text(spec, names, plan.contents));
 
   // The Cartesian product: scenarios outermost, then the parameters in order, seeds innermost.
+  // Counted with a bound at each product (64 parameters of two values each wrapped to 0 points).
+  constexpr std::size_t kMaxPoints = 1000000;
   std::size_t combos = 1;
-  for (const auto& p : spec.parameters) combos *= p.values.size();
   const std::size_t seeds = std::max<std::size_t>(1, spec.seeds.size());
-  if (combos * seeds * spec.scenarios.size() > 1000000) throw ScenarioError("the sweep has more than a million points");
+  auto too_many = [&] { throw ScenarioError("the sweep has more than a million points (docs/limits.md)"); };
+  for (const auto& p : spec.parameters) {
+    if (p.values.size() > kMaxPoints / combos) too_many();
+    combos *= p.values.size();
+  }
+  if (seeds > kMaxPoints / combos || spec.scenarios.size() > kMaxPoints / (combos * seeds)) too_many();
   for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
     for (std::size_t c = 0; c < combos; ++c) {
       Pairs params;

@@ -168,6 +168,13 @@ Tuning make_tuning(TuneSpec spec) {
   if (spec.budget < t.search.population)
     throw ScenarioError("--budget " + std::to_string(spec.budget) + ": less than one generation of " +
                         std::to_string(t.search.population) + " trials");
+  // As a sweep's million points (docs/limits.md): every trial is a run per scenario and seed.
+  const long long runs_per_trial =
+      static_cast<long long>(spec.scenarios.size()) * static_cast<long long>(std::max<std::size_t>(1, spec.seeds.size()));
+  if (static_cast<long long>(spec.budget) + 1 > kMaxTuneRuns / runs_per_trial)
+    throw ScenarioError("--budget " + std::to_string(spec.budget) + ": " + std::to_string(spec.budget + 1LL) +
+                        " trials (the defaults' and the budget's) x " + std::to_string(runs_per_trial) +
+                        " runs each is beyond the limit of " + std::to_string(kMaxTuneRuns) + " runs (docs/limits.md)");
   for (const auto& path : spec.scenarios) {
     try {
       t.contents.push_back(scenario_input_digest(load_scenario(path)));

@@ -42,6 +42,9 @@ struct TuneSpec {
   std::filesystem::path out;                     // the tuning folder
 };
 
+// The most runs a tuning may ask for, trials x scenarios x seeds (as a sweep's million points).
+inline constexpr long long kMaxTuneRuns = 1'000'000;
+
 struct Tuning {
   std::string id;                          // 16 hex digits
   TuneSpec spec;                           // paths absolute

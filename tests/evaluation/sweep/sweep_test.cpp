@@ -19,6 +19,8 @@
 #include "tests/evaluation/test_files.h"
 #include "evaluation/pipeline/scenario.h"
 #include "evaluation/sweep/sweep.h"
+#include "tracker/grid/tracker_config.h"
+#include "tracker/stereo/stereo_config.h"
 
 namespace pgt::eval {
 namespace {
@@ -431,6 +433,34 @@ TEST(SweepPlan, TheIdFollowsContentsNotPaths) {
   const int status = std::system(command.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << read(root / "cli.log");
   EXPECT_NE(read(root / "cli.log").find("holds sweep " + plan.id), std::string::npos) << read(root / "cli.log");
+}
+
+}  // namespace
+}  // namespace pgt::eval
+
+namespace pgt::eval {
+namespace {
+
+// The point count is bounded at each product: 64 parameters of two values each (2^64 points)
+// wrapped to 0 points, a sweep of nothing, before.
+TEST(SweepPlan, APointCountBeyondSixtyFourBitsIsRefused) {
+  SweepSpec spec;
+  spec.scenarios = {kScenarios / "follow_leader"};
+  spec.out = out_dir("overflow");
+  std::vector<std::pair<std::string, std::string>> keys = grid::tracker_parameters().values(grid::TrackerConfig{});
+  for (auto& kv : stereo::stereo_parameters().values(stereo::StereoConfig{})) keys.push_back(kv);
+  for (const auto& [key, value] : keys) {
+    if (spec.parameters.size() == 64) break;
+    if (key == "tracker.seed" || key.find("ransac_seed") != std::string::npos) continue;  // set from the run's seed
+    spec.parameters.push_back({key, {value, value}});
+  }
+  ASSERT_EQ(spec.parameters.size(), 64u);
+  try {
+    const SweepPlan plan = make_plan(spec);
+    ADD_FAILURE() << "a plan of " << plan.points.size() << " points";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than a million points"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
