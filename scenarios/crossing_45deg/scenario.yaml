@@ -1,0 +1,20 @@
+# The crossing family (scenarios/crossing) at heading 45 deg and 40 km/h, standing ego, stereo sensor:
+# one case of issue 25's bounds on the object layer (docs/tracks.md, "The crossing family"); each
+# expected failure gives its figure over seeds 1-5 and what was measured of its cause.
+name: crossing_45deg
+sumo: { generator: straight_path, seed: 1 }
+parameters: { heading_deg: 45, speed_kmh: 40, distance_m: 15, offset_m: auto, ego_speed_kmh: 0 }
+dt: 0.05
+sensor: stereo
+camera: { width: 640, height: 480, focal_px: 600, baseline_m: 0.30, height_m: 1.3, pitch_deg: 0.0 }
+odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
+tracker: { particles_per_cell: 50 }
+checks:
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
+      expect_fail: "5.45 km/h (4.73-5.49) over seeds 1-5: the car comes towards the camera's right edge and has no track in its second and third visible frames (40 km/h each, 2.1 of the mean on seed 1); the next ones start 7-19 km/h off (its near face seen in depth)" }
+  - { metric: objects.target.track.speed_mae_kmh, max: 1.0,
+      expect_fail: "1.32 km/h (1.06-3.57) over seeds 1-5, 3.5 on the two seeds that never converge" }
+  - { metric: objects.target.track.speed_converge_frames, max: 15,
+      expect_fail: "22 frames over seeds 1-5 (20-22 on seeds 2, 4, 5; never on seeds 1 and 3)" }
+  - { metric: objects.target.track.orientation_mae_deg, max: 1.5 }
+  - { metric: objects.target.track.id_switches, max: 0 }
