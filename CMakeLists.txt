@@ -21,6 +21,7 @@ option(PGT_BUILD_TESTS "Build the tests and benchmarks" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+add_subdirectory(params)  # declared parameters: depends on nothing of the project
 add_subdirectory(tracker)
 if(NOT PGT_GRID_ONLY)
   find_package(nlohmann_json 3 REQUIRED)  # the evaluation's JSON (and its tests')

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "evaluation/pipeline/work_limits.h"
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 
 namespace pgt::eval {
 

@@ -16,7 +16,7 @@
 #include "render/sensor_faults.h"
 #include "render/stereo_renderer.h"
 #include "sim/vehicle_pitch.h"
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 
 namespace pgt::eval {
 

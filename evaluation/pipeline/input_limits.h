@@ -1,13 +1,13 @@
 #pragma once
 // Limits the per-key ranges of the parameter tables cannot state, checked once the scenario's
-// stages are configured (make_stage_configs), each refused in one line naming the key and the limit
+// stages are configured (a rule of scenario_registry(), checked by make_stage_configs), each refused in one line naming the key and the limit
 // (docs/limits.md): combinations that crash a library or overflow a count, and the panels a run
 // writes. Beside work_limits.h, which bounds the stages' work.
 #include <cstddef>
 #include <optional>
 
 #include "evaluation/pipeline/scenario.h"
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 #include "tracker/grid/tracker_config.h"
 #include "tracker/stereo/stereo_config.h"
 

@@ -1,16 +1,10 @@
 #pragma once
-// The evaluation's own parameters and the one dispatcher from a dotted key to the stage whose
-// table declares it (tracker., stereo., reconstruction., objects., evaluation.). Each stage's keys are
-// declared in that stage's config (tracker/grid/tracker_config.cpp, ...); nothing here repeats them.
+// The evaluation's own parameters (evaluation.*), declared in evaluation_parameters() as every
+// stage declares its own (params/parameter_table.h). The registry that dispatches a dotted key to
+// its stage's table is scenario_registry() (scenario.h).
 #include <optional>
-#include <string_view>
-#include <vector>
 
-#include "tracker/grid/parameter_table.h"
-#include "tracker/grid/tracker_config.h"
-#include "tracker/objects/object_config.h"
-#include "tracker/reconstruction/reconstruction_config.h"
-#include "tracker/stereo/stereo_config.h"
+#include "params/parameter_table.h"
 
 namespace pgt::eval {
 
@@ -34,28 +28,5 @@ struct EvaluationConfig {
 
 const params::ParameterTable<EvaluationConfig>& evaluation_parameters();
 std::optional<params::ParameterError> validate(const EvaluationConfig& config);
-
-// The configurations a stage key can set.
-struct StageParameters {
-  grid::TrackerConfig& tracker;
-  stereo::StereoConfig& stereo;
-  recon::ReconstructionConfig& reconstruction;
-  objects::ObjectConfig& objects;
-  EvaluationConfig& evaluation;
-};
-
-// True for keys under tracker., stereo., reconstruction., objects. and evaluation.
-bool is_stage_key(std::string_view key);
-
-// Sets one stage key through its stage's table: nullopt, or the error (unknown key, unreadable
-// value, out of range); the configs are unchanged then.
-std::optional<params::ParameterError> set_stage_parameter(const StageParameters& stages, std::string_view key,
-                                                          std::string_view value);
-
-// The first rule any of the five configs breaks.
-std::optional<params::ParameterError> validate(const StageParameters& stages);
-
-// Every stage key's declaration (type, default, range, unit, doc), stage by stage.
-std::vector<params::ParameterInfo> stage_parameter_infos();
 
 }  // namespace pgt::eval

@@ -1,11 +1,10 @@
 #include "evaluation/pipeline/pipeline.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <sstream>
 
-#include "evaluation/pipeline/input_limits.h"
-#include "evaluation/pipeline/work_limits.h"
 #include "evaluation/pipeline/world_conversion.h"
 #include "tracker/objects/clusters.h"
 
@@ -22,66 +21,58 @@ std::string text(T value) {
   return out.str();
 }
 
-template <class Config>
-void list(std::vector<std::pair<std::string, std::string>>& out, const params::ParameterTable<Config>& table,
-          const Config& config) {
-  for (auto& entry : table.values(config)) out.push_back(std::move(entry));
+// `key` as a whole word of `text` ("dt" is not in "width", "frames" not in "frames_set").
+bool names_key(const std::string& text, const std::string& key) {
+  const auto part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    const std::size_t end = at + key.size();
+    if ((at == 0 || !part(text[at - 1])) && (end == text.size() || !part(text[end]) || (text[end] == '.' && end + 1 == text.size())))
+      return true;
+  }
+  return false;
 }
 
 // A rule broken across fields names the key: the last setting of that key says where it came from;
 // when the user did not set it, the last setting of another key the message names (rows + cols
 // broken by a --set tracker.grid.cols names that --set).
 [[noreturn]] void fail(const Scenario& scenario, const params::ParameterError& error) {
+  if (const Setting* setting = scenario.setting_of(error.key)) throw ScenarioError(setting->error(error.message));
   for (auto it = scenario.settings.rbegin(); it != scenario.settings.rend(); ++it)
-    if (it->key == error.key) throw ScenarioError(it->error(error.message));
-  for (auto it = scenario.settings.rbegin(); it != scenario.settings.rend(); ++it)
-    if (error.message.find(it->key) != std::string::npos) throw ScenarioError(it->error(error.text()));
+    if (names_key(error.message, it->key)) throw ScenarioError(it->error(error.text()));
   throw ScenarioError(error.text());
 }
 
 }  // namespace
 
 StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
+  // Every setting is already in the scenario's configs (apply_override parsed and checked each
+  // once). What the run derives goes into a copy, where no setting gave the key: the run's seed
+  // drives the world (SUMO and its odometry noise, the road fit's RANSAC, the ideal sensor's
+  // per-frame noise: all part of the sensor cache's key) and the tracker; tracker.seed moves the
+  // tracker alone, so a run that changes it replays the recorded sensor frames. The tracker's
+  // stereo uncertainty (eq. 15-17) is the camera's, unless the tracker block says otherwise.
+  Scenario s = scenario;
+  const auto given = [&](const char* key) { return scenario.setting_of(key) != nullptr; };
+  s.sumo_seed = seed;
+  if (!given("tracker.baseline_m")) s.tracker.baseline_m = s.camera.baseline_m;
+  if (!given("tracker.focal_px")) s.tracker.focal_px = s.camera.focal_px;
+  if (!given("tracker.seed")) s.tracker.seed = seed;
+  if (!given("stereo.sensor")) s.stereo.sensor = s.sensor == "ideal" ? stereo::Sensor::kIdeal : stereo::Sensor::kStereo;
+  if (!given("stereo.road_ransac_seed")) s.stereo.road_ransac_seed = static_cast<int>(seed % 2147483647);
+  if (auto error = scenario_registry().check(s)) fail(scenario, *error);
+
   StageConfigs c;
-  // The run's seed drives the world (SUMO and its odometry noise, the road fit's RANSAC, the ideal
-  // sensor's per-frame noise: all part of the sensor cache's key) and the tracker. tracker.seed
-  // (applied below with the other tracker.* keys) moves the tracker alone, so a run that changes it
-  // replays the recorded sensor frames.
   c.seed = seed;
-  Scenario seeded = scenario;
-  seeded.sumo_seed = seed;
-  c.simulation = simulation_config(seeded);
-
-  c.camera = scenario.camera;
-  c.rig = to_camera_rig(scenario.camera);
-  c.faults = scenario.faults;
-  c.rig.right_rotation = scenario.faults.right_rotation;
-  // The tracker's stereo uncertainty (eq. 15-17) is the camera's, unless the tracker block says otherwise.
-  c.tracker.baseline_m = scenario.camera.baseline_m;
-  c.tracker.focal_px = scenario.camera.focal_px;
-  c.tracker.seed = seed;
-  c.stereo.sensor = scenario.sensor == "ideal" ? stereo::Sensor::kIdeal : stereo::Sensor::kStereo;
-  c.stereo.road_ransac_seed = static_cast<int>(seed % 2147483647);
-
-  const StageParameters stages{c.tracker, c.stereo, c.reconstruction, c.objects, c.evaluation};
-  for (const Setting& setting : scenario.settings)
-    if (auto error = set_stage_parameter(stages, setting.key, setting.value)) throw ScenarioError(setting.error(error->message));
-  if (auto error = stereo::validate(c.camera)) fail(scenario, *error);
-  if (auto error = camera_fault_parameters().check(c.faults)) fail(scenario, *error);
-  if (auto error = validate(stages)) fail(scenario, *error);
-  if (auto beyond = frames_beyond_limit(scenario.frames)) throw ScenarioError("frames: " + *beyond);
-  if (auto error = work_beyond_limits(c.camera, c.stereo, c.tracker)) fail(scenario, *error);
-  // Across stages: SGBM searches num_disparities columns to the left of each pixel, so the image
-  // must be wider (OpenCV aborts otherwise). Named by whichever key the user set.
-  if (c.stereo.sensor == stereo::Sensor::kStereo && c.stereo.num_disparities >= c.camera.width) {
-    const bool disparities_set = std::any_of(scenario.settings.begin(), scenario.settings.end(),
-                                             [](const Setting& s) { return s.key == "stereo.num_disparities"; });
-    const std::string disparities = std::to_string(c.stereo.num_disparities), width = std::to_string(c.camera.width);
-    if (disparities_set)
-      fail(scenario, {"stereo.num_disparities", disparities + " must be below camera.width (" + width + ")"});
-    throw ScenarioError("camera.width: " + width + " must be above stereo.num_disparities (" + disparities + ")");
-  }
-  if (auto error = input_beyond_limits(scenario, c.camera, c.stereo, c.tracker)) fail(scenario, *error);
+  c.simulation = simulation_config(s);
+  c.camera = s.camera;
+  c.rig = to_camera_rig(s.camera);
+  c.faults = s.faults;
+  c.rig.right_rotation = s.faults.right_rotation;
+  c.tracker = s.tracker;
+  c.stereo = s.stereo;
+  c.reconstruction = s.reconstruction;
+  c.objects = s.objects;
+  c.evaluation = s.evaluation;
   // The object layer sees what the stereo front end sees: the left camera's wedge less the first
   // num_disparities columns (SGBM gives no depth there), out to the polar grid's range.
   c.view.baseline_m = c.camera.baseline_m;
@@ -92,19 +83,12 @@ StageConfigs make_stage_configs(const Scenario& scenario, std::uint64_t seed) {
   c.view.tan_image_left = -c.camera.principal_u() / c.camera.focal_px;
   c.view.max_range_m = c.reconstruction.polar_max_range_m;
 
-  c.settings.emplace_back("scenario", scenario.name);
-  c.settings.emplace_back("seed", text(seed));
-  c.settings.emplace_back("frames", text(scenario.frames));
-  c.settings.emplace_back("dt", text(scenario.dt));
-  c.settings.emplace_back("sensor", stereo::to_string(c.stereo.sensor));
-  list(c.settings, stereo::camera_parameters(), c.camera);
-  list(c.settings, camera_fault_parameters(), c.faults);
-  list(c.settings, grid::tracker_parameters(), c.tracker);
-  list(c.settings, stereo::stereo_parameters(), c.stereo);
-  list(c.settings, recon::reconstruction_parameters(), c.reconstruction);
-  list(c.settings, objects::object_parameters(), c.objects);
-  list(c.settings, evaluation_parameters(), c.evaluation);
-  for (const auto& [name, value] : scenario.parameters) c.settings.emplace_back("param." + name, value);
+  c.settings = {{"scenario", scenario.name},
+                {"seed", text(seed)},
+                {"frames", text(scenario.frames)},
+                {"dt", text(scenario.dt)},
+                {"sensor", stereo::to_string(c.stereo.sensor)}};
+  for (auto& entry : scenario_registry().values(s)) c.settings.push_back(std::move(entry));
   return c;
 }
 

@@ -15,6 +15,7 @@
 
 #include "evaluation/io/text_tools.h"
 #include "evaluation/io/yaml_input.h"
+#include "evaluation/pipeline/input_limits.h"
 #include "evaluation/pipeline/parameters.h"
 #include "evaluation/pipeline/scenario_generator.h"
 #include "evaluation/pipeline/work_limits.h"
@@ -31,6 +32,12 @@ const char* to_string(CheckOver over) {
   }
   return "median";
 }
+const Setting* Scenario::setting_of(const std::string& key) const {
+  for (auto it = settings.rbegin(); it != settings.rend(); ++it)
+    if (it->key == key) return &*it;
+  return nullptr;
+}
+
 std::string Setting::error(const std::string& what) const {
   if (line > 0) return origin + ":" + std::to_string(line) + ": " + key + ": " + what;
   return origin + " " + key + ": " + what;
@@ -40,9 +47,10 @@ namespace {
 
 using params::number;
 
-bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
 
-// frames, at most WorkLimits::kMaxFrames: beyond, the message gives the time and cache it would take.
+// frames, at most WorkLimits::kMaxFrames (work_limits.h): beyond, the message gives the time and
+// cache it would take. Checked where it is set and, for frames no setting gave (a SUMO
+// configuration's end, a scenario family's own length), by the registry's check.
 params::Parameter<Scenario> frames_parameter() {
   params::Parameter<Scenario> p = number("frames", &Scenario::frames, "(0, inf)", "frames",
                                          "frames simulated at dt (at most 100000: docs/limits.md)");
@@ -55,7 +63,37 @@ params::Parameter<Scenario> frames_parameter() {
     }
     return std::nullopt;
   };
+  p.check = [check = p.check](const Scenario& s) -> std::optional<std::string> {
+    if (auto error = check(s)) return error;
+    return frames_beyond_limit(s.frames);
+  };
   return p;
+}
+
+// The rules between tables (docs/limits.md; the tracker's own rows + cols rule is its validate()).
+// The camera's pixels: checked as each camera.* key is set, so the setting that crosses the limit
+// is the one named (num_disparities as set so far, for the estimate only).
+std::optional<params::ParameterError> camera_pixels_rule(const Scenario& s) {
+  if (auto beyond = pixels_beyond_limit(s.camera, s.stereo.num_disparities))
+    return params::ParameterError{"camera.width", *beyond};
+  return std::nullopt;
+}
+
+// Once every setting is in (make_stage_configs checks the run's configs, its seed and sensor
+// derived): the road fit's RANSAC tests and the tracker's particles a frame (the key the message is
+// about; a setting of another key it names is named instead where that key was not set), and
+// SGBM's disparities against the image's width (OpenCV aborts otherwise), named by
+// stereo.num_disparities where the user set it, else by camera.width; then the limits of
+// input_limits.h (min_disparity_px + num_disparities, the occlusion bins, the panels).
+std::optional<params::ParameterError> stage_rules(const Scenario& s) {
+  if (auto error = work_beyond_limits(s.stereo, s.tracker)) return error;
+  if (s.stereo.sensor == stereo::Sensor::kStereo && s.stereo.num_disparities >= s.camera.width) {
+    const std::string disparities = std::to_string(s.stereo.num_disparities), width = std::to_string(s.camera.width);
+    if (s.setting_of("stereo.num_disparities"))
+      return params::ParameterError{"stereo.num_disparities", disparities + " must be below camera.width (" + width + ")"};
+    return params::ParameterError{"camera.width", width + " must be above stereo.num_disparities (" + disparities + ")"};
+  }
+  return input_beyond_limits(s, s.camera, s.stereo, s.tracker);  // input_limits.h
 }
 
 // The scenario's own keys (camera.* is the stereo camera's table, the stages' keys their tables).
@@ -129,20 +167,6 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
              "actors within this distance of the rig are simulated in detail and reported"),
   });
   return table;
-}
-
-// Throws ScenarioError(setting.error(what)) unless the key's table takes the value.
-void apply_scenario_key(Scenario& s, const Setting& setting) {
-  std::optional<params::ParameterError> error;
-  if (camera_fault_parameters().find(setting.key)) error = camera_fault_parameters().set(s.faults, setting.key, setting.value);
-  else if (starts_with(setting.key, "camera.")) error = stereo::camera_parameters().set(s.camera, setting.key, setting.value);
-  else error = scenario_parameters().set(s, setting.key, setting.value);
-  if (error) throw ScenarioError(setting.error(error->message));
-  // Named by the setting that makes the image too large (make_stage_configs checks again with the
-  // run's disparities).
-  if (starts_with(setting.key, "camera."))
-    if (auto beyond = pixels_beyond_limit(s.camera, stereo::StereoConfig{}.num_disparities))
-      throw ScenarioError(setting.error(*beyond));
 }
 
 // The line of a YAML node (1-based; 0 when yaml-cpp has none).
@@ -479,28 +503,32 @@ Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::stri
   return s;
 }
 
+const params::Registry<Scenario>& scenario_registry() {
+  using R = params::Registry<Scenario>;
+  using S = Scenario;
+  // Registration order is the order of `pgt params`, of the checks and of a run's settings list
+  // (the scenario's own keys are listed by make_stage_configs itself: name, seed, frames, dt, sensor).
+  static const R registry({
+      R::own("", scenario_parameters()),
+      R::table("camera.", stereo::camera_parameters(), &S::camera, true, &stereo::validate),
+      R::table("camera.", camera_fault_parameters(), &S::faults),
+      R::table("tracker.", grid::tracker_parameters(), &S::tracker, true, &grid::validate),
+      R::table("stereo.", stereo::stereo_parameters(), &S::stereo, true, &stereo::validate),
+      R::table("reconstruction.", recon::reconstruction_parameters(), &S::reconstruction, true, &recon::validate),
+      R::table("objects.", objects::object_parameters(), &S::objects, true, &objects::validate),
+      R::table("evaluation.", evaluation_parameters(), &S::evaluation, true, &validate),
+      generator_parameters(),  // param.*, the scenario families' (scenario_generator.h)
+      R::rule(camera_pixels_rule, {"camera."}),
+      R::rule(stage_rules),
+  });
+  return registry;
+}
+
 void apply_override(Scenario& scenario, const Setting& setting) {
-  if (starts_with(setting.key, "param.") && setting.key.size() > 6) {
-    try {  // the generator's own table (scenario_generator.h)
-      set_scenario_parameter(scenario, setting.key.substr(6), setting.value);
-    } catch (const std::invalid_argument& e) {
-      throw ScenarioError(setting.error(e.what()));
-    }
-  } else if (is_stage_key(setting.key)) {
-    // Checked now against a default stage (known key, readable, in range), so the error names this
-    // setting's origin; applied in order, and checked across fields, by make_stage_configs.
-    grid::TrackerConfig tracker;
-    stereo::StereoConfig stereo;
-    recon::ReconstructionConfig reconstruction;
-    objects::ObjectConfig objects;
-    EvaluationConfig evaluation;
-    if (auto e = set_stage_parameter({tracker, stereo, reconstruction, objects, evaluation}, setting.key, setting.value))
-      throw ScenarioError(setting.error(e->message));
-    scenario.settings.push_back(setting);
-  } else {
-    apply_scenario_key(scenario, setting);
-    if (setting.key == "frames") scenario.frames_set = true;
-  }
+  if (auto error = scenario_registry().set(scenario, setting.key, setting.value))
+    throw ScenarioError(setting.error(error->message));
+  scenario.settings.push_back(setting);
+  if (setting.key == "frames") scenario.frames_set = true;
 }
 
 std::vector<Setting> read_params_file(const std::filesystem::path& file) {
@@ -537,14 +565,7 @@ std::vector<Setting> read_params_file(const std::filesystem::path& file) {
   return out;
 }
 
-std::vector<params::ParameterInfo> settable_parameters() {
-  std::vector<params::ParameterInfo> out = scenario_parameters().describe();
-  for (auto& info : stereo::camera_parameters().describe()) out.push_back(std::move(info));
-  for (auto& info : camera_fault_parameters().describe()) out.push_back(std::move(info));
-  for (auto& info : stage_parameter_infos()) out.push_back(std::move(info));
-  out.push_back({"param.NAME", "scenario", "-", "-", "-", "a parameter of the scenario's `parameters:` block"});
-  return out;
-}
+std::vector<params::ParameterInfo> settable_parameters() { return scenario_registry().describe(); }
 
 sim::SimulationConfig simulation_config(const Scenario& s) {
   constexpr double kDegToRad = M_PI / 180.0;

@@ -15,8 +15,12 @@
 #include <vector>
 
 #include "evaluation/pipeline/camera_faults.h"
+#include "evaluation/pipeline/parameters.h"
+#include "params/registry.h"
 #include "sim/simulation.h"
-#include "tracker/grid/parameter_table.h"
+#include "tracker/grid/tracker_config.h"
+#include "tracker/objects/object_config.h"
+#include "tracker/reconstruction/reconstruction_config.h"
 #include "tracker/stereo/stereo_config.h"
 
 namespace pgt::eval {
@@ -86,9 +90,18 @@ struct Scenario {
   // sumo.speed_profiles: vehicle id -> (time_s, speed_mps) knots, scripted exactly by the sim.
   std::map<std::string, std::vector<std::pair<double, double>>> speed_profiles;
   double range_of_interest_m = 80;     // sim.range_of_interest_m
-  // tracker.*, stereo.*, reconstruction.*, evaluation.* in the order given (each checked against
-  // its stage's table when given); make_stage_configs applies them in this order.
+  // The stages' configurations, each setting parsed and checked into them once, when given
+  // (apply_override); make_stage_configs adds what the run derives (the camera's baseline and
+  // focal length, the seed) where no setting gave it, and the rules between fields.
+  grid::TrackerConfig tracker;                 // tracker.*
+  stereo::StereoConfig stereo;                 // stereo.*
+  recon::ReconstructionConfig reconstruction;  // reconstruction.*
+  objects::ObjectConfig objects;               // objects.*
+  EvaluationConfig evaluation;                 // evaluation.*
+  // Every setting applied, in the order given: where each value came from, for the errors that
+  // a rule between fields raises later (the last setting of the key named), and which keys were set.
   std::vector<Setting> settings;
+  const Setting* setting_of(const std::string& key) const;  // the last setting of `key`, or nullptr
   // The generator's parameters by name (`parameters:`, then --set param.NAME=V, each checked by the
   // generator's table): every one, with defaults filled in at load; resolved ("auto" replaced) once
   // the inputs are generated.
@@ -123,8 +136,14 @@ void apply_override(Scenario& scenario, const Setting& setting);
 // cannot be read, a value that is not a scalar or a key given twice.
 std::vector<Setting> read_params_file(const std::filesystem::path& file);
 
-// Every key a user can set (scenario, camera, camera faults, odometry, sim and the stages' tables), with type,
-// default, range, unit and one line of doc.
+// The one registry of every key a user can set, prefix to table: the scenario's own keys (name,
+// frames, dt, sensor, sumo.*, odometry.*, sim.*), camera.* (the stereo camera's and the camera
+// faults' tables), tracker.*, stereo.*, reconstruction.*, objects.*, evaluation.* and the scenario
+// families' param.* (scenario_generator.h). apply_override sets through it, make_stage_configs
+// checks and lists through it, `pgt params` describes it.
+const params::Registry<Scenario>& scenario_registry();
+
+// Every key a user can set, with type, default, range, unit and one line of doc (the registry's).
 std::vector<params::ParameterInfo> settable_parameters();
 
 // The simulation stage's configuration for this scenario (rig offset from the camera baseline,

@@ -12,7 +12,6 @@
 #include <stdexcept>
 
 #include "evaluation/io/process.h"
-#include "evaluation/pipeline/pipeline.h"
 
 namespace pgt::eval {
 namespace {
@@ -20,6 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector2d;
 
+constexpr std::size_t kParamPrefix = 6;  // "param."
 constexpr double kKmh = 3.6;
 constexpr double kDegToRad = M_PI / 180.0;
 // Both vehicles (the sim reads them back from SUMO).
@@ -34,49 +34,37 @@ const std::vector<GeneratorSpec>& generators() {
   static const std::vector<GeneratorSpec> table = {
       {"straight_path",
        "one car on a straight road through a point of its path in the ego frame",
-       {{"heading_deg", "135", 0, 360, "deg",
+       {{"heading_deg", "135", "[0, 360]", "deg",
          "the target's heading in the ego frame: 0 right, 90 away, 180 left, 270 approaching"},
-        {"speed_kmh", "40", 0, 150, "km/h", "the target's speed over the ground"},
-        {"distance_m", "15", 1, 100, "m", "range (z) of the point of its path where the ego sees it"},
-        {"offset_m", "auto", -20, 20, "m",
+        {"speed_kmh", "40", "[0, 150]", "km/h", "the target's speed over the ground"},
+        {"distance_m", "15", "[1, 100]", "m", "range (z) of the point of its path where the ego sees it"},
+        {"offset_m", "auto", "[-20, 20]", "m",
          "lateral position (x) of that point; auto: 0, but 3.5 m to the side that keeps the path off the ego "
          "for headings within 20 deg of the optical axis",
          true},
-        {"ego_speed_kmh", "0", 0, 150, "km/h", "the ego's speed, driving straight north (0: standing)"}}},
+        {"ego_speed_kmh", "0", "[0, 150]", "km/h", "the ego's speed, driving straight north (0: standing)"}}},
       {"lane_change",
        "the ego drives in its lane; a car in the adjacent lane changes into it ahead",
-       {{"ego_speed_kmh", "40", 0, 150, "km/h", "the ego's speed"},
-        {"speed_kmh", "50", 5, 150, "km/h", "the target's speed along its path"},
-        {"gap_m", "15", 2, 100, "m", "range (z) of the target's centre halfway through its lane change"},
-        {"offset_m", "-3.5", -10, 10, "m", "the adjacent lane's centre from the ego lane's (-3.5: the left lane)"},
-        {"change_s", "3", 0.5, 10, "s", "duration of the lane change (a half cosine in lateral position)"}}},
+       {{"ego_speed_kmh", "40", "[0, 150]", "km/h", "the ego's speed"},
+        {"speed_kmh", "50", "[5, 150]", "km/h", "the target's speed along its path"},
+        {"gap_m", "15", "[2, 100]", "m", "range (z) of the target's centre halfway through its lane change"},
+        {"offset_m", "-3.5", "[-10, 10]", "m", "the adjacent lane's centre from the ego lane's (-3.5: the left lane)"},
+        {"change_s", "3", "[0.5, 10]", "s", "duration of the lane change (a half cosine in lateral position)"}}},
       {"highway",
        "motorway traffic: a car ahead in the ego's lane, one overtaking on the left, one oncoming beyond a median",
-       {{"ego_speed_kmh", "100", 0, 180, "km/h", "the ego's speed, driving straight north in its lane"},
-        {"ahead_speed_kmh", "100", 0, 180, "km/h", "speed of the car ahead in the ego's lane (vehicle ahead)"},
-        {"gap_m", "30", 1, 100, "m", "range of the car ahead's rear bumper from the ego's front bumper at frame 0"},
-        {"overtake_speed_kmh", "130", 0, 180, "km/h",
+       {{"ego_speed_kmh", "100", "[0, 180]", "km/h", "the ego's speed, driving straight north in its lane"},
+        {"ahead_speed_kmh", "100", "[0, 180]", "km/h", "speed of the car ahead in the ego's lane (vehicle ahead)"},
+        {"gap_m", "30", "[1, 100]", "m", "range of the car ahead's rear bumper from the ego's front bumper at frame 0"},
+        {"overtake_speed_kmh", "130", "[0, 180]", "km/h",
          "speed of the car in the next lane to the left, 3.5 m from the ego's (vehicle overtaker)"},
-        {"overtake_start_m", "-5", -100, 100, "m",
+        {"overtake_start_m", "-5", "[-100, 100]", "m",
          "range (z) of the overtaker's centre at frame 0 (negative: behind the ego's front bumper)"},
-        {"oncoming_speed_kmh", "100", 0, 180, "km/h", "speed of the car driving south beyond the median (vehicle oncoming)"},
-        {"oncoming_offset_m", "-8", -20, 20, "m",
+        {"oncoming_speed_kmh", "100", "[0, 180]", "km/h", "speed of the car driving south beyond the median (vehicle oncoming)"},
+        {"oncoming_offset_m", "-8", "[-20, 20]", "m",
          "the oncoming lane's centre from the ego lane's (-8: the overtaking lane, a 1 m median, half a lane)"},
-        {"oncoming_enter_s", "3", 0, 20, "s", "when the oncoming car's centre enters the camera's view"}}},
+        {"oncoming_enter_s", "3", "[0, 20]", "s", "when the oncoming car's centre enters the camera's view"}}},
   };
   return table;
-}
-
-double parse_number(const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) throw std::invalid_argument("expected a number, got '" + text + "'");
-  return v;
 }
 
 std::string scenario_file(const Scenario& s) { return (s.dir / "scenario.yaml").string(); }
@@ -101,8 +89,12 @@ double wrap360(double deg) {
 // The parameters as numbers ("auto" as NaN), each present: fill_parameter_defaults ran at load.
 std::map<std::string, double> numbers(const Scenario& s) {
   std::map<std::string, double> out;
-  for (const auto& [name, text] : s.parameters)
-    out[name] = text == "auto" ? std::numeric_limits<double>::quiet_NaN() : parse_number(text);
+  for (const auto& [name, text] : s.parameters) {
+    std::string why;
+    const std::optional<double> v = text == "auto" ? std::numeric_limits<double>::quiet_NaN() : params::parse_value<double>(text, why);
+    if (!v) throw std::invalid_argument(why);
+    out[name] = *v;
+  }
   return out;
 }
 
@@ -349,17 +341,41 @@ void set_scenario_parameter(Scenario& s, const std::string& name, const std::str
     throw std::invalid_argument("generator " + g->name + " has no parameter '" + name + "' (" + names + ")");
   }
   if (!(spec->allows_auto && value == "auto")) {
-    double v = 0;
-    try {
-      v = parse_number(value);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string(e.what()) + (spec->allows_auto ? " or auto" : ""));
-    }
-    if (v < spec->min || v > spec->max)
-      throw std::invalid_argument(value + " is outside [" + number_text(spec->min) + ", " + number_text(spec->max) +
-                                  "] " + spec->unit);
+    std::string why;
+    const std::optional<double> v = params::parse_value<double>(value, why);
+    if (!v) throw std::invalid_argument(why + (spec->allows_auto ? " or auto" : ""));
+    if (!params::Range(spec->range).contains(*v))
+      throw std::invalid_argument(value + " is outside " + spec->range + " " + spec->unit);
   }
   s.parameters[name] = value;
+}
+
+params::Registry<Scenario>::Entry generator_parameters() {
+  params::Registry<Scenario>::Entry e;
+  e.prefix = "param.";
+  e.declares = [](std::string_view key) { return key.size() > kParamPrefix; };
+  e.set = [](Scenario& s, std::string_view key, std::string_view value) -> std::optional<std::string> {
+    try {
+      set_scenario_parameter(s, std::string(key.substr(kParamPrefix)), std::string(value));
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::nullopt;
+  };
+  e.values = [](const Scenario& s) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [name, value] : s.parameters) out.emplace_back("param." + name, value);
+    return out;
+  };
+  e.describe = [] {
+    std::vector<params::ParameterInfo> out;
+    for (const GeneratorSpec& g : generators())
+      for (const ParameterSpec& p : g.parameters)
+        out.push_back({"param." + p.name, p.allows_auto ? "real or auto" : "real", p.default_value, p.range, p.unit,
+                       g.name + ": " + p.doc});
+    return out;
+  };
+  return e;
 }
 
 void fill_parameter_defaults(Scenario& s) {
@@ -476,7 +492,7 @@ Scenario with_generated_inputs(Scenario s, const GeneratedWorld& w, const fs::pa
 
 GeneratedInputs::GeneratedInputs(Scenario& scenario) {
   if (scenario.generator.empty()) return;
-  const auto world = plan_generated_world(scenario, make_stage_configs(scenario, 1).tracker.grid);
+  const auto world = plan_generated_world(scenario, scenario.tracker.grid);
   static std::atomic<int> counter{0};
   dir_ = fs::temp_directory_path() / ("pgt-generated-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::remove_all(dir_);

@@ -30,10 +30,12 @@
 
 namespace pgt::eval {
 
+// One parameter of a family, declared once: its name (the key is param.NAME), default, range
+// (an interval as params::Range writes it), unit and doc.
 struct ParameterSpec {
   std::string name;
   std::string default_value;
-  double min = 0, max = 0;   // inclusive range of the value
+  std::string range;         // "[0, 360]"
   std::string unit, doc;
   bool allows_auto = false;  // the value "auto" lets the generator choose (said in doc)
 };
@@ -47,9 +49,13 @@ const std::vector<GeneratorSpec>& scenario_generators();
 const GeneratorSpec* find_generator(const std::string& name);  // nullptr: no such generator
 
 // scenario.parameters[name] = value, after checking the name against the scenario's generator and
-// the value against its range. Throws std::invalid_argument saying what is wrong (the caller adds
-// the file and key).
+// the value against its range (params::parse_value and params::Range, as every other key). Throws
+// std::invalid_argument saying what is wrong (the caller adds the file and key).
 void set_scenario_parameter(Scenario& scenario, const std::string& name, const std::string& value);
+// param.* in the scenario registry (scenario.h): set through set_scenario_parameter, listed with
+// the scenario's values, described family by family (a key two families share is listed for each,
+// its doc naming the family).
+params::Registry<Scenario>::Entry generator_parameters();
 // Every parameter of the scenario's generator that is not set yet gets the generator's default.
 void fill_parameter_defaults(Scenario& scenario);
 

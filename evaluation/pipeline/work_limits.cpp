@@ -55,10 +55,8 @@ std::optional<std::string> pixels_beyond_limit(const stereo::StereoCamera& camer
          duration_text(scale * WorkCosts::kFrameSeconds) + " a frame";
 }
 
-std::optional<params::ParameterError> work_beyond_limits(const stereo::StereoCamera& camera,
-                                                         const stereo::StereoConfig& stereo,
+std::optional<params::ParameterError> work_beyond_limits(const stereo::StereoConfig& stereo,
                                                          const grid::TrackerConfig& tracker) {
-  if (auto beyond = pixels_beyond_limit(camera, stereo.num_disparities)) return params::ParameterError{"camera.width", *beyond};
   const long long tests = static_cast<long long>(stereo.road_ransac_iterations) * stereo.road_ransac_sample_points;
   if (tests > WorkLimits::kMaxRansacTestsPerFrame) {
     return params::ParameterError{

@@ -2,9 +2,12 @@
 // Work a run could not finish: refused before anything starts, in one line naming the key, the
 // documented limit (docs/limits.md) and an estimate of the time or memory it would take. The
 // limits are far beyond any scenario here (the largest: a few thousand frames of 640 x 480).
+// Checked through the scenario's registry (scenario.cpp): frames in its own row, the pixels as a
+// camera.* key is set, the RANSAC tests and particles once every setting is in. Uses the stages'
+// configs and params/ only.
 #include <optional>
 
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 #include "tracker/grid/tracker_config.h"
 #include "tracker/stereo/stereo_config.h"
 
@@ -32,10 +35,9 @@ std::optional<std::string> frames_beyond_limit(long long frames);
 // The camera's pixels beyond WorkLimits::kMaxPixels (num_disparities for the time estimate).
 std::optional<std::string> pixels_beyond_limit(const stereo::StereoCamera& camera, int num_disparities);
 
-// The stages' work per frame beyond a limit: the camera's pixels, the road fit's RANSAC tests, the
-// tracker's particles; the key is the one the message is about.
-std::optional<params::ParameterError> work_beyond_limits(const stereo::StereoCamera& camera,
-                                                         const stereo::StereoConfig& stereo,
+// The stages' work per frame beyond a limit: the road fit's RANSAC tests, the tracker's
+// particles; the key is the one the message is about.
+std::optional<params::ParameterError> work_beyond_limits(const stereo::StereoConfig& stereo,
                                                          const grid::TrackerConfig& tracker);
 
 }  // namespace pgt::eval

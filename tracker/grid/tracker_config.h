@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "tracker/grid/grid_geometry.h"
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 
 namespace pgt::grid {
 

@@ -5,7 +5,7 @@
 // validation and `pgt params objects.` read it.
 #include <optional>
 
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 
 namespace pgt::objects {
 

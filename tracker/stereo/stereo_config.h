@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 
 namespace pgt::stereo {
 

@@ -68,8 +68,17 @@ TEST(ParamsCommand, ListsEveryKeyWithTypeDefaultRangeUnitAndDoc) {
   const std::string seed = row("tracker.seed");
   EXPECT_NE(seed.find(" uint64 "), std::string::npos) << seed;
   for (const char* key : {"frames", "sumo.seed", "camera.focal_px", "odometry.speed_noise_mps", "stereo.sgbm_mode",
-                          "reconstruction.use_motion", "evaluation.video_every", "param.NAME"})
+                          "reconstruction.use_motion", "evaluation.video_every", "param.heading_deg"})
     EXPECT_FALSE(row(key).empty()) << key;
+
+  // The scenario families' keys: one row per family that has the key, its doc naming the family.
+  const Result families = run({"params", "param."});
+  ASSERT_EQ(families.code, 0) << families.err;
+  const std::string heading = lines(families.out).at(1);
+  for (const char* piece : {"param.heading_deg ", " real ", " 135 ", " [0, 360] ", " deg ", "straight_path: "})
+    EXPECT_NE(heading.find(piece), std::string::npos) << heading;
+  const std::string offset = row("param.offset_m");
+  EXPECT_NE(offset.find(" real or auto "), std::string::npos) << offset;
 
   const Result tracker = run({"params", "tracker."});
   ASSERT_EQ(tracker.code, 0);

@@ -244,14 +244,21 @@ stereo: { sensor: ideal }
 )");
   Scenario s = load_scenario(ok);
   apply_override(s, {"tracker.seed", "9"});
-  ASSERT_EQ(s.settings.size(), 4u);
-  EXPECT_EQ(s.settings[0].key, "tracker.seed");
-  EXPECT_EQ(s.settings[0].line, 2);
-  EXPECT_EQ(s.settings[1].key, "tracker.particles_per_cell");
-  EXPECT_EQ(s.settings[2].key, "stereo.sensor");
-  EXPECT_EQ(s.settings[2].line, 3);
-  EXPECT_EQ(s.settings[3].value, "9");
-  EXPECT_EQ(s.settings[3].origin, "--set");
+  // Every setting is recorded with where it came from, in order (sumo.config first, line 1) ...
+  ASSERT_EQ(s.settings.size(), 5u);
+  EXPECT_EQ(s.settings[0].key, "sumo.config");
+  EXPECT_EQ(s.settings[1].key, "tracker.seed");
+  EXPECT_EQ(s.settings[1].line, 2);
+  EXPECT_EQ(s.settings[2].key, "tracker.particles_per_cell");
+  EXPECT_EQ(s.settings[3].key, "stereo.sensor");
+  EXPECT_EQ(s.settings[3].line, 3);
+  EXPECT_EQ(s.settings[4].value, "9");
+  EXPECT_EQ(s.settings[4].origin, "--set");
+  EXPECT_EQ(s.setting_of("tracker.seed"), &s.settings[4]);
+  // ... and each value went straight into its stage's config, the later one winning.
+  EXPECT_EQ(s.tracker.seed, 9u);
+  EXPECT_EQ(s.tracker.particles_per_cell, 20);
+  EXPECT_EQ(s.stereo.sensor, stereo::Sensor::kIdeal);
   // A parameters: block belongs to a generated scenario (scenario_generator_test.cpp).
   const auto stray = write_yaml("stray_parameters", "sumo: { config: follow_leader.sumocfg }\nparameters: { speed_kmh: 30 }\n");
   EXPECT_NE(error_of(stray).find("parameters: needs sumo.generator"), std::string::npos) << error_of(stray);
@@ -301,13 +308,18 @@ TEST(Scenario, ParamsFileIsReadInOrderWithLines) {
 TEST(Scenario, EverySettableKeyIsDocumented) {
   std::set<std::string> keys;
   for (const auto& info : settable_parameters()) {
-    EXPECT_TRUE(keys.insert(info.key).second) << info.key << " listed twice";
+    // A scenario family's key is listed once per family that has it, its doc naming the family.
+    const bool family = info.key.rfind("param.", 0) == 0;
+    const std::string row = family ? info.key + " " + info.doc.substr(0, info.doc.find(':')) : info.key;
+    EXPECT_TRUE(keys.insert(row).second) << row << " listed twice";
+    if (family) EXPECT_FALSE(info.range.empty() || info.default_value.empty()) << row;
     EXPECT_FALSE(info.doc.empty()) << info.key;
     EXPECT_FALSE(info.unit.empty()) << info.key;
     EXPECT_FALSE(info.type.empty()) << info.key;
   }
   for (const char* key : {"frames", "sumo.seed", "camera.focal_px", "odometry.speed_noise_mps", "tracker.particles_per_cell",
-                          "tracker.model", "stereo.sensor", "reconstruction.use_motion", "evaluation.video_every"})
+                          "tracker.model", "stereo.sensor", "reconstruction.use_motion", "evaluation.video_every",
+                          "param.heading_deg straight_path", "param.gap_m lane_change", "param.oncoming_enter_s highway"})
     EXPECT_TRUE(keys.count(key)) << key;
 }
 

@@ -2,7 +2,6 @@ add_executable(grid_tests
   cell_estimates_test.cpp
   ego_motion_test.cpp
   measurement_model_test.cpp
-  parameter_table_test.cpp
   particle_grid_test.cpp
   random_test.cpp
   resample_test.cpp

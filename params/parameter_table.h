@@ -1,9 +1,15 @@
 #pragma once
-// Declared parameters: each configuration field is declared once, beside the others of
-// its struct, with its dotted key, type, range, unit and one line of doc. Parsing from text (one
-// parser for every number), range checks, listing of current values and the `pgt params` text all
-// come from that declaration; the default is the member's initializer, read from a
-// default-constructed struct. Header-only and standard C++ alone, so every library can declare.
+// params/: declared parameters, the one mechanism every stage's settings go through.
+// It holds the declaration of one key (Parameter: dotted key, type, range, unit, one line of doc,
+// and how to read and write its field), the table of one configuration struct (ParameterTable),
+// the one text-to-value parser, and the registry from a key's prefix to its table (registry.h).
+// It may use the C++ standard library alone: nothing of the project, so that every room (the
+// tracker's stages, the evaluation) can declare its keys here, and none depends on another for it.
+//
+// Each configuration field is declared once: its member, with the default as its initializer, in
+// the config's header, and its row (key, range, unit, doc) in the config's table; the table reads
+// the default from a default-constructed struct, so no row repeats a default. Parsing from text,
+// range checks, listing of current values and the `pgt params` text all come from that row.
 //
 // Cross-field rules (min < max pairs, multiples, odd sizes) stay in each config's validate(),
 // which returns the same ParameterError.
@@ -104,42 +110,11 @@ struct Range {
   long double hi = std::numeric_limits<long double>::infinity();
   bool lo_open = true, hi_open = true;
 
-  explicit Range(std::string interval) : text(std::move(interval)) {
-    const std::string& t = text;
-    const auto comma = t.find(',');
-    if (t.size() < 5 || (t.front() != '[' && t.front() != '(') || (t.back() != ']' && t.back() != ')') ||
-        comma == std::string::npos)
-      throw std::logic_error("parameter range '" + t + "': write it as [lo, hi], (lo, hi], ...");
-    lo_open = t.front() == '(';
-    hi_open = t.back() == ')';
-    lo = bound(t.substr(1, comma - 1));
-    hi = bound(t.substr(comma + 1, t.size() - comma - 2));
-  }
-
-  bool contains(long double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-
+  // Throws std::logic_error on an interval written otherwise (a declaration's mistake).
+  explicit Range(std::string interval);
+  bool contains(long double v) const;
   // "must be > 0", "must be <= 10", "must be in [0, 0.5)".
-  std::string rule() const {
-    const bool no_lo = std::isinf(lo), no_hi = std::isinf(hi);
-    if (!no_lo && no_hi) return std::string("must be ") + (lo_open ? "> " : ">= ") + number(lo);
-    if (no_lo && !no_hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + number(hi);
-    return "must be in " + text;
-  }
-
- private:
-  static long double bound(std::string s) {
-    while (!s.empty() && s.front() == ' ') s.erase(s.begin());
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    if (s == "inf") return std::numeric_limits<long double>::infinity();
-    if (s == "-inf") return -std::numeric_limits<long double>::infinity();
-    std::string why;
-    const auto v = parse_value<double>(s, why);
-    if (!v) throw std::logic_error("parameter range bound '" + s + "': " + why);
-    return *v;
-  }
-  static std::string number(long double v) { return format_value(static_cast<double>(v)); }
+  std::string rule() const;
 };
 
 // ---- One declared parameter ------------------------------------------------------------------

@@ -1,4 +1,4 @@
-#include "tracker/grid/parameter_table.h"
+#include "params/parameter_table.h"
 
 #include <gtest/gtest.h>
 
