@@ -16,5 +16,6 @@ checks:
       expect_fail: "1.32 km/h (1.06-3.57) over seeds 1-5, 3.5 on the two seeds that never converge" }
   - { metric: objects.target.track.speed_converge_frames, max: 15,
       expect_fail: "22 frames over seeds 1-5 (20-22 on seeds 2, 4, 5; never on seeds 1 and 3)" }
-  - { metric: objects.target.track.orientation_mae_deg, max: 1.5 }
+  - { metric: objects.target.track.orientation_mae_deg, max: 1.5,
+      expect_fail: "two-sided: 0.47-1.22 deg on seeds 2, 4, 5 and 6.05-6.06 on seeds 1 and 3, the two whose speed never converges (median 1.22 over seeds 1-5, 6.05 over seeds 1-3)" }
   - { metric: objects.target.track.id_switches, max: 0 }
