@@ -1,5 +1,6 @@
 #include "sim/sumo_outputs.h"
 #include "sim/sumo_staging.h"
+#include "sim/xml_stream.h"
 
 #include <expat.h>
 
@@ -78,16 +79,7 @@ std::vector<SetOption> writing_options_in(const fs::path& sumocfg) {
     auto* c = static_cast<Context*>(data);
     if (c->open) c->text.append(s, static_cast<std::size_t>(n));
   });
-  char buffer[1 << 16];
-  while (true) {
-    in.read(buffer, sizeof buffer);
-    const auto n = static_cast<int>(in.gcount());
-    const bool last = n < static_cast<int>(sizeof buffer);
-    if (XML_Parse(parser.get(), buffer, n, last) == XML_STATUS_ERROR)
-      throw std::runtime_error(sumocfg.string() + ":" + std::to_string(XML_GetCurrentLineNumber(parser.get())) +
-                               ": not well-formed XML (" + XML_ErrorString(XML_GetErrorCode(parser.get())) + ")");
-    if (last) break;
-  }
+  parse_xml_stream(parser.get(), in, sumocfg);
   return context.found;
 }
 

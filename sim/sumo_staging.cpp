@@ -10,6 +10,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "sim/xml_stream.h"
+
 namespace pgt::sim {
 namespace {
 
@@ -181,18 +183,7 @@ void run_pass(Pass& pass) {
   });
   forbid_external<Pass>(parser.get());
   if (pass.out) *pass.out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  char buffer[1 << 16];
-  while (true) {
-    in.read(buffer, sizeof buffer);
-    const auto n = static_cast<int>(in.gcount());
-    const bool last = n < static_cast<int>(sizeof buffer);
-    const bool ok = XML_Parse(parser.get(), buffer, n, last) != XML_STATUS_ERROR;
-    if (!pass.refused.empty()) throw std::runtime_error(pass.refused);
-    if (!ok)
-      throw std::runtime_error(pass.file.string() + ":" + std::to_string(XML_GetCurrentLineNumber(parser.get())) +
-                               ": not well-formed XML (" + XML_ErrorString(XML_GetErrorCode(parser.get())) + ")");
-    if (last) break;
-  }
+  parse_xml_stream(parser.get(), in, pass.file, &pass.refused);
   if (pass.out) *pass.out << "\n";
 }
 
@@ -287,18 +278,7 @@ std::map<const InputOption*, std::vector<fs::path>> configured_inputs(const fs::
     auto* c = static_cast<Context*>(data);
     if (c->open) c->text.append(s, static_cast<std::size_t>(n));
   });
-  char buffer[1 << 16];
-  while (true) {
-    in.read(buffer, sizeof buffer);
-    const auto n = static_cast<int>(in.gcount());
-    const bool last = n < static_cast<int>(sizeof buffer);
-    const bool ok = XML_Parse(parser.get(), buffer, n, last) != XML_STATUS_ERROR;
-    if (!context.refused.empty()) throw std::runtime_error(context.refused);
-    if (!ok)
-      throw std::runtime_error(sumocfg.string() + ":" + std::to_string(XML_GetCurrentLineNumber(parser.get())) +
-                               ": not well-formed XML (" + XML_ErrorString(XML_GetErrorCode(parser.get())) + ")");
-    if (last) break;
-  }
+  parse_xml_stream(parser.get(), in, sumocfg, &context.refused);
   return found;
 }
 
