@@ -58,7 +58,8 @@ int render_command(const std::vector<std::string>& args) {
   resolve_sumocfg_defaults(
       scenario, scenario.sumo_seed, [](const std::string& text) { std::cerr << "pgt render: " << text << "\n"; },
       frame_index);
-  const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
+  GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
+  scenario = generated.write(scenario);
   if (frame_index >= scenario.frames)
     throw std::runtime_error("--frame " + std::to_string(frame_index) + " is beyond the scenario's " +
                              std::to_string(scenario.frames) + " frames (0.." + std::to_string(scenario.frames - 1) + ")");

@@ -75,7 +75,8 @@ int truth_command(const std::vector<std::string>& args) {
   if (o.seed) scenario.sumo_seed = *o.seed;
   resolve_sumocfg_defaults(scenario, scenario.sumo_seed,
                            [](const std::string& text) { std::cerr << "pgt truth: " << text << "\n"; });
-  const GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
+  GeneratedInputs generated(scenario);  // a generated scenario's SUMO inputs, while this runs
+  scenario = generated.write(scenario);
 
   // Simulate everything first: an error on any frame leaves no output behind.
   std::ostringstream truth, odometry;

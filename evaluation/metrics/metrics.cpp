@@ -210,14 +210,14 @@ MetricsAccumulator::MetricsAccumulator(const StageConfigs& configs, std::string 
 }
 
 void MetricsAccumulator::add(const FrameOutput& out) {
-  const sim::Frame& frame = *out.frame;
-  const grid::CellEstimates& e = *out.estimates;
+  const sim::Frame& frame = out.frame;
+  const grid::CellEstimates& e = out.estimates;
   const grid::GridGeometry& g = configs_.tracker.grid;
   const EvaluationConfig& ev = configs_.evaluation;
-  const TruthCells truth = truth_cells(*out.images, configs_.camera, g);
+  const TruthCells truth = truth_cells(out.images, configs_.camera, g);
   std::map<int, const sim::Actor*> by_key;
   for (const auto& a : frame.actors) by_key[a.key] = &a;
-  const auto& in_view = out.sensor->grid.in_view;
+  const auto& in_view = out.sensor.grid.in_view;
   const float occupied = static_cast<float>(configs_.tracker.occupied_threshold);
 
   // Footprint truth: the true boxes of the actors the camera sees (footprint_truth.h).
@@ -320,23 +320,22 @@ void MetricsAccumulator::add(const FrameOutput& out) {
   };
   // The object layer's reported tracks against every actor in range (track_matching.h).
   std::vector<TrackFrame> tracks;
-  if (out.tracks)
-    for (const objects::Track& t : *out.tracks) {
-      if (!t.reported()) continue;
-      TrackFrame tf;
-      tf.id = t.id;
-      tf.x_m = t.position().x(), tf.z_m = t.position().y();
-      tf.vx_mps = t.velocity().x(), tf.vz_mps = t.velocity().y();
-      tf.speed_mps = t.speed_mps();
-      tf.orientation_deg = t.orientation_deg(ev.dynamic_speed_mps);
-      tf.speed_sigma_mps = t.speed_sigma_mps();
-      tf.length_m = t.extent[0], tf.width_m = t.extent[1];
-      tf.age = t.age, tf.hits = t.hits;
-      for (const Eigen::Vector2d& c : t.corners()) tf.corners_xz.emplace_back(c.x(), c.y());
-      tf.coasting = t.status == objects::TrackStatus::kCoasting;
-      tf.moving = t.moving(ev.dynamic_speed_mps);
-      tracks.push_back(std::move(tf));
-    }
+  for (const objects::Track& t : out.tracks) {
+    if (!t.reported()) continue;
+    TrackFrame tf;
+    tf.id = t.id;
+    tf.x_m = t.position().x(), tf.z_m = t.position().y();
+    tf.vx_mps = t.velocity().x(), tf.vz_mps = t.velocity().y();
+    tf.speed_mps = t.speed_mps();
+    tf.orientation_deg = t.orientation_deg(ev.dynamic_speed_mps);
+    tf.speed_sigma_mps = t.speed_sigma_mps();
+    tf.length_m = t.extent[0], tf.width_m = t.extent[1];
+    tf.age = t.age, tf.hits = t.hits;
+    for (const Eigen::Vector2d& c : t.corners()) tf.corners_xz.emplace_back(c.x(), c.y());
+    tf.coasting = t.status == objects::TrackStatus::kCoasting;
+    tf.moving = t.moving(ev.dynamic_speed_mps);
+    tracks.push_back(std::move(tf));
+  }
   std::vector<int> track_of_actor(frame.actors.size(), -1);
   {
     std::vector<MatchBox> truth_boxes, track_boxes;
@@ -387,10 +386,10 @@ void MetricsAccumulator::add(const FrameOutput& out) {
       f.grid_orientation_deg = wrap360(degrees(std::atan2(v.y(), v.x())));
     }
     if (f.visible) {
-      f.cuboid = associate(actor, out.objects->objects);
-      f.cuboid_no_motion = associate(actor, out.objects_no_motion->objects);
+      f.cuboid = associate(actor, out.objects.objects);
+      f.cuboid_no_motion = associate(actor, out.objects_no_motion.objects);
       if (f.cuboid >= 0) {
-        const recon::Cuboid& c = out.objects->objects[static_cast<std::size_t>(f.cuboid)];
+        const recon::Cuboid& c = out.objects.objects[static_cast<std::size_t>(f.cuboid)];
         f.cuboid_speed_mps = c.has_motion ? c.speed_mps : 0.0;
         if (c.motion_orientation_valid) f.motion_orientation_deg = c.motion_orientation_deg;
         f.geometry_orientation_deg = c.geometry_orientation_deg;
@@ -436,7 +435,7 @@ void MetricsAccumulator::add(const FrameOutput& out) {
   }
 
   // Stereo against the ideal sensor, every few frames.
-  if (out.sensor->sensor == stereo::Sensor::kStereo && ev.measurement_every > 0 && index_ % ev.measurement_every == 0) {
+  if (out.sensor.sensor == stereo::Sensor::kStereo && ev.measurement_every > 0 && index_ % ev.measurement_every == 0) {
     if (!ideal_) {
       stereo::StereoConfig ideal_config = configs_.stereo;
       ideal_config.sensor = stereo::Sensor::kIdeal;
@@ -444,7 +443,7 @@ void MetricsAccumulator::add(const FrameOutput& out) {
       ideal_ = std::make_unique<stereo::StereoFrontEnd>(configs_.camera, ideal_config, g);
     }
     const stereo::FrameResult reference = ideal_->process_depth(out.depth);
-    const auto quality = measurement_quality(out.sensor->grid, reference.grid, configs_.camera);
+    const auto quality = measurement_quality(out.sensor.grid, reference.grid, configs_.camera);
     for (const auto& band : quality.bands) {
       const std::string suffix = std::to_string(static_cast<int>(band.band.z_min_m)) + "_" +
                                  std::to_string(static_cast<int>(band.band.z_max_m)) + "m";
@@ -462,7 +461,7 @@ void MetricsAccumulator::add(const FrameOutput& out) {
   s.ego_speed_mps = frame.ego.speed_mps;
   s.ego_yaw_rate_rps = frame.ego.yaw_rate_rps;
   s.particles = out.particles;
-  s.cuboids = static_cast<int>(out.objects->objects.size());
+  s.cuboids = static_cast<int>(out.objects.objects.size());
   s.tracks = std::move(tracks);
   s.sim_ms = out.timings.sim;
   s.render_ms = out.timings.render;

@@ -1,7 +1,11 @@
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the sensor cache keys
 # The scenario file, the stage chain (sim -> render -> stereo -> tracker -> reconstruction -> object
 # tracks), the conversions between the stages' plain data, and the sensor cache that records and
-# replays the stages before the tracker.
+# replays the stages before the tracker (capped by cache_store). Inside, includes point one way:
+# work_limits, scenario_families -> scenario (with camera_faults, parameters) -> scenario_generator,
+# sumocfg_defaults, input_digest (sha256), world_conversion -> pipeline -> sensor_cache (sha256);
+# cache_store stands alone. May use params, sim, render, the tracker's stages, eval_io; nothing of
+# the evaluation above it (metrics, report, run, ...).
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -45,6 +49,7 @@ add_library(eval_pipeline STATIC
   parameters.cpp
   pipeline.cpp
   scenario.cpp
+  scenario_families.cpp
   scenario_generator.cpp
   sensor_cache.cpp
   sha256.cpp

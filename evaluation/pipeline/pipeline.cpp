@@ -182,38 +182,31 @@ std::optional<FrameOutput> Pipeline::step() {
   const SensorFrame* next = sensors_->next();
   if (!next) return std::nullopt;
   const SensorFrame& s = *next;
-  FrameOutput out;
-  out.timings = s.timings;
-  if (!s.images.left.empty())
-    out.left = cv::Mat(s.images.height, s.images.width, CV_8UC1, const_cast<std::uint8_t*>(s.images.left.data()));
-  out.depth = cv::Mat(s.images.height, s.images.width, CV_32FC1, const_cast<float*>(s.images.depth.data()));
+  StageTimings timings = s.timings;
 
   auto t0 = Clock::now();
   const grid::Odometry odometry{s.frame.odometry.speed_mps, s.frame.odometry.yaw_rate_rps, configs_.simulation.dt_s};
   const grid::CellEstimates& estimates = tracker_.step(s.sensor.grid, odometry);
-  out.timings.tracking = ms_since(t0);
+  timings.tracking = ms_since(t0);
 
   t0 = Clock::now();
   const auto augmented = recon::augment_points(s.sensor.points.positions, estimates, configs_.reconstruction);
   objects_ = recon::reconstruct(augmented, configs_.reconstruction);
-  out.timings.reconstruction = ms_since(t0);
+  timings.reconstruction = ms_since(t0);
 
   if (configs_.objects.enabled) {
     t0 = Clock::now();
     tracks_ = object_tracker_.step(objects::clusters_from_reconstruction(augmented, objects_, configs_.objects.cell_m), odometry);
-    out.timings.objects = ms_since(t0);
+    timings.objects = ms_since(t0);
   }
   objects_no_motion_ = recon::reconstruct(augmented, no_motion_);  // the comparison run, not timed
 
-  out.frame = &s.frame;
-  out.images = &s.images;
-  out.sensor = &s.sensor;
-  out.estimates = &estimates;
-  out.objects = &objects_;
-  out.objects_no_motion = &objects_no_motion_;
-  out.tracks = &tracks_;
-  out.particles = tracker_.particles().size();
-  return out;
+  cv::Mat left;
+  if (!s.images.left.empty())
+    left = cv::Mat(s.images.height, s.images.width, CV_8UC1, const_cast<std::uint8_t*>(s.images.left.data()));
+  const cv::Mat depth(s.images.height, s.images.width, CV_32FC1, const_cast<float*>(s.images.depth.data()));
+  return FrameOutput{s.frame,  s.images, s.sensor, estimates, objects_, objects_no_motion_, tracks_,
+                     left,     depth,    timings,  tracker_.particles().size()};
 }
 
 }  // namespace pgt::eval

@@ -84,16 +84,17 @@ std::uint64_t sensor_noise_seed(std::uint64_t seed, int index);
 // what drives the body's pitch (sim/vehicle_pitch.h).
 double longitudinal_acceleration(double previous_speed_mps, double speed_mps, double dt_s);
 
-// One frame through every stage; references stay valid until the next step.
+// One frame through every stage: every stage's result, by reference (each always there; valid
+// until the next step), so no reader checks for a missing one.
 struct FrameOutput {
-  const sim::Frame* frame = nullptr;
-  const render::StereoFrame* images = nullptr;
-  const stereo::FrameResult* sensor = nullptr;
-  const grid::CellEstimates* estimates = nullptr;
-  const recon::ReconstructionResult* objects = nullptr;             // labelling with motion
-  const recon::ReconstructionResult* objects_no_motion = nullptr;   // vicinity alone (Fig. 13)
-  const std::vector<objects::Track>* tracks = nullptr;              // the object layer's live tracks
-  cv::Mat left, depth;  // views of images->left (empty when not replayed) and images->depth
+  const sim::Frame& frame;
+  const render::StereoFrame& images;
+  const stereo::FrameResult& sensor;
+  const grid::CellEstimates& estimates;
+  const recon::ReconstructionResult& objects;            // labelling with motion
+  const recon::ReconstructionResult& objects_no_motion;  // vicinity alone (Fig. 13)
+  const std::vector<objects::Track>& tracks;             // the object layer's live tracks (none when objects.enabled is false)
+  cv::Mat left, depth;  // views of images.left (empty when not replayed) and images.depth
   StageTimings timings;
   std::size_t particles = 0;
 };

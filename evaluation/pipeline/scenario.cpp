@@ -17,7 +17,7 @@
 #include "evaluation/io/yaml_input.h"
 #include "evaluation/pipeline/input_limits.h"
 #include "evaluation/pipeline/parameters.h"
-#include "evaluation/pipeline/scenario_generator.h"
+#include "evaluation/pipeline/scenario_families.h"
 #include "evaluation/pipeline/work_limits.h"
 #include "sim/sumo_outputs.h"
 
@@ -503,6 +503,40 @@ Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::stri
   return s;
 }
 
+void set_scenario_parameter(Scenario& s, const std::string& name, const std::string& value) {
+  set_family_parameter(s.generator, s.parameters, name, value);
+}
+
+void fill_parameter_defaults(Scenario& s) { fill_family_defaults(s.generator, s.parameters); }
+
+namespace {
+
+// param.*: set through the scenario's family, listed with the scenario's values (resolved once
+// the world is generated), described family by family.
+params::Registry<Scenario>::Entry family_parameters() {
+  constexpr std::size_t kPrefix = 6;  // "param."
+  params::Registry<Scenario>::Entry e;
+  e.prefix = "param.";
+  e.declares = [](std::string_view key) { return key.size() > kPrefix; };
+  e.set = [](Scenario& s, std::string_view key, std::string_view value) -> std::optional<std::string> {
+    try {
+      set_scenario_parameter(s, std::string(key.substr(kPrefix)), std::string(value));
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::nullopt;
+  };
+  e.values = [](const Scenario& s) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [name, value] : s.parameters) out.emplace_back("param." + name, value);
+    return out;
+  };
+  e.describe = family_parameter_infos;
+  return e;
+}
+
+}  // namespace
+
 const params::Registry<Scenario>& scenario_registry() {
   using R = params::Registry<Scenario>;
   using S = Scenario;
@@ -517,7 +551,7 @@ const params::Registry<Scenario>& scenario_registry() {
       R::table("reconstruction.", recon::reconstruction_parameters(), &S::reconstruction, true, &recon::validate),
       R::table("objects.", objects::object_parameters(), &S::objects, true, &objects::validate),
       R::table("evaluation.", evaluation_parameters(), &S::evaluation, true, &validate),
-      generator_parameters(),  // param.*, the scenario families' (scenario_generator.h)
+      family_parameters(),  // param.*, the scenario families' (scenario_families.h)
       R::rule(camera_pixels_rule, {"camera."}),
       R::rule(stage_rules),
   });

@@ -131,6 +131,12 @@ Scenario scenario_from_sumocfg(const std::filesystem::path& cfg, const std::stri
 // on an unknown key or a value its table refuses; the scenario is unchanged then.
 void apply_override(Scenario& scenario, const Setting& setting);
 
+// scenario.parameters[name] = value, checked against the scenario's family (set_family_parameter,
+// scenario_families.h); throws std::invalid_argument saying what is wrong.
+void set_scenario_parameter(Scenario& scenario, const std::string& name, const std::string& value);
+// Every parameter of the scenario's family that is not set yet gets the family's default.
+void fill_parameter_defaults(Scenario& scenario);
+
 // A --params FILE: a YAML mapping of `key: value` (dotted keys, or blocks as in scenario.yaml),
 // in file order, each with its line. Throws ScenarioError "FILE:LINE: KEY: what" on a file that
 // cannot be read, a value that is not a scalar or a key given twice.
@@ -139,7 +145,7 @@ std::vector<Setting> read_params_file(const std::filesystem::path& file);
 // The one registry of every key a user can set, prefix to table: the scenario's own keys (name,
 // frames, dt, sensor, sumo.*, odometry.*, sim.*), camera.* (the stereo camera's and the camera
 // faults' tables), tracker.*, stereo.*, reconstruction.*, objects.*, evaluation.* and the scenario
-// families' param.* (scenario_generator.h). apply_override sets through it, make_stage_configs
+// families' param.* (scenario_families.h). apply_override sets through it, make_stage_configs
 // checks and lists through it, `pgt params` describes it.
 const params::Registry<Scenario>& scenario_registry();
 

@@ -19,7 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector2d;
 
-constexpr std::size_t kParamPrefix = 6;  // "param."
 constexpr double kKmh = 3.6;
 constexpr double kDegToRad = M_PI / 180.0;
 // Both vehicles (the sim reads them back from SUMO).
@@ -29,43 +28,6 @@ constexpr double kLaneWidth_m = 3.5;
 constexpr double kMaxRun_s = 20;           // a target that barely moves in the ego frame: 20 s centred on its path point
 constexpr double kNearAxis_deg = 20;       // straight_path: offset "auto" puts these headings in an adjacent lane
 constexpr double kLeadBeforeChange_s = 1.5, kTailAfterChange_s = 2.5;  // lane_change: run around the manoeuvre
-
-const std::vector<GeneratorSpec>& generators() {
-  static const std::vector<GeneratorSpec> table = {
-      {"straight_path",
-       "one car on a straight road through a point of its path in the ego frame",
-       {{"heading_deg", "135", "[0, 360]", "deg",
-         "the target's heading in the ego frame: 0 right, 90 away, 180 left, 270 approaching"},
-        {"speed_kmh", "40", "[0, 150]", "km/h", "the target's speed over the ground"},
-        {"distance_m", "15", "[1, 100]", "m", "range (z) of the point of its path where the ego sees it"},
-        {"offset_m", "auto", "[-20, 20]", "m",
-         "lateral position (x) of that point; auto: 0, but 3.5 m to the side that keeps the path off the ego "
-         "for headings within 20 deg of the optical axis",
-         true},
-        {"ego_speed_kmh", "0", "[0, 150]", "km/h", "the ego's speed, driving straight north (0: standing)"}}},
-      {"lane_change",
-       "the ego drives in its lane; a car in the adjacent lane changes into it ahead",
-       {{"ego_speed_kmh", "40", "[0, 150]", "km/h", "the ego's speed"},
-        {"speed_kmh", "50", "[5, 150]", "km/h", "the target's speed along its path"},
-        {"gap_m", "15", "[2, 100]", "m", "range (z) of the target's centre halfway through its lane change"},
-        {"offset_m", "-3.5", "[-10, 10]", "m", "the adjacent lane's centre from the ego lane's (-3.5: the left lane)"},
-        {"change_s", "3", "[0.5, 10]", "s", "duration of the lane change (a half cosine in lateral position)"}}},
-      {"highway",
-       "motorway traffic: a car ahead in the ego's lane, one overtaking on the left, one oncoming beyond a median",
-       {{"ego_speed_kmh", "100", "[0, 180]", "km/h", "the ego's speed, driving straight north in its lane"},
-        {"ahead_speed_kmh", "100", "[0, 180]", "km/h", "speed of the car ahead in the ego's lane (vehicle ahead)"},
-        {"gap_m", "30", "[1, 100]", "m", "range of the car ahead's rear bumper from the ego's front bumper at frame 0"},
-        {"overtake_speed_kmh", "130", "[0, 180]", "km/h",
-         "speed of the car in the next lane to the left, 3.5 m from the ego's (vehicle overtaker)"},
-        {"overtake_start_m", "-5", "[-100, 100]", "m",
-         "range (z) of the overtaker's centre at frame 0 (negative: behind the ego's front bumper)"},
-        {"oncoming_speed_kmh", "100", "[0, 180]", "km/h", "speed of the car driving south beyond the median (vehicle oncoming)"},
-        {"oncoming_offset_m", "-8", "[-20, 20]", "m",
-         "the oncoming lane's centre from the ego lane's (-8: the overtaking lane, a 1 m median, half a lane)"},
-        {"oncoming_enter_s", "3", "[0, 20]", "s", "when the oncoming car's centre enters the camera's view"}}},
-  };
-  return table;
-}
 
 std::string scenario_file(const Scenario& s) { return (s.dir / "scenario.yaml").string(); }
 
@@ -322,67 +284,6 @@ std::string shape(const std::vector<Vector2d>& line) {
 
 }  // namespace
 
-const std::vector<GeneratorSpec>& scenario_generators() { return generators(); }
-
-const GeneratorSpec* find_generator(const std::string& name) {
-  for (const auto& g : generators())
-    if (g.name == name) return &g;
-  return nullptr;
-}
-
-void set_scenario_parameter(Scenario& s, const std::string& name, const std::string& value) {
-  const GeneratorSpec* g = find_generator(s.generator);
-  if (!g) throw std::invalid_argument("the scenario has no parameters (it names no sumo.generator)");
-  const auto spec = std::find_if(g->parameters.begin(), g->parameters.end(),
-                                 [&](const ParameterSpec& p) { return p.name == name; });
-  if (spec == g->parameters.end()) {
-    std::string names;
-    for (const auto& p : g->parameters) names += (names.empty() ? "" : ", ") + p.name;
-    throw std::invalid_argument("generator " + g->name + " has no parameter '" + name + "' (" + names + ")");
-  }
-  if (!(spec->allows_auto && value == "auto")) {
-    std::string why;
-    const std::optional<double> v = params::parse_value<double>(value, why);
-    if (!v) throw std::invalid_argument(why + (spec->allows_auto ? " or auto" : ""));
-    if (!params::Range(spec->range).contains(*v))
-      throw std::invalid_argument(value + " is outside " + spec->range + " " + spec->unit);
-  }
-  s.parameters[name] = value;
-}
-
-params::Registry<Scenario>::Entry generator_parameters() {
-  params::Registry<Scenario>::Entry e;
-  e.prefix = "param.";
-  e.declares = [](std::string_view key) { return key.size() > kParamPrefix; };
-  e.set = [](Scenario& s, std::string_view key, std::string_view value) -> std::optional<std::string> {
-    try {
-      set_scenario_parameter(s, std::string(key.substr(kParamPrefix)), std::string(value));
-    } catch (const std::invalid_argument& error) {
-      return std::string(error.what());
-    }
-    return std::nullopt;
-  };
-  e.values = [](const Scenario& s) {
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const auto& [name, value] : s.parameters) out.emplace_back("param." + name, value);
-    return out;
-  };
-  e.describe = [] {
-    std::vector<params::ParameterInfo> out;
-    for (const GeneratorSpec& g : generators())
-      for (const ParameterSpec& p : g.parameters)
-        out.push_back({"param." + p.name, p.allows_auto ? "real or auto" : "real", p.default_value, p.range, p.unit,
-                       g.name + ": " + p.doc});
-    return out;
-  };
-  return e;
-}
-
-void fill_parameter_defaults(Scenario& s) {
-  if (const GeneratorSpec* g = find_generator(s.generator))
-    for (const auto& p : g->parameters) s.parameters.emplace(p.name, p.default_value);
-}
-
 const GeneratedVehicle& GeneratedWorld::vehicle(const std::string& id) const {
   for (const GeneratedVehicle& v : vehicles)
     if (v.id == id) return v;
@@ -490,24 +391,22 @@ Scenario with_generated_inputs(Scenario s, const GeneratedWorld& w, const fs::pa
   return s;
 }
 
-GeneratedInputs::GeneratedInputs(Scenario& scenario) {
-  if (scenario.generator.empty()) return;
-  const auto world = plan_generated_world(scenario, scenario.tracker.grid);
+GeneratedInputs::GeneratedInputs(const Scenario& scenario) : world_(plan_generated_world(scenario, scenario.tracker.grid)) {}
+
+Scenario GeneratedInputs::write(const Scenario& scenario, const std::optional<fs::path>& dir) {
+  if (!world_) return scenario;
+  if (written_) throw std::logic_error("GeneratedInputs::write: the inputs are written once");
+  written_ = true;
+  if (dir) return with_generated_inputs(scenario, *world_, *dir);
   static std::atomic<int> counter{0};
-  dir_ = fs::temp_directory_path() / ("pgt-generated-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  fs::remove_all(dir_);
-  try {
-    scenario = with_generated_inputs(scenario, *world, dir_);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-    throw;
-  }
+  temporary_ = fs::temp_directory_path() / ("pgt-generated-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(temporary_);
+  return with_generated_inputs(scenario, *world_, temporary_);  // a failure leaves the folder to the destructor
 }
 
 GeneratedInputs::~GeneratedInputs() {
   std::error_code ignored;
-  if (!dir_.empty()) fs::remove_all(dir_, ignored);
+  if (!temporary_.empty()) fs::remove_all(temporary_, ignored);
 }
 
 }  // namespace pgt::eval

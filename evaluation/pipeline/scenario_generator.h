@@ -10,7 +10,7 @@
 //                  ("ahead"), one overtaking in the next lane to the left ("overtaker") and one
 //                  oncoming beyond a median ("oncoming").
 //
-// Each generator declares its parameters once (name, default, range, unit, one line of doc); the
+// Each generator declares its parameters once (scenario_families.h: name, default, range, unit, doc); the
 // scenario's `parameters:` block sets that scenario's defaults and `--set param.NAME=V` overrides
 // them. The world: the ego's front bumper at SUMO (0, 0) facing north at frame 0, so ego-frame x is
 // east and z north (the ego frame of sim/sim_types.h); the ego is vehicle "ego", the others are named by their generator
@@ -26,38 +26,10 @@
 #include <Eigen/Core>
 
 #include "evaluation/pipeline/scenario.h"
+#include "evaluation/pipeline/scenario_families.h"
 #include "tracker/grid/grid_geometry.h"
 
 namespace pgt::eval {
-
-// One parameter of a family, declared once: its name (the key is param.NAME), default, range
-// (an interval as params::Range writes it), unit and doc.
-struct ParameterSpec {
-  std::string name;
-  std::string default_value;
-  std::string range;         // "[0, 360]"
-  std::string unit, doc;
-  bool allows_auto = false;  // the value "auto" lets the generator choose (said in doc)
-};
-
-struct GeneratorSpec {
-  std::string name, doc;
-  std::vector<ParameterSpec> parameters;
-};
-
-const std::vector<GeneratorSpec>& scenario_generators();
-const GeneratorSpec* find_generator(const std::string& name);  // nullptr: no such generator
-
-// scenario.parameters[name] = value, after checking the name against the scenario's generator and
-// the value against its range (params::parse_value and params::Range, as every other key). Throws
-// std::invalid_argument saying what is wrong (the caller adds the file and key).
-void set_scenario_parameter(Scenario& scenario, const std::string& name, const std::string& value);
-// param.* in the scenario registry (scenario.h): set through set_scenario_parameter, listed with
-// the scenario's values, described family by family (a key two families share is listed for each,
-// its doc naming the family).
-params::Registry<Scenario>::Entry generator_parameters();
-// Every parameter of the scenario's generator that is not set yet gets the generator's default.
-void fill_parameter_defaults(Scenario& scenario);
 
 // Where the camera observes the ground, ego frame: the grid, and the left camera's horizontal field
 // of view (the wedge x/z in [tan_left, tan_right]).
@@ -101,18 +73,26 @@ std::optional<GeneratedWorld> plan_generated_world(const Scenario& scenario, con
 // frames unless the scenario lists its own.
 Scenario with_generated_inputs(Scenario scenario, const GeneratedWorld& world, const std::filesystem::path& dir);
 
-// For commands without an output folder of their own to keep the inputs in: plans and writes a
-// generated scenario's inputs into a fresh temporary folder, removed again by the destructor.
-// A scenario without a generator is left as it is.
+// The one way a command makes a generated scenario's world: planned at construction (its
+// parameters checked, nothing written: plan_generated_world on the scenario's own grid), then
+// written by write() (with_generated_inputs) into the command's folder, or, for a command without
+// an output folder of its own to keep the inputs in, into a fresh temporary folder that the
+// destructor removes. A scenario without a generator plans nothing and write() returns it as it is.
 class GeneratedInputs {
  public:
-  explicit GeneratedInputs(Scenario& scenario);
+  explicit GeneratedInputs(const Scenario& scenario);  // throws ScenarioError as plan_generated_world
   ~GeneratedInputs();
   GeneratedInputs(const GeneratedInputs&) = delete;
   GeneratedInputs& operator=(const GeneratedInputs&) = delete;
 
+  bool generated() const { return world_.has_value(); }
+  // The scenario that runs the written inputs (once; a second call throws std::logic_error).
+  Scenario write(const Scenario& scenario, const std::optional<std::filesystem::path>& dir = std::nullopt);
+
  private:
-  std::filesystem::path dir_;
+  std::optional<GeneratedWorld> world_;
+  std::filesystem::path temporary_;  // removed by the destructor
+  bool written_ = false;
 };
 
 }  // namespace pgt::eval

@@ -109,9 +109,9 @@ Eigen::Vector2d get_vector2(ByteReader& r) {
 
 // Every field of sim::Frame (sim/sim_types.h), the image size, the sensor's kind, the grid's
 // geometry and the disparity's shape.
-std::string truth_bytes(const FrameOutput& out) {
+std::string truth_bytes(const SensorFrame& out) {
   ByteWriter w;
-  const sim::Frame& f = *out.frame;
+  const sim::Frame& f = out.frame;
   w.put(f.index), w.put(f.time_s);
   w.put_text(f.ego.id);
   put_pose(w, f.ego.rig), put_pose(w, f.ego.front);
@@ -129,12 +129,12 @@ std::string truth_bytes(const FrameOutput& out) {
   w.put(static_cast<std::uint64_t>(f.scenery_keys.size()));
   for (const int key : f.scenery_keys) w.put(key);
   w.put(out.timings.sim), w.put(out.timings.render), w.put(out.timings.stereo), w.put(out.timings.measurement);
-  w.put(static_cast<std::int32_t>(out.images->width)), w.put(static_cast<std::int32_t>(out.images->height));
-  w.put(out.images->body_pitch_deg);
-  w.put(static_cast<std::int32_t>(out.sensor->sensor));
-  const grid::GridGeometry& g = out.sensor->grid.geometry;
+  w.put(static_cast<std::int32_t>(out.images.width)), w.put(static_cast<std::int32_t>(out.images.height));
+  w.put(out.images.body_pitch_deg);
+  w.put(static_cast<std::int32_t>(out.sensor.sensor));
+  const grid::GridGeometry& g = out.sensor.grid.geometry;
   w.put(g.rows), w.put(g.cols), w.put(g.cell_size_m), w.put(g.z_min_m), w.put(g.x_min_m);
-  const cv::Mat& d = out.sensor->disparity;
+  const cv::Mat& d = out.sensor.disparity;
   w.put(static_cast<std::int32_t>(d.rows)), w.put(static_cast<std::int32_t>(d.cols)), w.put(static_cast<std::int32_t>(d.type()));
   return w.bytes();
 }
@@ -421,9 +421,9 @@ std::string sensor_key_text(const SensorKeyInputs& in) {
 
 std::string sensor_key(const SensorKeyInputs& in) { return sha256_hex(sensor_key_text(in)); }
 
-std::string encode_sensor_frame(const FrameOutput& out) {
-  const render::StereoFrame& im = *out.images;
-  const stereo::FrameResult& sensor = *out.sensor;
+std::string encode_sensor_frame(const SensorFrame& out) {
+  const render::StereoFrame& im = out.images;
+  const stereo::FrameResult& sensor = out.sensor;
   const auto pixels = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height);
   if (im.left.size() != pixels || im.depth.size() != pixels || im.ids.size() != pixels)
     throw std::runtime_error("sensor cache: the frame's images do not match its size");
@@ -608,12 +608,7 @@ struct SensorRecorder::Writer {
         changed.notify_all();
       }
       try {
-        FrameOutput view;
-        view.frame = &frame->data.frame;
-        view.images = &frame->data.images;
-        view.sensor = &frame->data.sensor;
-        view.timings = frame->data.timings;
-        const std::string encoded = encode_sensor_frame(view);
+        const std::string encoded = encode_sensor_frame(frame->data);
         write_file(frame->file, encoded);
         bytes += encoded.size();
       } catch (...) {
@@ -676,16 +671,16 @@ SensorRecorder::~SensorRecorder() {
 void SensorRecorder::add(const FrameOutput& frame) {
   auto copy = std::make_unique<Writer::Frame>();
   SensorFrame& d = copy->data;
-  d.frame = *frame.frame;
-  d.images.width = frame.images->width;
-  d.images.height = frame.images->height;
-  d.images.body_pitch_deg = frame.images->body_pitch_deg;
-  d.images.left = frame.images->left;
-  d.images.depth = frame.images->depth;
-  d.images.ids = frame.images->ids;
-  d.sensor.sensor = frame.sensor->sensor;
-  d.sensor.grid = frame.sensor->grid;
-  d.sensor.disparity = frame.sensor->disparity.clone();
+  d.frame = frame.frame;
+  d.images.width = frame.images.width;
+  d.images.height = frame.images.height;
+  d.images.body_pitch_deg = frame.images.body_pitch_deg;
+  d.images.left = frame.images.left;
+  d.images.depth = frame.images.depth;
+  d.images.ids = frame.images.ids;
+  d.sensor.sensor = frame.sensor.sensor;
+  d.sensor.grid = frame.sensor.grid;
+  d.sensor.disparity = frame.sensor.disparity.clone();
   d.timings = frame.timings;
   copy->file = frame_file(staging_, frames_);
   writer_->push(std::move(copy));

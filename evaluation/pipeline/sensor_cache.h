@@ -52,7 +52,7 @@ std::string sensor_key(const SensorKeyInputs& inputs);       // 64 hex digits
 // measurement grid zlib-compressed, the truth and timings as binary values; a CRC-32 at the end.
 // decode_sensor_frame throws std::runtime_error on corrupt bytes; with left_image false the left
 // image is not decoded (it stays empty) and nothing else is lost.
-std::string encode_sensor_frame(const FrameOutput& frame);
+std::string encode_sensor_frame(const SensorFrame& frame);
 void decode_sensor_frame(const std::string& bytes, bool left_image, SensorFrame& into);
 
 // A complete recording of `key` with at least `frames` frames (the shortest such), or one whose

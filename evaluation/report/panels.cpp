@@ -32,30 +32,33 @@ const cv::Scalar kMeasObstacle(255, 255, 255), kMeasFree(0, 0, 0), kMeasHidden(9
 const cv::Scalar kFreeHidden(185, 185, 185);
 const cv::Scalar kEgoMarker(0, 170, 0);
 
+bool has_measurement(const PanelInputs& in) { return !in.measurement.occupied.empty(); }
+bool has_estimates(const PanelInputs& in) { return !in.estimates.occupancy.empty(); }
+
 grid::GridGeometry panel_grid(const PanelInputs& in) {
-  if (in.estimates) return in.estimates->geometry;
-  if (in.measurement) return in.measurement->geometry;
+  if (has_estimates(in)) return in.estimates.geometry;
+  if (has_measurement(in)) return in.measurement.geometry;
   return grid::GridGeometry{};
 }
 
 cv::Size image_size(const PanelInputs& in) {
-  if (in.left && !in.left->empty()) return in.left->size();
+  if (!in.left.empty()) return in.left.size();
   return {in.camera.width, in.camera.height};
 }
 
 void check_inputs(const PanelInputs& in) {
-  if (in.left && !in.left->empty() && in.left->type() != CV_8UC1 && in.left->type() != CV_8UC3)
+  if (!in.left.empty() && in.left.type() != CV_8UC1 && in.left.type() != CV_8UC3)
     throw std::invalid_argument("make_panel: the left image must be CV_8UC1 or CV_8UC3");
   const grid::GridGeometry g = panel_grid(in);
   const auto n = static_cast<std::size_t>(g.cell_count());
-  if (in.measurement) {
-    const auto& m = *in.measurement;
+  if (has_measurement(in)) {
+    const auto& m = in.measurement;
     if (m.geometry.rows != g.rows || m.geometry.cols != g.cols)
       throw std::invalid_argument("make_panel: the measurement and estimate grids differ in size");
     if (m.occupied.size() != n || (!m.in_view.empty() && m.in_view.size() != n))
       throw std::invalid_argument("make_panel: measurement grid arrays do not match its geometry");
   }
-  if (in.estimates && (in.estimates->occupancy.size() != n || in.estimates->label.size() != n))
+  if (has_estimates(in) && (in.estimates.occupancy.size() != n || in.estimates.label.size() != n))
     throw std::invalid_argument("make_panel: cell estimate arrays do not match their geometry");
 }
 
@@ -333,30 +336,31 @@ cv::Mat make_panel(const PanelInputs& in) {
   put_text(canvas, header, {l.image.x, kMargin + kHeader - 9}, 0.55, kText, 1);
 
   // Top: the camera image with the cuboids.
-  if (in.left && !in.left->empty()) {
+  if (!in.left.empty()) {
     cv::Mat roi = canvas(l.image);
-    if (in.left->type() == CV_8UC1) cv::cvtColor(*in.left, roi, cv::COLOR_GRAY2BGR);
-    else in.left->copyTo(roi);
-    if (in.cuboids) draw_cuboids_on_image(roi, *in.cuboids, in.camera);
-    if (in.tracks) draw_track_names(roi, *in.tracks, in.camera);
+    if (in.left.type() == CV_8UC1) cv::cvtColor(in.left, roi, cv::COLOR_GRAY2BGR);
+    else in.left.copyTo(roi);
+    draw_cuboids_on_image(roi, in.cuboids, in.camera);
+    draw_track_names(roi, in.tracks, in.camera);
   } else {
     draw_missing(canvas, l.image, "camera image");
   }
   draw_frame_rect(canvas, l.image);
 
   // Bottom: measurement, occupancy, speed labels.
-  const grid::MeasurementGrid* m = in.measurement;
-  auto hidden = [m](int i) { return m && !m->in_view.empty() && m->in_view[static_cast<std::size_t>(i)] == 0; };
-  if (m) {
+  const grid::MeasurementGrid& m = in.measurement;
+  const bool measured = has_measurement(in);
+  auto hidden = [&](int i) { return measured && !m.in_view.empty() && m.in_view[static_cast<std::size_t>(i)] == 0; };
+  if (measured) {
     draw_grid(canvas, l.measurement, g, [&](int i) {
-      if (m->occupied[static_cast<std::size_t>(i)]) return kMeasObstacle;
+      if (m.occupied[static_cast<std::size_t>(i)]) return kMeasObstacle;
       return hidden(i) ? kMeasHidden : kMeasFree;
     });
   } else {
     draw_missing(canvas, l.measurement, "measurement");
   }
-  if (in.estimates) {
-    const grid::CellEstimates& e = *in.estimates;
+  if (has_estimates(in)) {
+    const grid::CellEstimates& e = in.estimates;
     draw_grid(canvas, l.occupancy, g, [&](int i) {
       const double v = 255.0 * std::clamp(static_cast<double>(e.occupancy[static_cast<std::size_t>(i)]), 0.0, 1.0);
       return cv::Scalar(v, v, v);
@@ -366,8 +370,8 @@ cv::Mat make_panel(const PanelInputs& in) {
       if (label == grid::SpeedLabel::kFree && hidden(i)) return kFreeHidden;
       return label_colour(label);
     });
-    if (in.cuboids) draw_cuboid_footprints(canvas, l.labels, g, *in.cuboids);
-    if (in.tracks) draw_track_boxes(canvas, l.occupancy, g, *in.tracks);
+    draw_cuboid_footprints(canvas, l.labels, g, in.cuboids);
+    draw_track_boxes(canvas, l.occupancy, g, in.tracks);
   } else {
     draw_missing(canvas, l.occupancy, "estimates");
     draw_missing(canvas, l.labels, "estimates");

@@ -18,14 +18,16 @@
 
 namespace pgt::eval {
 
-// Everything one panel shows. Null pointers draw an empty, labelled area instead.
+// Everything one panel shows, by value (the image: a cv::Mat header sharing its pixels) or by
+// reference. An empty image, or a grid without cells (no occupied or occupancy array), draws an
+// empty, labelled area instead.
 struct PanelInputs {
-  const cv::Mat* left = nullptr;                        // CV_8UC1 (or CV_8UC3 BGR) left camera image
-  const grid::MeasurementGrid* measurement = nullptr;   // raw obstacle cells and in_view
-  const grid::CellEstimates* estimates = nullptr;       // occupancy and speed labels
-  const std::vector<recon::Cuboid>* cuboids = nullptr;  // ego frame
-  const std::vector<objects::Track>* tracks = nullptr;  // ego frame; the reported ones are drawn
-  stereo::StereoCamera camera;                          // projects ego-frame points into `left`
+  cv::Mat left;                               // CV_8UC1 (or CV_8UC3 BGR) left camera image
+  const grid::MeasurementGrid& measurement;   // raw obstacle cells and in_view
+  const grid::CellEstimates& estimates;       // occupancy and speed labels
+  const std::vector<recon::Cuboid>& cuboids;  // ego frame
+  const std::vector<objects::Track>& tracks;  // ego frame; the reported ones are drawn
+  stereo::StereoCamera camera;                // projects ego-frame points into `left`
   int frame = 0;
   double time_s = 0;
 };

@@ -154,15 +154,15 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   StageConfigs configs = make_stage_configs(scenario, seed);
   // A generated scenario: its parameters checked before anything is written, its SUMO inputs kept
   // with the outputs (OUT/sumo/).
-  const std::optional<GeneratedWorld> world = plan_generated_world(scenario, configs.tracker.grid);
+  GeneratedInputs generated(scenario);
   // SIGINT and SIGTERM end the run at the next frame or step, through the destructors below (the
   // staging folder .pgt-partial-<pid>, the folders this run created), never in the middle of a write.
   const InterruptGuard interrupt;
   CreatedOutput created(options.out);
   check_writable(options.out);
   Staging staging(options.out);
-  if (world) {
-    scenario = with_generated_inputs(scenario, *world, staging.path() / "sumo");
+  if (generated.generated()) {
+    scenario = generated.write(scenario, staging.path() / "sumo");
     configs = make_stage_configs(scenario, seed);
   }
 
@@ -220,16 +220,8 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
     const bool panel = options.report && panel_frames.count(k);
     const bool video = video_every > 0 && k % video_every == 0;
     if (panel || video) {
-      PanelInputs inputs;
-      inputs.left = &frame.left;
-      inputs.measurement = &frame.sensor->grid;
-      inputs.estimates = frame.estimates;
-      inputs.cuboids = &frame.objects->objects;
-      inputs.tracks = frame.tracks;
-      inputs.camera = configs.camera;
-      inputs.frame = k;
-      inputs.time_s = frame.frame->time_s;
-      const cv::Mat image = make_panel(inputs);
+      const cv::Mat image = make_panel({frame.left, frame.sensor.grid, frame.estimates, frame.objects.objects, frame.tracks,
+                                        configs.camera, k, frame.frame.time_s});
       if (panel) {
         const fs::path file = staging.path() / ("panel_" + std::to_string(k) + ".png");
         write_image(file, image);
@@ -309,7 +301,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   outputs.push_back("metrics.json");
   throw_if_interrupted("the run's partial outputs were removed");  // the last point before the folder changes
   remove_previous_outputs(options.out);  // metrics.json first: the folder is incomplete until its new one
-  if (world) {
+  if (generated.generated()) {
     fs::remove_all(options.out / "sumo");
     fs::rename(staging.path() / "sumo", options.out / "sumo");
   }

@@ -82,19 +82,13 @@ struct FaceFeed {
   render::StereoFrame images;
   stereo::FrameResult sensor;
   recon::ReconstructionResult none;
+  std::vector<objects::Track> no_tracks;
   FaceFeed(const grid::GridGeometry& g, int key) : images(face_frame(key, 10.05f)) {
     sensor.sensor = stereo::Sensor::kIdeal;
     sensor.grid = grid::MeasurementGrid(g);
   }
   void add(MetricsAccumulator& metrics, const sim::Frame& frame, const grid::CellEstimates& e) const {
-    FrameOutput out;
-    out.frame = &frame;
-    out.images = &images;
-    out.sensor = &sensor;
-    out.estimates = &e;
-    out.objects = &none;
-    out.objects_no_motion = &none;
-    metrics.add(out);
+    metrics.add(FrameOutput{frame, images, sensor, e, none, none, no_tracks, {}, {}, {}, 0});
   }
 };
 

@@ -17,6 +17,7 @@ struct Scene {
   grid::MeasurementGrid measurement{grid::GridGeometry{}};
   grid::CellEstimates estimates;
   std::vector<recon::Cuboid> cuboids;
+  std::vector<objects::Track> tracks;
 
   Scene() {
     estimates.resize(grid::GridGeometry{});
@@ -37,16 +38,7 @@ struct Scene {
         estimates.label[j] = grid::SpeedLabel::kStatic;
       }
   }
-  PanelInputs inputs() const {
-    PanelInputs in;
-    in.left = &left;
-    in.measurement = &measurement;
-    in.estimates = &estimates;
-    in.cuboids = &cuboids;
-    in.frame = 42;
-    in.time_s = 2.1;
-    return in;
-  }
+  PanelInputs inputs() const { return {left, measurement, estimates, cuboids, tracks, {}, 42, 2.1}; }
 };
 
 TEST(Panel, LayoutKeepsTheGridAspectAndEvenSize) {
@@ -182,7 +174,11 @@ TEST(Panel, CuboidBehindTheCameraIsClippedNotDrawnWrapped) {
 }
 
 TEST(Panel, MissingInputsAreLabelledAreas) {
-  PanelInputs in;
+  // No image, grids without cells.
+  grid::MeasurementGrid measurement;
+  measurement.occupied.clear();
+  const grid::CellEstimates estimates;
+  const PanelInputs in{cv::Mat(), measurement, estimates, {}, {}, {}, 0, 0.0};
   const cv::Mat panel = make_panel(in);
   const PanelLayout l = panel_layout(in);
   EXPECT_EQ(panel.size(), l.size);
@@ -194,12 +190,10 @@ TEST(Panel, MismatchedGridsAreRejected) {
   grid::GridGeometry small;
   small.rows = 100;
   grid::MeasurementGrid other(small);
+  EXPECT_THROW(make_panel({scene.left, other, scene.estimates, scene.cuboids, scene.tracks, {}, 0, 0.0}),
+               std::invalid_argument);
   PanelInputs in = scene.inputs();
-  in.measurement = &other;
-  EXPECT_THROW(make_panel(in), std::invalid_argument);
-  const cv::Mat wrong(480, 640, CV_16UC1);
-  in = scene.inputs();
-  in.left = &wrong;
+  in.left = cv::Mat(480, 640, CV_16UC1);
   EXPECT_THROW(make_panel(in), std::invalid_argument);
 }
 
