@@ -39,7 +39,11 @@ int run_command(const std::vector<std::string>& args) {
   options.frames = line.frames;
   options.seed = line.seed;
   options.sets = line.overrides();
-  options.progress = ::isatty(STDERR_FILENO) != 0;
+  if (::isatty(STDERR_FILENO) != 0)  // one line rewritten in place, ended once the frames are done
+    options.progress = [](const std::string& text) {
+      if (text.empty()) std::cerr << "\n";
+      else std::cerr << "\r" << text << "   " << std::flush;
+    };
   options.report = !line.no_report;
   options.cache = !line.no_cache;
   if (line.cache_dir) options.cache_dir = std::filesystem::path(*line.cache_dir);

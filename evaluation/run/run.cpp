@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
-#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -237,12 +236,13 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
     if (options.progress) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double fps = (k + 1) / std::max(elapsed, 1e-9);
-      std::cerr << "\r" << scenario.name << ": frame " << k + 1 << "/" << scenario.frames << ", " << std::fixed
-                << std::setprecision(1) << fps << " frames/s, " << format_duration((scenario.frames - k - 1) / fps)
-                << " left   " << std::flush;
+      std::ostringstream line;
+      line << scenario.name << ": frame " << k + 1 << "/" << scenario.frames << ", " << std::fixed << std::setprecision(1)
+           << fps << " frames/s, " << format_duration((scenario.frames - k - 1) / fps) << " left";
+      options.progress(line.str());
     }
   }
-  if (options.progress) std::cerr << "\n";
+  if (options.progress) options.progress("");
   const std::vector<sim::WorldEvent> events = pipeline.events();
   to_recorder([&](SensorRecorder& r) {
     // The cache's cap (cache_store.h): the least recently used recordings go; this one only when it
@@ -273,10 +273,8 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   for (const auto& [id, series] : record.objects)
     for (const auto& f : series.frames) saw_actor = saw_actor || f.visible;
   if (!saw_actor) record.warnings.push_back(no_actor_warning(configs.simulation.ego_id, scenario.frames, scenario.ego_auto));
-  for (const auto& w : record.warnings) {
-    if (options.note) options.note("warning: " + w);
-    else std::cerr << "pgt: warning: " << w << "\n";
-  }
+  if (options.note)
+    for (const auto& w : record.warnings) options.note("warning: " + w);
 
   // Everything into the staging folder, then moved in; metrics.json last.
   write_frames_csv(record, staging.path() / "frames.csv");

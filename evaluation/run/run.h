@@ -1,6 +1,8 @@
 #pragma once
 // One scenario end to end with every output of docs/outputs.md, shared by `pgt run` and
-// `pgt suite`.
+// `pgt suite`. May use every room below it (pipeline, metrics, report, io). Writes nothing to
+// the terminal itself: progress, notes and warnings go to the caller's callbacks (RunOptions)
+// and into the RunRecord (warnings).
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -19,14 +21,17 @@ struct RunOptions {
   std::optional<int> frames;                                 // --frames
   std::optional<std::uint64_t> seed;                         // --seed (default: the scenario's sumo.seed)
   std::vector<Setting> sets;                                 // --params entries, then --set, in order
-  bool progress = false;                                     // a progress line on stderr
+  // After each frame, a one-line progress text ("NAME: frame K/N, F frames/s, T left"), and an
+  // empty text once the last frame is done; none when empty.
+  std::function<void(const std::string&)> progress;
   bool report = true;                                        // plots, panels, video, report.html
   // Sensor replay (evaluation/pipeline/sensor_cache.h): record the stages before the tracker once
   // per key and replay them. Folder: cache_dir (--cache), else $PGT_CACHE_DIR, else
   // <parent of out>/.pgt-cache. cache false (--no-cache): run them live and write no cache.
   bool cache = true;
   std::optional<std::filesystem::path> cache_dir;
-  // One-line notes for the user (whether the run replayed or recorded, and the key); none when empty.
+  // One-line notes for the user (whether the run replayed or recorded, and the key; each warning,
+  // prefixed "warning: ", as also returned in RunRecord::warnings); none when empty.
   std::function<void(const std::string&)> note;
 };
 
