@@ -20,17 +20,18 @@ cycles="${3:-400}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# A version's tracker/grid and tests/(tracker/)grid sources, from git or from the working tree.
+# A version's tracker/grid, params (the declared parameters tracker_grid builds with, since they
+# moved out of tracker/grid) and tests/(tracker/)grid sources, from git or from the working tree.
 checkout() {
   local rev="$1" dest="$2"
   mkdir -p "$dest"
   if [[ -z "$rev" ]]; then
-    cp -r "$root/tracker" "$root/tests" "$dest/"
+    cp -r "$root/tracker" "$root/params" "$root/tests" "$dest/"
   else
     git -C "$root" rev-parse --verify --quiet "$rev^{commit}" >/dev/null ||
       { echo "ab_tracker: '$rev' is not a git revision" >&2; exit 2; }
     local paths=(tracker/grid) p
-    for p in tests/tracker/grid tests/grid; do  # the tests moved to tests/tracker/grid
+    for p in params tests/tracker/grid tests/grid; do  # the tests moved to tests/tracker/grid
       git -C "$root" cat-file -e "$rev:$p" 2>/dev/null && paths+=("$p")
     done
     git -C "$root" archive "$rev" "${paths[@]}" | tar -x -C "$dest"
@@ -46,8 +47,9 @@ for side in a b; do
   src="$work/$side"
   includes=(-I"$src" -I"$src/tests/tracker/grid" -I"$src/tests/grid" -I"$root/tests/tracker/grid")
   pids=()
-  for f in "$src"/tracker/grid/*.cpp; do
-    g++ "${flags[@]}" -Dpgt="pgt_$side" "${includes[@]}" -c "$f" -o "$work/${side}_$(basename "$f" .cpp).o" &
+  for f in "$src"/tracker/grid/*.cpp "$src"/params/*.cpp; do
+    [[ -e "$f" ]] || continue  # (no params/ before it moved out of tracker/grid)
+    g++ "${flags[@]}" -Dpgt="pgt_$side" "${includes[@]}" -c "$f" -o "$work/${side}_$(basename "$(dirname "$f")")_$(basename "$f" .cpp).o" &
     pids+=($!)
   done
   g++ "${flags[@]}" -Dpgt="pgt_$side" -DPGT_AB_SIDE="$side" "${includes[@]}" \
