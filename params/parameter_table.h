@@ -12,7 +12,7 @@
 // range checks, listing of current values and the `pgt params` text all come from that row.
 //
 // Cross-field rules (min < max pairs, multiples, odd sizes) stay in each config's validate(),
-// which returns the same ParameterError.
+// which returns the same ParameterError (parameter_error.h: the one shape of a check).
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -27,15 +27,9 @@
 #include <utility>
 #include <vector>
 
-namespace pgt::params {
+#include "params/parameter_error.h"
 
-// The one error of every parameter step: the dotted key and what is wrong with it. Stage
-// boundaries add where the value came from ("FILE:LINE: " or "--set ").
-struct ParameterError {
-  std::string key;
-  std::string message;
-  std::string text() const { return key + ": " + message; }
-};
+namespace pgt::params {
 
 // ---- Text to value ---------------------------------------------------------------------------
 // Integers: decimal digits with a '-' for signed types only; the type's range is checked (a

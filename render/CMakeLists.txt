@@ -12,5 +12,5 @@ add_library(render STATIC
   stereo_renderer.cpp
 )
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA)
+target_link_libraries(render PUBLIC params Eigen3::Eigen PRIVATE PkgConfig::OSMESA)
 pgt_set_compiler_options(render)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace pgt::render {
@@ -62,15 +64,21 @@ bool ImageFaults::any() const {
          shot_noise_e_per_grey != 0;
 }
 
-std::string ImageFaults::validate() const {
-  for (double v : {vignetting, blur_sigma_px, right_gain, right_offset_grey, read_noise_grey, shot_noise_e_per_grey})
-    if (!std::isfinite(v)) return "ImageFaults: every field must be finite";
-  if (!(vignetting >= 0 && vignetting <= 1)) return "ImageFaults.vignetting must be in [0, 1]";
-  if (!(blur_sigma_px >= 0)) return "ImageFaults.blur_sigma_px must be >= 0";
-  if (!(right_gain > 0)) return "ImageFaults.right_gain must be > 0";
-  if (!(read_noise_grey >= 0)) return "ImageFaults.read_noise_grey must be >= 0";
-  if (!(shot_noise_e_per_grey >= 0)) return "ImageFaults.shot_noise_e_per_grey must be >= 0 (0: no shot noise)";
-  return {};
+std::optional<params::ParameterError> validate(const ImageFaults& f) {
+  using params::ParameterError;
+  const std::pair<const char*, double> fields[] = {
+      {"vignetting", f.vignetting},           {"blur_sigma_px", f.blur_sigma_px},
+      {"right_gain", f.right_gain},           {"right_offset_grey", f.right_offset_grey},
+      {"read_noise_grey", f.read_noise_grey}, {"shot_noise_e_per_grey", f.shot_noise_e_per_grey}};
+  for (const auto& [name, v] : fields)
+    if (!std::isfinite(v)) return ParameterError{std::string("ImageFaults.") + name, "must be finite"};
+  if (!(f.vignetting >= 0 && f.vignetting <= 1)) return ParameterError{"ImageFaults.vignetting", "must be in [0, 1]"};
+  if (!(f.blur_sigma_px >= 0)) return ParameterError{"ImageFaults.blur_sigma_px", "must be >= 0"};
+  if (!(f.right_gain > 0)) return ParameterError{"ImageFaults.right_gain", "must be > 0"};
+  if (!(f.read_noise_grey >= 0)) return ParameterError{"ImageFaults.read_noise_grey", "must be >= 0"};
+  if (!(f.shot_noise_e_per_grey >= 0))
+    return ParameterError{"ImageFaults.shot_noise_e_per_grey", "must be >= 0 (0: no shot noise)"};
+  return std::nullopt;
 }
 
 double vignetting_factor(const CameraRig& rig, double strength, double u, double v) {
@@ -81,7 +89,7 @@ double vignetting_factor(const CameraRig& rig, double strength, double u, double
 }
 
 void apply_image_faults(const ImageFaults& faults, const CameraRig& rig, std::uint64_t seed, StereoFrame& frame) {
-  if (const std::string error = faults.validate(); !error.empty()) throw std::invalid_argument(error);
+  if (auto error = validate(faults)) throw std::invalid_argument(error->text());
   if (!faults.any()) return;
   const int width = frame.width, height = frame.height;
   const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);

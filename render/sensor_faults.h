@@ -11,9 +11,10 @@
 // (the vehicle body's pitch, from sim/vehicle_pitch.h).
 
 #include <cstdint>
-#include <string>
+#include <optional>
 #include <vector>
 
+#include "params/parameter_error.h"
 #include "render/stereo_renderer.h"
 
 namespace pgt::render {
@@ -40,16 +41,18 @@ struct ImageFaults {
 
   // True when any fault is on (the images change).
   bool any() const;
-  // Empty when usable, else a message naming the field.
-  std::string validate() const;
 };
+
+// The first field that is not finite or out of its range, keyed "ImageFaults.<field>"; nullopt
+// when usable.
+std::optional<params::ParameterError> validate(const ImageFaults& faults);
 
 // Applies `faults` to frame.left and frame.right in place, in the order the light meets them:
 // vignetting (lens), blur (optics), the right camera's gain and offset, then shot and read noise
 // (sensor), rounding to the nearest grey level and clipping to [0, 255]. The noise comes from a
 // generator seeded from `seed` alone (left image first, then right): the same frame, faults, rig
 // and seed give the same bytes. Does nothing when !faults.any(). Throws std::invalid_argument for
-// invalid faults or a frame whose size is not the rig's.
+// invalid faults (validate's text) or a frame whose size is not the rig's.
 void apply_image_faults(const ImageFaults& faults, const CameraRig& rig, std::uint64_t seed, StereoFrame& frame);
 
 // The blur of apply_image_faults on a float image (row-major, width x height): a separable Gaussian

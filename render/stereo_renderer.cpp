@@ -204,18 +204,25 @@ Eigen::Vector2d scene_origin(const World& world) {
 
 }  // namespace
 
-std::string CameraRig::validate() const {
-  if (width <= 0 || height <= 0) return "CameraRig: width and height must be > 0 pixels";
-  if (width > 16384 || height > 16384) return "CameraRig: width and height must be <= 16384 pixels";
-  if (!(focal_px > 0)) return "CameraRig.focal_px must be > 0";
-  if (!(baseline_m > 0)) return "CameraRig.baseline_m must be > 0";
-  if (!(height_m > 0)) return "CameraRig.height_m must be > 0 (the camera is above the road)";
-  if (!(std::abs(pitch_deg) < 89)) return "CameraRig.pitch_deg must be within (-89, 89) degrees";
-  for (double angle : {right_rotation.pitch_deg, right_rotation.yaw_deg, right_rotation.roll_deg})
-    if (!(std::abs(angle) <= 10)) return "CameraRig.right_rotation: each angle must be within [-10, 10] degrees";
-  if (!(near_m > 0)) return "CameraRig.near_m must be > 0";
-  if (!(far_m > near_m)) return "CameraRig.far_m must be > near_m";
-  return {};
+std::optional<params::ParameterError> validate(const CameraRig& rig) {
+  using params::ParameterError;
+  for (const auto& [name, pixels] : {std::pair<const char*, int>{"CameraRig.width", rig.width}, {"CameraRig.height", rig.height}}) {
+    if (pixels <= 0) return ParameterError{name, "must be > 0 pixels"};
+    if (pixels > 16384) return ParameterError{name, "must be <= 16384 pixels"};
+  }
+  if (!(rig.focal_px > 0)) return ParameterError{"CameraRig.focal_px", "must be > 0"};
+  if (!(rig.baseline_m > 0)) return ParameterError{"CameraRig.baseline_m", "must be > 0"};
+  if (!(rig.height_m > 0)) return ParameterError{"CameraRig.height_m", "must be > 0 (the camera is above the road)"};
+  if (!(std::abs(rig.pitch_deg) < 89)) return ParameterError{"CameraRig.pitch_deg", "must be within (-89, 89) degrees"};
+  const std::pair<const char*, double> angles[] = {{"pitch_deg", rig.right_rotation.pitch_deg},
+                                                   {"yaw_deg", rig.right_rotation.yaw_deg},
+                                                   {"roll_deg", rig.right_rotation.roll_deg}};
+  for (const auto& [name, angle] : angles)
+    if (!(std::abs(angle) <= 10))
+      return ParameterError{std::string("CameraRig.right_rotation.") + name, "must be within [-10, 10] degrees"};
+  if (!(rig.near_m > 0)) return ParameterError{"CameraRig.near_m", "must be > 0"};
+  if (!(rig.far_m > rig.near_m)) return ParameterError{"CameraRig.far_m", "must be > near_m"};
+  return std::nullopt;
 }
 
 struct StereoRenderer::Impl {
@@ -412,7 +419,7 @@ struct StereoRenderer::Impl {
 
 namespace {
 std::unique_ptr<GlContext> checked_default_context(const CameraRig& rig) {
-  if (const std::string error = rig.validate(); !error.empty()) throw std::invalid_argument(error);
+  if (auto error = validate(rig)) throw std::invalid_argument(error->text());
   return create_default_gl_context();
 }
 }  // namespace
@@ -421,7 +428,7 @@ StereoRenderer::StereoRenderer(const CameraRig& rig, const World& world)
     : StereoRenderer(rig, world, checked_default_context(rig)) {}
 
 StereoRenderer::StereoRenderer(const CameraRig& rig, const World& world, std::unique_ptr<GlContext> context) {
-  if (const std::string error = rig.validate(); !error.empty()) throw std::invalid_argument(error);
+  if (auto error = validate(rig)) throw std::invalid_argument(error->text());
   if (!context) throw RenderError("StereoRenderer needs a GL context (got none)");
   impl_ = std::make_unique<Impl>(rig, world, std::move(context));
 }

@@ -20,12 +20,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "params/parameter_error.h"
 #include "render/gl_context.h"
 #include "render/render_error.h"
 
@@ -65,9 +67,11 @@ struct CameraRig {
 
   double principal_u() const { return cx >= 0 ? cx : 0.5 * (width - 1); }
   double principal_v() const { return cy >= 0 ? cy : 0.5 * (height - 1); }
-  // Empty when usable, else a message naming the offending field.
-  std::string validate() const;
 };
+
+// The first field out of its range, keyed "CameraRig.<field>"; nullopt when usable. The
+// renderer's constructors throw std::invalid_argument with its text.
+std::optional<params::ParameterError> validate(const CameraRig& rig);
 
 struct RigPose {
   double x = 0;            // world position of the ego origin (road below the left camera), m

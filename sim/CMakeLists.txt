@@ -13,5 +13,5 @@ add_library(sim STATIC
   vehicle_pitch.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim PUBLIC Eigen3::Eigen PRIVATE SUMO::libsumocpp EXPAT::EXPAT)
+target_link_libraries(sim PUBLIC params Eigen3::Eigen PRIVATE SUMO::libsumocpp EXPAT::EXPAT)
 pgt_set_compiler_options(sim)

@@ -1,17 +1,23 @@
 #include "sim/odometry.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace pgt::sim {
 
-std::string OdometryNoise::validate() const {
-  for (double v : {speed_noise_mps, yaw_rate_noise_rps, speed_bias_mps, yaw_rate_bias_rps, speed_scale_error}) {
-    if (!std::isfinite(v)) return "odometry noise/bias must be finite";
-  }
-  if (speed_noise_mps < 0) return "speed_noise_mps must be >= 0";
-  if (yaw_rate_noise_rps < 0) return "yaw_rate_noise_rps must be >= 0";
-  if (!(speed_scale_error > -1)) return "speed_scale_error must be > -1";
-  return {};
+std::optional<params::ParameterError> validate(const OdometryNoise& n) {
+  const std::pair<const char*, double> fields[] = {{"speed_noise_mps", n.speed_noise_mps},
+                                                   {"yaw_rate_noise_rps", n.yaw_rate_noise_rps},
+                                                   {"speed_bias_mps", n.speed_bias_mps},
+                                                   {"yaw_rate_bias_rps", n.yaw_rate_bias_rps},
+                                                   {"speed_scale_error", n.speed_scale_error}};
+  for (const auto& [name, v] : fields)
+    if (!std::isfinite(v)) return params::ParameterError{std::string("OdometryNoise.") + name, "must be finite"};
+  if (n.speed_noise_mps < 0) return params::ParameterError{"OdometryNoise.speed_noise_mps", "must be >= 0"};
+  if (n.yaw_rate_noise_rps < 0) return params::ParameterError{"OdometryNoise.yaw_rate_noise_rps", "must be >= 0"};
+  if (!(n.speed_scale_error > -1)) return params::ParameterError{"OdometryNoise.speed_scale_error", "must be > -1"};
+  return std::nullopt;
 }
 
 OdometryModel::OdometryModel(const OdometryNoise& noise, std::uint64_t seed) : noise_(noise), generator_(seed) {}

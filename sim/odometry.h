@@ -4,9 +4,10 @@
 //   speed = (1 + speed_scale_error) v + speed_bias + N(0, speed_noise^2),
 //   yaw rate = omega + yaw_rate_bias + N(0, yaw_rate_noise^2).
 #include <cstdint>
+#include <optional>
 #include <random>
-#include <string>
 
+#include "params/parameter_error.h"
 #include "sim/sim_types.h"
 
 namespace pgt::sim {
@@ -17,9 +18,11 @@ struct OdometryNoise {
   double speed_bias_mps = 0;       // constant offset
   double yaw_rate_bias_rps = 0;
   double speed_scale_error = 0;    // relative (0.02: the wheel odometry reads 2 % fast), > -1
-  // Empty when valid, else what is wrong (negative std, non-finite value).
-  std::string validate() const;
 };
+
+// The first field that is not finite or out of its range (a negative std, a scale error <= -1),
+// keyed "OdometryNoise.<field>"; nullopt when usable.
+std::optional<params::ParameterError> validate(const OdometryNoise& noise);
 
 class OdometryModel {
  public:

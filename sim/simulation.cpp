@@ -191,34 +191,40 @@ double SpeedProfile::at(double time_s) const {
   return knots.back().second;
 }
 
-std::string SimulationConfig::validate() const {
-  if (sumocfg.empty()) return "no SUMO configuration given";
+std::optional<params::ParameterError> validate(const SimulationConfig& c) {
+  using params::ParameterError;
+  if (c.sumocfg.empty()) return ParameterError{"SimulationConfig.sumocfg", "no SUMO configuration given"};
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(sumocfg, ec)) return "SUMO configuration not found: " + sumocfg.string();
-  if (!(dt_s > 0) || !std::isfinite(dt_s)) return "dt must be > 0";
-  if (!(baseline_m >= 0) || !std::isfinite(baseline_m)) return "baseline must be >= 0";
-  if (!(range_of_interest_m > 0)) return "range of interest must be > 0";
-  if (!(max_wait_for_ego_s >= 0)) return "max_wait_for_ego_s must be >= 0";
-  if (auto odometry_error = odometry.validate(); !odometry_error.empty()) return odometry_error;
+  if (!std::filesystem::is_regular_file(c.sumocfg, ec))
+    return ParameterError{"SimulationConfig.sumocfg", "SUMO configuration not found: " + c.sumocfg.string()};
+  if (!(c.dt_s > 0) || !std::isfinite(c.dt_s)) return ParameterError{"SimulationConfig.dt_s", "must be > 0"};
+  if (!(c.baseline_m >= 0) || !std::isfinite(c.baseline_m))
+    return ParameterError{"SimulationConfig.baseline_m", "must be >= 0"};
+  if (!(c.range_of_interest_m > 0)) return ParameterError{"SimulationConfig.range_of_interest_m", "must be > 0"};
+  if (!(c.max_wait_for_ego_s >= 0)) return ParameterError{"SimulationConfig.max_wait_for_ego_s", "must be >= 0"};
+  if (auto error = validate(c.odometry)) return error;
   std::set<std::string> ids;
-  for (const auto& o : static_obstacles) {
-    if (o.id.empty()) return "static obstacle without id";
-    if (!ids.insert(o.id).second) return "duplicate static obstacle id '" + o.id + "'";
+  for (const auto& o : c.static_obstacles) {
+    const std::string key = "SimulationConfig.static_obstacles";
+    if (o.id.empty()) return ParameterError{key, "an obstacle without id"};
+    if (!ids.insert(o.id).second) return ParameterError{key, "duplicate id '" + o.id + "'"};
     if (!(o.length_m > 0 && o.width_m > 0 && o.height_m > 0))
-      return "static obstacle '" + o.id + "': length, width and height must be > 0";
+      return ParameterError{key, "'" + o.id + "': length, width and height must be > 0"};
   }
-  for (const auto& [id, profile] : speed_profiles) {
-    if (profile.knots.empty()) return "speed profile of '" + id + "' has no points";
+  for (const auto& [id, profile] : c.speed_profiles) {
+    const std::string key = "SimulationConfig.speed_profiles." + id;
+    if (profile.knots.empty()) return ParameterError{key, "has no points"};
     for (size_t i = 0; i < profile.knots.size(); ++i) {
-      if (!(profile.knots[i].second >= 0)) return "speed profile of '" + id + "': speeds must be >= 0";
+      if (!(profile.knots[i].second >= 0)) return ParameterError{key, "speeds must be >= 0"};
       if (i > 0 && !(profile.knots[i].first > profile.knots[i - 1].first))
-        return "speed profile of '" + id + "': times must increase";
+        return ParameterError{key, "times must increase"};
     }
   }
-  for (const auto& option : extra_sumo_options) {
-    if (kForbiddenOptions.count(option)) return "SUMO option '" + option + "' is not allowed here";
+  for (const auto& option : c.extra_sumo_options) {
+    if (kForbiddenOptions.count(option))
+      return ParameterError{"SimulationConfig.extra_sumo_options", "SUMO option '" + option + "' is not allowed here"};
   }
-  return {};
+  return std::nullopt;
 }
 
 struct Simulation::State {
@@ -576,7 +582,7 @@ struct Simulation::State {
 };
 
 Simulation::Simulation(const SimulationConfig& config) {
-  if (auto error = config.validate(); !error.empty()) throw SimulationError(error);
+  if (auto error = validate(config)) throw SimulationError("invalid simulation config: " + error->text());
   if (g_simulation_active.exchange(true)) {
     throw SimulationError("another Simulation is still open (libsumo runs one simulation per process)");
   }
@@ -650,7 +656,7 @@ const SimulationConfig& Simulation::config() const { return state_->config; }
 
 TrackRecording record_tracks(const SimulationConfig& config, double horizon_s, double horizon_if_no_end_s,
                              std::size_t max_actor_samples) {
-  if (auto error = config.validate(); !error.empty()) throw SimulationError(error);
+  if (auto error = validate(config)) throw SimulationError("invalid simulation config: " + error->text());
   if (g_simulation_active.exchange(true)) {
     throw SimulationError("another Simulation is still open (libsumo runs one simulation per process)");
   }

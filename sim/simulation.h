@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "params/parameter_error.h"
 #include "sim/ego_choice.h"
 #include "sim/odometry.h"
 #include "sim/sim_types.h"
@@ -60,9 +61,13 @@ struct SimulationConfig {
   std::map<std::string, SpeedProfile> speed_profiles;
   double max_wait_for_ego_s = 3600;  // simulated time to wait for the ego to depart
   std::vector<std::string> extra_sumo_options;
-  // Empty when valid, else the first problem found.
-  std::string validate() const;
 };
+
+// The first problem of the config, keyed "SimulationConfig.<field>" (the sumocfg missing or not a
+// file, a step or size out of range, the odometry's own validate(), a static obstacle or speed
+// profile, a SUMO option the adapter must set itself); nullopt when usable. The constructor and
+// record_tracks throw SimulationError("invalid simulation config: " + its text).
+std::optional<params::ParameterError> validate(const SimulationConfig& config);
 
 // One SUMO run. libsumo is a process-wide singleton: only one Simulation may exist at a
 // time (a second constructor throws SimulationError); the destructor closes SUMO so the

@@ -180,7 +180,7 @@ std::vector<std::string> silenced_sumo_options(const fs::path& sumocfg, const st
       case SumoSilence::kEmpty: out.insert(out.end(), {flag, ""}); break;
       case SumoSilence::kNoPeriod: out.insert(out.end(), {flag, "-1"}); break;
       case SumoSilence::kBench:
-      case SumoSilence::kRefuse: break;  // kRefuse from extra options: SimulationConfig::validate refuses them
+      case SumoSilence::kRefuse: break;  // kRefuse from extra options: validate(SimulationConfig) refuses them
     }
   }
   return out;

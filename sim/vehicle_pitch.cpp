@@ -3,20 +3,25 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace pgt::sim {
 
-std::string PitchDynamics::validate() const {
-  if (!std::isfinite(gain_deg_per_mps2) || !std::isfinite(natural_frequency_hz) || !std::isfinite(damping_ratio))
-    return "PitchDynamics: every field must be finite";
-  if (!(gain_deg_per_mps2 >= 0)) return "PitchDynamics.gain_deg_per_mps2 must be >= 0";
-  if (!(natural_frequency_hz > 0)) return "PitchDynamics.natural_frequency_hz must be > 0";
-  if (!(damping_ratio > 0)) return "PitchDynamics.damping_ratio must be > 0";
-  return {};
+std::optional<params::ParameterError> validate(const PitchDynamics& d) {
+  const std::pair<const char*, double> fields[] = {{"gain_deg_per_mps2", d.gain_deg_per_mps2},
+                                                   {"natural_frequency_hz", d.natural_frequency_hz},
+                                                   {"damping_ratio", d.damping_ratio}};
+  for (const auto& [name, v] : fields)
+    if (!std::isfinite(v)) return params::ParameterError{std::string("PitchDynamics.") + name, "must be finite"};
+  if (!(d.gain_deg_per_mps2 >= 0)) return params::ParameterError{"PitchDynamics.gain_deg_per_mps2", "must be >= 0"};
+  if (!(d.natural_frequency_hz > 0)) return params::ParameterError{"PitchDynamics.natural_frequency_hz", "must be > 0"};
+  if (!(d.damping_ratio > 0)) return params::ParameterError{"PitchDynamics.damping_ratio", "must be > 0"};
+  return std::nullopt;
 }
 
 PitchModel::PitchModel(const PitchDynamics& dynamics) : dynamics_(dynamics) {
-  if (const std::string error = dynamics.validate(); !error.empty()) throw std::invalid_argument(error);
+  if (auto error = validate(dynamics)) throw std::invalid_argument(error->text());
 }
 
 double PitchModel::step(double acceleration_mps2, double dt_s) {

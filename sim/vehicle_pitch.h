@@ -9,7 +9,9 @@
 // 2 pi natural_frequency_hz, zeta the damping ratio. Under a constant deceleration D from rest the
 // pitch settles at K D; with zeta < 1 it first overshoots by exp(-zeta pi / sqrt(1 - zeta^2)) of
 // that, at t = pi / (omega sqrt(1 - zeta^2)). Plain arithmetic: no libsumo.
-#include <string>
+#include <optional>
+
+#include "params/parameter_error.h"
 
 namespace pgt::sim {
 
@@ -17,13 +19,15 @@ struct PitchDynamics {
   double gain_deg_per_mps2 = 0;    // K: steady pitch per m/s^2 of deceleration; 0: the body stays level
   double natural_frequency_hz = 1.5;  // undamped pitch frequency of the suspension (cars: ~1-2 Hz)
   double damping_ratio = 0.5;      // zeta (cars: ~0.3-0.7)
-  // Empty when valid, else what is wrong.
-  std::string validate() const;
 };
+
+// The first field that is not finite or out of its range, keyed "PitchDynamics.<field>"; nullopt
+// when usable.
+std::optional<params::ParameterError> validate(const PitchDynamics& dynamics);
 
 class PitchModel {
  public:
-  // Throws std::invalid_argument for invalid dynamics. Starts level and at rest.
+  // Throws std::invalid_argument with validate's text for invalid dynamics. Starts level and at rest.
   explicit PitchModel(const PitchDynamics& dynamics);
   // Advances dt_s (> 0) under the acceleration held constant over the step (m/s^2); returns the
   // pitch at the step's end, degrees (> 0 nose down). Integrated by RK4 in sub-steps of at most

@@ -192,15 +192,18 @@ double convex_overlap_area(const std::vector<Eigen::Vector2d>& a, const std::vec
   return subject.size() < 3 ? 0.0 : std::abs(signed_area(subject));
 }
 
-void validate_check_metrics(const std::vector<CheckSpec>& checks) {
-  for (const auto& c : checks) {
-    const std::string& m = c.metric;
-    bool known = global_metrics().count(m) || is_measurement_metric(m);
-    if (!known && m.rfind("objects.", 0) == 0 && m.rfind('.') > 8)
-      known = object_fields().count(field_of(m)) > 0 && m.size() > field_of(m).size() + 9;
-    if (!known)
-      throw ScenarioError("scenario.yaml:" + std::to_string(c.line) + ": checks: unknown metric '" + m + "'");
-  }
+std::optional<params::ParameterError> validate(const CheckSpec& check) {
+  const std::string& m = check.metric;
+  bool known = global_metrics().count(m) || is_measurement_metric(m);
+  if (!known && m.rfind("objects.", 0) == 0 && m.rfind('.') > 8)
+    known = object_fields().count(field_of(m)) > 0 && m.size() > field_of(m).size() + 9;
+  if (known) return std::nullopt;
+  return params::ParameterError{"checks", "unknown metric '" + m + "'"};
+}
+
+void require_known_metrics(const std::vector<CheckSpec>& checks) {
+  for (const auto& c : checks)
+    if (auto error = validate(c)) throw ScenarioError("scenario.yaml:" + std::to_string(c.line) + ": " + error->text());
 }
 
 MetricsAccumulator::MetricsAccumulator(const StageConfigs& configs, std::string scenario_name) : configs_(configs) {

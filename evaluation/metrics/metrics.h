@@ -5,6 +5,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "evaluation/pipeline/pipeline.h"
 #include "evaluation/metrics/run_record.h"
 #include "evaluation/metrics/track_matching.h"
+#include "params/parameter_error.h"
 
 namespace pgt::eval {
 
@@ -27,9 +29,12 @@ TruthCells truth_cells(const render::StereoFrame& images, const stereo::StereoCa
 // Bird's-eye overlap area of two convex polygons (counter-clockwise or clockwise), m^2.
 double convex_overlap_area(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
 
-// Throws ScenarioError (exit 2) when a check names no metric the bench computes; object ids are
-// checked after the run against the actors seen.
-void validate_check_metrics(const std::vector<CheckSpec>& checks);
+// A check that names no metric the bench computes: key "checks", message "unknown metric 'M'";
+// nullopt when the bench computes it (object ids are checked after the run against the actors seen).
+std::optional<params::ParameterError> validate(const CheckSpec& check);
+// The boundary for a scenario's checks (pgt run, suite, sweep): throws ScenarioError (exit 2)
+// "scenario.yaml:LINE: checks: unknown metric 'M'" for the first check validate() refuses.
+void require_known_metrics(const std::vector<CheckSpec>& checks);
 
 class MetricsAccumulator {
  public:

@@ -148,7 +148,7 @@ RunRecord run_scenario(Scenario scenario, const RunOptions& options) {
   for (const auto& setting : options.sets) apply_override(scenario, setting);
   if (options.frames) scenario.frames = *options.frames, scenario.frames_set = true;
   const std::uint64_t seed = options.seed.value_or(static_cast<std::uint64_t>(scenario.sumo_seed));
-  validate_check_metrics(scenario.checks);
+  require_known_metrics(scenario.checks);
   resolve_sumocfg_defaults(scenario, seed, options.note);  // --ego auto, frames to the sumocfg's end
   StageConfigs configs = make_stage_configs(scenario, seed);
   // A generated scenario: its parameters checked before anything is written, its SUMO inputs kept

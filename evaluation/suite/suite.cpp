@@ -119,7 +119,7 @@ SuiteResult run_suite(const SuiteSpec& spec, const std::function<void(const std:
   std::vector<Scenario> loaded;
   for (const auto& path : spec.scenarios) {
     loaded.push_back(load_scenario(path));  // bad scenario files stop the suite before anything runs
-    validate_check_metrics(loaded.back().checks);
+    require_known_metrics(loaded.back().checks);
     Scenario overridden = loaded.back();  // and so do bad overrides, named by their file and line
     for (const auto& set : spec.sets) apply_override(overridden, set);
     SuiteScenario s;

@@ -187,7 +187,7 @@ SweepPlan make_plan(SweepSpec spec) {
     Scenario base = load_scenario(path);
     for (const auto& set : spec.sets) apply_override(base, set);
     if (spec.frames) base.frames = *spec.frames;
-    validate_check_metrics(base.checks);
+    require_known_metrics(base.checks);
     const std::uint64_t seed = spec.seeds.empty() ? static_cast<std::uint64_t>(base.sumo_seed) : spec.seeds.front();
     make_stage_configs(base, seed);
     for (const auto& p : spec.parameters) {

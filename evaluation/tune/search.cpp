@@ -59,18 +59,18 @@ int default_population(int dims, int objectives) {
   return std::max(8, (lambda + 3) / 4 * 4);
 }
 
-std::string population_problem(int population, int objectives) {
-  if (objectives == 1 && population < 5) return "CMA-ES needs at least 5 trials per generation";
-  if (objectives == 2 && (population < 8 || population % 4 != 0))
-    return "NSGA-II needs a multiple of 4 trials per generation, at least 8";
-  return {};
+std::optional<params::ParameterError> validate(const SearchSettings& s) {
+  if (s.dims < 1) return params::ParameterError{"dims", "the search needs at least one parameter"};
+  if (s.objectives != 1 && s.objectives != 2) return params::ParameterError{"objectives", "one or two objectives"};
+  if (s.objectives == 1 && s.population < 5)
+    return params::ParameterError{"population", "CMA-ES needs at least 5 trials per generation"};
+  if (s.objectives == 2 && (s.population < 8 || s.population % 4 != 0))
+    return params::ParameterError{"population", "NSGA-II needs a multiple of 4 trials per generation, at least 8"};
+  return std::nullopt;
 }
 
 NextBatch next_generation(const SearchSettings& s, const std::vector<std::vector<Evaluated>>& history) {
-  if (s.dims < 1) throw std::invalid_argument("the search needs at least one parameter");
-  if (s.objectives != 1 && s.objectives != 2) throw std::invalid_argument("one or two objectives");
-  if (const std::string why = population_problem(s.population, s.objectives); !why.empty())
-    throw std::invalid_argument(why);
+  if (auto error = validate(s)) throw std::invalid_argument(error->message);
   auto replay = std::make_shared<Replay>();
   replay->objectives = static_cast<std::size_t>(s.objectives);
   for (const auto& generation : history) {

@@ -14,8 +14,11 @@
 // evaluated. Seeded: the same history and seed give the same batch, so a tuning resumes and merges
 // from its trial folders alone.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "params/parameter_error.h"
 
 namespace pgt::eval {
 
@@ -30,8 +33,9 @@ struct SearchSettings {
 // (at least 5, pagmo's minimum); NSGA-II: that rounded up to a multiple of 4, at least 8.
 int default_population(int dims, int objectives);
 
-// Why a population size is refused (empty: fine).
-std::string population_problem(int population, int objectives);
+// The first setting the search refuses, keyed "dims", "objectives" or "population" (CMA-ES needs
+// at least 5 trials per generation, NSGA-II a multiple of 4, at least 8); nullopt when usable.
+std::optional<params::ParameterError> validate(const SearchSettings& settings);
 
 // One finished trial as the search saw it.
 struct Evaluated {

@@ -82,11 +82,7 @@ MetricRef parse_metric(const Errors& e, const YAML::Node& node, const std::strin
   CheckSpec probe;
   probe.metric = m.key;
   probe.line = m.line;
-  try {
-    validate_check_metrics({probe});
-  } catch (const ScenarioError&) {
-    e.fail(node, where, "unknown metric '" + m.key + "' (see docs/outputs.md)");
-  }
+  if (validate(probe)) e.fail(node, where, "unknown metric '" + m.key + "' (see docs/outputs.md)");
   return m;
 }
 
@@ -253,7 +249,7 @@ TuneSpace parse_space(const std::string& text, const fs::path& file) {
   return space;
 }
 
-std::vector<std::string> validate_space(const TuneSpace& space, const std::vector<fs::path>& scenarios,
+std::vector<std::string> load_tuning_scenarios(const TuneSpace& space, const std::vector<fs::path>& scenarios,
                                         const std::vector<Setting>& sets, std::optional<int> frames) {
   const Errors e{space.file};
   // The table's type decides what a key may be: whole numbers for int keys, a list for choices.

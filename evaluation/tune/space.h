@@ -1,7 +1,7 @@
 #pragma once
 // The search space of `pgt tune` (docs/tuning.md): which parameters vary and how, what is
 // minimised, which constraints a trial must meet. Parsed from a YAML space file at the edge
-// (read_space_file), checked against the parameter table and the scenarios (validate_space) before
+// (read_space_file), checked against the parameter table and the scenarios (load_tuning_scenarios) before
 // anything runs; every error is a ScenarioError "FILE:LINE: KEY: what".
 //
 // The search works on the unit cube: each parameter is one dimension x in [0, 1], mapped to a value
@@ -68,13 +68,14 @@ TuneSpace read_space_file(const std::filesystem::path& file);
 // names it in messages.
 TuneSpace parse_space(const std::string& text, const std::filesystem::path& file);
 
-// Checks the space against the scenarios a tuning runs: every parameter key and every value the
+// Loads the scenarios a tuning runs and checks the space against each (the boundary of a tuning's
+// inputs, so it throws rather than returning an error): every parameter key and every value the
 // search can give it (the bounds, each choice) through the same apply_override + make_stage_configs
 // path `pgt run` and `pgt sweep` take, on every scenario after the fixed `sets`; the table's type
 // of each key (an int key must be `type: int`, a choice or bool key needs `values:`); and that each
 // metric's scenario is one of the scenarios' names. Returns the scenarios' names in order. Throws
 // ScenarioError naming the space file, the key and its line.
-std::vector<std::string> validate_space(const TuneSpace& space, const std::vector<std::filesystem::path>& scenarios,
+std::vector<std::string> load_tuning_scenarios(const TuneSpace& space, const std::vector<std::filesystem::path>& scenarios,
                                         const std::vector<Setting>& sets, std::optional<int> frames);
 
 }  // namespace pgt::eval

@@ -157,14 +157,16 @@ Tuning make_tuning(TuneSpec spec) {
   }
   spec.out = fs::absolute(spec.out).lexically_normal();
   Tuning t;
-  t.scenario_names = validate_space(spec.space, spec.scenarios, spec.sets, spec.frames);
+  t.scenario_names = load_tuning_scenarios(spec.space, spec.scenarios, spec.sets, spec.frames);
   require_distinct_names(spec.scenarios, t.scenario_names);
   t.search.dims = static_cast<int>(spec.space.parameters.size());
   t.search.objectives = spec.space.two_objectives() ? 2 : 1;
   t.search.population = spec.population.value_or(default_population(t.search.dims, t.search.objectives));
   t.search.seed = spec.seed;
-  if (const std::string why = population_problem(t.search.population, t.search.objectives); !why.empty())
-    throw ScenarioError("--population " + std::to_string(t.search.population) + ": " + why);
+  if (auto error = validate(t.search))
+    throw ScenarioError(error->key == "population"
+                            ? "--population " + std::to_string(t.search.population) + ": " + error->message
+                            : spec.space.file.string() + ": " + error->text());
   if (spec.budget < t.search.population)
     throw ScenarioError("--budget " + std::to_string(spec.budget) + ": less than one generation of " +
                         std::to_string(t.search.population) + " trials");

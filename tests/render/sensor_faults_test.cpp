@@ -52,16 +52,17 @@ double std_error_of_std(double sigma, std::size_t n) { return sigma / std::sqrt(
 
 TEST(ImageFaults, OffByDefaultAndRejectsOutOfRangeValues) {
   EXPECT_FALSE(ImageFaults{}.any());
-  EXPECT_TRUE(ImageFaults{}.validate().empty());
+  EXPECT_FALSE(validate(ImageFaults{}).has_value());
+  auto text = [](const ImageFaults& faults) { return validate(faults) ? validate(faults)->text() : std::string(); };
   ImageFaults f;
   f.vignetting = 1.5;
-  EXPECT_NE(f.validate().find("vignetting"), std::string::npos);
+  EXPECT_EQ(text(f), "ImageFaults.vignetting: must be in [0, 1]");
   f = {};
   f.right_gain = 0;
-  EXPECT_NE(f.validate().find("right_gain"), std::string::npos);
+  EXPECT_EQ(text(f), "ImageFaults.right_gain: must be > 0");
   f = {};
   f.read_noise_grey = -1;
-  EXPECT_NE(f.validate().find("read_noise_grey"), std::string::npos);
+  EXPECT_EQ(text(f), "ImageFaults.read_noise_grey: must be >= 0");
   CameraRig rig;
   StereoFrame frame = uniform_frame(rig, 100, 100);
   EXPECT_THROW(apply_image_faults(f, rig, 1, frame), std::invalid_argument);

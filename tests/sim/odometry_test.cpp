@@ -57,12 +57,15 @@ TEST(Odometry, SpeedScaleErrorAndYawRateBiasShowInTheMeans) {
   scale_only.speed_bias_mps = 0.1;
   EXPECT_DOUBLE_EQ(OdometryModel(scale_only, 1).measure(20, 0).speed_mps, 19.1);
   scale_only.speed_scale_error = -1;
-  EXPECT_FALSE(scale_only.validate().empty());
+  ASSERT_TRUE(validate(scale_only).has_value());
+  EXPECT_EQ(validate(scale_only)->text(), "OdometryNoise.speed_scale_error: must be > -1");
 }
 
 TEST(Odometry, RejectsNegativeNoise) {
-  EXPECT_FALSE((OdometryNoise{-1, 0, 0, 0}.validate().empty()));
-  EXPECT_TRUE(OdometryNoise{}.validate().empty());
+  ASSERT_TRUE(validate(OdometryNoise{-1, 0, 0, 0}).has_value());
+  EXPECT_EQ(validate(OdometryNoise{-1, 0, 0, 0})->key, "OdometryNoise.speed_noise_mps");
+  EXPECT_FALSE(validate(OdometryNoise{}).has_value());
+  EXPECT_EQ(validate(OdometryNoise{0, 0, 0, NAN})->text(), "OdometryNoise.yaw_rate_bias_rps: must be finite");
 }
 
 }  // namespace

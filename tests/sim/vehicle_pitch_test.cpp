@@ -53,10 +53,12 @@ TEST(VehiclePitch, AcceleratingSquatsAndZeroGainStaysExactlyLevel) {
 }
 
 TEST(VehiclePitch, RejectsInvalidDynamicsAndSteps) {
-  EXPECT_TRUE(PitchDynamics{}.validate().empty());
-  EXPECT_FALSE((PitchDynamics{-1, 1.5, 0.5}.validate().empty()));
-  EXPECT_FALSE((PitchDynamics{0.2, 0, 0.5}.validate().empty()));
-  EXPECT_FALSE((PitchDynamics{0.2, 1.5, 0}.validate().empty()));
+  EXPECT_FALSE(validate(PitchDynamics{}).has_value());
+  auto key = [](const PitchDynamics& d) { return validate(d) ? validate(d)->key : std::string(); };
+  EXPECT_EQ(key({-1, 1.5, 0.5}), "PitchDynamics.gain_deg_per_mps2");
+  EXPECT_EQ(key({0.2, 0, 0.5}), "PitchDynamics.natural_frequency_hz");
+  EXPECT_EQ(key({0.2, 1.5, 0}), "PitchDynamics.damping_ratio");
+  EXPECT_EQ(key({0.2, INFINITY, 0.5}), "PitchDynamics.natural_frequency_hz");
   EXPECT_THROW(PitchModel(PitchDynamics{0.2, 1.5, -1}), std::invalid_argument);
   PitchModel model({0.2, 1.5, 0.5});
   EXPECT_THROW(model.step(1.0, 0.0), std::invalid_argument);

@@ -188,7 +188,7 @@ TEST(WorldConversion, RoadAndCamera) {
   EXPECT_DOUBLE_EQ(rig.pitch_deg, 2);
   EXPECT_DOUBLE_EQ(rig.principal_u(), 400.5);
   EXPECT_DOUBLE_EQ(rig.principal_v(), 0.5 * (480 - 1));  // cy unset: the centre
-  EXPECT_TRUE(rig.validate().empty());
+  EXPECT_FALSE(render::validate(rig).has_value());
 }
 
 }  // namespace

@@ -50,12 +50,28 @@ TEST(TruthCells, FaceReprojectsToItsCells) {
 }
 
 TEST(Checks, UnknownMetricsAreRejected) {
-  EXPECT_NO_THROW(validate_check_metrics({{"objects.leader.speed_mae_kmh", std::nullopt, 1.0, 3},
-                                          {"grid.dynamic_tpr", 0.9, std::nullopt, 4},
-                                          {"measurement.precision_0_10m", 0.9, std::nullopt, 5}}));
-  EXPECT_THROW(validate_check_metrics({{"objects.leader.speed_mea_kmh", std::nullopt, 1.0, 3}}), ScenarioError);
-  EXPECT_THROW(validate_check_metrics({{"grid.dynamic_tp", 0.9, std::nullopt, 3}}), ScenarioError);
-  EXPECT_THROW(validate_check_metrics({{"speed", 0.9, std::nullopt, 3}}), ScenarioError);
+  EXPECT_NO_THROW(require_known_metrics({{"objects.leader.speed_mae_kmh", std::nullopt, 1.0, 3},
+                                         {"grid.dynamic_tpr", 0.9, std::nullopt, 4},
+                                         {"measurement.precision_0_10m", 0.9, std::nullopt, 5}}));
+  auto check = [](const char* metric) {
+    CheckSpec c;
+    c.metric = metric;
+    c.min = 0.9;
+    return c;
+  };
+  EXPECT_FALSE(validate(check("grid.dynamic_tpr")).has_value());
+  EXPECT_EQ(validate(check("grid.dynamic_tp"))->text(), "checks: unknown metric 'grid.dynamic_tp'");
+  EXPECT_THROW(require_known_metrics({{"objects.leader.speed_mea_kmh", std::nullopt, 1.0, 3}}), ScenarioError);
+  EXPECT_THROW(require_known_metrics({{"grid.dynamic_tp", 0.9, std::nullopt, 3}}), ScenarioError);
+  EXPECT_THROW(require_known_metrics({{"speed", 0.9, std::nullopt, 3}}), ScenarioError);
+  try {
+    CheckSpec speed = check("speed");
+    speed.line = 7;
+    require_known_metrics({speed});
+    ADD_FAILURE() << "an unknown metric passed";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "scenario.yaml:7: checks: unknown metric 'speed'");
+  }
 }
 
 // Frame k of the car of face_frame (key 7, "leader"): 4 x 1.8 m at (0, 12), driving away at 10 m/s.

@@ -106,7 +106,7 @@ panel_frames: [0, 11]
   EXPECT_NEAR(c.odometry.yaw_rate_noise_rps, 0.2 * M_PI / 180, 1e-15);
   EXPECT_NEAR(c.static_obstacles[0].heading_rad, M_PI / 2, 1e-15);
   EXPECT_EQ(c.seed, 7u);
-  EXPECT_TRUE(c.validate().empty());
+  EXPECT_FALSE(sim::validate(c).has_value());
 }
 
 TEST(Scenario, CameraFaultsAreCameraKeysOffByDefault) {

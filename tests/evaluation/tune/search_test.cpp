@@ -158,9 +158,12 @@ TEST(TuneSearch, AHistoryThatDoesNotReplayIsRefused) {
   EXPECT_THROW(next_generation(s, history), std::invalid_argument);
   s.population = 4;
   EXPECT_THROW(next_generation(s, {}), std::invalid_argument);  // CMA-ES needs 5
-  EXPECT_FALSE(population_problem(12, 2).empty() && population_problem(10, 2).empty());
-  EXPECT_TRUE(population_problem(12, 2).empty());
-  EXPECT_FALSE(population_problem(10, 2).empty());
+  auto population = [](int n, int objectives) { return validate(SearchSettings{3, objectives, n, 1}); };
+  EXPECT_FALSE(population(12, 2).has_value());
+  ASSERT_TRUE(population(10, 2).has_value());
+  EXPECT_EQ(population(10, 2)->key, "population");
+  EXPECT_EQ(population(4, 1)->text(), "population: CMA-ES needs at least 5 trials per generation");
+  EXPECT_EQ(validate(SearchSettings{0, 1, 8, 1})->key, "dims");
 }
 
 }  // namespace

@@ -143,7 +143,7 @@ TEST(TuneSpace, ValidatesKeysAndValuesAgainstTheTable) {
   auto message = [&](const char* name, const std::string& text) -> std::string {
     const TuneSpace space = read_space_file(write_space(name, text));
     try {
-      validate_space(space, scenarios, {}, 10);
+      load_tuning_scenarios(space, scenarios, {}, 10);
     } catch (const ScenarioError& e) {
       return e.what();
     }
@@ -154,7 +154,7 @@ TEST(TuneSpace, ValidatesKeysAndValuesAgainstTheTable) {
                            "  tracker.model: { values: [seed, journal] }\n" + objective;
   {
     const TuneSpace space = read_space_file(write_space("good", good));
-    EXPECT_EQ(validate_space(space, scenarios, {}, 10), (std::vector<std::string>{"follow_leader", "crossing_135"}));
+    EXPECT_EQ(load_tuning_scenarios(space, scenarios, {}, 10), (std::vector<std::string>{"follow_leader", "crossing_135"}));
   }
   const fs::path dir = fs::path(PGT_BINARY_DIR) / "test_tmp" / "tune_space";
   auto starts = [](const std::string& what, const std::string& head) {
