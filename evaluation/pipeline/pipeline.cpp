@@ -170,7 +170,8 @@ Pipeline::Pipeline(const StageConfigs& configs) : Pipeline(configs, live_sensors
 Pipeline::Pipeline(const StageConfigs& configs, std::unique_ptr<SensorSource> sensors)
     : configs_(configs),
       sensors_(std::move(sensors)),
-      tracker_(configs.tracker),
+      tracker_rng_(configs.tracker.seed),
+      tracker_(configs.tracker, tracker_rng_),
       no_motion_(configs.reconstruction),
       object_tracker_(configs.objects, configs.view) {
   no_motion_.use_motion = false;

@@ -115,6 +115,7 @@ class Pipeline {
  private:
   StageConfigs configs_;
   std::unique_ptr<SensorSource> sensors_;
+  grid::Rng tracker_rng_;  // the tracker's generator, seeded with tracker.seed (before tracker_, which draws from it)
   grid::ParticleGrid tracker_;
   recon::ReconstructionConfig no_motion_;
   recon::ReconstructionResult objects_, objects_no_motion_;

@@ -49,8 +49,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     finding(e->text().c_str(), -1, -1, 0);
   if (validate(config)) return 0;  // a configuration `pgt run` would refuse
   std::unique_ptr<ParticleGrid> tracker;
+  Rng rng(config.seed);
   try {
-    tracker = std::make_unique<ParticleGrid>(config);
+    tracker = std::make_unique<ParticleGrid>(config, rng);
   } catch (const std::invalid_argument& e) {
     finding(e.what(), -1, -1, 0);  // validate() passed it
   }

@@ -299,8 +299,8 @@ int resample_cell(const Particle* particles, int n_oc, float w_occupied, float w
   return resample_run(n_oc, w_occupied, w_free, particles_per_cell, next, [&](int k, int i) { out[k] = particles[i]; });
 }
 
-ParticleGrid::ParticleGrid(const TrackerConfig& config)
-    : config_(config), model_(config), rng_(config.seed), lanes_(rng_) {
+ParticleGrid::ParticleGrid(const TrackerConfig& config, Rng& rng)
+    : config_(config), model_(config), rng_(rng), lanes_(rng_) {
   estimates_.resize(config.grid);
   estimate_stamp_.assign(static_cast<std::size_t>(config.grid.cell_count()), 0);
   cell_start_.assign(static_cast<std::size_t>(config.grid.cell_count()) + 1, 0);

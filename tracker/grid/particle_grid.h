@@ -53,7 +53,11 @@ struct CycleStats {
 
 class ParticleGrid {
  public:
-  explicit ParticleGrid(const TrackerConfig& config);  // throws std::invalid_argument naming the field
+  // config must pass validate() (else std::invalid_argument with its text). rng: the generator
+  // every draw of the tracker comes from, owned and seeded by the caller (the pipeline: with
+  // config.seed), so that a seeded run repeats; it must outlive the tracker. The per-particle
+  // lanes are seeded from it here, the scalar draws of every cycle taken from it.
+  ParticleGrid(const TrackerConfig& config, Rng& rng);
 
   // One tracking cycle for a new frame: ego-motion since the previous frame, then its measurement.
   // Throws std::invalid_argument on non-finite odometry, dt <= 0 or a grid of the wrong size.
@@ -94,7 +98,7 @@ class ParticleGrid {
 
   TrackerConfig config_;
   MeasurementModel model_;
-  Rng rng_;          // the scalar draws (subsets, initialisation)
+  Rng& rng_;         // the scalar draws (subsets, initialisation): the caller's generator
   RngLanes lanes_;   // the per-particle draws (diffusion, resampling), seeded from rng_
   // The buffers only grow (geometrically), so a steady scene allocates and zero-fills nothing.
   // A particle's age is not stored but its birth, the cycle that created it (age = cycle_ - birth),

@@ -88,6 +88,9 @@ struct TrackerConfig {
   // it above walking speed); 0 = eq. 8's isotropic Q alone.
   double along_track_diffusion_mps_per_sqrt_s = 0.0;
 
+  // The seed of the tracker's generator. The tracker takes its generator from its caller
+  // (ParticleGrid(config, rng)) and reads nothing here: the pipeline seeds it with this (the run's
+  // seed unless tracker.seed is set), so that a run's settings say which stream it drew.
   std::uint64_t seed = 1;
 };
 

@@ -80,7 +80,8 @@ ParticleSummary summarise(ParticleView particles, double x0, double x1, double z
 void expect_static_point_stays(double radius, double speed) {
   TrackerConfig config;
   std::mt19937 rng(3);
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   const double yaw_rate = std::isinf(radius) ? 0.0 : speed / radius;
   // World frame = ego frame at t = 0. The ego's pose after time t, and the pole's ego coordinates.
   // On the circle: 5 m outside the ego's path, 0.88 rad ahead around the centre, so that it crosses
@@ -153,7 +154,8 @@ struct Convergence {
 Convergence track_moving_object(const MovingCase& c, std::uint64_t seed) {
   TrackerConfig config;
   config.seed = seed;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   std::mt19937 rng(static_cast<unsigned>(seed));
   double x = c.x, z = c.z;
   std::vector<double> error_kmh, error_x, error_z;
@@ -258,7 +260,8 @@ struct OcclusionOutcome {
 OcclusionOutcome run_occlusion(bool use_visibility) {
   TrackerConfig config;
   config.use_visibility = use_visibility;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   const double vx = 4.0, z = 20.0, width = 1.0, depth = 0.6;
   const Box wall{0.0, 10.0, 2.4, 0.3};  // shadow at 20 m: x in [-2.4, 2.4]
   OcclusionOutcome out;
@@ -298,7 +301,8 @@ TEST(ParticleGrid, SameSeedGivesTheSameParticlesBitForBit) {
   auto run = [](std::uint64_t seed) {
     TrackerConfig config;
     config.seed = seed;
-    ParticleGrid grid(config);
+    Rng tracker_rng(config.seed);
+    ParticleGrid grid(config, tracker_rng);
     std::mt19937 rng(9);
     for (int k = 0; k < 15; ++k) {
       const auto m = testing::stereo_measurement(config.grid, {{1.0, 12.0 + 0.3 * k, 1.8, 4.0}, {-3.0, 25.0, 0.6, 0.6}}, {}, rng);
@@ -307,6 +311,28 @@ TEST(ParticleGrid, SameSeedGivesTheSameParticlesBitForBit) {
     return grid.particles().to_vector();
   };
   const auto a = run(42), b = run(42), c = run(43);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Particle)), 0);
+  EXPECT_TRUE(a.size() != c.size() || std::memcmp(a.data(), c.data(), a.size() * sizeof(Particle)) != 0);
+}
+
+// The tracker draws from the generator its caller gives it and reads no seed of its own: the same
+// generator's seed gives the same particles whatever config.seed says, another one other particles.
+TEST(ParticleGrid, DrawsFromItsCallersGenerator) {
+  auto run = [](std::uint64_t config_seed, std::uint64_t rng_seed) {
+    TrackerConfig config;
+    config.seed = config_seed;
+    Rng tracker_rng(rng_seed);
+    ParticleGrid grid(config, tracker_rng);
+    std::mt19937 rng(9);
+    for (int k = 0; k < 10; ++k) {
+      const auto m = testing::stereo_measurement(config.grid, {{1.0, 12.0 + 0.3 * k, 1.8, 4.0}}, {}, rng);
+      grid.step(m, {5.0, 0.1, kDt});
+    }
+    return grid.particles().to_vector();
+  };
+  const auto a = run(1, 42), b = run(7, 42), c = run(42, 43);
   ASSERT_EQ(a.size(), b.size());
   ASSERT_GT(a.size(), 1000u);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Particle)), 0);
@@ -332,7 +358,8 @@ std::uint64_t fnv1a(const std::vector<T>& v, std::uint64_t hash) {
 TEST(ParticleGrid, SeededUrbanRunMatchesItsChecksum) {
   TrackerConfig config;
   config.seed = 11;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   const auto frames = testing::urban_sequence(config.grid);
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   std::size_t over_capacity = 0, initialised = 0;
@@ -364,7 +391,8 @@ TEST(ParticleGrid, EveryPredictionPathGivesTheSameBits) {
     force_prediction_path(path);
     TrackerConfig config;
     config.seed = 5;
-    ParticleGrid grid(config);
+    Rng tracker_rng(config.seed);
+    ParticleGrid grid(config, tracker_rng);
     std::mt19937 rng(4);
     for (int k = 0; k < 25; ++k) {
       const auto m = testing::stereo_measurement(
@@ -386,7 +414,8 @@ TEST(ParticleGrid, EveryPredictionPathGivesTheSameBits) {
 // by set_particles are age 0 and one cycle older after each step, new ones start at 0.
 TEST(ParticleGrid, AgesCountTheCyclesSurvived) {
   TrackerConfig config;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   std::vector<Particle> particles(400);
   std::mt19937 place(3);
   std::uniform_real_distribution<float> x(-2.0f, 2.0f), z(14.0f, 18.0f);
@@ -414,7 +443,8 @@ TEST(ParticleGrid, AgesCountTheCyclesSurvived) {
 TEST(ParticleGrid, NoCellHoldsMoreThanItsCapacity) {
   TrackerConfig config;
   config.particles_per_cell = 10;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   std::mt19937 rng(2);
   for (int k = 0; k < 20; ++k) {
     const auto m = testing::stereo_measurement(config.grid, {{0.0, 15.0 - 0.4 * k, 2.0, 4.0}}, {}, rng);
@@ -425,7 +455,8 @@ TEST(ParticleGrid, NoCellHoldsMoreThanItsCapacity) {
 
 TEST(ParticleGrid, SpeedLabelsFollowTheDirectionOfMotion) {
   TrackerConfig config;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   std::mt19937 rng(8);
   // Three objects: approaching, moving away, moving left; plus a static wall.
   double z_in = 30.0, z_out = 8.0, x_lat = 4.0;
@@ -455,7 +486,8 @@ TEST(ParticleGrid, SpeedLabelsFollowTheDirectionOfMotion) {
 
 TEST(ParticleGrid, RejectsBadOdometryAndConfiguration) {
   TrackerConfig config;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   const MeasurementGrid m(config.grid);
   EXPECT_THROW(grid.step(m, {std::nan(""), 0.0, kDt}), std::invalid_argument);
   EXPECT_THROW(grid.step(m, {1.0, std::numeric_limits<double>::infinity(), kDt}), std::invalid_argument);
@@ -468,10 +500,10 @@ TEST(ParticleGrid, RejectsBadOdometryAndConfiguration) {
   }
   TrackerConfig bad = config;
   bad.particles_per_cell = 0;
-  EXPECT_THROW(ParticleGrid{bad}, std::invalid_argument);
+  EXPECT_THROW((ParticleGrid{bad, tracker_rng}), std::invalid_argument);
   bad = config;
   bad.grid.rows = 0;
-  EXPECT_THROW(ParticleGrid{bad}, std::invalid_argument);
+  EXPECT_THROW((ParticleGrid{bad, tracker_rng}), std::invalid_argument);
 }
 
 }  // namespace
@@ -494,7 +526,8 @@ TEST(NoiseAwareModel, CellsWithoutInformationKeepParticlesWithTheSurvivalProbabi
   auto survivors = [](double p_s) {
     TrackerConfig config;
     config.survival_probability = p_s;
-    ParticleGrid grid(config);
+    Rng tracker_rng(config.seed);
+    ParticleGrid grid(config, tracker_rng);
     std::vector<Particle> particles(2000);
     std::mt19937 place(5);
     std::uniform_real_distribution<float> x(-3.0f, 3.0f), z(10.0f, 30.0f);
@@ -517,7 +550,8 @@ TEST(NoiseAwareModel, BirthsFollowTheOccupancyTheParticlesDoNotExplain) {
   TrackerConfig config;
   config.birth_probability = 0.2;
   config.birth_speed_max_mps = 20.0;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   const auto m = testing::ideal_measurement(config.grid, {{0.0, 15.0, 2.0, 2.0}});  // 400 cells
   grid.step(m, {0.0, 0.0, kDt});
   const std::size_t first = grid.stats().initialised;
@@ -535,7 +569,8 @@ TEST(NoiseAwareModel, DynamicLabelMustStandOutOfStereoNoise) {
   auto dynamic_fraction = [](double resolution_s, const Box& start, double vx) {
     TrackerConfig config;
     config.dynamic_resolution_s = resolution_s;
-    ParticleGrid grid(config);
+    Rng tracker_rng(config.seed);
+    ParticleGrid grid(config, tracker_rng);
     std::mt19937 rng(12);
     int dynamic = 0, occupied = 0;
     Box b = start;
@@ -564,7 +599,8 @@ double mean_ramp_error_kmh(double along_track, std::uint64_t seed) {
   TrackerConfig config;
   config.seed = seed;
   config.along_track_diffusion_mps_per_sqrt_s = along_track;
-  ParticleGrid grid(config);
+  Rng tracker_rng(config.seed);
+  ParticleGrid grid(config, tracker_rng);
   std::mt19937 rng(static_cast<unsigned>(seed));
   double z = 8.0, vz = 4.0, error = 0.0;
   int n = 0;
@@ -615,7 +651,8 @@ TEST(InitAroundEgo, BirthRangesFollowTheEgoSpeed) {
   auto births = [&](Around around, double ego_speed) {
     TrackerConfig config;
     config.init_vz_around_ego = around;
-    ParticleGrid grid(config);
+    Rng tracker_rng(config.seed);
+    ParticleGrid grid(config, tracker_rng);
     grid.step(testing::ideal_measurement(config.grid, {{0.0, 15.0, 2.0, 2.0}}), {ego_speed, 0.0, kDt});
     std::vector<float> vz;
     for (const Particle& p : grid.particles()) vz.push_back(p.vz_mps);
@@ -652,7 +689,8 @@ TEST(InitAroundEgo, FollowsACarAtTheEgosRoadSpeed) {
   auto speed_after = [&](Around around, int frames) {
     TrackerConfig config;
     config.init_vz_around_ego = around;
-    ParticleGrid grid(config);
+    Rng tracker_rng(config.seed);
+    ParticleGrid grid(config, tracker_rng);
     const auto m = testing::ideal_measurement(config.grid, {{0.0, 20.0, 1.8, 1.0}});
     for (int k = 0; k < frames; ++k) grid.step(m, {v, 0.0, kDt});
     return region_speed(grid.estimates(), -0.9, 0.9, 19.5, 20.5).vz;

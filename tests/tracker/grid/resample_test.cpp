@@ -74,7 +74,8 @@ TEST(Resample, MeanCountThroughTheTrackingCycle) {
   double sum = 0;
   for (int seed = 1; seed <= trials; ++seed) {
     config.seed = static_cast<std::uint64_t>(seed);
-    ParticleGrid grid(config);
+    Rng tracker_rng(config.seed);
+    ParticleGrid grid(config, tracker_rng);
     std::vector<Particle> particles(n_oc);
     for (auto& p : particles) {
       p.x_m = static_cast<float>(config.grid.col_centre_x(6));

@@ -27,7 +27,8 @@ void warm_up(ParticleGrid& grid, const std::vector<MeasurementGrid>& frames) {
 }
 
 void BM_TrackingCycle(benchmark::State& state) {
-  ParticleGrid grid(config_for(state));
+  Rng rng(1);
+  ParticleGrid grid(config_for(state), rng);
   const auto frames = urban_sequence(grid.config().grid);
   warm_up(grid, frames);
   std::size_t k = 0, particles = 0, cycles = 0, occupied = 0;
@@ -71,7 +72,8 @@ BENCHMARK(BM_TrackingCyclePortable)->Arg(50)->Unit(benchmark::kMillisecond);
 // One read and one write of a particle array as large as the tracker's population at this N_C
 // (its mean over the replayed sequence, which is what BM_TrackingCycle's counter reports).
 void BM_ParticleStream(benchmark::State& state) {
-  ParticleGrid grid(config_for(state));
+  Rng rng(1);
+  ParticleGrid grid(config_for(state), rng);
   const auto frames = urban_sequence(grid.config().grid);
   warm_up(grid, frames);
   std::size_t total = 0;

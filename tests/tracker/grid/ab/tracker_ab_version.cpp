@@ -4,6 +4,7 @@
 // (urban_scene.h) at N_C = 50 and times one cycle per call.
 #include <chrono>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "tracker/grid/particle_grid.h"
@@ -15,8 +16,19 @@
 
 namespace {
 
+// The version's tracker at the default config: given a generator seeded with config.seed where it
+// takes one from its caller, or built from the config alone as before that change (same stream).
+template <class Grid, class Rng>
+Grid make_grid(const pgt::grid::TrackerConfig& config, Rng& rng) {
+  if constexpr (std::is_constructible_v<Grid, const pgt::grid::TrackerConfig&, Rng&>)
+    return Grid(config, rng);
+  else
+    return Grid(config);
+}
+
 struct Side {
-  pgt::grid::ParticleGrid grid{pgt::grid::TrackerConfig{}};
+  pgt::grid::Rng rng{pgt::grid::TrackerConfig{}.seed};
+  pgt::grid::ParticleGrid grid = make_grid<pgt::grid::ParticleGrid>(pgt::grid::TrackerConfig{}, rng);
   std::vector<pgt::grid::MeasurementGrid> frames = pgt::grid::testing::urban_sequence(grid.config().grid);
 };
 Side* side = nullptr;
