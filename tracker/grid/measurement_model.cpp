@@ -312,37 +312,6 @@ void nearest_obstacle_passes(const MeasurementGrid& m, NearestObstacleScratch& s
   }
 }
 
-// exp(x) for x in [-20, 0], bit for bit the value of glibc's expf there (checked on all 1.1e9
-// floats of the range, against both its FMA and its plain variant): the same algorithm (ARM's
-// optimized-routines expf: 2^(k/32) from a table, a cubic for the rest, in double), without the
-// special cases, so that it vectorises; and the same on every machine, whether or not it contracts
-// the polynomial into FMAs.
-constexpr std::uint64_t kExp2Table[32] = {
-    0x3ff0000000000000, 0x3fefd9b0d3158574, 0x3fefb5586cf9890f, 0x3fef9301d0125b51, 0x3fef72b83c7d517b,
-    0x3fef54873168b9aa, 0x3fef387a6e756238, 0x3fef1e9df51fdee1, 0x3fef06fe0a31b715, 0x3feef1a7373aa9cb,
-    0x3feedea64c123422, 0x3feece086061892d, 0x3feebfdad5362a27, 0x3feeb42b569d4f82, 0x3feeab07dd485429,
-    0x3feea47eb03a5585, 0x3feea09e667f3bcd, 0x3fee9f75e8ec5f74, 0x3feea11473eb0187, 0x3feea589994cce13,
-    0x3feeace5422aa0db, 0x3feeb737b0cdc5e5, 0x3feec49182a3f090, 0x3feed503b23e255d, 0x3feee89f995ad3ad,
-    0x3feeff76f2fb5e47, 0x3fef199bdd85529c, 0x3fef3720dcef9069, 0x3fef5818dcfba487, 0x3fef7c97337b9b5f,
-    0x3fefa4afa2a490da, 0x3fefd0765b6e4540};  // bits of 2^(i/32), less i << 47
-inline float exp_of_negative(float x) {
-  constexpr double kN = 32.0;
-  constexpr double kInvLn2N = 0x1.71547652b82fep+0 * kN, kShift = 0x1.8p+52;
-  constexpr double kC0 = 0x1.c6af84b912394p-5 / kN / kN / kN, kC1 = 0x1.ebfce50fac4f3p-3 / kN / kN,
-                   kC2 = 0x1.62e42ff0c52d6p-1 / kN;
-  const double z = kInvLn2N * static_cast<double>(x);  // x / ln 2 * 32 = k + r, |r| <= 1/2
-  double kd = z + kShift;
-  std::uint64_t ki;
-  std::memcpy(&ki, &kd, sizeof ki);
-  kd -= kShift;
-  const double r = z - kd;
-  const std::uint64_t t = kExp2Table[ki % 32] + (ki << 47);
-  double s;
-  std::memcpy(&s, &t, sizeof s);
-  const double p = kC0 * r + kC1, r2 = r * r, y = kC2 * r + 1.0;
-  return static_cast<float>((p * r2 + y) * s);
-}
-
 inline std::uint32_t float_bits(float x) {
   std::uint32_t bits;
   std::memcpy(&bits, &x, sizeof bits);
@@ -383,10 +352,7 @@ struct WeighRow {
   std::uint8_t* observable;
 };
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-// AVX2 clone where the CPU has it (no FMA: the same floats as the SSE2 one).
-__attribute__((target_clones("avx2", "default")))
-#endif
+// (An AVX2 clone of this loop bought nothing: scripts/ab_tracker.sh, B/A 0.99-1.00 without it.)
 bool needed_cells(const std::uint8_t* occupied, const std::uint32_t* start, int cols, std::uint8_t* needed) {
   std::uint8_t any = 0;
   for (int c = 0; c < cols; ++c) {
@@ -414,9 +380,10 @@ __attribute__((always_inline)) inline void gather(int cols, const float* __restr
 }
 
 // Journal distance cue: a Gaussian of the per-axis distances to the nearest obstacle cell, in
-// units of the cell's spreads; zero below 2e-9, beyond 6.3 sigma. (In integer and bit operations
-// so that the loop vectorises: q >= 0 orders like its bits; exp's argument is clamped to its
-// range there.)
+// units of the cell's spreads; zero below 2e-9, beyond 6.3 sigma (q >= 40: q >= 0 orders like its
+// bits, and exp's argument is clamped to [-20, 0] there). std::exp, glibc's expf: a copy of it
+// that vectorised the loop (bit for bit the same values on [-20, 0]) bought 1-3 % of the cycle
+// (scripts/ab_tracker.sh), under the 5 % a special path must earn, and was removed.
 __attribute__((always_inline)) inline void distance_cue(int c_begin, int n, int r, const std::int32_t* __restrict site,
                                                         const float* __restrict sigma_col, std::int32_t none,
                                                         float sigma_row, float* __restrict p_distance,
@@ -428,7 +395,7 @@ __attribute__((always_inline)) inline void distance_cue(int c_begin, int n, int 
     const float dc = static_cast<float>(c_begin + k - site_col(s)) / sigma_col[k];
     const float q = dr * dr + dc * dc;
     const std::uint32_t q_bits = float_bits(q);
-    const float p = exp_of_negative(-0.5f * float_of_bits(std::min(q_bits, kForty)));
+    const float p = std::exp(-0.5f * float_of_bits(std::min(q_bits, kForty)));
     const bool keep = (s != none) & (q_bits < kForty);
     p_distance[k] = float_of_bits(float_bits(p) & (0u - static_cast<std::uint32_t>(keep)));
     free_factor[k] = 1.0f - p_distance[k];
@@ -437,7 +404,10 @@ __attribute__((always_inline)) inline void distance_cue(int c_begin, int n, int 
 
 // The weights (eq. 18 and 19 times the cue factors), clamped, the visibility, and the defaults
 // outside the needed cells. Without the distance cue the factors are one (exact); without the
-// visibility model hit is infinite. (Value selects and flat arguments: the loop vectorises.)
+// visibility model hit is infinite. (Value selects and flat arguments: the loop vectorises.) The
+// AVX2 clone (no FMA: the same floats as the SSE2 one) buys 5 % of the whole cycle:
+// scripts/ab_tracker.sh without it, B/A 1.054 and 1.056 (means; medians of the per-frame ratios
+// 1.053, 1.050) over 2000 cycles, 1.04-1.065 in shorter runs (AMD EPYC with AVX-512).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
@@ -465,9 +435,7 @@ void finish_row(int cols, const std::uint8_t* __restrict needed, const std::uint
   }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+// (An AVX2 clone bought nothing measurable: scripts/ab_tracker.sh, B/A 1.00-1.04 without it.)
 void weigh_row(const WeighRow& w) {
   const int cols = w.cols;
   // Eq. 18: the window's column counts (from the column-wise cumulative counts), their running

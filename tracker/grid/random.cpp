@@ -92,7 +92,9 @@ void RngLanes::reseed(Rng& parent) {
 }
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-// AVX-512 and AVX2 clones where the CPU has them, chosen at load time; SSE2 otherwise.
+// AVX-512 and AVX2 clones where the CPU has them, chosen at load time; SSE2 otherwise. They buy
+// 6 % of the whole cycle: scripts/ab_tracker.sh without them, B/A 1.061 (means; 1.062 the median
+// of the per-frame ratios) over 2000 cycles, 1.03-1.07 in shorter runs (AMD EPYC with AVX-512).
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void RngLanes::fill(std::uint64_t* out, std::size_t n) {
