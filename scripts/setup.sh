@@ -9,7 +9,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   libyaml-cpp-dev                     # scenario.yaml
   libpagmo-dev libboost-serialization-dev libtbb-dev   # pgt tune's search (pagmo2 2.18: CMA-ES, NSGA-II; pagmo needs Boost.Serialization and TBB)
-  zlib1g-dev                          # the sensor cache's frames (evaluation/pipeline/sensor_cache.cpp)
+  zlib1g-dev                          # the sensor cache's frames (evaluation/sensor_cache/sensor_cache.cpp)
   libssl-dev                          # SHA-256 of the sensor cache keys (libcrypto)
   nlohmann-json3-dev                  # every JSON read and write
   libexpat1-dev                       # the scenery's height attributes (sim/scenery.cpp)

@@ -5,6 +5,7 @@ include(GoogleTest)
 # Tests find scenario files through this definition, never through relative paths.
 set(PGT_TEST_DEFINITIONS PGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PGT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+add_subdirectory(architecture)
 add_subdirectory(params)
 add_subdirectory(tracker)
 if(NOT PGT_GRID_ONLY)

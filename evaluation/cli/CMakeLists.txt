@@ -14,7 +14,7 @@ add_library(eval_cli STATIC
   render_images.cpp
 )
 target_include_directories(eval_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eval_cli PUBLIC eval_compare eval_tune eval_run eval_suite eval_sweep eval_report eval_pipeline eval_io opencv_imgcodecs)
+target_link_libraries(eval_cli PUBLIC eval_compare eval_tune eval_run eval_suite eval_sweep eval_report eval_sensor_cache eval_io opencv_imgcodecs)
 pgt_set_compiler_options(eval_cli)
 
 add_executable(pgt pgt.cpp)

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "evaluation/pipeline/work_limits.h"
+#include "evaluation/scenario/work_limits.h"
 #include "params/parameter_table.h"
 
 namespace pgt::eval {

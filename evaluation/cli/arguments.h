@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 namespace pgt::eval {
 

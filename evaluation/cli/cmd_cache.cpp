@@ -1,4 +1,4 @@
-// pgt cache: what the sensor cache holds, and cleaning it (evaluation/pipeline/cache_store.h).
+// pgt cache: what the sensor cache holds, and cleaning it (evaluation/sensor_cache/cache_store.h).
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -12,7 +12,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
-#include "evaluation/pipeline/cache_store.h"
+#include "evaluation/sensor_cache/cache_store.h"
 
 namespace pgt::eval {
 namespace fs = std::filesystem;

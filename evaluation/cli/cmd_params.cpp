@@ -6,7 +6,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 namespace pgt::eval {
 

@@ -9,7 +9,7 @@
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
 #include "evaluation/report/report.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "evaluation/sweep/sweep.h"
 
 namespace pgt::eval {

@@ -9,10 +9,10 @@
 #include "evaluation/cli/arguments.h"
 #include "evaluation/cli/commands.h"
 #include "evaluation/io/text_tools.h"
-#include "evaluation/pipeline/sumocfg_defaults.h"
-#include "evaluation/pipeline/scenario_generator.h"
+#include "evaluation/scenario/sumocfg_defaults.h"
+#include "evaluation/scenario/scenario_generator.h"
 #include "evaluation/report/report.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "sim/simulation.h"
 
 namespace pgt::eval {

@@ -11,8 +11,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "evaluation/pipeline/parameters.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/parameters.h"
+#include "evaluation/scenario/scenario.h"
 #include "render/stereo_renderer.h"
 #include "sim/simulation.h"
 #include "tracker/grid/particle_grid.h"

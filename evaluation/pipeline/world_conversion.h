@@ -3,7 +3,7 @@
 // takes them (render/stereo_renderer.h). Shared by `pgt render` and the pipeline.
 #include <vector>
 
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "render/stereo_renderer.h"
 #include "sim/sim_types.h"
 

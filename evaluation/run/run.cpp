@@ -20,11 +20,11 @@
 #include "evaluation/report/metrics_json.h"
 #include "evaluation/metrics/metrics.h"
 #include "evaluation/report/panels.h"
-#include "evaluation/pipeline/cache_store.h"
+#include "evaluation/sensor_cache/cache_store.h"
 #include "evaluation/pipeline/pipeline.h"
-#include "evaluation/pipeline/scenario_generator.h"
-#include "evaluation/pipeline/sensor_cache.h"
-#include "evaluation/pipeline/sumocfg_defaults.h"
+#include "evaluation/scenario/scenario_generator.h"
+#include "evaluation/sensor_cache/sensor_cache.h"
+#include "evaluation/scenario/sumocfg_defaults.h"
 #include "evaluation/report/report.h"
 
 namespace pgt::eval {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "evaluation/metrics/run_record.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 namespace pgt::eval {
 
@@ -25,7 +25,7 @@ struct RunOptions {
   // empty text once the last frame is done; none when empty.
   std::function<void(const std::string&)> progress;
   bool report = true;                                        // plots, panels, video, report.html
-  // Sensor replay (evaluation/pipeline/sensor_cache.h): record the stages before the tracker once
+  // Sensor replay (evaluation/sensor_cache/sensor_cache.h): record the stages before the tracker once
   // per key and replay them. Folder: cache_dir (--cache), else $PGT_CACHE_DIR, else
   // <parent of out>/.pgt-cache. cache false (--no-cache): run them live and write no cache.
   bool cache = true;

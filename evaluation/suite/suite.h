@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "evaluation/stats/summary.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 namespace pgt::eval {
 

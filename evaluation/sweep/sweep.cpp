@@ -15,9 +15,9 @@
 #include "evaluation/io/process.h"
 #include "evaluation/io/text_tools.h"
 #include "evaluation/metrics/metrics.h"
-#include "evaluation/pipeline/input_digest.h"
+#include "evaluation/sensor_cache/input_digest.h"
 #include "evaluation/pipeline/pipeline.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "evaluation/report/metrics_reader.h"
 #include "evaluation/sweep/sweep_report.h"
 

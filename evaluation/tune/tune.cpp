@@ -14,7 +14,7 @@
 #include "evaluation/io/json_file.h"
 #include "evaluation/io/json_numbers.h"
 #include "evaluation/io/text_tools.h"
-#include "evaluation/pipeline/input_digest.h"
+#include "evaluation/sensor_cache/input_digest.h"
 #include "evaluation/report/metrics_reader.h"
 #include "evaluation/stats/summary.h"
 

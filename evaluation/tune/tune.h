@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "evaluation/sweep/sweep.h"
 #include "evaluation/tune/search.h"
 #include "evaluation/tune/space.h"

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "evaluation/pipeline/pipeline.h"
-#include "evaluation/pipeline/scenario.h"
-#include "evaluation/pipeline/scenario_generator.h"
+#include "evaluation/scenario/scenario.h"
+#include "evaluation/scenario/scenario_generator.h"
 #include "tests/fuzz/fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

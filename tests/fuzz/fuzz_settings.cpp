@@ -7,7 +7,7 @@
 
 #include "evaluation/cli/arguments.h"
 #include "evaluation/pipeline/pipeline.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "tests/fuzz/fuzz_common.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "evaluation/sweep/sweep.h"
 #include "tests/fuzz/fuzz_common.h"
 

@@ -156,7 +156,7 @@ const std::vector<Case> kCases = {
    cfg("  <save-schema value=\"/tmp/pgt_victim.xsd\"/>\n")},
   {"sweep_sumocfg_saves_its_configuration", {"sweep", "@SCN", "--param", "tracker.seed=1,2", "--out", "@OUT"}, {"follow_leader.sumocfg:3: <save-configuration>"}, kBase, {}, nullptr, false,
    cfg("  <save-config value=\"x.sumocfg\"/>\n")},
-  // --- limits the key ranges cannot state (evaluation/pipeline/input_limits.h, docs/limits.md)
+  // --- limits the key ranges cannot state (evaluation/scenario/input_limits.h, docs/limits.md)
   {"run_set_min_disparity_beyond_the_image", {"run", "@FL", "--set", "stereo.min_disparity_px=700", "--out", "@OUT"}, {"--set stereo.min_disparity_px: 700 + stereo.num_disparities 64 must be below camera.width (640)"}},
   {"run_yaml_min_disparity_with_disparities_too_wide", {"run", "@SCN", "--out", "@OUT"}, {"scenario.yaml:5: stereo.min_disparity_px: 600 + stereo.num_disparities 64"}, Y("stereo: { min_disparity_px: 600 }\n")},
   {"run_set_occlusion_bins_beyond_limit", {"run", "@FL", "--set", "tracker.occlusion_bin_deg=1e-9", "--out", "@OUT"}, {"--set tracker.occlusion_bin_deg: 1e-09 deg gives 3.6e+11 occlusion bins, beyond the limit of 1000000"}},

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "evaluation/cli/commands.h"
-#include "evaluation/pipeline/cache_store.h"
+#include "evaluation/sensor_cache/cache_store.h"
 #include "tests/evaluation/test_files.h"
 
 namespace pgt::eval {

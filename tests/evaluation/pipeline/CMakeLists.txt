@@ -1,4 +1,4 @@
-pgt_evaluation_tests(pipeline cache_store_test.cpp scenario_generator_test.cpp scenario_test.cpp scenery_render_test.cpp sensor_cache_test.cpp)
+pgt_evaluation_tests(pipeline scenery_render_test.cpp)
 
 # Not run by ctest: `build/tests/evaluation/pipeline/pipeline_benchmarks`.
 add_executable(pipeline_benchmarks scenery_benchmark.cpp)

@@ -17,7 +17,7 @@
 
 #include "evaluation/cli/commands.h"
 #include "tests/evaluation/test_files.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "evaluation/sweep/sweep.h"
 #include "tracker/grid/tracker_config.h"
 #include "tracker/stereo/stereo_config.h"

@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "evaluation/io/process.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "evaluation/tune/tune.h"
 #include "tests/evaluation/test_files.h"
 

@@ -25,8 +25,8 @@
 
 #include <Eigen/Core>
 
-#include "evaluation/pipeline/scenario.h"
-#include "evaluation/pipeline/scenario_families.h"
+#include "evaluation/scenario/scenario.h"
+#include "evaluation/scenario/scenario_families.h"
 #include "tracker/grid/grid_geometry.h"
 
 namespace pgt::eval {

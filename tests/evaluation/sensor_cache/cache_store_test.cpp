@@ -1,6 +1,6 @@
 // The sensor cache's cap (cache_store.h) on synthetic recordings: least recently used first, never
 // the one kept or one a run is replaying; clear; sizes; the lock of a replaying run.
-#include "evaluation/pipeline/cache_store.h"
+#include "evaluation/sensor_cache/cache_store.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/sumocfg_defaults.h"
+#include "evaluation/scenario/sumocfg_defaults.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "evaluation/pipeline/work_limits.h"
+#include "evaluation/scenario/work_limits.h"
 #include "sim/ego_choice.h"
 #include "sim/simulation.h"
 

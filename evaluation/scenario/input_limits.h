@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <optional>
 
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 #include "params/parameter_table.h"
 #include "tracker/grid/tracker_config.h"
 #include "tracker/stereo/stereo_config.h"

@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 #include <gtest/gtest.h>
 

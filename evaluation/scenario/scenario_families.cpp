@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/scenario_families.h"
+#include "evaluation/scenario/scenario_families.h"
 
 #include <algorithm>
 #include <optional>

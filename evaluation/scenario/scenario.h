@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "evaluation/pipeline/camera_faults.h"
-#include "evaluation/pipeline/parameters.h"
+#include "evaluation/scenario/camera_faults.h"
+#include "evaluation/scenario/parameters.h"
 #include "params/registry.h"
 #include "sim/simulation.h"
 #include "tracker/grid/tracker_config.h"

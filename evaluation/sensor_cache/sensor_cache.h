@@ -23,9 +23,9 @@
 #include <utility>
 #include <vector>
 
-#include "evaluation/pipeline/input_digest.h"  // sumo_input_files: the files in the key
+#include "evaluation/sensor_cache/input_digest.h"  // sumo_input_files: the files in the key
 #include "evaluation/pipeline/pipeline.h"
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 namespace pgt::eval {
 
@@ -37,7 +37,7 @@ struct SensorKeyInputs {
 };
 
 // The pre-tracker stages' code: a SHA-256 of the sources of sim/, render/, tracker/stereo/,
-// evaluation/pipeline/ and the grid headers they use, the compiler, its flags and the OpenCV,
+// evaluation/scenario/, evaluation/pipeline/, evaluation/sensor_cache/ and the grid headers they use, the compiler, its flags and the OpenCV,
 // SUMO and OSMesa versions, computed at build time; with the pgt version.
 std::string stage_build();
 

@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/sensor_cache.h"
+#include "evaluation/sensor_cache/sensor_cache.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -24,8 +24,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "evaluation/io/json_numbers.h"
-#include "evaluation/pipeline/sha256.h"
-#include "evaluation/pipeline/stage_build.h"  // generated: PGT_SENSOR_STAGES_BUILD, PGT_VERSION
+#include "evaluation/sensor_cache/sha256.h"
+#include "evaluation/sensor_cache/stage_build.h"  // generated: PGT_SENSOR_STAGES_BUILD, PGT_VERSION
 #include "sim/scenery.h"
 #include "tracker/stereo/points.h"
 

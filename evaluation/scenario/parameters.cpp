@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/parameters.h"
+#include "evaluation/scenario/parameters.h"
 
 namespace pgt::eval {
 const params::ParameterTable<EvaluationConfig>& evaluation_parameters() {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 namespace pgt::eval {
 

@@ -1,7 +1,7 @@
-// The sensor cache's key (evaluation/pipeline/sensor_cache.h): every input of the stages before the
+// The sensor cache's key (evaluation/sensor_cache/sensor_cache.h): every input of the stages before the
 // tracker moves it, nothing else does. The key function takes plain data, so each part is changed
 // alone here without running the pipeline.
-#include "evaluation/pipeline/sensor_cache.h"
+#include "evaluation/sensor_cache/sensor_cache.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <optional>
 #include <set>
 
-#include "evaluation/pipeline/sha256.h"
+#include "evaluation/sensor_cache/sha256.h"
 #include "tests/evaluation/test_files.h"
 
 namespace pgt::eval {

@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/camera_faults.h"
+#include "evaluation/scenario/camera_faults.h"
 
 namespace pgt::eval {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 namespace pgt::eval {
 

@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/input_limits.h"
+#include "evaluation/scenario/input_limits.h"
 
 #include <cmath>
 #include <sstream>

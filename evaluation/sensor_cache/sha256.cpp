@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/sha256.h"
+#include "evaluation/sensor_cache/sha256.h"
 
 #include <openssl/evp.h>
 

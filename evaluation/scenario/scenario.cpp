@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/scenario.h"
+#include "evaluation/scenario/scenario.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,10 +15,10 @@
 
 #include "evaluation/io/text_tools.h"
 #include "evaluation/io/yaml_input.h"
-#include "evaluation/pipeline/input_limits.h"
-#include "evaluation/pipeline/parameters.h"
-#include "evaluation/pipeline/scenario_families.h"
-#include "evaluation/pipeline/work_limits.h"
+#include "evaluation/scenario/input_limits.h"
+#include "evaluation/scenario/parameters.h"
+#include "evaluation/scenario/scenario_families.h"
+#include "evaluation/scenario/work_limits.h"
 #include "sim/sumo_outputs.h"
 
 namespace pgt::eval {

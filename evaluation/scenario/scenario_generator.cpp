@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/scenario_generator.h"
+#include "evaluation/scenario/scenario_generator.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/cache_store.h"
+#include "evaluation/sensor_cache/cache_store.h"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-#include "evaluation/pipeline/work_limits.h"
+#include "evaluation/scenario/work_limits.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,10 +1,10 @@
-#include "evaluation/pipeline/input_digest.h"
+#include "evaluation/sensor_cache/input_digest.h"
 
 #include <set>
 #include <sstream>
 
-#include "evaluation/pipeline/bench_build.h"  // generated: PGT_BENCH_BUILD
-#include "evaluation/pipeline/sha256.h"
+#include "evaluation/sensor_cache/bench_build.h"  // generated: PGT_BENCH_BUILD
+#include "evaluation/sensor_cache/sha256.h"
 #include "sim/scenery.h"
 
 namespace pgt::eval {

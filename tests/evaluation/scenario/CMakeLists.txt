@@ -1,0 +1,1 @@
+pgt_evaluation_tests(scenario scenario_generator_test.cpp scenario_test.cpp)

@@ -1,0 +1,1 @@
+pgt_evaluation_tests(sensor_cache cache_store_test.cpp sensor_cache_test.cpp)
