@@ -6,7 +6,9 @@
 For refactors that must not change behaviour. JSON files are compared as parsed values, with
 wall-clock figures left out (timing_ms, seconds, timing_ms_total, *_ms); CSV and other text files
 byte for byte, except the timing columns of frames.csv-like tables and files that embed timings
-(report.html, timing.png, the sweep's plots). Exit 0 when the same, 1 with the differences listed.
+(report.html, timing.png, the sweep's plots) and the header comment netconvert writes into a
+generated world's net (its time and the temporary folder it ran in). Exit 0 when the same, 1 with
+the differences listed.
 """
 import json
 import pathlib
@@ -34,6 +36,13 @@ def csv_without_timings(text):
     return [",".join(row.split(",")[i] for i in keep if i < len(row.split(","))) for row in lines]
 
 
+def without_leading_comment(text):
+    """An XML file without its first comment (netconvert's header: the time it ran, its input paths)."""
+    start = text.find("<!--")
+    end = text.find("-->", start)
+    return text if start < 0 or end < 0 else text[:start] + text[end + 3:]
+
+
 def main(base, new):
     base, new = pathlib.Path(base), pathlib.Path(new)
     differences = []
@@ -52,6 +61,9 @@ def main(base, new):
         elif rel.suffix == ".csv":
             if csv_without_timings(a.read_text()) != csv_without_timings(b.read_text()):
                 differences.append(f"{rel}: CSV differs")
+        elif rel.name.endswith(".net.xml"):
+            if without_leading_comment(a.read_text()) != without_leading_comment(b.read_text()):
+                differences.append(f"{rel}: net differs")
         elif a.read_bytes() != b.read_bytes() and rel.suffix != ".mp4":
             differences.append(f"{rel}: bytes differ")
     for d in differences:
