@@ -5,6 +5,17 @@ include(GoogleTest)
 # Tests find scenario files through this definition, never through relative paths.
 set(PGT_TEST_DEFINITIONS PGT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PGT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# One GoogleTest binary of a test folder: its sources, what it links, and ctest's discovery of its tests.
+#   pgt_gtest_binary(TARGET SOURCES file.cpp... [LINK library...])
+function(pgt_gtest_binary target)
+  cmake_parse_arguments(arg "" "" "SOURCES;LINK" ${ARGN})
+  add_executable(${target} ${arg_SOURCES})
+  target_link_libraries(${target} PRIVATE ${arg_LINK} GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE ${PGT_TEST_DEFINITIONS})
+  pgt_set_compiler_options(${target})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 add_subdirectory(architecture)
 add_subdirectory(params)
 add_subdirectory(tracker)

@@ -1,12 +1,8 @@
 # Tests of evaluation/: one folder and one GoogleTest binary per room.
 function(pgt_evaluation_tests room)
-  add_executable(${room}_tests ${ARGN})
-  target_link_libraries(${room}_tests PRIVATE eval_${room} GTest::gtest_main)
+  pgt_gtest_binary(${room}_tests SOURCES ${ARGN} LINK eval_${room})
   target_include_directories(${room}_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${room}_tests PRIVATE ${PGT_TEST_DEFINITIONS})
-  pgt_set_compiler_options(${room}_tests)
   add_dependencies(${room}_tests scenario_nets test_data)
-  gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(io)

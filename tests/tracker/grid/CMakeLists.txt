@@ -1,16 +1,13 @@
-add_executable(grid_tests
-  cell_estimates_test.cpp
-  ego_motion_test.cpp
-  measurement_model_test.cpp
-  particle_grid_test.cpp
-  random_test.cpp
-  resample_test.cpp
-  tracker_config_test.cpp
-)
-target_link_libraries(grid_tests PRIVATE tracker_grid GTest::gtest_main)
-target_compile_definitions(grid_tests PRIVATE ${PGT_TEST_DEFINITIONS})
-pgt_set_compiler_options(grid_tests)
-gtest_discover_tests(grid_tests)
+pgt_gtest_binary(grid_tests
+  SOURCES
+    cell_estimates_test.cpp
+    ego_motion_test.cpp
+    measurement_model_test.cpp
+    particle_grid_test.cpp
+    random_test.cpp
+    resample_test.cpp
+    tracker_config_test.cpp
+  LINK tracker_grid)
 
 # Google Benchmark: run by hand or by scripts/bench.sh, never by ctest (timings are not tests).
 add_executable(tracker_benchmarks tracker_benchmarks.cpp)

@@ -1,16 +1,13 @@
-add_executable(reconstruction_tests
-  augmented_point_test.cpp
-  envelope_test.cpp
-  labelling_test.cpp
-  orientation_histogram_test.cpp
-  polar_grid_test.cpp
-  reconstruction_config_test.cpp
-  reconstruction_test.cpp
-)
-target_link_libraries(reconstruction_tests PRIVATE tracker_reconstruction GTest::gtest_main)
-target_compile_definitions(reconstruction_tests PRIVATE ${PGT_TEST_DEFINITIONS})
-pgt_set_compiler_options(reconstruction_tests)
-gtest_discover_tests(reconstruction_tests)
+pgt_gtest_binary(reconstruction_tests
+  SOURCES
+    augmented_point_test.cpp
+    envelope_test.cpp
+    labelling_test.cpp
+    orientation_histogram_test.cpp
+    polar_grid_test.cpp
+    reconstruction_config_test.cpp
+    reconstruction_test.cpp
+  LINK tracker_reconstruction)
 
 # Not run by ctest: `build/tests/tracker/reconstruction/reconstruction_benchmarks`.
 add_executable(reconstruction_benchmarks

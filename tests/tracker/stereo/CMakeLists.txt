@@ -6,18 +6,15 @@ target_include_directories(stereo_test_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(stereo_test_world PUBLIC tracker_stereo Eigen3::Eigen)
 pgt_set_compiler_options(stereo_test_world)
 
-add_executable(stereo_tests
-  stereo_config_test.cpp
-  disparity_test.cpp
-  points_test.cpp
-  road_test.cpp
-  elevation_map_test.cpp
-  front_end_test.cpp
-)
-target_link_libraries(stereo_tests PRIVATE tracker_stereo stereo_test_world GTest::gtest_main)
-target_compile_definitions(stereo_tests PRIVATE ${PGT_TEST_DEFINITIONS})
-pgt_set_compiler_options(stereo_tests)
-gtest_discover_tests(stereo_tests DISCOVERY_TIMEOUT 60)
+pgt_gtest_binary(stereo_tests
+  SOURCES
+    stereo_config_test.cpp
+    disparity_test.cpp
+    points_test.cpp
+    road_test.cpp
+    elevation_map_test.cpp
+    front_end_test.cpp
+  LINK tracker_stereo stereo_test_world)
 
 # Timing of each step at 640x480, 64 disparities; run by hand, not by ctest.
 add_executable(stereo_benchmarks
