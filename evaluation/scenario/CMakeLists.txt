@@ -6,9 +6,6 @@
 # work_limits, scenario_families, camera_faults, parameters -> scenario -> input_limits,
 # scenario_generator, sumocfg_defaults. May use params, sim, render, the tracker's stage configs,
 # eval_io; nothing of the evaluation above it (the pipeline, the sensor cache, metrics, ...).
-find_package(nlohmann_json 3 REQUIRED)
-find_package(Threads REQUIRED)
-
 add_library(eval_scenario STATIC
   camera_faults.cpp
   input_limits.cpp
@@ -22,5 +19,5 @@ add_library(eval_scenario STATIC
 target_include_directories(eval_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eval_scenario
   PUBLIC sim render tracker_grid tracker_stereo tracker_reconstruction tracker_objects eval_io opencv_core
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE yaml-cpp)
 pgt_set_compiler_options(eval_scenario)
