@@ -13,6 +13,5 @@ checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0 }
   - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
   - { metric: objects.target.track.speed_converge_frames, max: 15 }
-  - { metric: objects.target.track.orientation_mae_deg, max: 1.5,
-      expect_fail: "1.56 deg (1.31-1.78) over seeds 1-5: the track's velocity leans towards the camera by 0.25 m/s on average (seed 1), 1.3 deg of the car's 11.1 m/s; where the lean comes from is not yet measured" }
+  - { metric: objects.target.track.orientation_mae_deg, max: 1.5 }
   - { metric: objects.target.track.id_switches, max: 0 }

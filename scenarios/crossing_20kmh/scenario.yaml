@@ -10,6 +10,5 @@ camera: { width: 640, height: 480, focal_px: 600, baseline_m: 0.30, height_m: 1.
 odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
-  - { metric: objects.target.track.speed_mae_all_kmh, max: 1.0,
-      expect_fail: "1.84 km/h (1.63-2.33) over seeds 1-5: 76 frames in view; no track in its second and third (6-7 km/h off with the grid alone), then about 1 km/h slow, 2.2 km/h over the last ten as it leaves the view (seed 1)" }
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 1.0 }
   - { metric: objects.target.track.id_switches, max: 0 }

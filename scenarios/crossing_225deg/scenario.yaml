@@ -11,11 +11,10 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
-      expect_fail: "4.01 km/h (3.94-4.03) over seeds 1-5: its first three frames after the first start 31, 14 and 11 km/h off (1.5 of the mean) and its last ten, leaving the view, 5.4 km/h (seed 1)" }
-  - { metric: objects.target.track.speed_mae_kmh, max: 1.0,
-      expect_fail: "2.54 km/h (2.48-2.79) over seeds 1-5: the frames where the car leaves the view" }
+      expect_fail: "3.62 km/h (3.58-3.65) over seeds 1-5: its first three frames after the first start 30, 15 and 15 km/h off (1.6 of the mean) and frames 9-17 run 3-4 km/h slow (seed 1)" }
+  - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
   - { metric: objects.target.track.speed_converge_frames, max: 15,
-      expect_fail: "16 frames (14-17) over seeds 1-5" }
+      expect_fail: "21 frames (18-21) over seeds 1-5: 3-4 km/h slow until frame 17 (seed 1)" }
   - { metric: objects.target.track.orientation_mae_deg, max: 1.5,
-      expect_fail: "1.87 deg (1.76-1.95) over seeds 1-5" }
+      expect_fail: "2.10 deg (2.04-2.12) over seeds 1-5: the heading runs 2-3 deg low (222-223 deg) from frame 8 to 20 and 4-5 deg low as the car leaves the view (seed 1)" }
   - { metric: objects.target.track.id_switches, max: 0 }

@@ -11,5 +11,5 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 6.0,
-      expect_fail: "8.55 km/h (7.43-11.46) over seeds 1-5: the car drives straight at the camera from 30 m, seen at its front face only, whose depth noise grows with the square of the range; its first 15 frames are 27-38 km/h off (seed 1), its last ten 1.5" }
+      expect_fail: "7.56 km/h (7.21-8.64) over seeds 1-5: the car drives straight at the camera from 30 m, seen at its front face only, whose depth noise grows with the square of the range; its first 13 frames are 25-37 km/h off (seed 1), its last ten 1-3" }
   - { metric: objects.target.track.id_switches, max: 0 }

@@ -11,11 +11,9 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
-      expect_fail: "5.45 km/h (4.73-5.49) over seeds 1-5: the car comes towards the camera's right edge and has no track in its second and third visible frames (40 km/h each, 2.1 of the mean on seed 1); the next ones start 7-19 km/h off (its near face seen in depth)" }
-  - { metric: objects.target.track.speed_mae_kmh, max: 1.0,
-      expect_fail: "1.32 km/h (1.06-3.57) over seeds 1-5, 3.5 on the two seeds that never converge" }
-  - { metric: objects.target.track.speed_converge_frames, max: 15,
-      expect_fail: "22 frames over seeds 1-5 (20-22 on seeds 2, 4, 5; never on seeds 1 and 3)" }
+      expect_fail: "4.11 km/h (3.96-4.16) over seeds 1-5: the car comes towards the camera's right edge and has no track in its second and third visible frames (40 km/h each, 2.2 of the mean on seed 1); the next six start 5-13 km/h slow (its near face seen in depth)" }
+  - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
+  - { metric: objects.target.track.speed_converge_frames, max: 15 }
   - { metric: objects.target.track.orientation_mae_deg, max: 1.5,
-      expect_fail: "two-sided: 0.47-1.22 deg on seeds 2, 4, 5 and 6.05-6.06 on seeds 1 and 3, the two whose speed never converges (median 1.22 over seeds 1-5, 6.05 over seeds 1-3)" }
+      expect_fail: "1.63 deg (1.43-1.68) over seeds 1-5: at its convergence the track's heading overshoots to 47-50 deg (frames 12-22 on seed 1) and settles at 44-46 as the car recedes; the overshoot follows a velocity whose direction was 19-21 deg for its first six frames (the near face seen in depth)" }
   - { metric: objects.target.track.id_switches, max: 0 }

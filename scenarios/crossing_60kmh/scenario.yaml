@@ -10,6 +10,5 @@ camera: { width: 640, height: 480, focal_px: 600, baseline_m: 0.30, height_m: 1.
 odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
-  - { metric: objects.target.track.speed_mae_all_kmh, max: 3.0,
-      expect_fail: "3.58 km/h (3.57-3.64) over seeds 1-5: 25 frames in view; the second starts 22.6 km/h off (0.9 of the mean alone) and the next five 5-6.5 (seed 1)" }
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 3.0 }
   - { metric: objects.target.track.id_switches, max: 0 }

@@ -10,7 +10,6 @@ camera: { width: 640, height: 480, focal_px: 600, baseline_m: 0.30, height_m: 1.
 odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
-  - { metric: objects.target.track.speed_mae_all_kmh, max: 0.5,
-      expect_fail: "0.58 km/h (0.58-0.60) over seeds 1-5: the car's second visible frame is the first with a velocity, 21 km/h (the velocity of its first two views, partly cut by the view's edge, blended with the 0 m/s start), 0.49 km/h of the mean alone; from the third frame on 0.09 km/h. Telling the layer the sensor is exact (objects noise 0.1 px) gives 0.75: the 0.1 m lattice then dominates" }
+  - { metric: objects.target.track.speed_mae_all_kmh, max: 0.5 }
   - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
   - { metric: objects.target.track.id_switches, max: 0 }

@@ -22,6 +22,6 @@ checks:
   - { metric: objects.leader.track.speed_mae_kmh, max: 0.6,
       expect_fail: "the leader and the ego ramp together at 1.5 m/s2 and the constant-velocity track lags each ramp by about 2.5 km/h (steady stretches 0.1-0.2 km/h): 1.41 km/h (1.40-1.42) over seeds 1-5; objects.motion=imm_cv_ca gives 0.85 and ca 0.70, each at a cost on the other scenarios (docs/tracks.md, Motion models)" }
   - { metric: objects.leader.track.speed_lag_frames, max: 6,
-      expect_fail: "a new track's velocity starts at 0 (sigma 20 m/s) and the leader is seen only at its rear face, 14 m ahead: 8 frames (4-8) over seeds 1-5" }
+      expect_fail: "a new track's velocity starts at 0 (sigma 20 m/s) and the leader is seen only at its rear face, 14 m ahead: 8 frames (5-8) over seeds 1-5" }
   - { metric: objects.leader.track.id_switches, max: 0 }
 panel_frames: [20, 150, 300]

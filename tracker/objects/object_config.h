@@ -54,7 +54,14 @@ struct ObjectConfig {
   double init_extent_sigma_m = 1.5;
   double extent_diffusion_m_per_sqrt_s = 0.05;
   // Heading of the box axes follows the velocity once its direction is known to this (1 sigma) ...
-  double heading_sigma_max_deg = 10.0;
+  // The L-shape fit of a car seen from its side is off by 10-17 deg (median over seed 1's crossing
+  // cars; 1 deg for cars seen along the ray), so the velocity is the better axis from about there.
+  // Measured over seeds 1-5 (with the birth of docs/tracks.md, "A new track"): 43 of the 54
+  // object-layer checks, against 40 at 10 deg, 41 at 12.5 and 42 at 20; the crossing family's
+  // track.speed_mae_all_kmh summed over its 21 headings and speeds (seed 1) 70.4 km/h, against 73.9
+  // at 12.5 and 80.7 at 20 (180 deg at 60 km/h: 3.0 against 12.1, its track lost on a heading 8 deg
+  // off); urban_mixed's tracks.mota 0.27 against 0.38 at 10 (0.15-0.47 from seed to seed).
+  double heading_sigma_max_deg = 15.0;
   double heading_min_speed_mps = 1.0;  // ... and the track moves faster than this
 
   // --- Association.

@@ -286,6 +286,20 @@ EndRows end_rows(const Track& t, const Cluster& cells, const SensorView& view, c
   return out;
 }
 
+// The Kalman update of a state and its covariance with the end rows (Joseph form); returns the
+// measurement's log likelihood (up to a constant), which weighs IMM's hypotheses.
+double correct(Eigen::VectorXd& x, Eigen::MatrixXd& p, const EndRows& e) {
+  const auto n = x.size(), rows = e.z.size();
+  const Eigen::MatrixXd rr = e.r.asDiagonal();
+  const Eigen::VectorXd innovation = e.z - e.h * x;
+  const auto ldlt = (e.h * p * e.h.transpose() + rr).ldlt();
+  const Eigen::MatrixXd k = p * e.h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(rows, rows));
+  x += k * innovation;
+  const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(n, n) - k * e.h;
+  p = ikh * p * ikh.transpose() + k * rr * k.transpose();
+  return -0.5 * (innovation.dot(ldlt.solve(innovation)) + ldlt.vectorD().array().log().sum());
+}
+
 // The chi-square gate for `dof` degrees of freedom at the tail probability that `gate_2dof` has
 // at two (where the tail is exp(-x/2)): Wilson-Hilferty, with the normal quantile of
 // Abramowitz-Stegun 26.2.23; close enough for a gate.
@@ -303,20 +317,10 @@ double gate_for(double gate_2dof, int dof) {
 void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) const {
   realign(t, axis_angle_for(t, fit_angle));
   const EndRows e = end_rows(t, cells, view_, config_);
-  const int n = static_cast<int>(t.state.size()), rows = static_cast<int>(e.z.size());
-  const Eigen::MatrixXd rr = e.r.asDiagonal();
+  const int n = static_cast<int>(t.state.size());
   // Each hypothesis's Kalman update, and its likelihood of the measurement (IMM's model probabilities).
   std::vector<double> log_likelihood;
-  for (MotionHypothesis& hyp : t.hypotheses) {
-    const Eigen::VectorXd innovation = e.z - e.h * hyp.state;
-    const Eigen::MatrixXd s = e.h * hyp.covariance * e.h.transpose() + rr;
-    const auto ldlt = s.ldlt();
-    const Eigen::MatrixXd k = hyp.covariance * e.h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(rows, rows));
-    hyp.state += k * innovation;
-    const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(n, n) - k * e.h;
-    hyp.covariance = ikh * hyp.covariance * ikh.transpose() + k * rr * k.transpose();  // Joseph form
-    log_likelihood.push_back(-0.5 * (innovation.dot(ldlt.solve(innovation)) + ldlt.vectorD().array().log().sum()));
-  }
+  for (MotionHypothesis& hyp : t.hypotheses) log_likelihood.push_back(correct(hyp.state, hyp.covariance, e));
   if (t.hypotheses.size() > 1) {
     const double top = *std::max_element(log_likelihood.begin(), log_likelihood.end());
     double total = 0;
@@ -349,17 +353,26 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
   t.id = next_id_++;
   t.axis_angle_rad = fit_angle;
   const Box box = box_at(cells, fit_angle, config_.end_support_cells, config_.cell_m);
-  const ReferenceMeasurement m = reference_measurement(cells, fit_angle, box.span(), view_, config_);
   const int motion = motion_size(config_.motion), n = motion + 2;
   t.state = Eigen::VectorXd::Zero(n);
-  t.state.head<2>() = m.centre;
+  t.state.head<2>() = box.centre();
   t.state.tail<2>() = Eigen::Vector2d(box.span()[0], box.span()[1]);
+  t.extent = box.span();
   t.covariance = Eigen::MatrixXd::Zero(n, n);
-  t.covariance.block<2, 2>(0, 0) = m.covariance;
+  // The centre and the extents from the ends seen, as every later frame measures them: a Kalman
+  // update of a centre known to no better than kFreeCentre_m and extents of the span seen (a lower
+  // bound, init_extent_sigma_m). So an end seen alone is known to its stereo noise and the centre
+  // lies half the extent behind it, uncertain with the extent: a later view of the same end moves
+  // the track by the object's motion, not by half the change of an extent it never measured.
+  // (Centre and extents independent, the second frame's displacement of a seen end was split
+  // between velocity and extent: the ideal sensor's crossing car read 21 km/h at 40.)
+  constexpr double kFreeCentre_m = 10.0;
+  t.covariance.block<2, 2>(0, 0) = kFreeCentre_m * kFreeCentre_m * Eigen::Matrix2d::Identity();
+  t.covariance.bottomRightCorner<2, 2>() = config_.init_extent_sigma_m * config_.init_extent_sigma_m * Eigen::Matrix2d::Identity();
+  correct(t.state, t.covariance, end_rows(t, cells, view_, config_));
   t.covariance.block<2, 2>(2, 2) = config_.init_speed_sigma_mps * config_.init_speed_sigma_mps * Eigen::Matrix2d::Identity();
   if (motion == 6)
     t.covariance.block<2, 2>(4, 4) = config_.init_accel_sigma_mps2 * config_.init_accel_sigma_mps2 * Eigen::Matrix2d::Identity();
-  t.covariance.bottomRightCorner<2, 2>() = config_.init_extent_sigma_m * config_.init_extent_sigma_m * Eigen::Matrix2d::Identity();
   // The hypotheses: one per motion model, from the same start.
   std::vector<double> noises;
   bool first_zero_acceleration = false;

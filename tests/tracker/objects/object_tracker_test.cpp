@@ -83,6 +83,25 @@ TEST(ObjectTracker, ACrossingCarIsOneTrackWithItsSpeedWithinAFewFrames) {
   }
 }
 
+TEST(ObjectTracker, ASecondViewOfTheSameEndGivesTheSpeed) {
+  // A car entering the view, its first view showing one end of its length: that end is measured to
+  // the stereo noise, the centre lies an unknown extent behind it. Its second view moves the end by
+  // the car's motion, which is the velocity's to take, not the extent's: so the track's speed on its
+  // second frame is the car's, within the prior's pull (a new track's speed is 0 with
+  // init_speed_sigma_mps). Were centre and extent independent at birth, half the motion would go to
+  // the extent (24 km/h on the 40 km/h car).
+  for (const double heading : {135.0, 45.0, 0.0}) {
+    const double v = 40 / 3.6;
+    const CrossingResult r = cross(heading, v, {0.0, 15.0}, 30);
+    ASSERT_FALSE(r.age.empty()) << heading;
+    std::size_t second = 0;
+    while (second < r.age.size() && r.age[second] < 1) ++second;
+    ASSERT_LT(second, r.age.size()) << heading;
+    EXPECT_EQ(r.age[second], 1) << heading;
+    EXPECT_LT(std::abs(r.speed_error[second]) * 3.6, 4.0) << heading << " deg: " << (v + r.speed_error[second]) * 3.6 << " km/h";
+  }
+}
+
 TEST(ObjectTracker, EveryHeadingAtRoadSpeeds) {
   for (const double heading : {0.0, 45.0, 180.0, 225.0}) {
     for (const double kmh : {20.0, 60.0}) {
