@@ -114,7 +114,7 @@ Figure speed_figure(const RunRecord& record, const ObjectSeries& s, const std::m
 Figure orientation_figure(const RunRecord& record, const ObjectSeries& s) {
   Figure f;
   std::ostringstream data;
-  data << "# frame truth_deg motion_deg geometry_deg (unwrapped: nearest to the unwrapped truth)\n";
+  data << "# frame truth_deg motion_deg geometry_deg track_deg (unwrapped: nearest to the unwrapped truth)\n";
   std::optional<double> truth;  // unwrapped across frames so a path through 0/360 stays continuous
   for (const ObjectFrame& o : s.frames) {
     truth = truth ? nearest_equivalent(o.truth_orientation_deg, *truth, 360.0) : o.truth_orientation_deg;
@@ -123,7 +123,9 @@ Figure orientation_figure(const RunRecord& record, const ObjectSeries& s) {
     // Geometry has a 180° ambiguity (docs/architecture.md, frames): shown as the nearer of θ and θ + 180°.
     const double geometry = o.visible && o.geometry_orientation_deg
                                 ? nearest_equivalent(*o.geometry_orientation_deg, *truth, 180.0) : NAN;
-    data << o.frame << ' ' << dat_number(*truth) << ' ' << dat_number(motion) << ' ' << dat_number(geometry) << '\n';
+    const double track = o.track_orientation_deg ? nearest_equivalent(*o.track_orientation_deg, *truth, 360.0) : NAN;
+    data << o.frame << ' ' << dat_number(*truth) << ' ' << dat_number(motion) << ' ' << dat_number(geometry) << ' '
+         << dat_number(track) << '\n';
   }
   f.data = data.str();
   std::string title = s.id + " (" + s.type + "): orientation";
@@ -134,12 +136,14 @@ Figure orientation_figure(const RunRecord& record, const ObjectSeries& s) {
   const auto gs = metric(record, prefix + "orientation_geometry_std_deg");
   if (mm && ms) title += format(", motion %.2f", *mm) + format(" ± %.2f°", *ms);
   if (gm && gs) title += format(", geometry %.2f", *gm) + format(" ± %.2f°", *gs);
+  if (const auto mae = metric(record, prefix + "track.orientation_mae_deg")) title += format("; track MAE %.2f°", *mae);
   std::ostringstream gp;
   gp << "set title " << gp_quote(title) << "\n"
      << "set xlabel 'frame'\nset ylabel 'orientation (degrees)'\nset yrange [*:*]\n"
      << "plot DATA using 1:2 with lines lw 2 dt 2 lc rgb '#222222' title 'truth', \\\n"
      << "     DATA using 1:4 with linespoints lw 1 pt 6 ps 0.5 lc rgb '#1f5fbf' title 'geometry-based (mod 180)', \\\n"
-     << "     DATA using 1:3 with linespoints lw 1.5 pt 7 ps 0.4 lc rgb '#2ca02c' title 'motion-based'\n";
+     << "     DATA using 1:3 with linespoints lw 1.5 pt 7 ps 0.4 lc rgb '#2ca02c' title 'motion-based', \\\n"
+     << "     DATA using 1:5 with linespoints lw 1.5 pt 5 ps 0.4 lc rgb '#9467bd' title 'object track'\n";
   f.commands = gp.str();
   return f;
 }
