@@ -168,7 +168,6 @@ ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_
   ReferenceMeasurement m;
   m.box = box_at(cluster, angle_rad, config.end_support_cells, config.cell_m);
   m.ends = ends_seen(cluster, m.box, view, config);
-  m.covariance.setZero();
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   const Eigen::Vector2d mid = m.box.centre();
   for (int i = 0; i < 2; ++i) {
@@ -191,18 +190,10 @@ ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_
     };
     m.end_variance[ui] = {end_variance(lo, lo > 0), end_variance(hi, hi < 0)};
     const bool lo_seen = m.ends.seen[ui][0], hi_seen = m.ends.seen[ui][1];
-    double c = 0, var = 0;
-    if (lo_seen && hi_seen) {
-      c = 0.5 * (lo + hi), var = 0.25 * (m.end_variance[ui][0] + m.end_variance[ui][1]);
-    } else if (lo_seen) {
-      c = lo + 0.5 * e, var = m.end_variance[ui][0], m.anchor[ui] = -1;
-    } else if (hi_seen) {
-      c = hi - 0.5 * e, var = m.end_variance[ui][1], m.anchor[ui] = 1;
-    } else {
-      c = 0.5 * (lo + hi), var = 0.25 * (m.end_variance[ui][0] + m.end_variance[ui][1]) + 0.25 * e * e;
-    }
+    double c = 0.5 * (lo + hi);  // both ends seen, or neither
+    if (lo_seen && !hi_seen) c = lo + 0.5 * e, m.anchor[ui] = -1;
+    if (hi_seen && !lo_seen) c = hi - 0.5 * e, m.anchor[ui] = 1;
     centre += c * a;
-    m.covariance += var * a * a.transpose();
   }
   m.centre = centre;
   return m;

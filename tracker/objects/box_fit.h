@@ -51,11 +51,10 @@ EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& vie
 
 // The track's reference measurement of a cluster: the centre of a box of the track's extents,
 // placed by the ends that are seen (both: their middle; one: that end shifted by half the extent;
-// none: the middle of the cells, with the extent as its uncertainty), with its covariance from the
-// stereo noise of the ends (eq. 15-17).
+// none: the middle of the cells), with the stereo noise of each end (eq. 15-17). The track is
+// updated with the ends themselves (object_tracker.cpp); the centre gates the association.
 struct ReferenceMeasurement {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
   Box box;                                   // the cluster's box along the track's axes
   EndsSeen ends;
   std::array<int, 2> anchor{};               // per axis: -1 lo end, +1 hi end, 0 both or none

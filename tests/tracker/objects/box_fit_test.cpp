@@ -74,9 +74,10 @@ TEST(Reference, AnEndSeenAloneIsShiftedByTheKnownExtent) {
   EXPECT_EQ(m.anchor[0], -1);
   EXPECT_NEAR(m.centre.x(), 0.0, 0.03);
   EXPECT_NEAR(m.centre.y(), 15.0, 0.03);  // near side 14.1 + half the width
-  // Its noise is the stereo noise of one end: along x small, along z (depth) z^2 sigma_d / (b f).
+  // Along z the near side alone is seen; its noise is the stereo noise of one end, z^2 sigma_d / (b f).
+  EXPECT_EQ(m.anchor[1], -1);
   const double depth_sigma = 14.1 * 14.1 * config.disparity_sigma_px / (narrow.baseline_m * narrow.focal_px);
-  EXPECT_NEAR(std::sqrt(m.covariance(1, 1)), std::hypot(depth_sigma, config.position_sigma_floor_m), 0.05);
+  EXPECT_NEAR(std::sqrt(m.end_variance[1][0]), std::hypot(depth_sigma, config.position_sigma_floor_m), 0.05);
 }
 
 TEST(Reference, AnEndFacingTheCameraHasTheFaceDisparityNoise) {
