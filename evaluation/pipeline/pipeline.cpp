@@ -198,6 +198,7 @@ std::optional<FrameOutput> Pipeline::step() {
   if (configs_.objects.enabled) {
     t0 = Clock::now();
     tracks_ = object_tracker_.step(objects::clusters_from_reconstruction(augmented, objects_, configs_.objects.cell_m), odometry);
+    if (configs_.objects.grid_feedback > 0) tracker_.steer(object_tracker_.velocity_hints(), configs_.objects.grid_feedback);
     timings.objects = ms_since(t0);
   }
   objects_no_motion_ = recon::reconstruct(augmented, no_motion_);  // the comparison run, not timed

@@ -1,6 +1,7 @@
 #include "tracker/grid/particle_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -311,6 +312,28 @@ void ParticleGrid::set_particles(std::vector<Particle> particles) {
   count_ = particles.size();
   population_ = std::move(particles);
   births_.assign(count_, cycle_);
+}
+
+void ParticleGrid::steer(const std::vector<VelocityHint>& hints, double fraction) {
+  if (fraction <= 0.0) return;
+  for (const VelocityHint& h : hints) {
+    // The covariance's Cholesky factor (a degenerate one draws along what it has).
+    const double l11 = std::sqrt(std::max(0.0, h.var_vx));
+    const double l21 = l11 > 0 ? h.cov_vxvz / l11 : 0.0;
+    const double l22 = std::sqrt(std::max(0.0, h.var_vz - l21 * l21));
+    const double ca = std::cos(h.axis_rad), sa = std::sin(h.axis_rad);
+    const double reach = std::hypot(h.half_length_m, h.half_width_m);
+    for (std::size_t i = 0; i < count_; ++i) {
+      Particle& p = population_[i];
+      const double dx = p.x_m - h.x_m, dz = p.z_m - h.z_m;
+      if (std::abs(dx) > reach || std::abs(dz) > reach) continue;
+      if (std::abs(dx * ca + dz * sa) > h.half_length_m || std::abs(-dx * sa + dz * ca) > h.half_width_m) continue;
+      if (rng_.uniform01() >= fraction) continue;
+      const std::array<float, 4> n = rng_.normal4();
+      p.vx_mps = static_cast<float>(h.vx_mps + l11 * n[0]);
+      p.vz_mps = static_cast<float>(h.vz_mps + l21 * n[0] + l22 * n[1]);
+    }
+  }
 }
 
 const CellEstimates& ParticleGrid::step(const MeasurementGrid& measurement, const Odometry& odometry) {

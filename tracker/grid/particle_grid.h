@@ -13,6 +13,7 @@
 #include "tracker/grid/particles.h"
 #include "tracker/grid/random.h"
 #include "tracker/grid/tracker_config.h"
+#include "tracker/grid/velocity_hint.h"
 
 namespace pgt::grid {
 
@@ -71,6 +72,12 @@ class ParticleGrid {
   std::uint32_t age(std::size_t i) const { return cycle_ - births_[i]; }
   const CycleStats& stats() const { return stats_; }
   const MeasurementModel& measurement_model() const { return model_; }
+
+  // Feedback from above the grid (beyond the paper; off unless the caller asks): each particle
+  // inside a hint's box has, with probability `fraction`, its velocity redrawn from the hint's
+  // normal distribution; position and age are kept. The cell estimates are the last step's until
+  // the next step. Draws come from the tracker's generator, so a seeded run still repeats.
+  void steer(const std::vector<VelocityHint>& hints, double fraction);
 
   // For tests and replays: replace the population, all of age 0 (cells are recomputed on the next
   // step).

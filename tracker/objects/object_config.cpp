@@ -60,6 +60,9 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       number("objects.merge_margin_m", &C::merge_margin_m, "[0, 10]", "m",
              "clusters mostly inside a confirmed track's box grown by this are one measurement"),
       number("objects.merge_fraction", &C::merge_fraction, "(0, 1]", "-", "\"mostly\": this share of a cluster's cells"),
+      number("objects.grid_feedback", &C::grid_feedback, "[0, 1]", "-",
+             "share of the particles in a confirmed moving track's box whose velocity is redrawn around the "
+             "track's each frame (0: off, the grid stays the paper's)"),
       number("objects.confirm_hits", &C::confirm_hits, "[1, 100]", "frames", "a track is confirmed after this many hits ..."),
       number("objects.confirm_window", &C::confirm_window, "[1, 100]", "frames", "... within this many frames of its birth"),
       number("objects.max_misses", &C::max_misses, "[0, 1000]", "frames", "deleted after this many frames without a measurement"),

@@ -72,6 +72,11 @@ struct ObjectConfig {
   double merge_margin_m = 0.5;  // clusters mostly inside a confirmed track's box grown by this are one measurement
   double merge_fraction = 0.5;  // "mostly": this share of the cluster's cells
 
+  // --- Feedback to the grid (beyond the paper's grid; off by default, so the grid's estimates stay
+  // the paper's): this share of the particles inside a confirmed, measured, moving track's box has
+  // its velocity redrawn around the track's each frame (ParticleGrid::steer).
+  double grid_feedback = 0.0;
+
   // --- Life cycle.
   // Confirmed after this many hits ... Measured over seeds 1-5 against 3: crossing's
   // track.speed_mae_all_kmh 2.01 -> 1.43 (its second visible frame had no track), cut_in's

@@ -139,6 +139,21 @@ std::array<Eigen::Vector2d, 4> Track::corners() const {
   return {c + a + b, c - a + b, c - a - b, c + a - b};
 }
 
+std::vector<grid::VelocityHint> ObjectTracker::velocity_hints() const {
+  std::vector<grid::VelocityHint> out;
+  for (const Track& t : tracks_) {
+    if (t.status != TrackStatus::kConfirmed || t.measurement < 0 || !t.moving(config_.heading_min_speed_mps)) continue;
+    grid::VelocityHint h;
+    h.x_m = t.state(0), h.z_m = t.state(1);
+    h.axis_rad = t.axis_angle_rad;
+    h.half_length_m = 0.5 * t.extent[0], h.half_width_m = 0.5 * t.extent[1];
+    h.vx_mps = t.state(2), h.vz_mps = t.state(3);
+    h.var_vx = t.covariance(2, 2), h.var_vz = t.covariance(3, 3), h.cov_vxvz = t.covariance(2, 3);
+    out.push_back(h);
+  }
+  return out;
+}
+
 bool inside_box(const Track& t, const Eigen::Vector2d& p, double margin) {
   const Eigen::Vector2d d = p - t.position();
   return std::abs(d.dot(axis(t.axis_angle_rad, 0))) <= 0.5 * t.extent[0] + margin &&

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "tracker/grid/ego_motion.h"
+#include "tracker/grid/velocity_hint.h"
 #include "tracker/objects/box_fit.h"
 #include "tracker/objects/object_config.h"
 
@@ -70,6 +71,11 @@ class ObjectTracker {
   // `odometry` since the last frame. Returns the live tracks (tentative ones included).
   const std::vector<Track>& step(const std::vector<Cluster>& clusters, const grid::Odometry& odometry);
   const std::vector<Track>& tracks() const { return tracks_; }
+  // The feedback to the grid (objects.grid_feedback): the box and velocity of each track that was
+  // measured this frame, is confirmed and moves faster than heading_min_speed_mps (Track::moving).
+  // (Only tracks established over confirm_window frames whose heading is known was measured:
+  // crossing's grid speed_mae_all_kmh 3.54 -> 5.59 at 0.6, docs/tracks.md.)
+  std::vector<grid::VelocityHint> velocity_hints() const;
 
  private:
   void predict(Track& track, const grid::Odometry& odometry) const;

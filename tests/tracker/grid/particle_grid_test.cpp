@@ -410,6 +410,62 @@ TEST(ParticleGrid, EveryPredictionPathGivesTheSameBits) {
   EXPECT_EQ(std::memcmp(simd.data(), portable.data(), simd.size() * sizeof(Particle)), 0);
 }
 
+// The feedback from above the grid: inside the hint's oriented box, the given share of the particles
+// gets a velocity drawn from the hint's normal distribution; outside it nothing moves; positions
+// stay; and a seeded tracker draws the same.
+TEST(ParticleGrid, SteerRedrawsTheGivenShareOfTheVelocitiesInsideTheHintsBox) {
+  TrackerConfig config;
+  std::vector<Particle> particles(40000);
+  std::mt19937 place(11);
+  std::uniform_real_distribution<float> x(-4.0f, 4.0f), z(10.0f, 20.0f);
+  for (Particle& p : particles) p = {x(place), z(place), 0.5f, -0.25f};
+  VelocityHint h;
+  h.x_m = 0.5, h.z_m = 15.0, h.axis_rad = 30 * 3.14159265358979 / 180, h.half_length_m = 2.0, h.half_width_m = 1.0;
+  h.vx_mps = 3.0, h.vz_mps = -5.0, h.var_vx = 0.25, h.var_vz = 0.16, h.cov_vxvz = 0.05;
+  auto inside = [&](const Particle& p) {
+    const double dx = p.x_m - h.x_m, dz = p.z_m - h.z_m, c = std::cos(h.axis_rad), s = std::sin(h.axis_rad);
+    return std::abs(dx * c + dz * s) <= h.half_length_m && std::abs(-dx * s + dz * c) <= h.half_width_m;
+  };
+  auto steered = [&](double fraction) {
+    Rng rng(config.seed);
+    ParticleGrid grid(config, rng);
+    grid.set_particles(particles);
+    grid.steer({h}, fraction);
+    return grid.particles().to_vector();
+  };
+  const auto out = steered(0.4);
+  ASSERT_EQ(out.size(), particles.size());
+  int in = 0, changed = 0;
+  double mx = 0, mz = 0, sxx = 0, szz = 0, sxz = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    ASSERT_EQ(out[i].x_m, particles[i].x_m);
+    ASSERT_EQ(out[i].z_m, particles[i].z_m);
+    const bool same = out[i].vx_mps == particles[i].vx_mps && out[i].vz_mps == particles[i].vz_mps;
+    if (!inside(particles[i])) {
+      ASSERT_TRUE(same) << i;
+      continue;
+    }
+    ++in;
+    if (same) continue;
+    ++changed;
+    mx += out[i].vx_mps, mz += out[i].vz_mps;
+    sxx += out[i].vx_mps * out[i].vx_mps, szz += out[i].vz_mps * out[i].vz_mps, sxz += out[i].vx_mps * out[i].vz_mps;
+  }
+  // The box is 8 m^2 of the 80: about 4,000 particles, 40 % of them redrawn (binomial sd 31).
+  ASSERT_GT(in, 3500);
+  EXPECT_NEAR(static_cast<double>(changed) / in, 0.4, 0.03);
+  mx /= changed, mz /= changed;
+  EXPECT_NEAR(mx, 3.0, 0.03);
+  EXPECT_NEAR(mz, -5.0, 0.03);
+  EXPECT_NEAR(sxx / changed - mx * mx, 0.25, 0.025);
+  EXPECT_NEAR(szz / changed - mz * mz, 0.16, 0.016);
+  EXPECT_NEAR(sxz / changed - mx * mz, 0.05, 0.01);
+  const auto again = steered(0.4);
+  EXPECT_EQ(std::memcmp(again.data(), out.data(), out.size() * sizeof(Particle)), 0);
+  const auto none = steered(0.0);
+  EXPECT_EQ(std::memcmp(none.data(), particles.data(), particles.size() * sizeof(Particle)), 0);
+}
+
 // Ages count the cycles a particle (or the particle it was copied from) survived: particles given
 // by set_particles are age 0 and one cycle older after each step, new ones start at 0.
 TEST(ParticleGrid, AgesCountTheCyclesSurvived) {

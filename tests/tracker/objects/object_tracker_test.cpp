@@ -109,9 +109,11 @@ TEST(ObjectTracker, EveryHeadingAtRoadSpeeds) {
       EXPECT_EQ(r.ids.size(), 1u) << heading << " deg " << kmh << " km/h";
       ASSERT_GT(r.speed_error.size(), 12u) << heading << " deg " << kmh << " km/h";
       EXPECT_LT(mean_abs(r.speed_error, r.age, 12) * 3.6, 0.5) << heading << " deg " << kmh << " km/h";
-      for (std::size_t k = 0; k < r.speed_error.size(); ++k)
-        if (r.age[k] >= 12)
+      for (std::size_t k = 0; k < r.speed_error.size(); ++k) {
+        if (r.age[k] >= 12) {
           EXPECT_LT(std::abs(r.speed_error[k]) * 3.6, 1.0) << heading << " deg " << kmh << " km/h, age " << r.age[k];
+        }
+      }
     }
   }
 }
@@ -183,6 +185,40 @@ TEST(ObjectTracker, ACarPassingAPostJoinedToItInOneClusterKeepsItsBox) {
     EXPECT_LT(std::min(t->extent[0], t->extent[1]), 2.0) << "frame " << k << (beside ? ", beside the post" : "");
   }
   EXPECT_GT(merged, 8);
+}
+
+TEST(ObjectTracker, VelocityHintsAreTheBoxAndVelocityOfEstablishedMovingTracks) {
+  // The feedback to the grid: a crossing car's track gives its box and velocity; a parked car's
+  // track gives none, nor does a track in its first frame (tentative, no velocity yet).
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  const double v = 30 / 3.6, heading = 135 * kPi / 180;
+  const Eigen::Vector2d dir(std::cos(heading), std::sin(heading));
+  EXPECT_TRUE(tracker.velocity_hints().empty());
+  for (int k = 0; k < 30; ++k) {
+    test::BoxWorld car{Eigen::Vector2d(2.0, 14.0) + dir * v * kDt * k, heading};
+    test::BoxWorld parked{{-3.5, 20.0}, kPi / 2};
+    std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m),
+                                  bin_points(parked.visible_points(view, 0.03), config.cell_m)};
+    tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    if (k == 0) {
+      EXPECT_TRUE(tracker.velocity_hints().empty());
+    }
+  }
+  const auto hints = tracker.velocity_hints();
+  ASSERT_EQ(hints.size(), 1u);
+  const Track* t = track_near(tracker.tracks(), Eigen::Vector2d(hints[0].x_m, hints[0].z_m), 0.01);
+  ASSERT_NE(t, nullptr);
+  EXPECT_NEAR(hints[0].vx_mps, v * dir.x(), 0.3);
+  EXPECT_NEAR(hints[0].vz_mps, v * dir.y(), 0.3);
+  EXPECT_DOUBLE_EQ(hints[0].vx_mps, t->state(2));
+  EXPECT_DOUBLE_EQ(hints[0].half_length_m, 0.5 * t->extent[0]);
+  EXPECT_DOUBLE_EQ(hints[0].half_width_m, 0.5 * t->extent[1]);
+  EXPECT_DOUBLE_EQ(hints[0].axis_rad, t->axis_angle_rad);
+  EXPECT_DOUBLE_EQ(hints[0].var_vx, t->covariance(2, 2));
+  EXPECT_DOUBLE_EQ(hints[0].cov_vxvz, t->covariance(2, 3));
+  EXPECT_GT(hints[0].var_vz, 0.0);
 }
 
 TEST(ObjectTracker, AStaticBoxSeenFromATurningEgoStaysStatic) {
