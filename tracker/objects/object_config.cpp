@@ -46,6 +46,11 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
              "a new track's velocity: 0 with this sigma per axis"),
       number("objects.init_accel_sigma_mps2", &C::init_accel_sigma_mps2, "(0, 100]", "m/s^2",
              "ca: a new track's acceleration sigma per axis"),
+      flag("objects.birth_modes", &C::birth_modes,
+           "cv, ca: a new track's velocity is a Gaussian sum (broad at rest, with the ego, against the ego), merged "
+           "after confirm_window frames"),
+      number("objects.init_mode_sigma_mps", &C::init_mode_sigma_mps, "(0, 100]", "m/s",
+             "birth_modes: the sigma per axis of the with-the-ego and against-the-ego modes"),
       number("objects.init_extent_sigma_m", &C::init_extent_sigma_m, "(0, 100]", "m",
              "a new track's extents are its first view's, with this sigma"),
       number("objects.extent_diffusion_m_per_sqrt_s", &C::extent_diffusion_m_per_sqrt_s, "[0, 10]", "m/sqrt(s)",

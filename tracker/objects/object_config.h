@@ -49,6 +49,15 @@ struct ObjectConfig {
   // in_2 track.speed_mae_kmh 0.97 -> 12.1, oncoming's 7.6 -> 9.1 and cut_in's tracks.mota 0.95 -> 0.90.
   double init_speed_sigma_mps = 20.0;
   double init_accel_sigma_mps2 = 3.0;  // ... and its acceleration (constant acceleration)
+  // With birth_modes (cv and ca only), a new track's velocity is a Gaussian sum instead, while the
+  // ego moves faster than init_mode_sigma_mps: the broad prior at rest (init_speed_sigma_mps),
+  // moving with the ego and moving against it (init_mode_sigma_mps per axis), equally likely. Each
+  // is updated and weighed by its likelihood, and they are merged into one after confirm_window
+  // frames: road traffic mostly drives along the ego's road, at speeds the broad prior reaches
+  // slowly. Off: measured over seeds 1-5 (docs/tracks.md, "Velocity modes at birth"), the highway's lags and
+  // urban_mixed's MOTA gain, crossing traffic seen from a moving ego loses.
+  bool birth_modes = false;
+  double init_mode_sigma_mps = 3.0;
   // The extents along the box axes are in the state too: a new track's are its first view's, with
   // this sigma (a view is a lower bound of the object), and they may change by this per sqrt(s).
   double init_extent_sigma_m = 1.5;

@@ -193,8 +193,14 @@ bool ObjectTracker::in_view(const Track& t) const {
 
 void ObjectTracker::predict(Track& t, const grid::Odometry& odometry) const {
   // IMM mixing: each model starts from the mixture of all, weighted by the chance it came from each.
+  if (t.birth_modes && t.age + 1 >= config_.confirm_window) {  // the modes merged into one
+    combine(t);
+    MotionHypothesis merged{t.state, t.covariance, t.hypotheses.front().noise, 1.0, t.hypotheses.front().zero_acceleration};
+    t.hypotheses = {std::move(merged)};
+    t.birth_modes = false;
+  }
   const std::size_t models = t.hypotheses.size();
-  if (models > 1) {
+  if (models > 1 && !t.birth_modes) {
     const double stay = 1.0 - config_.imm_switch_per_frame, move = config_.imm_switch_per_frame / static_cast<double>(models - 1);
     std::vector<MotionHypothesis> mixed = t.hypotheses;
     for (std::size_t j = 0; j < models; ++j) {
@@ -363,7 +369,7 @@ void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) con
     t.status = TrackStatus::kConfirmed;
 }
 
-Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
+Track ObjectTracker::start(const Cluster& cells, double fit_angle, double ego_speed_mps) {
   Track t;
   t.id = next_id_++;
   t.axis_angle_rad = fit_angle;
@@ -408,6 +414,24 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle) {
     if (h.zero_acceleration) h.covariance.block<2, 2>(4, 4).setZero(), h.covariance.block<2, 4>(4, 0).setZero(),
                              h.covariance.block<4, 2>(0, 4).setZero();
     t.hypotheses.push_back(std::move(h));
+  }
+  if (config_.birth_modes && noises.size() == 1) {
+    // The velocity modes (ego axes: the ego drives along +z): with the ego and against it, narrow,
+    // beside the broad prior at rest; none while the ego is slower than their sigma. (A narrow mode
+    // at rest was measured: its first views explain a crossing car for several frames,
+    // crossing_ideal's track.speed_mae_all_kmh 0.43 -> 1.34, docs/tracks.md.)
+    if (ego_speed_mps > config_.init_mode_sigma_mps) {
+      const MotionHypothesis broad = t.hypotheses.front();
+      t.hypotheses.front().probability = 1.0 / 3.0;
+      for (const double vz : {ego_speed_mps, -ego_speed_mps}) {
+        MotionHypothesis h = broad;
+        h.state(2) = 0.0, h.state(3) = vz;
+        h.covariance.block<2, 2>(2, 2) = config_.init_mode_sigma_mps * config_.init_mode_sigma_mps * Eigen::Matrix2d::Identity();
+        h.probability = 1.0 / 3.0;
+        t.hypotheses.push_back(std::move(h));
+      }
+      t.birth_modes = true;
+    }
   }
   combine(t);
   t.hits = 1;
@@ -548,7 +572,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     bool inside = false;  // its centroid (the bounding circle's centre) inside an established track
     for (const Track& t : tracks_) inside = inside || (t.reported() && inside_box(t, m.centre, config_.merge_margin_m));
     if (inside) continue;
-    Track t = start(m.cells, m.fit_angle);
+    Track t = start(m.cells, m.fit_angle, odometry.speed_mps);
     t.measurement = m.clusters.front();
     tracks_.push_back(std::move(t));
   }

@@ -44,6 +44,9 @@ struct Track {
   Eigen::VectorXd state;
   Eigen::MatrixXd covariance;
   std::vector<MotionHypothesis> hypotheses;
+  // The hypotheses are a new track's velocity modes (objects.birth_modes): one motion model, no
+  // switching between them, merged after confirm_window frames.
+  bool birth_modes = false;
   double axis_angle_rad = 0;         // the box's first axis, [0, pi)
   std::array<double, 2> extent{};    // the state's extents (a copy), m
   int age = 0;                       // frames since birth (0 in its first frame)
@@ -80,7 +83,7 @@ class ObjectTracker {
  private:
   void predict(Track& track, const grid::Odometry& odometry) const;
   void update(Track& track, const Cluster& cells, double fit_angle) const;
-  Track start(const Cluster& cells, double fit_angle);
+  Track start(const Cluster& cells, double fit_angle, double ego_speed_mps);
   bool heading_known(const Track& track) const;
   // The angle its box axes take with this measurement: the velocity's once its direction is known,
   // else the L-shape fit's.

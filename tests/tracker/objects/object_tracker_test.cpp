@@ -187,6 +187,37 @@ TEST(ObjectTracker, ACarPassingAPostJoinedToItInOneClusterKeepsItsBox) {
   EXPECT_GT(merged, 8);
 }
 
+// A car 20 m ahead driving with the ego at 25 m/s (motorway traffic), seen at the default 1 px
+// depth noise (2.2 m there): it stands still in the ego frame, and only the compensation of the
+// ego's own motion tells its ground speed. With birth_modes the track is within 1 m/s of it from
+// its fourth view on (the modes weighed by three views); the broad prior alone (0 with sigma
+// 20 m/s) is still more than 1 m/s slow at its eighth. With a standing ego the modes are not
+// used: the tracks are the broad prior's, bit for bit.
+TEST(ObjectTracker, BirthModesGiveTrafficDrivingWithTheEgoItsSpeedAtOnce) {
+  const SensorView view;
+  auto second_speed = [&](bool modes, double ego_mps, double car_mps) {
+    ObjectConfig config;
+    config.birth_modes = modes;
+    ObjectTracker tracker(config, view);
+    std::vector<double> speeds;
+    for (int k = 0; k < 8; ++k) {
+      test::BoxWorld car{{0.0, 20.0 + (car_mps - ego_mps) * kDt * k}, kPi / 2};
+      std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
+      const auto& tracks = tracker.step(clusters, grid::Odometry{ego_mps, 0.0, kDt});
+      const Track* t = track_near(tracks, car.centre, 3.0);
+      speeds.push_back(t ? t->velocity().y() : 0.0);
+    }
+    return speeds;
+  };
+  const auto with = second_speed(true, 25.0, 25.0), without = second_speed(false, 25.0, 25.0);
+  for (std::size_t k = 3; k < with.size(); ++k) {
+    EXPECT_NEAR(with[k], 25.0, 1.0) << k;
+    EXPECT_LT(without[k], 24.0) << k;
+  }
+  // Standing ego: the same tracks with and without.
+  EXPECT_EQ(second_speed(true, 0.0, 10.0), second_speed(false, 0.0, 10.0));
+}
+
 TEST(ObjectTracker, VelocityHintsAreTheBoxAndVelocityOfEstablishedMovingTracks) {
   // The feedback to the grid: a crossing car's track gives its box and velocity; a parked car's
   // track gives none, nor does a track in its first frame (tentative, no velocity yet).
