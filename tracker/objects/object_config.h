@@ -54,8 +54,8 @@ struct ObjectConfig {
   // moving with the ego and moving against it (init_mode_sigma_mps per axis), equally likely. Each
   // is updated and weighed by its likelihood, and they are merged into one after confirm_window
   // frames: road traffic mostly drives along the ego's road, at speeds the broad prior reaches
-  // slowly. Off: measured over seeds 1-5 (docs/tracks.md, "Velocity modes at birth"), the highway's lags and
-  // urban_mixed's MOTA gain, crossing traffic seen from a moving ego loses.
+  // slowly. Off: measured over seeds 1-5 (docs/tracks.md, "Velocity modes at birth"), the
+  // highway's lags and urban_mixed's MOTA gain, crossing traffic seen from a moving ego loses.
   bool birth_modes = false;
   double init_mode_sigma_mps = 3.0;
   // The extents along the box axes are in the state too: a new track's are its first view's, with
