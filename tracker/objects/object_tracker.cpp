@@ -192,13 +192,15 @@ bool ObjectTracker::in_view(const Track& t) const {
 }
 
 void ObjectTracker::predict(Track& t, const grid::Odometry& odometry) const {
-  // IMM mixing: each model starts from the mixture of all, weighted by the chance it came from each.
-  if (t.birth_modes && t.age + 1 >= config_.confirm_window) {  // the modes merged into one
+  // A new track's velocity modes (objects.birth_modes) are merged into one Gaussian once it is
+  // confirm_window frames old; until then they are weighed, not mixed.
+  if (t.birth_modes && t.age + 1 >= config_.confirm_window) {
     combine(t);
     MotionHypothesis merged{t.state, t.covariance, t.hypotheses.front().noise, 1.0, t.hypotheses.front().zero_acceleration};
     t.hypotheses = {std::move(merged)};
     t.birth_modes = false;
   }
+  // IMM mixing: each model starts from the mixture of all, weighted by the chance it came from each.
   const std::size_t models = t.hypotheses.size();
   if (models > 1 && !t.birth_modes) {
     const double stay = 1.0 - config_.imm_switch_per_frame, move = config_.imm_switch_per_frame / static_cast<double>(models - 1);

@@ -76,8 +76,8 @@ class ObjectTracker {
   const std::vector<Track>& tracks() const { return tracks_; }
   // The feedback to the grid (objects.grid_feedback): the box and velocity of each track that was
   // measured this frame, is confirmed and moves faster than heading_min_speed_mps (Track::moving).
-  // (Only tracks established over confirm_window frames whose heading is known was measured:
-  // crossing's grid speed_mae_all_kmh 3.54 -> 5.59 at 0.6, docs/tracks.md.)
+  // (Keeping to tracks measured in confirm_window frames whose heading is known was measured and
+  // not taken: crossing's grid speed_mae_all_kmh 3.54 -> 5.59 at 0.6, docs/tracks.md.)
   std::vector<grid::VelocityHint> velocity_hints() const;
 
  private:
