@@ -193,9 +193,9 @@ TEST(ObjectTracker, ACarPassingAPostJoinedToItInOneClusterKeepsItsBox) {
 // its fourth view on (the modes weighed by three views); the broad prior alone (0 with sigma
 // 20 m/s) is still more than 1 m/s slow at its eighth. With a standing ego the modes are not
 // used: the tracks are the broad prior's, bit for bit.
-TEST(ObjectTracker, BirthModesGiveTrafficDrivingWithTheEgoItsSpeedAtOnce) {
+TEST(ObjectTracker, BirthModesGiveTrafficDrivingWithTheEgoItsSpeedWithinFourViews) {
   const SensorView view;
-  auto second_speed = [&](bool modes, double ego_mps, double car_mps) {
+  auto forward_speeds = [&](bool modes, double ego_mps, double car_mps) {
     ObjectConfig config;
     config.birth_modes = modes;
     ObjectTracker tracker(config, view);
@@ -209,16 +209,16 @@ TEST(ObjectTracker, BirthModesGiveTrafficDrivingWithTheEgoItsSpeedAtOnce) {
     }
     return speeds;
   };
-  const auto with = second_speed(true, 25.0, 25.0), without = second_speed(false, 25.0, 25.0);
+  const auto with = forward_speeds(true, 25.0, 25.0), without = forward_speeds(false, 25.0, 25.0);
   for (std::size_t k = 3; k < with.size(); ++k) {
     EXPECT_NEAR(with[k], 25.0, 1.0) << k;
     EXPECT_LT(without[k], 24.0) << k;
   }
   // Standing ego: the same tracks with and without.
-  EXPECT_EQ(second_speed(true, 0.0, 10.0), second_speed(false, 0.0, 10.0));
+  EXPECT_EQ(forward_speeds(true, 0.0, 10.0), forward_speeds(false, 0.0, 10.0));
 }
 
-TEST(ObjectTracker, VelocityHintsAreTheBoxAndVelocityOfEstablishedMovingTracks) {
+TEST(ObjectTracker, VelocityHintsAreTheBoxAndVelocityOfMeasuredMovingTracks) {
   // The feedback to the grid: a crossing car's track gives its box and velocity; a parked car's
   // track gives none, nor does a track in its first frame (tentative, no velocity yet).
   ObjectConfig config;
