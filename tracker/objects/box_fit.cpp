@@ -15,8 +15,7 @@ double radians(double deg) { return deg * kPi / 180.0; }
 // Zhang et al.'s closeness score of the rectangle at angle theta: each axis keeps the edge its
 // cells lie nearer to as a whole (the two sides of the visible L), each cell scores 1 / its
 // distance to the nearer of those two edges (at least d0).
-double closeness(const Cluster& cluster, double theta, std::vector<Eigen::Vector2d>& projections) {
-  constexpr double kD0 = 0.01;  // m, Zhang et al.'s d0
+double closeness(const Cluster& cluster, double theta, double d0, std::vector<Eigen::Vector2d>& projections) {
   const Eigen::Vector2d a1 = axis(theta, 0), a2 = axis(theta, 1);
   projections.resize(cluster.size());
   double min1 = INFINITY, max1 = -INFINITY, min2 = INFINITY, max2 = -INFINITY;
@@ -34,7 +33,7 @@ double closeness(const Cluster& cluster, double theta, std::vector<Eigen::Vector
   double score = 0;
   for (const Eigen::Vector2d& p : projections) {
     const double d1 = use_max1 ? max1 - p.x() : p.x() - min1, d2 = use_max2 ? max2 - p.y() : p.y() - min2;
-    score += 1.0 / std::max(std::min(d1, d2), kD0);
+    score += 1.0 / std::max(std::min(d1, d2), d0);
   }
   return score;
 }
@@ -81,13 +80,13 @@ Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m)
   return out;
 }
 
-double l_shape_angle(const Cluster& cluster, double step_deg) {
+double l_shape_angle(const Cluster& cluster, double step_deg, double min_distance_m) {
   if (cluster.size() < 2) return 0.0;
   std::vector<Eigen::Vector2d> projections;
   auto best_in = [&](double from, double to, double step) {
     double best = from, best_score = -1;
     for (double theta = from; theta < to; theta += step) {
-      const double score = closeness(cluster, theta, projections);
+      const double score = closeness(cluster, theta, min_distance_m, projections);
       if (score > best_score) best = theta, best_score = score;
     }
     return best;

@@ -25,8 +25,9 @@ using Cluster = std::vector<CellPoint>;
 Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m);
 
 // The L-shape fit of Zhang et al. (IV 2017), search-based with the closeness criterion: the angle
-// in [0, pi/2) whose rectangle's edges the cells lie closest to. Returns that angle (rad).
-double l_shape_angle(const Cluster& cluster, double step_deg);
+// in [0, pi/2) whose rectangle's edges the cells lie closest to, each cell scoring 1 / its distance
+// to the nearer edge, that distance taken as at least `min_distance_m`. Returns the angle (rad).
+double l_shape_angle(const Cluster& cluster, double step_deg, double min_distance_m);
 
 // The rectangle of the cluster with first axis at angle_rad: along each axis, the outermost cells
 // with end_support_cells more cells within 1.5 cell_m each beyond them (stray cells are skipped).

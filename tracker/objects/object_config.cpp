@@ -11,6 +11,8 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       flag("objects.enabled", &C::enabled, "track objects above the grid (docs/tracks.md); false: no tracks"),
       number("objects.cell_m", &C::cell_m, "[0.01, 1]", "m", "bird's-eye lattice the cluster points are binned on"),
       number("objects.fit_step_deg", &C::fit_step_deg, "[0.1, 10]", "deg", "L-shape search step over [0, 90) deg"),
+      number("objects.fit_min_distance_m", &C::fit_min_distance_m, "(0, 1]", "m",
+             "L-shape fit: a cell scores 1 / its distance to the nearer edge, at least this"),
       number("objects.end_support_cells", &C::end_support_cells, "[0, 20]", "cells",
              "an end of the box: the outermost cell with this many more within 1.5 cells each beyond it"),
       number("objects.disparity_sigma_px", &C::disparity_sigma_px, "(0, 10]", "px",

@@ -27,6 +27,13 @@ struct ObjectConfig {
   // 1 deg: oncoming's track.speed_mae_all_kmh 11.0 -> 7.7 and its id switches 2 -> 0, urban_mixed
   // in_1/in_2 track.speed_mae_kmh 4.7/10.2 -> 1.2/1.0; crossing 1.96 -> 2.01 (docs/tracks.md).
   double fit_step_deg = 2.0;
+  // The L-shape fit's closeness criterion scores a cell 1 / its distance to the nearer edge, taken
+  // as at least this. Zhang et al.'s 0.01 m is lidar's. On the 0.1 m lattice of stereo points 0.15
+  // finds the crossing cars' L to 3-5 deg instead of 17-29 (median, seed 1), but the tracks it
+  // gives pass 42 of the 54 object-layer checks against 43 over seeds 1-5, 44 with
+  // heading_sigma_max_deg 12.5 at a cost on the whole suite (docs/tracks.md, "The L-shape fit's
+  // floor distance").
+  double fit_min_distance_m = 0.01;
   int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)

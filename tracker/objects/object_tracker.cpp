@@ -485,7 +485,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     m.clusters.insert(largest ? m.clusters.begin() : m.clusters.end(), k);
   }
   for (Measurement& m : measurements) {
-    m.fit_angle = l_shape_angle(m.cells, config_.fit_step_deg);
+    m.fit_angle = l_shape_angle(m.cells, config_.fit_step_deg, config_.fit_min_distance_m);
     std::tie(m.centre, m.radius) = bounding_circle(m.cells);
   }
 
@@ -506,7 +506,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       if ((m.centre - track.position()).norm() > reach + m.radius) continue;  // no cell within reach
       auto& [cells, fit_angle] = pair_cells[t][k];
       cells = cells_of_track(track, m.cells);
-      fit_angle = cells.size() == m.cells.size() ? m.fit_angle : l_shape_angle(cells, config_.fit_step_deg);
+      fit_angle = cells.size() == m.cells.size() ? m.fit_angle : l_shape_angle(cells, config_.fit_step_deg, config_.fit_min_distance_m);
       Track aligned = track;
       realign(aligned, axis_angle_for(track, fit_angle));
       const EndRows e = end_rows(aligned, cells, view_, config_);
@@ -536,7 +536,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       }
       if (static_cast<int>(rest.cells.size()) >= config_.min_cluster_cells) {
         rest.clusters = m.clusters;
-        rest.fit_angle = l_shape_angle(rest.cells, config_.fit_step_deg);
+        rest.fit_angle = l_shape_angle(rest.cells, config_.fit_step_deg, config_.fit_min_distance_m);
         std::tie(rest.centre, rest.radius) = bounding_circle(rest.cells);
         leftovers.push_back(std::move(rest));
       }

@@ -1,6 +1,9 @@
 #include "tracker/objects/box_fit.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -35,8 +38,32 @@ TEST(LShape, FindsTheHeadingOfTheVisibleL) {
   for (const double heading : {0.0, 20.0, 45.0, 70.0, 135.0, 160.0}) {
     test::BoxWorld car{{2.0, 15.0}, rad(heading)};
     const Cluster c = bin_points(car.visible_points(wide_view(), 0.02), 0.05);
-    EXPECT_LT(mod90_difference_deg(l_shape_angle(c, 1.0), rad(heading)), 0.5) << heading;
+    EXPECT_LT(mod90_difference_deg(l_shape_angle(c, 1.0, 0.01), rad(heading)), 0.5) << heading;
   }
+}
+
+// Stereo points smeared along their rays (depth noise), binned on the object layer's 0.1 m lattice:
+// distances to an edge below a cell are the lattice's, not the object's, and the closeness criterion
+// that rewards them (Zhang et al.'s 0.01 m, made for lidar) picks the angle of a few lucky cells.
+// With the floor at a cell and a half the oblique car's L is found (docs/tracks.md, "The L-shape
+// fit's floor distance").
+TEST(LShape, WithTheFloorDistanceAtTheLatticeAnObliqueCarSmearedInDepthIsFound) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> depth_noise(0.0, 0.15);
+  std::vector<double> errors_lattice, errors_lidar;
+  for (const double heading : {30.0, 45.0, 60.0, 120.0, 135.0, 150.0}) {
+    test::BoxWorld car{{3.0, 12.0}, rad(heading)};
+    std::vector<Eigen::Vector2d> points;
+    for (const Eigen::Vector2d& p : car.visible_points(wide_view(), 0.01)) points.push_back(p + depth_noise(rng) * p.normalized());
+    const Cluster c = bin_points(points, 0.1);
+    errors_lattice.push_back(mod90_difference_deg(l_shape_angle(c, 2.0, 0.15), rad(heading)));
+    errors_lidar.push_back(mod90_difference_deg(l_shape_angle(c, 2.0, 0.01), rad(heading)));
+  }
+  std::sort(errors_lattice.begin(), errors_lattice.end());
+  std::sort(errors_lidar.begin(), errors_lidar.end());
+  EXPECT_LT(errors_lattice[3], 2.0);  // the median of six (1.2 deg)
+  EXPECT_LT(errors_lattice.back(), 4.0);  // (2.2)
+  EXPECT_GT(errors_lidar.back(), 10.0);   // with 0.01 m one of them is 15.6 deg off
 }
 
 TEST(Ends, TheFacingEndsAreSeenAndAnEndCutByTheViewIsNot) {
