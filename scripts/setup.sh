@@ -18,6 +18,7 @@ packages=(
   libosmesa6-dev libgl-dev            # render/ (OSMesa, GL 4.5 on llvmpipe)
   libopencv-dev                       # tracker/stereo (SGBM), images; the only package with OpenCVConfig.cmake
   gnuplot-nox ffmpeg                  # report plots and the panel video
+  python3                             # scripts/robustness_table.py, scripts/track_sweep_summary.py (and its test)
   slurm-wlm munge                     # pgt sweep on a Slurm job array (tests/evaluation/slurm_sweep_test.sh)
   clang libclang-rt-14-dev            # scripts/sanitize.sh, scripts/fuzz.sh: ASan + UBSan and libFuzzer builds
 )

@@ -18,6 +18,7 @@ endfunction()
 
 add_subdirectory(architecture)
 add_subdirectory(params)
+add_subdirectory(scripts)
 add_subdirectory(tracker)
 if(NOT PGT_GRID_ONLY)
   add_subdirectory(data)
