@@ -44,26 +44,32 @@ TEST(LShape, FindsTheHeadingOfTheVisibleL) {
 
 // Stereo points smeared along their rays (depth noise), binned on the object layer's 0.1 m lattice:
 // distances to an edge below a cell are the lattice's, not the object's, and the closeness criterion
-// that rewards them (Zhang et al.'s 0.01 m, made for lidar) picks the angle of a few lucky cells.
-// With the floor at a cell and a half the oblique car's L is found (docs/tracks.md, "The L-shape
-// fit's floor distance").
-TEST(LShape, WithTheFloorDistanceAtTheLatticeAnObliqueCarSmearedInDepthIsFound) {
-  std::mt19937 rng(7);
-  std::normal_distribution<double> depth_noise(0.0, 0.15);
+// that rewards them (Zhang et al.'s 0.01 m, made for lidar) often picks the angle of a few lucky
+// cells. With the floor at a cell and a half the oblique cars' L is found (docs/tracks.md, "The
+// L-shape fit's floor distance"). 120 views: six headings, 20 draws of the smear each.
+TEST(LShape, WithTheFloorDistanceAtTheLatticeObliqueCarsSmearedInDepthAreFound) {
   std::vector<double> errors_lattice, errors_lidar;
-  for (const double heading : {30.0, 45.0, 60.0, 120.0, 135.0, 150.0}) {
-    test::BoxWorld car{{3.0, 12.0}, rad(heading)};
-    std::vector<Eigen::Vector2d> points;
-    for (const Eigen::Vector2d& p : car.visible_points(wide_view(), 0.01)) points.push_back(p + depth_noise(rng) * p.normalized());
-    const Cluster c = bin_points(points, 0.1);
-    errors_lattice.push_back(mod90_difference_deg(l_shape_angle(c, 2.0, 0.15), rad(heading)));
-    errors_lidar.push_back(mod90_difference_deg(l_shape_angle(c, 2.0, 0.01), rad(heading)));
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    std::mt19937 rng(seed);  // its raw numbers are the standard's; std::normal_distribution's are not
+    auto depth_noise = [&rng]() {  // Box-Muller, sigma 0.3 m along the ray
+      const double u1 = (static_cast<double>(rng()) + 1.0) / 4294967296.0, u2 = static_cast<double>(rng()) / 4294967296.0;
+      return 0.3 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+    };
+    for (const double heading : {30.0, 45.0, 60.0, 120.0, 135.0, 150.0}) {
+      test::BoxWorld car{{3.0, 12.0}, rad(heading)};
+      std::vector<Eigen::Vector2d> points;
+      for (const Eigen::Vector2d& p : car.visible_points(wide_view(), 0.01)) points.push_back(p + depth_noise() * p.normalized());
+      const Cluster c = bin_points(points, 0.1);
+      errors_lattice.push_back(mod90_difference_deg(l_shape_angle(c, 2.0, 0.15), rad(heading)));
+      errors_lidar.push_back(mod90_difference_deg(l_shape_angle(c, 2.0, 0.01), rad(heading)));
+    }
   }
   std::sort(errors_lattice.begin(), errors_lattice.end());
   std::sort(errors_lidar.begin(), errors_lidar.end());
-  EXPECT_LT(errors_lattice[3], 2.0);  // the median of six (1.2 deg)
-  EXPECT_LT(errors_lattice.back(), 4.0);  // (2.2)
-  EXPECT_GT(errors_lidar.back(), 10.0);   // with 0.01 m one of them is 15.6 deg off
+  const std::size_t median = errors_lattice.size() / 2, p90 = errors_lattice.size() * 9 / 10;
+  EXPECT_LT(errors_lattice[median], 3.5);  // 2.4 deg
+  EXPECT_LT(errors_lattice[p90], 9.0);     // 6.0
+  EXPECT_GT(errors_lidar[p90], 18.0);      // with 0.01 m: 29.6 (median 4.0)
 }
 
 TEST(Ends, TheFacingEndsAreSeenAndAnEndCutByTheViewIsNot) {
