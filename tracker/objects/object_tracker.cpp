@@ -67,6 +67,11 @@ struct Measurement {
   double radius = 0;                                 // ... and its radius, m
 };
 
+// The L-shape angle of a measurement's cells, with the fit's settings.
+double fit_angle_of(const Cluster& cells, const ObjectConfig& config) {
+  return l_shape_angle(cells, config.fit_step_deg, config.fit_min_distance_m);
+}
+
 // The circle around the cells (centroid, farthest cell): a cheap first test of nearness.
 std::pair<Eigen::Vector2d, double> bounding_circle(const Cluster& cells) {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
@@ -485,7 +490,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     m.clusters.insert(largest ? m.clusters.begin() : m.clusters.end(), k);
   }
   for (Measurement& m : measurements) {
-    m.fit_angle = l_shape_angle(m.cells, config_.fit_step_deg, config_.fit_min_distance_m);
+    m.fit_angle = fit_angle_of(m.cells, config_);
     std::tie(m.centre, m.radius) = bounding_circle(m.cells);
   }
 
@@ -506,7 +511,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       if ((m.centre - track.position()).norm() > reach + m.radius) continue;  // no cell within reach
       auto& [cells, fit_angle] = pair_cells[t][k];
       cells = cells_of_track(track, m.cells);
-      fit_angle = cells.size() == m.cells.size() ? m.fit_angle : l_shape_angle(cells, config_.fit_step_deg, config_.fit_min_distance_m);
+      fit_angle = cells.size() == m.cells.size() ? m.fit_angle : fit_angle_of(cells, config_);
       Track aligned = track;
       realign(aligned, axis_angle_for(track, fit_angle));
       const EndRows e = end_rows(aligned, cells, view_, config_);
@@ -536,7 +541,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       }
       if (static_cast<int>(rest.cells.size()) >= config_.min_cluster_cells) {
         rest.clusters = m.clusters;
-        rest.fit_angle = l_shape_angle(rest.cells, config_.fit_step_deg, config_.fit_min_distance_m);
+        rest.fit_angle = fit_angle_of(rest.cells, config_);
         std::tie(rest.centre, rest.radius) = bounding_circle(rest.cells);
         leftovers.push_back(std::move(rest));
       }
