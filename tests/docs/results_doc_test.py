@@ -20,9 +20,7 @@ def checks_of(scenario_yaml):
     block = text.split("\nchecks:", 1)
     if len(block) < 2:
         return []
-    body = block[1]
-    for key in ("\npanel_frames:", "\nframes:"):  # top-level keys that may follow the checks
-        body = body.split(key, 1)[0]
+    body = re.split(r"\n(?=[A-Za-z_])", block[1], maxsplit=1)[0]  # up to the next top-level key
     out = []
     for m in CHECK.finditer(body):
         expect = EXPECT_FAIL.search(m.group(2))
