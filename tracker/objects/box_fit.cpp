@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <utility>
 
@@ -10,6 +11,9 @@ namespace pgt::objects {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// An axis within 20 deg of the ray is seen head-on at its end that faces the camera: a face whose
+// pixels share one disparity (the face noise below and with_face_ends).
+constexpr double kHeadOnCos = 0.94;  // cos 20 deg
 double radians(double deg) { return deg * kPi / 180.0; }
 
 // Zhang et al.'s closeness score of the rectangle at angle theta: each axis keeps the edge its
@@ -114,6 +118,37 @@ Box box_at(const Cluster& cluster, double angle_rad, int end_support_cells, doub
   return box;
 }
 
+Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points) {
+  if (rank_points <= 0 || cluster.empty()) return box;
+  Box out = box;
+  const Eigen::Vector2d towards = box.centre().normalized();
+  for (int i = 0; i < 2; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const Eigen::Vector2d a = axis(box.angle_rad, i);
+    if (std::abs(a.dot(towards)) < kHeadOnCos) continue;
+    std::vector<std::pair<double, int>> along;  // (projection, points) of each cell, nearest end first
+    along.reserve(cluster.size());
+    for (const CellPoint& c : cluster) along.emplace_back(c.xz.dot(a), c.points);
+    std::sort(along.begin(), along.end());
+    // The projection at which `rank_points` points are reached, counted from one end of the sorted cells.
+    auto ranked = [rank_points](auto first, auto last) {
+      int count = 0;
+      for (auto it = first; it != last; ++it)
+        if ((count += it->second) >= rank_points) return it->first;
+      return first->first;  // fewer points in all: the end stays
+    };
+    if (box.lo[ui] > 0) {  // the lo end faces the camera (the camera lies below it along a)
+      const double v = ranked(along.begin(), along.end());
+      if (v <= box.hi[ui]) out.lo[ui] = std::max(box.lo[ui], v);
+    }
+    if (box.hi[ui] < 0) {
+      const double v = ranked(along.rbegin(), along.rend());
+      if (v >= box.lo[ui]) out.hi[ui] = std::min(box.hi[ui], v);
+    }
+  }
+  return out;
+}
+
 Eigen::Matrix2d stereo_covariance(const Eigen::Vector2d& p, const SensorView& view, const ObjectConfig& config) {
   const double range = std::max(p.norm(), 0.5);
   const Eigen::Vector2d ray = p / range, across(-ray.y(), ray.x());
@@ -163,9 +198,10 @@ EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& vie
 }
 
 ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
-                                           const SensorView& view, const ObjectConfig& config) {
+                                           const SensorView& view, const ObjectConfig& config, bool face_ends) {
   ReferenceMeasurement m;
   m.box = box_at(cluster, angle_rad, config.end_support_cells, config.cell_m);
+  if (face_ends) m.box = with_face_ends(cluster, m.box, config.face_end_rank_points);
   m.ends = ends_seen(cluster, m.box, view, config);
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   const Eigen::Vector2d mid = m.box.centre();
@@ -179,7 +215,6 @@ ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_
     // it is better than of a face seen obliquely (block matching assumes fronto-parallel patches).
     // Measured on 2,800 ends of seed 1's vehicles (docs/tracks.md, "Measurement noise"): faces
     // within 20 deg of head-on 0.17-0.28 px rms, oblique faces 0.38-1.27 px.
-    constexpr double kHeadOnCos = 0.94;  // cos 20 deg
     ObjectConfig face = config;
     face.disparity_sigma_px = config.face_disparity_sigma_px;
     auto end_variance = [&](double s, bool facing) {

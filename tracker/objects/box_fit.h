@@ -50,10 +50,18 @@ struct EndsSeen {
 };
 EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& view, const ObjectConfig& config);
 
+// The box with each end that faces the camera head-on (on an axis within 20 deg of the ray to the
+// box centre) moved inwards to where `rank_points` of the cluster's points lie at or beyond it, never
+// past the other end: SGBM puts a few points in front of a face (on follow_leader's leader, 6-14 of
+// 4,900 points up to 0.2 m in front of it in frames 2-11, while the points' 40th nearest stays
+// put), and the outermost supported cell follows them. 0 leaves the box as it is.
+Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points);
+
 // The track's reference measurement of a cluster: the centre of a box of the track's extents,
 // placed by the ends that are seen (both: their middle; one: that end shifted by half the extent;
 // none: the middle of the cells), with the stereo noise of each end (eq. 15-17). The track is
 // updated with the ends themselves (object_tracker.cpp); the centre gates the association.
+// With `face_ends` (a track whose heading is known) the box is with_face_ends's.
 struct ReferenceMeasurement {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   Box box;                                   // the cluster's box along the track's axes
@@ -62,7 +70,7 @@ struct ReferenceMeasurement {
   std::array<std::array<double, 2>, 2> end_variance{};  // [axis][lo, hi]: stereo noise along the axis, m^2
 };
 ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
-                                           const SensorView& view, const ObjectConfig& config);
+                                           const SensorView& view, const ObjectConfig& config, bool face_ends = false);
 
 // Position noise (covariance, m^2) of a stereo point at p: along the ray z^2 sigma_d / (b f), across
 // it |p| sigma_px / f with the same pixel sigma, plus the floor in quadrature.

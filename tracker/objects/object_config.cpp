@@ -15,6 +15,9 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
              "L-shape fit: a cell scores 1 / its distance to the nearer edge, at least this"),
       number("objects.end_support_cells", &C::end_support_cells, "[0, 20]", "cells",
              "an end of the box: the outermost cell with this many more within 1.5 cells each beyond it"),
+      number("objects.face_end_rank_points", &C::face_end_rank_points, "[0, 100000]", "points",
+             "a track whose heading is known: an end facing the camera head-on is where this many stereo points "
+             "lie at or beyond it; 0: the supported end"),
       number("objects.disparity_sigma_px", &C::disparity_sigma_px, "(0, 10]", "px",
              "disparity noise of an end (eq. 15-17: depth sigma z^2 sigma_d / (b f))"),
       number("objects.face_disparity_sigma_px", &C::face_disparity_sigma_px, "(0, 10]", "px",

@@ -35,6 +35,12 @@ struct ObjectConfig {
   // floor distance").
   double fit_min_distance_m = 0.01;
   int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
+  // A face's end, once the track's heading is known: an end that faces the camera, on an axis within
+  // 20 deg of the ray, is taken where this many of the cluster's stereo points lie at or beyond it
+  // (the few points SGBM puts in front of a face are skipped); 0: the supported end above. Measured
+  // over seeds 1-5 against 0 (docs/tracks.md, "A face's end"): follow_leader's track.speed_lag_frames
+  // 8 -> 5 and crossing's orientation 1.49 -> 0.98 deg, the highway ahead's tracks.mota 0.87 -> 0.85.
+  int face_end_rank_points = 25;
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
   double face_disparity_sigma_px = 1.0;  // an end that faces the camera

@@ -285,9 +285,10 @@ struct EndRows {
   Eigen::VectorXd z, r;  // values and their variances
   ReferenceMeasurement reference;
 };
-EndRows end_rows(const Track& t, const Cluster& cells, const SensorView& view, const ObjectConfig& config) {
+EndRows end_rows(const Track& t, const Cluster& cells, const SensorView& view, const ObjectConfig& config,
+                 bool face_ends = false) {
   EndRows out;
-  out.reference = reference_measurement(cells, t.axis_angle_rad, t.extent, view, config);
+  out.reference = reference_measurement(cells, t.axis_angle_rad, t.extent, view, config, face_ends);
   const ReferenceMeasurement& m = out.reference;
   const int n = static_cast<int>(t.state.size());
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(4, n);
@@ -344,7 +345,9 @@ double gate_for(double gate_2dof, int dof) {
 
 void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) const {
   realign(t, axis_angle_for(t, fit_angle));
-  const EndRows e = end_rows(t, cells, view_, config_);
+  // A face's end only once the axes follow a known heading: along an L-shape axis of a young track
+  // the ranked end moved the box off the car (docs/tracks.md, "A face's end").
+  const EndRows e = end_rows(t, cells, view_, config_, heading_known(t));
   const int n = static_cast<int>(t.state.size());
   // Each hypothesis's Kalman update, and its likelihood of the measurement (IMM's model probabilities).
   std::vector<double> log_likelihood;

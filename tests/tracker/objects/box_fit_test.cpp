@@ -96,6 +96,43 @@ TEST(Ends, TheFacingEndsAreSeenAndAnEndCutByTheViewIsNot) {
   EXPECT_FALSE(cut_seen.seen[0][1]);
 }
 
+// A rear face 12 m ahead, seen head-on: 18 cells across of 50 points each, and in front of it the
+// few points SGBM puts there (follow_leader's leader: 6-14 of 4,900 points up to 0.2 m in front).
+Cluster rear_face_with_strays(int stray_points) {
+  Cluster c;
+  for (int k = 0; k < 18; ++k) c.push_back({Eigen::Vector2d(-0.85 + 0.1 * k, 12.0), 50});
+  for (int k = 0; k < 3; ++k) c.push_back({Eigen::Vector2d(-0.1 + 0.1 * k, 11.8), stray_points});
+  return c;
+}
+
+TEST(FaceEnds, AHeadOnFaceEndSkipsTheFewPointsInFrontOfIt) {
+  const Cluster c = rear_face_with_strays(4);  // 12 stray points, supported by each other
+  const Box box = box_at(c, kPi / 2, 2, 0.1);  // first axis along the ray
+  EXPECT_NEAR(box.lo[0], 11.8, 1e-9) << "the supported end follows the strays";
+  const Box face = with_face_ends(c, box, 25);
+  EXPECT_NEAR(face.lo[0], 12.0, 1e-9);
+  EXPECT_NEAR(face.hi[0], box.hi[0], 1e-12);
+  // Across the ray the axis is not head-on: its ends stay.
+  EXPECT_NEAR(face.lo[1], box.lo[1], 1e-12);
+  EXPECT_NEAR(face.hi[1], box.hi[1], 1e-12);
+  // 0 points leaves the box, and so does a rank the cluster does not hold.
+  EXPECT_NEAR(with_face_ends(c, box, 0).lo[0], 11.8, 1e-12);
+  EXPECT_NEAR(with_face_ends(c, box, 100000).lo[0], 11.8, 1e-12);
+  // As many stray points as the rank: they are the face.
+  const Cluster dense = rear_face_with_strays(30);
+  EXPECT_NEAR(with_face_ends(dense, box_at(dense, kPi / 2, 2, 0.1), 25).lo[0], 11.8, 1e-9);
+}
+
+TEST(FaceEnds, EndsOfAnAxisObliqueToTheRayStay) {
+  const Cluster c = rear_face_with_strays(4);
+  const Box box = box_at(c, kPi / 4, 2, 0.1);  // both axes 45 deg from the ray
+  const Box face = with_face_ends(c, box, 25);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(face.lo[static_cast<std::size_t>(i)], box.lo[static_cast<std::size_t>(i)], 1e-12);
+    EXPECT_NEAR(face.hi[static_cast<std::size_t>(i)], box.hi[static_cast<std::size_t>(i)], 1e-12);
+  }
+}
+
 TEST(Reference, AnEndSeenAloneIsShiftedByTheKnownExtent) {
   ObjectConfig config;
   SensorView narrow = wide_view();
