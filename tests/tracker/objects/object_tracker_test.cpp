@@ -83,6 +83,42 @@ TEST(ObjectTracker, ACrossingCarIsOneTrackWithItsSpeedWithinAFewFrames) {
   }
 }
 
+// A car driving away at 5 m/s straight ahead, seen at its rear face only, with a few stray points in
+// front of that face from frame 8 that creep 0.05 m a frame towards the camera for four frames and
+// then hold (SGBM's, on follow_leader's leader: 6-14 of 4,900 points up to 0.2 m in front). Returns
+// the mean |speed error| (m/s) over frames 8-20.
+double stray_points_speed_error(int face_end_rank_points) {
+  ObjectConfig config;
+  config.disparity_sigma_px = config.face_disparity_sigma_px = config.edge_sigma_px = 0.25;
+  config.face_end_rank_points = face_end_rank_points;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  const double v = 5.0;
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const test::BoxWorld car{{0.0, 14.0 + v * kDt * k}, kPi / 2};
+    auto points = car.visible_points(view, 0.03);
+    const double rear = car.centre.y() - 0.5 * car.length_m;
+    if (k >= 8)
+      for (int j = 0; j < 8; ++j) points.emplace_back(-0.35 + 0.1 * j, rear - 0.05 * std::min(k - 8, 4));
+    const auto& tracks = tracker.step({bin_points(points, config.cell_m)}, grid::Odometry{0.0, 0.0, kDt});
+    const Track* t = track_near(tracks, car.centre, 3.0);
+    if (k >= 8) {
+      EXPECT_NE(t, nullptr) << "frame " << k;
+      if (t) sum += std::abs(t->speed_mps() - v), ++n;
+    }
+  }
+  return n > 0 ? sum / n : 1e9;
+}
+
+TEST(ObjectTracker, AFaceEndSkipsTheFewStrayPointsInFrontOfTheFace) {
+  // Measured: 0.008 m/s with the ranked end, 0.31 with the outermost supported cell.
+  const double ranked = stray_points_speed_error(25), outermost = stray_points_speed_error(0);
+  EXPECT_LT(ranked, 0.05) << "m/s";
+  EXPECT_GT(outermost, 0.2) << "the outermost supported cell follows the strays";
+}
+
 TEST(ObjectTracker, ASecondViewOfTheSameEndGivesTheSpeed) {
   // A car entering the view, its first view showing one end of its length: that end is measured to
   // the stereo noise, the centre lies an unknown extent behind it. Its second view moves the end by
