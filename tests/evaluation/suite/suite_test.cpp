@@ -90,7 +90,8 @@ fs::path scenario_copy(const std::string& name, const std::string& checks) {
       out << "checks:\n" << checks;
       continue;
     }
-    if (in_checks && line.rfind(" ", 0) == 0) continue;  // the old checks and their continuation lines
+    // The old checks, their continuation lines and the comments between them.
+    if (in_checks && (line.rfind(" ", 0) == 0 || line.rfind("#", 0) == 0)) continue;
     in_checks = false;
     out << line << "\n";
   }
