@@ -57,10 +57,12 @@ struct ObjectConfig {
   double imm_manoeuvre_accel_sigma_mps2 = 3.0;  // ... and the manoeuvring model's
   double imm_switch_per_frame = 0.05;           // probability of changing model between two frames
   double jerk_sigma_mps3 = 4.0;    // constant acceleration: white jerk density
-  // A new track's velocity: 0 with this sigma per axis. 40 was measured (seeds 1-5): highway's
-  // ahead lag 19 -> 10 frames and crossing's track.speed_mae_all_kmh 1.43 -> 1.19, but urban_mixed's
-  // in_2 track.speed_mae_kmh 0.97 -> 12.1, oncoming's 7.6 -> 9.1 and cut_in's tracks.mota 0.95 -> 0.90.
-  double init_speed_sigma_mps = 20.0;
+  // A new track's velocity: 0 with this sigma per axis (30 m/s: 108 km/h along an axis, motorway
+  // traffic in either direction). Measured over seeds 1-5 against 20 once face_end_rank_points was
+  // in (docs/tracks.md, "A new track"): oncoming's track.speed_mae_all_kmh 7.70 -> 5.50, the
+  // highway ahead's lag 14 -> 9 frames, crossing_270deg 7.86 -> 6.95; crossing_225deg 3.46 -> 3.65.
+  // Before face_end_rank_points it broke urban_mixed's in_1 (1.24 -> 9.09 km/h); 40 broke in_2.
+  double init_speed_sigma_mps = 30.0;
   double init_accel_sigma_mps2 = 3.0;  // ... and its acceleration (constant acceleration)
   // With birth_modes (cv and ca only), a new track's velocity is a Gaussian sum instead, while the
   // ego moves faster than init_mode_sigma_mps: the broad prior at rest (init_speed_sigma_mps),
