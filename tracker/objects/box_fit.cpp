@@ -119,14 +119,14 @@ Box box_at(const Cluster& cluster, double angle_rad, int end_support_cells, doub
 }
 
 Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points) {
-  if (rank_points <= 0 || cluster.empty()) return box;
+  if (rank_points <= 0 || cluster.empty() || box.centre().norm() < 1e-9) return box;  // no ray to the box
   Box out = box;
   const Eigen::Vector2d towards = box.centre().normalized();
   for (int i = 0; i < 2; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const Eigen::Vector2d a = axis(box.angle_rad, i);
     if (std::abs(a.dot(towards)) < kHeadOnCos) continue;
-    std::vector<std::pair<double, int>> along;  // (projection, points) of each cell, nearest end first
+    std::vector<std::pair<double, int>> along;  // (projection on a, points) of each cell, sorted along a
     along.reserve(cluster.size());
     for (const CellPoint& c : cluster) along.emplace_back(c.xz.dot(a), c.points);
     std::sort(along.begin(), along.end());
