@@ -51,11 +51,12 @@ struct EndsSeen {
 EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& view, const ObjectConfig& config);
 
 // The box with each end that faces the camera head-on (on an axis within 20 deg of the ray to the
-// box centre) moved inwards to where `rank_points` of the cluster's points lie at or beyond it, never
-// past the other end: SGBM puts a few points in front of a face (on follow_leader's leader, 6-14 of
-// 4,900 points up to 0.2 m in front of it in frames 2-11, while the points' 40th nearest stays
-// put), and the outermost supported cell follows them. 0 leaves the box as it is.
-Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points);
+// box centre) on a face at least `min_width_m` wide (the box's span along the other axis) moved
+// inwards to where `rank_points` of the cluster's points lie at or beyond it, never past the other
+// end: SGBM puts a few points in front of a face (on follow_leader's leader, 6-14 of 4,900 points
+// up to 0.2 m in front of it in frames 2-11, while the points' 40th nearest stays put), and the
+// outermost supported cell follows them. 0 points leaves the box as it is.
+Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, double min_width_m);
 
 // The track's reference measurement of a cluster: the centre of a box of the track's extents,
 // placed by the ends that are seen (both: their middle; one: that end shifted by half the extent;

@@ -39,8 +39,12 @@ struct ObjectConfig {
   // 20 deg of the ray, is taken where this many of the cluster's stereo points lie at or beyond it
   // (the few points SGBM puts in front of a face are skipped); 0: the supported end above. Measured
   // over seeds 1-5 against 0 (docs/tracks.md, "A face's end"): follow_leader's track.speed_lag_frames
-  // 8 -> 5 and crossing's orientation 1.49 -> 0.98 deg, the highway ahead's tracks.mota 0.87 -> 0.85.
+  // 8 -> 5 and crossing's orientation 1.49 -> 0.95 deg; the highway's tracks.mota 0.87 -> 0.85.
   int face_end_rank_points = 25;
+  // ... and only on a face at least this wide across the ray (a vehicle's; a walker's or a post's is
+  // narrower): without it a standing walker's track in urban_mixed was lost and retaken 3 times
+  // (0-6 over seeds 1-5; never at 0 points or with this width).
+  double face_min_width_m = 1.0;
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
   double face_disparity_sigma_px = 1.0;  // an end that faces the camera
@@ -57,12 +61,12 @@ struct ObjectConfig {
   double imm_manoeuvre_accel_sigma_mps2 = 3.0;  // ... and the manoeuvring model's
   double imm_switch_per_frame = 0.05;           // probability of changing model between two frames
   double jerk_sigma_mps3 = 4.0;    // constant acceleration: white jerk density
-  // A new track's velocity: 0 with this sigma per axis (30 m/s: 108 km/h along an axis, motorway
-  // traffic in either direction). Measured over seeds 1-5 against 20 once face_end_rank_points was
-  // in (docs/tracks.md, "A new track"): oncoming's track.speed_mae_all_kmh 7.70 -> 5.50, the
-  // highway ahead's lag 14 -> 9 frames, crossing_270deg 7.86 -> 6.95; crossing_225deg 3.46 -> 3.65.
-  // Before face_end_rank_points it broke urban_mixed's in_1 (1.24 -> 9.09 km/h); 40 broke in_2.
-  double init_speed_sigma_mps = 30.0;
+  // A new track's velocity: 0 with this sigma per axis. 40 was measured (seeds 1-5): highway's
+  // ahead lag 19 -> 10 frames and crossing's track.speed_mae_all_kmh 1.43 -> 1.19, but urban_mixed's
+  // in_2 track.speed_mae_kmh 0.97 -> 12.1, oncoming's 7.6 -> 9.1 and cut_in's tracks.mota 0.95 -> 0.90.
+  // 30 was measured with face_end_rank_points (docs/tracks.md, "A new track"): oncoming 7.7 -> 5.5
+  // and the highway ahead's lag 14 -> 9, but urban_mixed's standing walker lost and retaken 4 times.
+  double init_speed_sigma_mps = 20.0;
   double init_accel_sigma_mps2 = 3.0;  // ... and its acceleration (constant acceleration)
   // With birth_modes (cv and ca only), a new track's velocity is a Gaussian sum instead, while the
   // ego moves faster than init_mode_sigma_mps: the broad prior at rest (init_speed_sigma_mps),

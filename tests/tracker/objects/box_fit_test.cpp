@@ -109,24 +109,26 @@ TEST(FaceEnds, AHeadOnFaceEndSkipsTheFewPointsInFrontOfIt) {
   const Cluster c = rear_face_with_strays(4);  // 12 stray points, supported by each other
   const Box box = box_at(c, kPi / 2, 2, 0.1);  // first axis along the ray
   EXPECT_NEAR(box.lo[0], 11.8, 1e-9) << "the supported end follows the strays";
-  const Box face = with_face_ends(c, box, 25);
+  const Box face = with_face_ends(c, box, 25, 1.0);
   EXPECT_NEAR(face.lo[0], 12.0, 1e-9);
   EXPECT_NEAR(face.hi[0], box.hi[0], 1e-12);
   // Across the ray the axis is not head-on: its ends stay.
   EXPECT_NEAR(face.lo[1], box.lo[1], 1e-12);
   EXPECT_NEAR(face.hi[1], box.hi[1], 1e-12);
+  // A face narrower than the width (a walker's) keeps its end.
+  EXPECT_NEAR(with_face_ends(c, box, 25, 2.0).lo[0], 11.8, 1e-12);
   // 0 points leaves the box, and so does a rank the cluster does not hold.
-  EXPECT_NEAR(with_face_ends(c, box, 0).lo[0], 11.8, 1e-12);
-  EXPECT_NEAR(with_face_ends(c, box, 100000).lo[0], 11.8, 1e-12);
+  EXPECT_NEAR(with_face_ends(c, box, 0, 1.0).lo[0], 11.8, 1e-12);
+  EXPECT_NEAR(with_face_ends(c, box, 100000, 1.0).lo[0], 11.8, 1e-12);
   // As many stray points as the rank: they are the face.
   const Cluster dense = rear_face_with_strays(30);
-  EXPECT_NEAR(with_face_ends(dense, box_at(dense, kPi / 2, 2, 0.1), 25).lo[0], 11.8, 1e-9);
+  EXPECT_NEAR(with_face_ends(dense, box_at(dense, kPi / 2, 2, 0.1), 25, 1.0).lo[0], 11.8, 1e-9);
 }
 
 TEST(FaceEnds, EndsOfAnAxisObliqueToTheRayStay) {
   const Cluster c = rear_face_with_strays(4);
   const Box box = box_at(c, kPi / 4, 2, 0.1);  // both axes 45 deg from the ray
-  const Box face = with_face_ends(c, box, 25);
+  const Box face = with_face_ends(c, box, 25, 1.0);
   for (int i = 0; i < 2; ++i) {
     EXPECT_NEAR(face.lo[static_cast<std::size_t>(i)], box.lo[static_cast<std::size_t>(i)], 1e-12);
     EXPECT_NEAR(face.hi[static_cast<std::size_t>(i)], box.hi[static_cast<std::size_t>(i)], 1e-12);

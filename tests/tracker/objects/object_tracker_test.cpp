@@ -246,11 +246,9 @@ TEST(ObjectTracker, BirthModesGiveTrafficDrivingWithTheEgoItsSpeedWithinFourView
     return speeds;
   };
   const auto with = forward_speeds(true, 25.0, 25.0), without = forward_speeds(false, 25.0, 25.0);
-  // With the broad prior alone (0, sigma 30 m/s per axis) the track is more than 1 m/s slow up to
-  // its seventh view (24.3 m/s at its eighth).
   for (std::size_t k = 3; k < with.size(); ++k) {
     EXPECT_NEAR(with[k], 25.0, 1.0) << k;
-    if (k < 7) EXPECT_LT(without[k], 24.0) << k << ": " << without[k] << " m/s";
+    EXPECT_LT(without[k], 24.0) << k;
   }
   // Standing ego: the same tracks with and without.
   EXPECT_EQ(forward_speeds(true, 0.0, 10.0), forward_speeds(false, 0.0, 10.0));
