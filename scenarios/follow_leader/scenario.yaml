@@ -19,8 +19,7 @@ checks:
   - { metric: objects.leader.speed_mae_kmh, max: 1.0,
       expect_fail: "the constant-velocity model lags the 2.1 and 1.7 m/s2 ramps by 3.2 and 2.1 km/h: 1.62-1.67 km/h over seeds 1-5" }
 # The object layer (docs/tracks.md): issue 25's bounds, stereo, median over seeds 1-5.
-  - { metric: objects.leader.track.speed_mae_kmh, max: 0.6,
-      expect_fail: "the leader and the ego ramp together at 1.5 m/s2 and the constant-velocity track lags each ramp by about 2.5 km/h (steady stretches 0-0.2 km/h): 1.35 km/h (1.35-1.36) over seeds 1-5; objects.motion=imm_cv_ca gave 0.85 and ca 0.70 (before objects.face_end_rank_points), each at a cost on the other scenarios (docs/tracks.md, Motion models)" }
+  - { metric: objects.leader.track.speed_mae_kmh, max: 0.6 }
   - { metric: objects.leader.track.speed_lag_frames, max: 6 }
   - { metric: objects.leader.track.id_switches, max: 0 }
 panel_frames: [20, 150, 300]

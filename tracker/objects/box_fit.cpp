@@ -198,10 +198,11 @@ EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& vie
 }
 
 ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
-                                           const SensorView& view, const ObjectConfig& config, bool face_ends) {
+                                           const SensorView& view, const ObjectConfig& config,
+                                           const HeadOnFaces& faces) {
   ReferenceMeasurement m;
   m.box = box_at(cluster, angle_rad, config.end_support_cells, config.cell_m);
-  if (face_ends) m.box = with_face_ends(cluster, m.box, config.face_end_rank_points, config.face_min_width_m);
+  if (faces.ranked_ends) m.box = with_face_ends(cluster, m.box, config.face_end_rank_points, config.face_min_width_m);
   m.ends = ends_seen(cluster, m.box, view, config);
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   const Eigen::Vector2d mid = m.box.centre();
@@ -215,12 +216,14 @@ ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_
     // it is better than of a face seen obliquely (block matching assumes fronto-parallel patches).
     // Measured on 2,800 ends of seed 1's vehicles (docs/tracks.md, "Measurement noise"): faces
     // within 20 deg of head-on 0.17-0.28 px rms, oblique faces 0.38-1.27 px.
-    ObjectConfig face = config;
+    ObjectConfig face = config, wide_face = config;
     face.disparity_sigma_px = config.face_disparity_sigma_px;
+    wide_face.disparity_sigma_px = faces.wide_face_sigma_px > 0 ? faces.wide_face_sigma_px : config.face_disparity_sigma_px;
+    const bool wide = m.box.hi[1 - ui] - m.box.lo[1 - ui] >= config.face_min_width_m;
     auto end_variance = [&](double s, bool facing) {
       const Eigen::Vector2d p = s * a + mid.dot(b) * b;
-      facing = facing && std::abs(a.dot(p.normalized())) >= kHeadOnCos;
-      return a.dot(stereo_covariance(p, view, facing ? face : config) * a);
+      const bool head_on = facing && std::abs(a.dot(p.normalized())) >= kHeadOnCos;
+      return a.dot(stereo_covariance(p, view, !head_on ? config : wide ? wide_face : face) * a);
     };
     m.end_variance[ui] = {end_variance(lo, lo > 0), end_variance(hi, hi < 0)};
     const bool lo_seen = m.ends.seen[ui][0], hi_seen = m.ends.seen[ui][1];

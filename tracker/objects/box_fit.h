@@ -58,11 +58,19 @@ EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& vie
 // outermost supported cell follows them. 0 points leaves the box as it is.
 Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, double min_width_m);
 
+// How a track whose heading is known measures the faces it sees head-on (object_tracker.cpp): their
+// ends where face_end_rank_points are reached (with_face_ends), and the disparity noise of those at
+// least face_min_width_m wide, which falls below face_disparity_sigma_px while their disparity
+// holds still (ObjectConfig::face_steady_sigma_px).
+struct HeadOnFaces {
+  bool ranked_ends = false;
+  double wide_face_sigma_px = 0;  // 0: face_disparity_sigma_px
+};
+
 // The track's reference measurement of a cluster: the centre of a box of the track's extents,
 // placed by the ends that are seen (both: their middle; one: that end shifted by half the extent;
 // none: the middle of the cells), with the stereo noise of each end (eq. 15-17). The track is
 // updated with the ends themselves (object_tracker.cpp); the centre gates the association.
-// With `face_ends` (a track whose heading is known) the box is with_face_ends's.
 struct ReferenceMeasurement {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   Box box;                                   // the cluster's box along the track's axes
@@ -71,7 +79,8 @@ struct ReferenceMeasurement {
   std::array<std::array<double, 2>, 2> end_variance{};  // [axis][lo, hi]: stereo noise along the axis, m^2
 };
 ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
-                                           const SensorView& view, const ObjectConfig& config, bool face_ends = false);
+                                           const SensorView& view, const ObjectConfig& config,
+                                           const HeadOnFaces& faces = {});
 
 // Position noise (covariance, m^2) of a stereo point at p: along the ray z^2 sigma_d / (b f), across
 // it |p| sigma_px / f with the same pixel sigma, plus the floor in quadrature.

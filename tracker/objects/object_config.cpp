@@ -24,6 +24,14 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
              "disparity noise of an end (eq. 15-17: depth sigma z^2 sigma_d / (b f))"),
       number("objects.face_disparity_sigma_px", &C::face_disparity_sigma_px, "(0, 10]", "px",
              "disparity noise of an end that faces the camera (a face: the mean of many pixels)"),
+      number("objects.face_steady_sigma_px", &C::face_steady_sigma_px, "(0, 10]", "px",
+             "a head-on face (heading known, at least face_min_width_m wide) whose disparity holds still: its "
+             "disparity noise (SGBM's whole-pixel locking is then a bias) ..."),
+      number("objects.face_lock_rate_px", &C::face_lock_rate_px, "[0, 10]", "px/frame",
+             "... rising to face_disparity_sigma_px as the face's disparity moves by this a frame (variance "
+             "linear in the rate); 0: off"),
+      number("objects.face_rate_frames", &C::face_rate_frames, "[2, 100]", "frames",
+             "that rate: of the track's own centre depth over this many frames"),
       number("objects.edge_sigma_px", &C::edge_sigma_px, "(0, 10]", "px",
              "image-column noise of an end (across the ray: sigma z sigma_px / f)"),
       number("objects.position_sigma_floor_m", &C::position_sigma_floor_m, "[0, 10]", "m",
@@ -88,6 +96,8 @@ std::optional<params::ParameterError> validate(const ObjectConfig& c) {
   if (auto error = object_parameters().check(c)) return error;
   if (c.confirm_hits > c.confirm_window)
     return params::ParameterError{"objects.confirm_hits", "must not be above objects.confirm_window"};
+  if (c.face_steady_sigma_px > c.face_disparity_sigma_px)
+    return params::ParameterError{"objects.face_steady_sigma_px", "must not be above objects.face_disparity_sigma_px"};
   return std::nullopt;
 }
 

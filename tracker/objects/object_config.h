@@ -48,6 +48,18 @@ struct ObjectConfig {
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
   double face_disparity_sigma_px = 1.0;  // an end that faces the camera
+  // A head-on face of a track whose heading is known (on a face at least face_min_width_m wide)
+  // whose disparity holds still: SGBM locks a face's disparity to whole pixels, an error fixed by
+  // the true disparity, so while that disparity holds the error is a bias of the position and none
+  // of the velocity. Its noise is this at a still disparity and face_disparity_sigma_px once the
+  // face's disparity moves by face_lock_rate_px a frame (variance linear in between), the rate taken
+  // from the track's own centre depth over its last face_rate_frames frames (its predicted velocity
+  // lags a ramp, and the lag alone would read as motion). Measured over seeds 1-5 against off
+  // (docs/tracks.md, "A face that holds its disparity"): follow_leader's track.speed_mae_kmh 1.35
+  // -> 0.52 km/h, the highway ahead's lag 14 -> 9 frames; cut_in 0.89 -> 0.94 km/h.
+  double face_steady_sigma_px = 0.1;
+  double face_lock_rate_px = 0.1;  // px per frame; 0: off (face_disparity_sigma_px always)
+  int face_rate_frames = 10;
   double edge_sigma_px = 1.0;       // lateral: the image column where the object's silhouette ends
   double position_sigma_floor_m = 0.05;        // added in quadrature to every end's noise
   // An end whose points come this close to an edge of the sensor's view (SensorView) is cut by it.

@@ -175,6 +175,20 @@ bool ObjectTracker::heading_known(const Track& t) const {
   return std::atan2(sigma_across, speed) * 180.0 / kPi < config_.heading_sigma_max_deg;
 }
 
+double ObjectTracker::wide_face_sigma_px(const Track& t) const {
+  const double full = config_.face_disparity_sigma_px;
+  const std::vector<double>& z = t.recent_depths_m;
+  if (config_.face_lock_rate_px <= 0 || z.size() < 2) return full;
+  // The disparity's change per frame, f b dz / z^2, from the depths the track itself has had (not
+  // its predicted velocity, which lags a ramp: on follow_leader that lag alone read as 0.04 px a
+  // frame at a constant gap, and kept the face believed as little as a moving one).
+  const double depth = std::max(t.state(1), 0.5);
+  const double rate = view_.baseline_m * view_.focal_px * std::abs(z.back() - z.front()) /
+                      (static_cast<double>(z.size() - 1) * depth * depth);
+  const double steady = config_.face_steady_sigma_px;
+  return std::sqrt(steady * steady + (full * full - steady * steady) * std::min(1.0, rate / config_.face_lock_rate_px));
+}
+
 double ObjectTracker::axis_angle_for(const Track& t, double fit_angle) const {
   return heading_known(t) ? std::atan2(t.state(3), t.state(2)) : fit_angle;
 }
@@ -286,9 +300,9 @@ struct EndRows {
   ReferenceMeasurement reference;
 };
 EndRows end_rows(const Track& t, const Cluster& cells, const SensorView& view, const ObjectConfig& config,
-                 bool face_ends = false) {
+                 const HeadOnFaces& faces = {}) {
   EndRows out;
-  out.reference = reference_measurement(cells, t.axis_angle_rad, t.extent, view, config, face_ends);
+  out.reference = reference_measurement(cells, t.axis_angle_rad, t.extent, view, config, faces);
   const ReferenceMeasurement& m = out.reference;
   const int n = static_cast<int>(t.state.size());
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(4, n);
@@ -345,9 +359,12 @@ double gate_for(double gate_2dof, int dof) {
 
 void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) const {
   realign(t, axis_angle_for(t, fit_angle));
-  // A face's end only once the axes follow a known heading: along an L-shape axis of a young track
-  // the ranked end moved the box off the car (docs/tracks.md, "A face's end").
-  const EndRows e = end_rows(t, cells, view_, config_, heading_known(t));
+  // A face's end, and a still face's lower noise, only once the axes follow a known heading: along
+  // an L-shape axis of a young track the ranked end moved the box off the car (docs/tracks.md, "A
+  // face's end").
+  HeadOnFaces faces;
+  if (heading_known(t)) faces = {true, wide_face_sigma_px(t)};
+  const EndRows e = end_rows(t, cells, view_, config_, faces);
   const int n = static_cast<int>(t.state.size());
   // Each hypothesis's Kalman update, and its likelihood of the measurement (IMM's model probabilities).
   std::vector<double> log_likelihood;
@@ -553,6 +570,11 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     track.measurement = m.clusters.front();
     measured[static_cast<std::size_t>(k)] = 1;
     updated[static_cast<std::size_t>(t)] = 1;
+  }
+  for (Track& track : tracks_) {
+    std::vector<double>& z = track.recent_depths_m;
+    z.push_back(track.state(1));
+    if (static_cast<int>(z.size()) > config_.face_rate_frames) z.erase(z.begin());
   }
   for (Measurement& rest : leftovers) {
     measurements.push_back(std::move(rest));

@@ -52,6 +52,9 @@ struct Track {
   int age = 0;                       // frames since birth (0 in its first frame)
   int hits = 0, misses = 0;          // measured frames; frames since the last measurement
   int measurement = -1;              // index into this frame's clusters of the one it was updated with, -1: none
+  // Its box centre's depth (z) at the end of each of its last face_rate_frames frames, oldest
+  // first, each in the ego frame of its own frame: how fast its disparity moves in the camera.
+  std::vector<double> recent_depths_m;
 
   Eigen::Vector2d position() const { return state.head<2>(); }
   Eigen::Vector2d velocity() const { return state.segment<2>(2); }
@@ -85,6 +88,8 @@ class ObjectTracker {
   void update(Track& track, const Cluster& cells, double fit_angle) const;
   Track start(const Cluster& cells, double fit_angle, double ego_speed_mps);
   bool heading_known(const Track& track) const;
+  // The disparity noise of its wide head-on faces (ObjectConfig::face_steady_sigma_px), px.
+  double wide_face_sigma_px(const Track& track) const;
   // The angle its box axes take with this measurement: the velocity's once its direction is known,
   // else the L-shape fit's.
   double axis_angle_for(const Track& track, double fit_angle) const;

@@ -172,6 +172,34 @@ TEST(Reference, AnEndFacingTheCameraHasTheFaceDisparityNoise) {
   EXPECT_LT(m.end_variance[0][0], 0.2 * m.end_variance[0][1]);
 }
 
+TEST(Reference, AWideHeadOnFaceTakesTheTracksSteadyNoiseANarrowOneDoesNot) {
+  ObjectConfig config;
+  config.disparity_sigma_px = 1.0, config.face_disparity_sigma_px = 0.3, config.edge_sigma_px = 2.0;
+  const SensorView view = wide_view();
+  const Eigen::Vector2d a = axis(kPi / 2, 0);
+  ObjectConfig steady = config;
+  steady.disparity_sigma_px = 0.05;
+  ObjectConfig face = config;
+  face.disparity_sigma_px = 0.3;
+  // A car's rear, 1.8 m wide, straight ahead: head-on and wide, its end at the steady noise.
+  test::BoxWorld car{{0.0, 14.25}, kPi / 2};
+  const Cluster cells = bin_points(car.visible_points(view, 0.02), 0.05);
+  const ReferenceMeasurement m = reference_measurement(cells, kPi / 2, {4.5, 1.8}, view, config, {false, 0.05});
+  ASSERT_TRUE(m.ends.seen[0][0]);
+  const Eigen::Vector2d face_point(m.box.centre().x(), m.box.lo[0]);
+  EXPECT_NEAR(m.end_variance[0][0], a.dot(stereo_covariance(face_point, view, steady) * a), 1e-12);
+  // 0 leaves the face's own noise.
+  const ReferenceMeasurement plain = reference_measurement(cells, kPi / 2, {4.5, 1.8}, view, config, {false, 0.0});
+  EXPECT_NEAR(plain.end_variance[0][0], a.dot(stereo_covariance(face_point, view, face) * a), 1e-12);
+  // A walker's back, 0.6 m wide (below face_min_width_m): the face's noise, not the steady one.
+  test::BoxWorld walker{{0.0, 10.3}, kPi / 2, 0.6, 0.6};
+  const Cluster narrow = bin_points(walker.visible_points(view, 0.02), 0.05);
+  const ReferenceMeasurement w = reference_measurement(narrow, kPi / 2, {0.6, 0.6}, view, config, {false, 0.05});
+  ASSERT_TRUE(w.ends.seen[0][0]);
+  const Eigen::Vector2d back(w.box.centre().x(), w.box.lo[0]);
+  EXPECT_NEAR(w.end_variance[0][0], a.dot(stereo_covariance(back, view, face) * a), 1e-12);
+}
+
 TEST(Reference, AcrossTheRayAPointHasTheEdgeNoiseOfTheImageColumn) {
   ObjectConfig config;
   config.disparity_sigma_px = 0.5, config.edge_sigma_px = 2.0, config.position_sigma_floor_m = 0.0;

@@ -22,6 +22,11 @@ TEST(ObjectConfig, SetsByKeyAndRefusesBadValuesNamingTheKey) {
   const auto rule = validate(c);
   ASSERT_TRUE(rule);
   EXPECT_EQ(rule->key, "objects.confirm_hits");
+  c = ObjectConfig{};
+  c.face_steady_sigma_px = c.face_disparity_sigma_px + 0.1;  // a still face noisier than a moving one
+  const auto steady = validate(c);
+  ASSERT_TRUE(steady);
+  EXPECT_EQ(steady->key, "objects.face_steady_sigma_px");
 }
 
 }  // namespace

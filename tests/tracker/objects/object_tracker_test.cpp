@@ -187,6 +187,76 @@ TEST(ObjectTracker, TheImmOfConstantVelocityAndAccelerationFollowsARamp) {
   EXPECT_LT(ramp_error(MotionModel::kInteractingVelocityAcceleration, 0.0) * 3.6, 0.1);
 }
 
+// A leader 15 m ahead of an ego that follows it at a constant gap: both drive at 8 m/s and
+// accelerate at 1.5 m/s^2 from frame 20 (follow_leader's ramps), at the default stereo noise. In the
+// ego frame the leader's rear face stands still, so its disparity holds, and a whole-pixel lock of it
+// (SGBM's) would be a constant offset, none of the speed. Returns the mean |speed error| (m/s) over
+// frames 30-79, with objects.face_lock_rate_px at `lock_rate_px` (0: off).
+double constant_gap_error(double lock_rate_px) {
+  ObjectConfig config;
+  config.face_lock_rate_px = lock_rate_px;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  auto ego_s = [](double t) { const double r = std::max(0.0, t - 20 * kDt); return 8.0 * t + 0.75 * r * r; };
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < 80; ++k) {
+    const double t = k * kDt, speed = 8.0 + 1.5 * std::max(0.0, t - 20 * kDt);
+    const double moved = k > 0 ? ego_s(t) - ego_s(t - kDt) : 8.0 * kDt;  // exact: the ego's displacement this frame
+    test::BoxWorld car{{0.0, 15.0}, kPi / 2};
+    std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
+    const auto& tracks = tracker.step(clusters, grid::Odometry{moved / kDt, 0.0, kDt});
+    const Track* track = track_near(tracks, car.centre, 3.0);
+    if (k >= 30 && track) sum += std::abs(track->speed_mps() - speed), ++n;
+  }
+  EXPECT_EQ(n, 50);
+  return n > 0 ? sum / n : 1e9;
+}
+
+TEST(ObjectTracker, AFaceWhoseDisparityHoldsIsMeasuredAtItsSteadyNoise) {
+  // Told the face's full 1 px noise (1 m of depth at 13 m), the track's gain on the face is low and
+  // it lags the ramp; at the steady 0.1 px it follows. Measured: 0.65 m/s off, 0.21 on.
+  const double off = constant_gap_error(0.0), on = constant_gap_error(ObjectConfig{}.face_lock_rate_px);
+  EXPECT_LT(on, 0.5 * off) << "off " << off << " m/s, on " << on << " m/s";
+}
+
+// A car approaching a standing ego at `speed_mps` from 26 m, its front face towards the
+// camera, every point's disparity locked to the nearest whole pixel (SGBM's lock at its worst: the
+// face's depth jumps by z^2 / (b f), 2.5 m at 21 m, 0.4 m at 8.5 m). Returns the mean |speed error|
+// (m/s) over the frames the face is nearer than 20 m, with objects.face_lock_rate_px at
+// `lock_rate_px`.
+double locked_approach_error(double lock_rate_px, double speed_mps) {
+  ObjectConfig config;
+  config.face_lock_rate_px = lock_rate_px;
+  const SensorView view;
+  const double fb = view.focal_px * view.baseline_m;
+  ObjectTracker tracker(config, view);
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; 26.0 - speed_mps * kDt * k > 8.0; ++k) {
+    test::BoxWorld car{{0.0, 26.0 - speed_mps * kDt * k}, -kPi / 2};
+    std::vector<Eigen::Vector2d> points = car.visible_points(view, 0.03);
+    for (Eigen::Vector2d& p : points) p *= fb / std::round(fb / p.y()) / p.y();  // along its ray, to the whole disparity
+    const auto& tracks = tracker.step({bin_points(points, config.cell_m)}, grid::Odometry{0.0, 0.0, kDt});
+    const Track* track = track_near(tracks, car.centre, 4.0);
+    if (car.centre.y() < 22.25 && track) sum += std::abs(track->speed_mps() - speed_mps), ++n;
+  }
+  EXPECT_GT(n, 10);
+  return n > 0 ? sum / n : 1e9;
+}
+
+TEST(ObjectTracker, AFaceWhoseDisparityMovesIsNotBelievedSteady) {
+  // Approaching at 8 m/s the face's disparity moves 0.16 px a frame at 20 m, more nearer: above the
+  // lock rate, so the face keeps its full noise and the whole-pixel jumps are averaged as noise, as
+  // with the model off. Believed steady throughout (a lock rate no motion reaches), the track would
+  // follow the jumps. Measured: 0.445 m/s off, 0.446 on, 1.25 believed steady.
+  const double v = 8.0;
+  const double off = locked_approach_error(0.0, v), on = locked_approach_error(ObjectConfig{}.face_lock_rate_px, v);
+  const double believed = locked_approach_error(10.0, v);
+  EXPECT_LT(on, 1.15 * off + 0.05) << "off " << off << " m/s, on " << on << " m/s";
+  EXPECT_GT(believed, 1.5 * on) << "on " << on << " m/s, believed steady " << believed << " m/s";
+}
+
 TEST(ObjectTracker, ACarPassingAPostJoinedToItInOneClusterKeepsItsBox) {
   // A car drives away along z at 8 m/s, 2 m right of the camera; a 0.5 m post stands 0.8 m beside
   // its left side, and while the car passes it the reconstruction gives one cluster of both. The
