@@ -54,8 +54,10 @@ TEST(Scenario, AllShippedScenariosLoad) {
   const Scenario f = load_scenario(kScenarios / "follow_leader");
   ASSERT_EQ(f.checks.size(), 5u);  // the grid's two, the object track's three
   EXPECT_EQ(f.checks[0].metric, "objects.leader.speed_lag_frames");
+  EXPECT_EQ(f.checks[1].metric, "objects.leader.speed_mae_kmh");
+  EXPECT_TRUE(f.checks[1].expect_fail.has_value());
   EXPECT_EQ(f.checks[2].metric, "objects.leader.track.speed_mae_kmh");
-  EXPECT_TRUE(f.checks[2].expect_fail.has_value());
+  EXPECT_FALSE(f.checks[2].expect_fail.has_value());
   EXPECT_EQ(*f.checks[0].max, 10);
   EXPECT_FALSE(f.checks[0].min.has_value());
   EXPECT_GT(f.checks[0].line, 0);
@@ -312,7 +314,9 @@ TEST(Scenario, EverySettableKeyIsDocumented) {
     const bool family = info.key.rfind("param.", 0) == 0;
     const std::string row = family ? info.key + " " + info.doc.substr(0, info.doc.find(':')) : info.key;
     EXPECT_TRUE(keys.insert(row).second) << row << " listed twice";
-    if (family) EXPECT_FALSE(info.range.empty() || info.default_value.empty()) << row;
+    if (family) {
+      EXPECT_FALSE(info.range.empty() || info.default_value.empty()) << row;
+    }
     EXPECT_FALSE(info.doc.empty()) << info.key;
     EXPECT_FALSE(info.unit.empty()) << info.key;
     EXPECT_FALSE(info.type.empty()) << info.key;
