@@ -214,8 +214,9 @@ double constant_gap_error(double lock_rate_px) {
 }
 
 TEST(ObjectTracker, AFaceWhoseDisparityHoldsIsMeasuredAtItsSteadyNoise) {
-  // Told the face's full 1 px noise (1 m of depth at 13 m), the track's gain on the face is low and
-  // it lags the ramp; at the steady 0.1 px it follows. Measured: 0.65 m/s off, 0.21 on.
+  // Told the face's full 1 px noise (0.9 m of depth at the face's 12.75 m), the track's gain on
+  // the face is low and it lags the ramp; at the steady 0.1 px it follows. Measured: 0.65 m/s off,
+  // 0.21 on.
   const double off = constant_gap_error(0.0), on = constant_gap_error(ObjectConfig{}.face_lock_rate_px);
   EXPECT_LT(on, 0.5 * off) << "off " << off << " m/s, on " << on << " m/s";
 }
@@ -246,7 +247,7 @@ double locked_approach_error(double lock_rate_px, double speed_mps) {
 }
 
 TEST(ObjectTracker, AFaceWhoseDisparityMovesIsNotBelievedSteady) {
-  // Approaching at 8 m/s the face's disparity moves 0.16 px a frame at 20 m, more nearer: above the
+  // Approaching at 8 m/s the face's disparity moves 0.18 px a frame at 20 m, more nearer: above the
   // lock rate, so the face keeps its full noise and the whole-pixel jumps are averaged as noise, as
   // with the model off. Believed steady throughout (a lock rate no motion reaches), the track would
   // follow the jumps. Measured: 0.445 m/s off, 0.446 on, 1.25 believed steady.
