@@ -70,6 +70,9 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
              "a new track's extents are its first view's, with this sigma"),
       number("objects.extent_diffusion_m_per_sqrt_s", &C::extent_diffusion_m_per_sqrt_s, "[0, 10]", "m/sqrt(s)",
              "process noise of the extents"),
+      number("objects.turn_extent_noise", &C::turn_extent_noise, "[0, 100]", "-",
+             "heading known: a turn of the box axes by theta adds this times (the other extent * sin theta)^2 to each "
+             "extent's variance; 0: off"),
       number("objects.heading_sigma_max_deg", &C::heading_sigma_max_deg, "(0, 90]", "deg",
              "the box axes follow the velocity once its direction is known to this (1 sigma) ..."),
       number("objects.heading_min_speed_mps", &C::heading_min_speed_mps, "[0, 100]", "m/s", "... and it is faster than this"),

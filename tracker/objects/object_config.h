@@ -93,6 +93,12 @@ struct ObjectConfig {
   // this sigma (a view is a lower bound of the object), and they may change by this per sqrt(s).
   double init_extent_sigma_m = 1.5;
   double extent_diffusion_m_per_sqrt_s = 0.05;
+  // A turn of the box axes by theta, once the heading is known, adds this times (the other extent
+  // * sin theta)^2 to each extent's variance (turn_axes): the extents a young track measured along
+  // its L-shape axes are forgotten as fast as the velocity's axes show them wrong. Measured over
+  // seeds 1-5 (docs/tracks.md, "A box whose axes turn"): 46 of the 54 object-layer checks against
+  // 45 at 0, crossing_45deg's orientation 1.63 -> 0.81 deg; 0.5 and 2 measured too.
+  double turn_extent_noise = 1.0;
   // Heading of the box axes follows the velocity once its direction is known to this (1 sigma) ...
   // The L-shape fit of a car seen from its side is off by 10-17 deg (median over seed 1's crossing
   // cars; 1 deg for cars seen along the ray), so the velocity is the better axis from about there.

@@ -82,15 +82,26 @@ std::pair<Eigen::Vector2d, double> bounding_circle(const Cluster& cells) {
   return {centre, radius};
 }
 
-// Rotates the track's box axes to `angle` (mod pi), keeping which extent lies along which side of
-// the object: a turn of more than 45 deg swaps the axes.
-void realign(Track& t, double angle) {
-  const double b = wrap_pi(angle);
-  if (std::abs(wrap_half_pi(b - t.axis_angle_rad)) > kPi / 4) swap_extents(t);
-  t.axis_angle_rad = b;
-}
-
 }  // namespace
+
+void turn_axes(Track& t, double angle, double extent_noise) {
+  const double b = wrap_pi(angle);
+  double turn = std::abs(wrap_half_pi(b - t.axis_angle_rad));
+  if (turn > kPi / 4) swap_extents(t), turn = kPi / 2 - turn;
+  t.axis_angle_rad = b;
+  if (extent_noise <= 0 || turn <= 0) return;
+  // A box of extents e0 x e1 along axes turned by theta spans e0 cos + e1 sin along the old first
+  // axis: which of the two boxes is the object's, the view cannot tell, so each extent is uncertain
+  // by the other times sin theta.
+  const double s = std::sin(turn);
+  for (MotionHypothesis& h : t.hypotheses) {
+    const auto n = h.state.size();
+    const double e0 = h.state(n - 2), e1 = h.state(n - 1);
+    h.covariance(n - 2, n - 2) += extent_noise * (e1 * s) * (e1 * s);
+    h.covariance(n - 1, n - 1) += extent_noise * (e0 * s) * (e0 * s);
+  }
+  combine(t);
+}
 
 Cluster ObjectTracker::cells_of_track(const Track& t, const Cluster& cells) const {
   // An established track knows its extents: cells of the measurement beyond its predicted box by
@@ -187,6 +198,10 @@ double ObjectTracker::wide_face_sigma_px(const Track& t) const {
                       (static_cast<double>(z.size() - 1) * depth * depth);
   const double steady = config_.face_steady_sigma_px;
   return std::sqrt(steady * steady + (full * full - steady * steady) * std::min(1.0, rate / config_.face_lock_rate_px));
+}
+
+double ObjectTracker::turn_extent_noise(const Track& t) const {
+  return heading_known(t) ? config_.turn_extent_noise : 0.0;
 }
 
 double ObjectTracker::axis_angle_for(const Track& t, double fit_angle) const {
@@ -358,7 +373,7 @@ double gate_for(double gate_2dof, int dof) {
 }  // namespace
 
 void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) const {
-  realign(t, axis_angle_for(t, fit_angle));
+  turn_axes(t, axis_angle_for(t, fit_angle), turn_extent_noise(t));
   // A face's end, and a still face's lower noise, only once the axes follow a known heading: along
   // an L-shape axis of a young track the ranked end moved the box off the car (docs/tracks.md, "A
   // face's end").
@@ -533,7 +548,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       cells = cells_of_track(track, m.cells);
       fit_angle = cells.size() == m.cells.size() ? m.fit_angle : fit_angle_of(cells, config_);
       Track aligned = track;
-      realign(aligned, axis_angle_for(track, fit_angle));
+      turn_axes(aligned, axis_angle_for(track, fit_angle), turn_extent_noise(track));
       const EndRows e = end_rows(aligned, cells, view_, config_);
       // Gated twice: the box's centre within gate_max_m, and the ends' Mahalanobis distance.
       if ((e.reference.centre - track.position()).norm() > gate_m) continue;

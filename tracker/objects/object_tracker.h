@@ -93,6 +93,10 @@ class ObjectTracker {
   // The angle its box axes take with this measurement: the velocity's once its direction is known,
   // else the L-shape fit's.
   double axis_angle_for(const Track& track, double fit_angle) const;
+  // How much a turn of its axes widens its extents (turn_axes): objects.turn_extent_noise once its
+  // heading is known, 0 while its axes are the L-shape fit's (on a face seen head-on that fit
+  // jitters by 10-20 deg from frame to frame, and the extents would be lost: docs/tracks.md).
+  double turn_extent_noise(const Track& track) const;
   bool in_view(const Track& track) const;
   // The cells of a measurement an established track is measured with: those inside its predicted box.
   Cluster cells_of_track(const Track& track, const Cluster& cells) const;
@@ -102,6 +106,12 @@ class ObjectTracker {
   std::vector<Track> tracks_;
   int next_id_ = 1;
 };
+
+// Turns the track's box axes to `angle` (mod pi), keeping which extent lies along which side of the
+// object (a turn of more than 45 deg swaps the axes). A turn by theta adds extent_noise times (the
+// other extent * sin theta)^2 to each extent's variance: extents measured along the old axes are
+// not those along the new ones (docs/tracks.md, "A box whose axes turn").
+void turn_axes(Track& track, double angle, double extent_noise);
 
 // The box of a track grown by `margin` contains p (bird's-eye).
 bool inside_box(const Track& track, const Eigen::Vector2d& p, double margin);

@@ -1,6 +1,7 @@
 #include "tracker/objects/object_tracker.h"
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -394,6 +395,91 @@ TEST(ObjectTracker, AStaticBoxSeenFromATurningEgoStaysStatic) {
   // A rotation left out would move it by about yaw rate x range, 3 m/s.
   EXPECT_GT(tracked, 10);
   EXPECT_LT(worst, 0.2);
+}
+
+// A track of one hypothesis, extents (4, 2) m, every variance 0.01.
+Track box_track(double axis_angle_rad) {
+  Track t;
+  t.state = Eigen::VectorXd::Zero(6);
+  t.state.tail<2>() = Eigen::Vector2d(4.0, 2.0);
+  t.covariance = 0.01 * Eigen::MatrixXd::Identity(6, 6);
+  t.hypotheses = {MotionHypothesis{t.state, t.covariance, 1.0, 1.0}};
+  t.axis_angle_rad = axis_angle_rad;
+  t.extent = {4.0, 2.0};
+  return t;
+}
+
+TEST(TurnAxes, ATurnWidensEachExtentByTheOtherTimesTheSineOfTheTurn) {
+  Track t = box_track(0.0);
+  turn_axes(t, 30.0 * kPi / 180, 1.0);
+  EXPECT_NEAR(t.axis_angle_rad, 30.0 * kPi / 180, 1e-12);
+  EXPECT_NEAR(t.covariance(4, 4), 0.01 + std::pow(2.0 * 0.5, 2), 1e-12);  // the length, by the width's 2 m
+  EXPECT_NEAR(t.covariance(5, 5), 0.01 + std::pow(4.0 * 0.5, 2), 1e-12);  // the width, by the length's 4 m
+  EXPECT_NEAR(t.covariance(0, 0), 0.01, 1e-12);                           // the centre is not touched
+  EXPECT_DOUBLE_EQ(t.extent[0], 4.0);
+
+  // 120 deg is a turn of 30 the other way with the axes swapped: the 2 m extent is now the first.
+  Track u = box_track(0.0);
+  turn_axes(u, 120.0 * kPi / 180, 1.0);
+  EXPECT_DOUBLE_EQ(u.extent[0], 2.0);
+  EXPECT_NEAR(u.covariance(4, 4), 0.01 + std::pow(4.0 * 0.5, 2), 1e-12);
+  EXPECT_NEAR(u.covariance(5, 5), 0.01 + std::pow(2.0 * 0.5, 2), 1e-12);
+
+  // No turn (mod pi) or no noise: only the angle moves.
+  for (const auto& [angle, noise] : {std::pair{kPi, 1.0}, std::pair{0.3, 0.0}}) {
+    Track w = box_track(0.0);
+    turn_axes(w, angle, noise);
+    EXPECT_NEAR(w.covariance(4, 4), 0.01, 1e-12) << angle << " rad, noise " << noise;
+    EXPECT_NEAR(w.covariance(5, 5), 0.01, 1e-12) << angle << " rad, noise " << noise;
+  }
+}
+
+// A car turning left on a circle of 15 m radius at 7.2 m/s (0.48 rad/s, 1.4 deg a frame, 3.5 m/s^2
+// across: an urban turn) from 16 m ahead, left of a standing ego, through 55 deg; perfect points and
+// the stereo sensor's noise told: the axes turn with the car every frame. Returns the mean error of
+// its extents (|length error| + |width error|, m) and of its speed (m/s) over frames 15-39, with
+// objects.turn_extent_noise at `noise`.
+std::pair<double, double> turning_car_errors(double noise) {
+  ObjectConfig config;
+  config.turn_extent_noise = noise;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  double extent_error = 0, speed_error = 0;
+  int n = 0;
+  std::set<int> ids;
+  for (int k = 0; k < 40; ++k) {
+    const double omega = 55.0 * kPi / 180 / (40 * kDt), phi = -115.0 * kPi / 180 + omega * kDt * k;  // counter-clockwise
+    const Eigen::Vector2d centre = Eigen::Vector2d(0.0, 30.0) + 15.0 * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    const double heading = phi + kPi / 2;
+    const test::BoxWorld car{centre, heading};
+    const auto& tracks = tracker.step({bin_points(car.visible_points(view, 0.03), config.cell_m)}, grid::Odometry{0.0, 0.0, kDt});
+    const Track* track = track_near(tracks, centre, 3.0);
+    if (k < 2) continue;  // tentative until its second view
+    EXPECT_NE(track, nullptr) << "frame " << k;
+    if (!track) continue;
+    ids.insert(track->id);
+    if (k >= 15) {
+      const double along = std::abs(std::cos(track->axis_angle_rad - heading));  // which extent is the length
+      const double length = along > 0.5 ? track->extent[0] : track->extent[1], width = along > 0.5 ? track->extent[1] : track->extent[0];
+      extent_error += std::abs(length - 4.5) + std::abs(width - 1.8);
+      speed_error += std::abs(track->speed_mps() - 15.0 * omega);
+      ++n;
+    }
+  }
+  EXPECT_EQ(ids.size(), 1u);
+  EXPECT_EQ(n, 25);
+  return {extent_error / std::max(n, 1), speed_error / std::max(n, 1)};
+}
+
+TEST(ObjectTracker, ATurningCarKeepsItsExtentsWhileItsAxesTurn) {
+  // The widening cannot tell a real turn from axes that were wrong, so a turning car's extents are
+  // a little looser with it; its speed is not worse. Measured: extents 0.295 m off, 0.366 on;
+  // speed 0.247 m/s off, 0.224 on.
+  const auto [extent_off, speed_off] = turning_car_errors(0.0);
+  const auto [extent_on, speed_on] = turning_car_errors(ObjectConfig{}.turn_extent_noise);
+  EXPECT_LT(extent_on, 0.45) << "off " << extent_off << " m, on " << extent_on << " m";
+  EXPECT_LT(extent_on, extent_off + 0.1) << "off " << extent_off << " m, on " << extent_on << " m";
+  EXPECT_LT(speed_on, speed_off + 0.02) << "off " << speed_off << " m/s, on " << speed_on << " m/s";
 }
 
 TEST(ObjectTracker, ASeededRunRepeatsAndTracksDieOutOfView) {
