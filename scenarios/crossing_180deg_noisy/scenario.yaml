@@ -12,11 +12,11 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
-      expect_fail: "2.59 km/h (1.62-3.54) over seeds 1-5, 1.56 without the noise: seen broadside, the car's depth smear makes its box 4.8-5.6 x 3.0-4.4 m (median from its tenth frame; 4.7 x 2.9 without the noise, truly 4.5 x 1.8); the far end across it, seen along its grazing rear face, carries that smear into the track, whose speed is 2-15 km/h off in stretches of 5-10 frames" }
+      expect_fail: "3.13 km/h (2.14-3.97) over seeds 1-5, 1.57 without the noise: seen broadside, the car's depth smear makes its box 4.7-5.7 x 2.9-4.6 m (median from its tenth frame; 4.7 x 2.9 without the noise, truly 4.5 x 1.8); the far end across it, seen along its grazing rear face, carries that smear into the track, whose speed is 2-11 km/h off in stretches of 4-10 frames" }
   - { metric: objects.target.track.speed_mae_kmh, max: 1.0,
-      expect_fail: "3.59 km/h (1.46-4.41) over seeds 1-5, 0.73 without the noise: the smear of the car's width along the ray, as for speed_mae_all_kmh" }
+      expect_fail: "3.48 km/h (0.77-4.56) over seeds 1-5, 0.74 without the noise: the smear of the car's width along the ray, as for speed_mae_all_kmh" }
   - { metric: objects.target.track.speed_converge_frames, max: 15,
-      expect_fail: "converges on none of seeds 1-5, in 9 frames without the noise: speed and heading never hold within 2 km/h and 5 deg for 10 frames, the smear of the car's width along the ray moving its box" }
+      expect_fail: "converges on seeds 1 and 4 only, in 19 and 18 frames (never on 2, 3 and 5), in 9 frames without the noise: speed and heading hold within 2 km/h and 5 deg for 10 frames late or never, the smear of the car's width along the ray moving its box" }
   - { metric: objects.target.track.orientation_mae_deg, max: 1.5,
-      expect_fail: "5.76 deg (4.10-10.88) over seeds 1-5, 0.74 without the noise: the velocity takes the smear of the far end across the car" }
+      expect_fail: "4.05 deg (0.81-10.33) over seeds 1-5, 0.73 without the noise: the velocity takes the smear of the far end across the car" }
   - { metric: objects.target.track.id_switches, max: 0 }

@@ -11,9 +11,8 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
-      expect_fail: "below the sensor's floor: 4.11 km/h (3.96-4.16) over seeds 1-5. The car enters at the image's left edge, where SGBM gives no depth in the first 64 columns: in its second visible frame its nearest corner is at column 56 (no stereo point of it), its third is its first measurement, and a velocity needs two. Those two frames count 40 km/h each for any estimator, 80 / 38 frames = 2.11 km/h on every seed; the next six start 5-14 km/h slow (its near face seen in depth)" }
+      expect_fail: "below the sensor's floor: 4.05 km/h (3.99-4.08) over seeds 1-5. The car enters at the image's left edge, where SGBM gives no depth in the first 64 columns: in its second visible frame its nearest corner is at column 56 (no stereo point of it), its third is its first measurement, and a velocity needs two. Those two frames count 40 km/h each for any estimator, 80 / 38 frames = 2.11 km/h on every seed; the next six start 5-13 km/h slow (its near face seen in depth)" }
   - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
   - { metric: objects.target.track.speed_converge_frames, max: 15 }
-  - { metric: objects.target.track.orientation_mae_deg, max: 1.5,
-      expect_fail: "1.63 deg (1.35-1.68) over seeds 1-5: at its convergence the track's heading overshoots to 47-50 deg (frames 12-22 on seed 1) and settles at 44-46 as the car recedes; the overshoot follows a velocity whose direction was 18-21 deg in frames 4-8 (the near face seen in depth)" }
+  - { metric: objects.target.track.orientation_mae_deg, max: 1.5 }
   - { metric: objects.target.track.id_switches, max: 0 }
