@@ -11,7 +11,7 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
-      expect_fail: "below the sensor's floor: 4.05 km/h (3.99-4.08) over seeds 1-5. The car enters at the image's left edge, where SGBM gives no depth in the first 64 columns: in its second visible frame its nearest corner is at column 56 (no stereo point of it), its third is its first measurement, and a velocity needs two. Those two frames count 40 km/h each for any estimator, 80 / 38 frames = 2.11 km/h on every seed; the next six start 5-13 km/h slow (its near face seen in depth)" }
+      expect_fail: "below the sensor's floor: 3.85 km/h (3.84-3.89) over seeds 1-5. The car enters at the image's left edge, where SGBM gives no depth in the first 64 columns: in its second visible frame its nearest corner is at column 56 (no stereo point of it), its third is its first measurement, and a velocity needs two. Those two frames count 40 km/h each for any estimator, 80 / 38 frames = 2.11 km/h on every seed; the next six start 5-14 km/h slow (its near face seen in depth)" }
   - { metric: objects.target.track.speed_mae_kmh, max: 1.0 }
   - { metric: objects.target.track.speed_converge_frames, max: 15 }
   - { metric: objects.target.track.orientation_mae_deg, max: 1.5 }

@@ -117,7 +117,7 @@ Box box_at(const Cluster& cluster, double angle_rad, int end_support_cells, doub
   return box;
 }
 
-Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, double min_width_m) {
+Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, double min_width_m, double max_angle_deg) {
   if (rank_points <= 0 || cluster.empty() || box.centre().norm() < 1e-9) return box;  // no ray to the box
   Box out = box;
   const Eigen::Vector2d towards = box.centre().normalized();
@@ -125,7 +125,7 @@ Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, doub
     const auto ui = static_cast<std::size_t>(i);
     const Eigen::Vector2d a = axis(box.angle_rad, i);
     const auto uj = static_cast<std::size_t>(1 - i);
-    if (std::abs(a.dot(towards)) < kHeadOnCos || box.hi[uj] - box.lo[uj] < min_width_m) continue;
+    if (std::abs(a.dot(towards)) < std::cos(radians(max_angle_deg)) - 1e-12 || box.hi[uj] - box.lo[uj] < min_width_m) continue;
     std::vector<std::pair<double, int>> along;  // (projection on a, points) of each cell, sorted along a
     along.reserve(cluster.size());
     for (const CellPoint& c : cluster) along.emplace_back(c.xz.dot(a), c.points);
@@ -202,7 +202,8 @@ ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_
                                            const HeadOnFaces& faces) {
   ReferenceMeasurement m;
   m.box = box_at(cluster, angle_rad, config.end_support_cells, config.cell_m);
-  if (faces.ranked_ends) m.box = with_face_ends(cluster, m.box, config.face_end_rank_points, config.face_min_width_m);
+  if (faces.ranked_ends)
+    m.box = with_face_ends(cluster, m.box, config.face_end_rank_points, config.face_min_width_m, config.face_end_max_angle_deg);
   m.ends = ends_seen(cluster, m.box, view, config);
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   const Eigen::Vector2d mid = m.box.centre();

@@ -50,16 +50,19 @@ struct EndsSeen {
 };
 EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& view, const ObjectConfig& config);
 
-// The box with each end that faces the camera head-on (on an axis within 20 deg of the ray to the
-// box centre) on a face at least `min_width_m` wide (the box's span along the other axis) moved
-// inwards to where `rank_points` of the cluster's points lie at or beyond it, never past the other
-// end: SGBM puts a few points in front of a face (on follow_leader's leader, 6-14 of 4,900 points
-// up to 0.2 m in front of it in frames 2-11, while the points' 40th nearest stays put), and the
-// outermost supported cell follows them. 0 points leaves the box as it is.
-Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, double min_width_m);
+// The box with each end that faces the camera (the camera lies beyond it along its axis), on an
+// axis within `max_angle_deg` of the ray to the box centre and on a face at least `min_width_m`
+// wide (the box's span along the other axis), moved inwards to where `rank_points` of the
+// cluster's points lie at or beyond it, never past the other end. SGBM puts a few points in front
+// of a face (on follow_leader's leader, 6-14 of 4,900 points up to 0.2 m in front of it in frames
+// 2-11, while the points' 40th nearest stays put), and its disparity's tails smear an oblique face
+// along the ray (crossing_225deg's front end 0.7-1.1 m ahead of the car at 20 m): the outermost
+// supported cell follows both. 0 points leaves the box as it is.
+Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, double min_width_m, double max_angle_deg = 90.0);
 
-// How a track whose heading is known measures the faces it sees head-on (object_tracker.cpp): their
-// ends where face_end_rank_points are reached (with_face_ends), and the disparity noise of those at
+// How a track whose heading is known measures the faces it sees (object_tracker.cpp): their ends
+// where face_end_rank_points are reached (with_face_ends, within face_end_max_angle_deg of the
+// ray), and the disparity noise of the head-on ones at
 // least face_min_width_m wide, which falls below face_disparity_sigma_px while their disparity
 // holds still (ObjectConfig::face_steady_sigma_px).
 struct HeadOnFaces {

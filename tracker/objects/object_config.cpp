@@ -16,10 +16,12 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       number("objects.end_support_cells", &C::end_support_cells, "[0, 20]", "cells",
              "an end of the box: the outermost cell with this many more within 1.5 cells each beyond it"),
       number("objects.face_end_rank_points", &C::face_end_rank_points, "[0, 100000]", "points",
-             "a track whose heading is known: an end facing the camera head-on is where this many stereo points "
+             "a track whose heading is known: an end facing the camera is where this many stereo points "
              "lie at or beyond it; 0: the supported end"),
       number("objects.face_min_width_m", &C::face_min_width_m, "[0, 100]", "m",
-             "face_end_rank_points applies to faces at least this wide across the ray"),
+             "face_end_rank_points applies to faces at least this wide across the ray ..."),
+      number("objects.face_end_max_angle_deg", &C::face_end_max_angle_deg, "[0, 90]", "deg",
+             "... on an axis within this of the ray to the box centre (90: every end that faces the camera)"),
       number("objects.disparity_sigma_px", &C::disparity_sigma_px, "(0, 10]", "px",
              "disparity noise of an end (eq. 15-17: depth sigma z^2 sigma_d / (b f))"),
       number("objects.face_disparity_sigma_px", &C::face_disparity_sigma_px, "(0, 10]", "px",

@@ -36,7 +36,7 @@ struct ObjectConfig {
   double fit_min_distance_m = 0.01;
   int end_support_cells = 2;          // an end of the box: the outermost cell with this many more cells close beyond it
   // A face's end, once the track's heading is known: an end that faces the camera, on an axis within
-  // 20 deg of the ray, is taken where this many of the cluster's stereo points lie at or beyond it
+  // face_end_max_angle_deg of the ray, is taken where this many of the cluster's stereo points lie at or beyond it
   // (the few points SGBM puts in front of a face are skipped); 0: the supported end above. Measured
   // over seeds 1-5 against 0 (docs/tracks.md, "A face's end"): follow_leader's track.speed_lag_frames
   // 8 -> 5 and crossing's orientation 1.49 -> 0.95 deg; the highway's tracks.mota 0.87 -> 0.85.
@@ -45,6 +45,12 @@ struct ObjectConfig {
   // narrower): without it a standing walker's track in urban_mixed was lost and retaken 3 times
   // (0-6 over seeds 1-5; never at 0 points or with this width).
   double face_min_width_m = 1.0;
+  // ... on an axis within this of the ray to the box centre. 20 deg (faces seen head-on) until the
+  // oblique faces were measured: their ends are the edge of a smear along the ray as well (SGBM's
+  // disparity tails, 1 px is 2.2 m of depth at 20 m). Measured over seeds 1-5 (docs/tracks.md, "A
+  // face's end"): 47 of the 54 object-layer checks against 46 at 20 deg, crossing_225deg's
+  // orientation 1.59 -> 0.95 deg; on the 120 crossing cases the mean track.speed_mae_all_kmh 3.30 -> 3.23.
+  double face_end_max_angle_deg = 90.0;
   // Stereo noise of one end (eq. 15-17 of the paper): depth sigma z^2 sigma_d / (b f), lateral z sigma_px / f.
   double disparity_sigma_px = 1.0;  // measured: 0.25 px made the tracks follow the noise (docs/tracks.md)
   double face_disparity_sigma_px = 1.0;  // an end that faces the camera

@@ -125,14 +125,31 @@ TEST(FaceEnds, AHeadOnFaceEndSkipsTheFewPointsInFrontOfIt) {
   EXPECT_NEAR(with_face_ends(dense, box_at(dense, kPi / 2, 2, 0.1), 25, 1.0).lo[0], 11.8, 1e-9);
 }
 
-TEST(FaceEnds, EndsOfAnAxisObliqueToTheRayStay) {
+TEST(FaceEnds, EndsOfAnAxisFartherFromTheRayThanTheAngleStay) {
   const Cluster c = rear_face_with_strays(4);
   const Box box = box_at(c, kPi / 4, 2, 0.1);  // both axes 45 deg from the ray
-  const Box face = with_face_ends(c, box, 25, 1.0);
+  const Box face = with_face_ends(c, box, 25, 1.0, 20.0);
   for (int i = 0; i < 2; ++i) {
     EXPECT_NEAR(face.lo[static_cast<std::size_t>(i)], box.lo[static_cast<std::size_t>(i)], 1e-12);
     EXPECT_NEAR(face.hi[static_cast<std::size_t>(i)], box.hi[static_cast<std::size_t>(i)], 1e-12);
   }
+}
+
+// A face seen obliquely: 1.8 m wide, 12 m ahead, its axis 35 deg from the ray, 10 points a cell;
+// in front of it along that axis the smear SGBM's disparity tails put there (3 cells of 4 points, up
+// to 0.3 m out). Within 90 deg of the ray its end is ranked past the smear; within 20 it is not.
+TEST(FaceEnds, AnObliqueFacesEndSkipsTheSmearInFrontOfItWithinTheAngle) {
+  const Eigen::Vector2d a1 = axis(kPi / 4, 0), a2 = axis(kPi / 4, 1);
+  const Eigen::Vector2d start(2.0, 12.0);
+  Cluster c;
+  for (int k = 0; k <= 18; ++k) c.push_back({start + 0.1 * k * a2, 10});
+  for (int k = 1; k <= 3; ++k) c.push_back({start + 0.9 * a2 - 0.1 * k * a1, 4});
+  const Box box = box_at(c, kPi / 4, 2, 0.1);
+  const double face = start.dot(a1);
+  ASSERT_GT(box.lo[0], 0.0) << "the end faces the camera";
+  EXPECT_NEAR(box.lo[0], face - 0.3, 1e-9) << "the supported end follows the smear";
+  EXPECT_NEAR(with_face_ends(c, box, 25, 1.0, 90.0).lo[0], face, 1e-9);
+  EXPECT_NEAR(with_face_ends(c, box, 25, 1.0, 20.0).lo[0], box.lo[0], 1e-12);
 }
 
 TEST(Reference, AnEndSeenAloneIsShiftedByTheKnownExtent) {

@@ -1,7 +1,6 @@
 #include "tracker/objects/object_tracker.h"
 
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -438,7 +437,10 @@ TEST(TurnAxes, ATurnWidensEachExtentByTheOtherTimesTheSineOfTheTurn) {
 // across: an urban turn) from 16 m ahead, left of a standing ego, through 55 deg; perfect points and
 // the stereo sensor's noise told: the axes turn with the car every frame. Returns the mean error of
 // its extents (|length error| + |width error|, m) and of its speed (m/s) over frames 15-39, with
-// objects.turn_extent_noise at `noise`.
+// objects.turn_extent_noise at `noise`. Each ground point stands for the image rows above it (a
+// car's side at 16 m is about 50 rows high), so that a face's ranked end (face_end_rank_points) is
+// a few points of its foot, as on the bench, not 0.75 m of it.
+constexpr int kRowsPerPoint = 40;
 std::pair<double, double> turning_car_errors(double noise) {
   ObjectConfig config;
   config.turn_extent_noise = noise;
@@ -452,7 +454,9 @@ std::pair<double, double> turning_car_errors(double noise) {
     const Eigen::Vector2d centre = Eigen::Vector2d(0.0, 30.0) + 15.0 * Eigen::Vector2d(std::cos(phi), std::sin(phi));
     const double heading = phi + kPi / 2;
     const test::BoxWorld car{centre, heading};
-    const auto& tracks = tracker.step({bin_points(car.visible_points(view, 0.03), config.cell_m)}, grid::Odometry{0.0, 0.0, kDt});
+    Cluster cells = bin_points(car.visible_points(view, 0.03), config.cell_m);
+    for (CellPoint& c : cells) c.points *= kRowsPerPoint;
+    const auto& tracks = tracker.step({cells}, grid::Odometry{0.0, 0.0, kDt});
     const Track* track = track_near(tracks, centre, 3.0);
     if (k < 2) continue;  // tentative until its second view
     EXPECT_NE(track, nullptr) << "frame " << k;
@@ -473,11 +477,11 @@ std::pair<double, double> turning_car_errors(double noise) {
 
 TEST(ObjectTracker, ATurningCarKeepsItsExtentsWhileItsAxesTurn) {
   // The widening cannot tell a real turn from axes that were wrong, so a turning car's extents are
-  // a little looser with it; its speed is not worse. Measured: extents 0.295 m off, 0.366 on;
-  // speed 0.247 m/s off, 0.224 on.
+  // a little looser with it; its speed is not worse. Measured: extents 0.278 m off, 0.288 on;
+  // speed 0.296 m/s off, 0.265 on.
   const auto [extent_off, speed_off] = turning_car_errors(0.0);
   const auto [extent_on, speed_on] = turning_car_errors(ObjectConfig{}.turn_extent_noise);
-  EXPECT_LT(extent_on, 0.45) << "off " << extent_off << " m, on " << extent_on << " m";
+  EXPECT_LT(extent_on, 0.4) << "off " << extent_off << " m, on " << extent_on << " m";
   EXPECT_LT(extent_on, extent_off + 0.1) << "off " << extent_off << " m, on " << extent_on << " m";
   EXPECT_LT(speed_on, speed_off + 0.02) << "off " << speed_off << " m/s, on " << speed_on << " m/s";
 }
