@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // An axis within 20 deg of the ray is seen head-on at its end that faces the camera: a face whose
-// pixels share one disparity (the face noise below and with_face_ends).
+// pixels share one disparity (the face noise below).
 constexpr double kHeadOnCos = 0.94;  // cos 20 deg
 double radians(double deg) { return deg * kPi / 180.0; }
 
@@ -121,11 +121,12 @@ Box with_face_ends(const Cluster& cluster, const Box& box, int rank_points, doub
   if (rank_points <= 0 || cluster.empty() || box.centre().norm() < 1e-9) return box;  // no ray to the box
   Box out = box;
   const Eigen::Vector2d towards = box.centre().normalized();
+  const double min_cos = std::cos(radians(max_angle_deg)) - 1e-12;  // 90 deg: every axis, the ray's normal too
   for (int i = 0; i < 2; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const Eigen::Vector2d a = axis(box.angle_rad, i);
     const auto uj = static_cast<std::size_t>(1 - i);
-    if (std::abs(a.dot(towards)) < std::cos(radians(max_angle_deg)) - 1e-12 || box.hi[uj] - box.lo[uj] < min_width_m) continue;
+    if (std::abs(a.dot(towards)) < min_cos || box.hi[uj] - box.lo[uj] < min_width_m) continue;
     std::vector<std::pair<double, int>> along;  // (projection on a, points) of each cell, sorted along a
     along.reserve(cluster.size());
     for (const CellPoint& c : cluster) along.emplace_back(c.xz.dot(a), c.points);
