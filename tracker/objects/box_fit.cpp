@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -65,12 +66,15 @@ Eigen::Vector2d Box::centre() const {
   return 0.5 * (lo[0] + hi[0]) * axis(angle_rad, 0) + 0.5 * (lo[1] + hi[1]) * axis(angle_rad, 1);
 }
 
-Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m) {
+Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m, const std::vector<double>& heights_m) {
   std::map<std::pair<std::int64_t, std::int64_t>, CellPoint> cells;  // ordered: the same cluster every run
-  for (const Eigen::Vector2d& p : points_xz) {
+  const bool heights = heights_m.size() == points_xz.size();
+  for (std::size_t i = 0; i < points_xz.size(); ++i) {
+    const Eigen::Vector2d& p = points_xz[i];
     const auto key = std::make_pair(static_cast<std::int64_t>(std::floor(p.x() / cell_m)),
                                     static_cast<std::int64_t>(std::floor(p.y() / cell_m)));
     CellPoint& c = cells[key];
+    if (heights) c.top_m = c.points == 0 ? heights_m[i] : std::max(c.top_m, heights_m[i]);
     c.xz += p;
     ++c.points;
   }
@@ -81,6 +85,12 @@ Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m)
     out.push_back(c);
   }
   return out;
+}
+
+double highest_m(const Cluster& cluster) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (const CellPoint& c : cluster) top = std::max(top, c.top_m);
+  return top;
 }
 
 double l_shape_angle(const Cluster& cluster, double step_deg, double min_distance_m) {

@@ -6,6 +6,7 @@
 // of its first axis a1 = (cos, sin) in [0, pi) and its second axis a2 = (-sin, cos); extents,
 // ends and centres are along those axes.
 #include <array>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -14,15 +15,22 @@
 
 namespace pgt::objects {
 
-// One occupied lattice cell of a cluster: its mean point and how many points fell in it.
+// One occupied lattice cell of a cluster: its mean point, how many points fell in it and the
+// highest of them above the road (+infinity where the points came without heights).
 struct CellPoint {
   Eigen::Vector2d xz = Eigen::Vector2d::Zero();
   int points = 0;
+  double top_m = std::numeric_limits<double>::infinity();
 };
 using Cluster = std::vector<CellPoint>;
 
-// Bins bird's-eye points on a lattice of `cell_m` (each cell keeps the mean of its points).
-Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m);
+// Bins bird's-eye points on a lattice of `cell_m`: each cell keeps the mean of its points and,
+// given each point's height above the road in `heights_m` (one per point; empty: not known), the
+// highest.
+Cluster bin_points(const std::vector<Eigen::Vector2d>& points_xz, double cell_m, const std::vector<double>& heights_m = {});
+
+// The highest point of the cluster above the road (+infinity where not known).
+double highest_m(const Cluster& cluster);
 
 // The L-shape fit of Zhang et al. (IV 2017), search-based with the closeness criterion: the angle
 // in [0, pi/2) whose rectangle's edges the cells lie closest to, each cell scoring 1 / its distance

@@ -93,6 +93,9 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       number("objects.max_misses", &C::max_misses, "[0, 1000]", "frames", "deleted after this many frames without a measurement"),
       number("objects.min_cluster_cells", &C::min_cluster_cells, "[1, 100000]", "cells",
              "clusters with fewer bird's-eye cells are not measured"),
+      number("objects.min_top_m", &C::min_top_m, "[0, 10]", "m",
+             "a measurement starts a track only if its highest point is this far above the road or more "
+             "(kerbs and road clutter are lower); 0: every measurement may"),
   });
   return table;
 }

@@ -138,6 +138,15 @@ struct ObjectConfig {
   int confirm_window = 5;       // ... within this many frames of its birth
   int max_misses = 5;           // deleted after this many frames without a measurement
   int min_cluster_cells = 3;    // clusters with fewer bird's-eye cells are not measured
+  // A measurement starts a track only if its highest point is at least this above the road (the
+  // ego frame's y, as the reconstruction's heights). Kerbs, the raised sidewalk and road clutter
+  // that pass the obstacle test stay below it (0.21-0.33 m on urban_mixed's sidewalk beside the
+  // image's right edge, patches that hold their place in the image and so read the ego's speed);
+  // a walker, a cyclist or a car is taller. Such low clusters still measure the tracks they
+  // belong to. Measured over seeds 1-5 against 0 (docs/tracks.md, "Too low to be a road user"):
+  // urban_mixed's false tracks 1.22 -> 0.84 a frame, the highway's 0.10 -> 0.01, the object-layer
+  // checks as they were (47 of 54).
+  double min_top_m = 0.5;
 };
 
 // What the sensor is, as the pipeline derives it from the camera and the stereo front end: not

@@ -612,10 +612,12 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   }
   tracks_ = std::move(alive);
 
-  // New tracks from the measurements no track took, unless they lie inside an established track.
+  // New tracks from the measurements no track took, unless they lie inside an established track
+  // or are too low to be a road user (objects.min_top_m).
   for (std::size_t k = 0; k < measurements.size(); ++k) {
     if (measured[k]) continue;
     const Measurement& m = measurements[k];
+    if (highest_m(m.cells) < config_.min_top_m) continue;
     bool inside = false;  // its centroid (the bounding circle's centre) inside an established track
     for (const Track& t : tracks_) inside = inside || (t.reported() && inside_box(t, m.centre, config_.merge_margin_m));
     if (inside) continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -32,6 +33,17 @@ TEST(BinPoints, KeepsTheMeanOfEachCellInOrder) {
   EXPECT_NEAR(c[0].xz.x(), 0.02, 1e-12);
   EXPECT_NEAR(c[0].xz.y(), 0.03, 1e-12);
   EXPECT_EQ(c[1].points, 1);
+}
+
+TEST(BinPoints, KeepsTheHighestPointOfEachCell) {
+  const Cluster c = bin_points({{0.01, 0.02}, {0.03, 0.04}, {0.25, 0.05}}, 0.1, {0.4, 1.3, 0.2});
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_DOUBLE_EQ(c[0].top_m, 1.3);
+  EXPECT_DOUBLE_EQ(c[1].top_m, 0.2);
+  EXPECT_DOUBLE_EQ(highest_m(c), 1.3);
+  // Without heights nothing is known, and no test of height holds a cluster back.
+  const Cluster unknown = bin_points({{0.01, 0.02}}, 0.1);
+  EXPECT_EQ(highest_m(unknown), std::numeric_limits<double>::infinity());
 }
 
 TEST(LShape, FindsTheHeadingOfTheVisibleL) {

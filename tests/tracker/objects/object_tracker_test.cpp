@@ -1,5 +1,6 @@
 #include "tracker/objects/object_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -256,6 +257,54 @@ TEST(ObjectTracker, AFaceWhoseDisparityMovesIsNotBelievedSteady) {
   const double believed = locked_approach_error(10.0, v);
   EXPECT_LT(on, 1.15 * off + 0.05) << "off " << off << " m/s, on " << on << " m/s";
   EXPECT_GT(believed, 1.5 * on) << "on " << on << " m/s, believed steady " << believed << " m/s";
+}
+
+// The same cluster, every point at `height_m` above the road: a 1.5 x 0.4 m patch 18 m ahead and
+// 8 m right, fixed in the image (the ego drives at 3 m/s, so over the ground it moves with the
+// ego, as the sidewalk clutter of urban_mixed does). Returns the reported tracks after 20 frames.
+int reported_tracks_of_a_patch(double height_m, double min_top_m) {
+  ObjectConfig config;
+  config.min_top_m = min_top_m;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  const test::BoxWorld patch{{8.0, 18.0}, 0.0, 1.5, 0.4};
+  std::size_t reported = 0;
+  for (int k = 0; k < 20; ++k) {
+    const auto points = patch.visible_points(view, 0.03);
+    const std::vector<double> heights(points.size(), height_m);
+    const auto& tracks = tracker.step({bin_points(points, config.cell_m, heights)}, grid::Odometry{3.0, 0.0, kDt});
+    reported = static_cast<std::size_t>(std::count_if(tracks.begin(), tracks.end(), [](const Track& t) { return t.reported(); }));
+  }
+  return static_cast<int>(reported);
+}
+
+TEST(ObjectTracker, AClusterLowerThanARoadUserStartsNoTrack) {
+  EXPECT_EQ(reported_tracks_of_a_patch(0.3, ObjectConfig{}.min_top_m), 0);  // a kerb's height
+  EXPECT_EQ(reported_tracks_of_a_patch(1.0, ObjectConfig{}.min_top_m), 1);  // a walker's
+  EXPECT_EQ(reported_tracks_of_a_patch(0.3, 0.0), 1);                       // the test off
+}
+
+TEST(ObjectTracker, ALowClusterStillMeasuresAnEstablishedTrack) {
+  // A car drives away at 8 m/s; in frames 20-24 the cluster of it holds only its points below
+  // 0.5 m (as when the reconstruction cuts its body off). The height test holds back new tracks
+  // only: the car's track is measured in those frames as in every other, and it stays one track.
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  std::set<int> ids;
+  for (int k = 0; k < 40; ++k) {
+    const test::BoxWorld car{{2.0, 12.0 + 8.0 * kDt * k}, kPi / 2};
+    const auto points = car.visible_points(view, 0.03);
+    const bool low = k >= 20 && k < 25;
+    const auto& tracks = tracker.step({bin_points(points, config.cell_m, std::vector<double>(points.size(), low ? 0.3 : 1.4))},
+                                      grid::Odometry{0.0, 0.0, kDt});
+    const Track* t = track_near(tracks, car.centre, 2.0);
+    if (k < 5) continue;
+    ASSERT_NE(t, nullptr) << "frame " << k;
+    ids.insert(t->id);
+    if (low) EXPECT_EQ(t->status, TrackStatus::kConfirmed) << "frame " << k;
+  }
+  EXPECT_EQ(ids.size(), 1u);
 }
 
 TEST(ObjectTracker, ACarPassingAPostJoinedToItInOneClusterKeepsItsBox) {
