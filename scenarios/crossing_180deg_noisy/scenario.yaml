@@ -12,11 +12,11 @@ odometry: { speed_noise_mps: 0.0, yaw_rate_noise_dps: 0.0 }
 tracker: { particles_per_cell: 50 }
 checks:
   - { metric: objects.target.track.speed_mae_all_kmh, max: 2.0,
-      expect_fail: "2.26 km/h (2.00-3.98) over seeds 1-5, 1.53 without the noise: seen broadside, the car's depth smear makes its box 4.7-5.6 x 2.9-4.6 m (median from its tenth frame; 4.7 x 2.9 without the noise, truly 4.5 x 1.8); the far end across it, seen along its grazing rear face, carries that smear into the track, whose speed is 3-7 km/h off in stretches of 3-5 frames after its first eight" }
+      expect_fail: "2.26 km/h (2.02-3.98) over seeds 1-5, 1.53 without the noise: seen broadside, the car's depth smear makes its box 4.6-5.6 x 2.9-5.2 m (median from its tenth frame; 4.7 x 2.9 without the noise, truly 4.5 x 1.8); the far end across it, seen along its grazing rear face, carries that smear into the track, whose speed is 3-7 km/h off in stretches of 3-5 frames after its first eight" }
   - { metric: objects.target.track.speed_mae_kmh, max: 1.0,
-      expect_fail: "2.99 km/h (0.81-4.09) over seeds 1-5, 0.67 without the noise: the smear of the car's width along the ray, as for speed_mae_all_kmh" }
+      expect_fail: "1.90 km/h (0.81-4.13) over seeds 1-5, 0.67 without the noise: the smear of the car's width along the ray, as for speed_mae_all_kmh" }
   - { metric: objects.target.track.speed_converge_frames, max: 15,
-      expect_fail: "converges on seeds 1 and 5 only, in 19 and 20 frames (never on 2, 3 and 4), in 9 frames without the noise: speed and heading hold within 2 km/h and 5 deg for 10 frames late or never, the smear of the car's width along the ray moving its box" }
+      expect_fail: "converges on seeds 1, 2 and 5 only, in 19, 14 and 20 frames (never on 3 and 4), in 9 frames without the noise: speed and heading hold within 2 km/h and 5 deg for 10 frames late or never, the smear of the car's width along the ray moving its box" }
   - { metric: objects.target.track.orientation_mae_deg, max: 1.5,
-      expect_fail: "4.12 deg (0.37-10.23) over seeds 1-5, 0.74 without the noise: the velocity takes the smear of the far end across the car" }
+      expect_fail: "4.12 deg (0.36-7.14) over seeds 1-5, 0.74 without the noise: the velocity takes the smear of the far end across the car" }
   - { metric: objects.target.track.id_switches, max: 0 }

@@ -85,6 +85,9 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       number("objects.merge_margin_m", &C::merge_margin_m, "[0, 10]", "m",
              "clusters mostly inside a confirmed track's box grown by this are one measurement"),
       number("objects.merge_fraction", &C::merge_fraction, "(0, 1]", "-", "\"mostly\": this share of a cluster's cells"),
+      number("objects.merge_smear_sigmas", &C::merge_smear_sigmas, "[0, 10]", "sigma",
+             "... a cell also inside if moving it away from the camera along its ray by this many sigmas of its "
+             "depth noise takes it into the box (SGBM's smear in front of a face); 0: off"),
       number("objects.grid_feedback", &C::grid_feedback, "[0, 1]", "-",
              "share of the particles in a confirmed moving track's box whose velocity is redrawn around the "
              "track's each frame (0: off, the grid stays the paper's)"),

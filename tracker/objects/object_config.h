@@ -123,6 +123,16 @@ struct ObjectConfig {
   double max_speed_mps = 60.0;  // the fastest object tracked (over the ground, either way: 216 km/h)
   double merge_margin_m = 0.5;  // clusters mostly inside a confirmed track's box grown by this are one measurement
   double merge_fraction = 0.5;  // "mostly": this share of the cluster's cells
+  // ... where a cell in front of a box at least face_min_width_m wide across the ray (a vehicle's)
+  // also counts as inside if moving it away from the camera along its ray by up to this many
+  // sigmas of its depth noise (z^2 disparity_sigma_px / (b f)) takes it into that box: SGBM smears
+  // a face along the ray, and the points it puts in front of the face are the face's. A box that
+  // holds enough of a cluster itself still owns it first. The same test keeps such points from
+  // starting a track inside an established one. Measured over seeds 1-5 against 0 (docs/tracks.md,
+  // "A face's smear"): the highway's oncoming car 57.7 -> 38.6 km/h (its measured floor),
+  // urban_mixed's MOTA 0.39 -> 0.54, the 120 crossing cases' id switches 9 -> 5; 47 of the 54
+  // object-layer checks as before.
+  double merge_smear_sigmas = 1.0;
 
   // --- Feedback to the grid (beyond the paper's grid; off by default, so the grid's estimates stay
   // the paper's): this share of the particles inside a confirmed, measured, moving track's box has

@@ -176,6 +176,40 @@ bool inside_box(const Track& t, const Eigen::Vector2d& p, double margin) {
          std::abs(d.dot(axis(t.axis_angle_rad, 1))) <= 0.5 * t.extent[1] + margin;
 }
 
+bool inside_box_or_its_smear(const Track& t, const Eigen::Vector2d& p, double margin, double reach_m) {
+  if (inside_box(t, p, margin)) return true;
+  if (reach_m <= 0 || p.norm() < 1e-9) return false;
+  // The segment p + s u, s in [0, reach_m], clipped to each axis's slab of the grown box.
+  const Eigen::Vector2d u = p.normalized(), d = p - t.position();
+  double from = 0, to = reach_m;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector2d a = axis(t.axis_angle_rad, i);
+    const double half = 0.5 * t.extent[static_cast<std::size_t>(i)] + margin, offset = d.dot(a), step = u.dot(a);
+    if (std::abs(step) < 1e-12) {
+      if (std::abs(offset) > half) return false;
+      continue;
+    }
+    const double s0 = (-half - offset) / step, s1 = (half - offset) / step;
+    from = std::max(from, std::min(s0, s1));
+    to = std::min(to, std::max(s0, s1));
+    if (from > to) return false;
+  }
+  return true;
+}
+
+double ObjectTracker::smear_reach_m(const Track& t, const Eigen::Vector2d& p) const {
+  // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
+  // ends): the smear in front of a walker would reach the walker it passes behind or before.
+  const double range = t.position().norm();
+  if (range < 1e-9) return 0.0;
+  const Eigen::Vector2d across(-t.position().y() / range, t.position().x() / range);
+  double width = 0;
+  for (int i = 0; i < 2; ++i) width += t.extent[static_cast<std::size_t>(i)] * std::abs(axis(t.axis_angle_rad, i).dot(across));
+  if (width < config_.face_min_width_m) return 0.0;
+  const double depth = std::max(p.y(), 0.5);
+  return config_.merge_smear_sigmas * depth * depth * config_.disparity_sigma_px / (view_.baseline_m * view_.focal_px);
+}
+
 ObjectTracker::ObjectTracker(const ObjectConfig& config, const SensorView& view) : config_(config), view_(view) {}
 
 bool ObjectTracker::heading_known(const Track& t) const {
@@ -488,25 +522,36 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     t.measurement = -1;
   }
 
-  // Fragments: a cluster mostly inside a confirmed track's box (grown by the margin) belongs to the
-  // track that holds most of it; the clusters of one track are one measurement.
+  // Fragments: a cluster mostly inside a confirmed track's box (grown by the margin, and reached by
+  // its cells' smear along their rays) belongs to the track that holds most of it; the clusters of
+  // one track are one measurement.
   std::vector<int> usable;
   for (std::size_t k = 0; k < clusters.size(); ++k)
     if (static_cast<int>(clusters[k].size()) >= config_.min_cluster_cells) usable.push_back(static_cast<int>(k));
+  // A box that holds the cluster itself comes first: the smear only decides where no box does (a
+  // car in front of another on the same ray is within the farther one's smear at range).
   std::vector<int> owner(clusters.size(), -1);
   for (const int k : usable) {
-    int best = -1, best_inside = 0;
-    const auto [centre, radius] = bounding_circle(clusters[static_cast<std::size_t>(k)]);
+    const Cluster& cluster = clusters[static_cast<std::size_t>(k)];
+    int best = -1, best_inside = 0, best_smeared = -1, best_with_smear = 0;
+    const auto [centre, radius] = bounding_circle(cluster);
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
       if (!tracks_[t].reported()) continue;
+      const double smear = smear_reach_m(tracks_[t], centre + Eigen::Vector2d(0.0, radius));  // its farthest cell's, at most
       const double reach = 0.5 * std::hypot(tracks_[t].extent[0], tracks_[t].extent[1]) + config_.merge_margin_m;
-      if ((centre - tracks_[t].position()).norm() > reach + radius) continue;  // no cell can be inside
-      int inside = 0;
-      for (const CellPoint& c : clusters[static_cast<std::size_t>(k)]) inside += inside_box(tracks_[t], c.xz, config_.merge_margin_m);
+      if ((centre - tracks_[t].position()).norm() > reach + radius + smear) continue;  // no cell can be inside
+      int inside = 0, with_smear = 0;
+      for (const CellPoint& c : cluster) {
+        const bool in = inside_box(tracks_[t], c.xz, config_.merge_margin_m);
+        inside += in;
+        with_smear += in || inside_box_or_its_smear(tracks_[t], c.xz, config_.merge_margin_m, smear_reach_m(tracks_[t], c.xz));
+      }
       if (inside > best_inside) best = static_cast<int>(t), best_inside = inside;
+      if (with_smear > best_with_smear) best_smeared = static_cast<int>(t), best_with_smear = with_smear;
     }
-    if (best >= 0 && best_inside >= config_.merge_fraction * static_cast<double>(clusters[static_cast<std::size_t>(k)].size()))
-      owner[static_cast<std::size_t>(k)] = best;
+    const double needed = config_.merge_fraction * static_cast<double>(cluster.size());
+    if (best >= 0 && best_inside >= needed) owner[static_cast<std::size_t>(k)] = best;
+    else if (best_smeared >= 0 && best_with_smear >= needed) owner[static_cast<std::size_t>(k)] = best_smeared;
   }
   std::vector<Measurement> measurements;
   std::vector<int> group_of_track(tracks_.size(), -1);
@@ -618,8 +663,9 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     if (measured[k]) continue;
     const Measurement& m = measurements[k];
     if (highest_m(m.cells) < config_.min_top_m) continue;
-    bool inside = false;  // its centroid (the bounding circle's centre) inside an established track
-    for (const Track& t : tracks_) inside = inside || (t.reported() && inside_box(t, m.centre, config_.merge_margin_m));
+    bool inside = false;  // its centroid (the bounding circle's centre) inside an established track, or its smear
+    for (const Track& t : tracks_)
+      inside = inside || (t.reported() && inside_box_or_its_smear(t, m.centre, config_.merge_margin_m, smear_reach_m(t, m.centre)));
     if (inside) continue;
     Track t = start(m.cells, m.fit_angle, odometry.speed_mps);
     t.measurement = m.clusters.front();

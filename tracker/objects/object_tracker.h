@@ -100,6 +100,10 @@ class ObjectTracker {
   bool in_view(const Track& track) const;
   // The cells of a measurement an established track is measured with: those inside its predicted box.
   Cluster cells_of_track(const Track& track, const Cluster& cells) const;
+  // How far towards the camera the stereo noise smears a point at p of the track's box:
+  // objects.merge_smear_sigmas sigmas of its depth (z^2 disparity_sigma_px / (b f)), m; 0 for a
+  // box narrower across the ray than objects.face_min_width_m (a walker's, a post's).
+  double smear_reach_m(const Track& track, const Eigen::Vector2d& p) const;
 
   ObjectConfig config_;
   SensorView view_;
@@ -115,5 +119,9 @@ void turn_axes(Track& track, double angle, double extent_noise);
 
 // The box of a track grown by `margin` contains p (bird's-eye).
 bool inside_box(const Track& track, const Eigen::Vector2d& p, double margin);
+// ... or contains a point of the segment from p away from the camera (the origin) along its ray,
+// `reach_m` long: p may be a point of the box's surface that the stereo noise moved towards the
+// camera by up to reach_m.
+bool inside_box_or_its_smear(const Track& track, const Eigen::Vector2d& p, double margin, double reach_m);
 
 }  // namespace pgt::objects

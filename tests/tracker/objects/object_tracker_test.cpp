@@ -618,5 +618,122 @@ TEST(ObjectTracker, TwoFragmentsOfOneCarAreOneMeasurement) {
   EXPECT_LT(last_error, 0.1);
 }
 
+TEST(InsideBoxOrItsSmear, APointInFrontOfTheBoxIsInsideWithinTheReachAlongItsRay) {
+  // A 4.5 x 1.8 m box along z, centred 10 m ahead: its near face at z = 7.75.
+  Track t;
+  t.state = Eigen::VectorXd::Zero(6);
+  t.state.head<2>() = Eigen::Vector2d(0.0, 10.0);
+  t.extent = {4.5, 1.8};
+  t.axis_angle_rad = kPi / 2;
+  const Eigen::Vector2d ahead(0.0, 7.0);  // 0.75 m in front of the face, on the ray through the box
+  EXPECT_FALSE(inside_box_or_its_smear(t, ahead, 0.0, 0.0));
+  EXPECT_FALSE(inside_box_or_its_smear(t, ahead, 0.0, 0.7));
+  EXPECT_TRUE(inside_box_or_its_smear(t, ahead, 0.0, 0.8));
+  EXPECT_TRUE(inside_box_or_its_smear(t, ahead, 0.5, 0.3));  // the margin takes 0.5 m, the reach the rest
+  // Beside the box, its ray passes the box by: no reach brings it in.
+  EXPECT_FALSE(inside_box_or_its_smear(t, {3.0, 7.0}, 0.0, 50.0));
+  // Beyond the box (farther from the camera), the smear does not reach back towards it.
+  EXPECT_FALSE(inside_box_or_its_smear(t, {0.0, 13.0}, 0.0, 50.0));
+  // Oblique rays: from (1.2, 6) the points (1.2, 6) + s (0.196, 0.981) never come within the box's
+  // |x| <= 0.9; from (-0.5, 6), x = -0.5 - 0.083 s and z = 6 + 0.997 s, in the box from s = 1.76
+  // (z = 7.75, x = -0.65).
+  EXPECT_FALSE(inside_box_or_its_smear(t, {1.2, 6.0}, 0.0, 50.0));
+  EXPECT_FALSE(inside_box_or_its_smear(t, {-0.5, 6.0}, 0.0, 1.7));
+  EXPECT_TRUE(inside_box_or_its_smear(t, {-0.5, 6.0}, 0.0, 1.8));
+}
+
+TEST(ObjectTracker, TheSmearInFrontOfAFaceStartsNoTrack) {
+  // A car drives away at 8 m/s, 2 m right of the camera, seen at its rear face; from frame 15 on
+  // the reconstruction cuts the points SGBM smeared 1.2-1.4 m in front of that face (a 1 m strip)
+  // off as a cluster of their own. That is 0.7-0.9 m beyond the box's 0.5 m margin, within one
+  // sigma of the depth noise (1.1 m at 14 m, 2.3 m at 20 m): the strip is the face's, and no track
+  // starts on it. With the smear's reach off, it starts one.
+  auto tracks_seen = [](double smear_sigmas) {
+    ObjectConfig config;
+    config.merge_smear_sigmas = smear_sigmas;
+    const SensorView view;
+    ObjectTracker tracker(config, view);
+    std::set<int> ids;
+    for (int k = 0; k < 30; ++k) {
+      const test::BoxWorld car{{2.0, 14.0 + 8.0 * kDt * k}, kPi / 2};
+      std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
+      if (k >= 15) {
+        const double face = car.centre.y() - 2.25;
+        std::vector<Eigen::Vector2d> strip;
+        for (double x = 1.5; x <= 2.5; x += 0.03)
+          for (double gap = 1.2; gap <= 1.4; gap += 0.05) strip.emplace_back(x, face - gap);
+        clusters.push_back(bin_points(strip, config.cell_m));
+      }
+      for (const Track& t : tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt}))
+        if (t.reported()) ids.insert(t.id);
+    }
+    return ids.size();
+  };
+  EXPECT_EQ(tracks_seen(ObjectConfig{}.merge_smear_sigmas), 1u);
+  EXPECT_GT(tracks_seen(0.0), 1u);
+}
+
+TEST(ObjectTracker, ACarInFrontOfAnotherOnTheSameRayKeepsItsOwnTrack) {
+  // A 2.5 m wide truck drives away at 10 m/s, its rear face 13 m ahead, tracked from frame 0; from
+  // frame 5 a 2 m long car drives 1 m in front of it at the same speed, on the same ray, hiding
+  // the middle of the truck's rear face. Each is seen at its rear face only, where its track sits.
+  // As they recede, the car's face, 3 m in front of the truck's, comes within the truck's smear
+  // (one sigma of depth is 2.5 m at 21 m, 5 m at 30 m) while it stays inside the car's own box: a
+  // box that holds the cluster itself owns it, so both keep their tracks to the end.
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  std::set<int> ids;
+  for (int k = 0; k < 60; ++k) {
+    const double z = 10.0 * kDt * k;
+    const test::BoxWorld truck{{0.0, 17.0 + z}, kPi / 2, 8.0, 2.5}, car{{0.0, 11.0 + z}, kPi / 2, 2.0, 1.8};
+    std::vector<Eigen::Vector2d> truck_points = truck.visible_points(view, 0.03);
+    std::vector<Cluster> clusters;
+    if (k >= 5) {
+      const double half_tan = 0.9 / (car.centre.y() - 1.0);  // the car's rear face hides |x / z| below this
+      std::vector<Eigen::Vector2d> seen;
+      for (const auto& p : truck_points)
+        if (std::abs(p.x() / p.y()) > half_tan) seen.push_back(p);
+      truck_points = seen;
+      clusters.push_back(bin_points(car.visible_points(view, 0.03), config.cell_m));
+    }
+    clusters.insert(clusters.begin(), bin_points(truck_points, config.cell_m));
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    if (k < 15) continue;
+    const Track* on_truck = track_near(tracks, {0.0, truck.centre.y() - 4.0}, 1.0);
+    const Track* on_car = track_near(tracks, {0.0, car.centre.y() - 1.0}, 1.0);
+    ASSERT_TRUE(on_truck && on_car && on_truck != on_car) << "frame " << k;
+    ids.insert(on_truck->id), ids.insert(on_car->id);
+    EXPECT_EQ(on_car->status, TrackStatus::kConfirmed) << "frame " << k;
+    EXPECT_EQ(on_truck->status, TrackStatus::kConfirmed) << "frame " << k;
+  }
+  EXPECT_EQ(ids.size(), 2u);
+}
+
+TEST(ObjectTracker, AWalkerInFrontOfAnotherIsNotTheOthersSmear) {
+  // A walker stands 10.8 m ahead; from frame 20 on a second one stands 0.8 m in front of it, on the
+  // same ray (pedestrians_passing's crossing walkers). The near one is within the far one's margin
+  // and smear (0.5 m + 0.65 m at 10.8 m), but a walker's box is narrower across the ray than a
+  // vehicle's face (objects.face_min_width_m): its smear is not counted, and the near walker gets a
+  // track of its own. Counted (face_min_width_m 0), it is taken as the far one's fragment.
+  auto tracks_seen = [](double face_min_width_m) {
+    ObjectConfig config;
+    config.face_min_width_m = face_min_width_m;
+    const SensorView view;
+    ObjectTracker tracker(config, view);
+    const test::BoxWorld far{{0.0, 10.8}, 0.0, 0.5, 0.5}, near{{0.0, 10.0}, 0.0, 0.5, 0.5};
+    std::size_t reported = 0;
+    for (int k = 0; k < 40; ++k) {
+      std::vector<Cluster> clusters{bin_points(far.visible_points(view, 0.03), config.cell_m)};
+      if (k >= 20) clusters.push_back(bin_points(near.visible_points(view, 0.03), config.cell_m));
+      const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+      reported = static_cast<std::size_t>(std::count_if(tracks.begin(), tracks.end(), [](const Track& t) { return t.reported(); }));
+    }
+    return reported;
+  };
+  EXPECT_EQ(tracks_seen(ObjectConfig{}.face_min_width_m), 2u);
+  EXPECT_EQ(tracks_seen(0.0), 1u);
+}
+
 }  // namespace
 }  // namespace pgt::objects
