@@ -197,15 +197,32 @@ bool inside_box_or_its_smear(const Track& t, const Eigen::Vector2d& p, double ma
   return true;
 }
 
-double ObjectTracker::smear_reach_m(const Track& t, const Eigen::Vector2d& p) const {
+// The azimuths (as x / z) of a track's box grown by `margin`; every azimuth where a corner is not
+// in front of the camera.
+static std::pair<double, double> azimuth_span(const Track& t, double margin) {
+  const Eigen::Vector2d a = axis(t.axis_angle_rad, 0) * (0.5 * t.extent[0] + margin), b = axis(t.axis_angle_rad, 1) * (0.5 * t.extent[1] + margin);
+  const Eigen::Vector2d p = t.position();
+  const std::array<Eigen::Vector2d, 4> corners{p + a + b, p - a + b, p - a - b, p + a - b};
+  double lo = kInf, hi = -kInf;
+  for (const Eigen::Vector2d& c : corners) {
+    if (c.y() <= 1e-3) return {-kInf, kInf};
+    lo = std::min(lo, c.x() / c.y()), hi = std::max(hi, c.x() / c.y());
+  }
+  return {lo, hi};
+}
+
+bool ObjectTracker::takes_smear(const Track& t) const {
   // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
   // ends): the smear in front of a walker would reach the walker it passes behind or before.
   const double range = t.position().norm();
-  if (range < 1e-9) return 0.0;
+  if (config_.merge_smear_sigmas <= 0 || range < 1e-9) return false;
   const Eigen::Vector2d across(-t.position().y() / range, t.position().x() / range);
   double width = 0;
   for (int i = 0; i < 2; ++i) width += t.extent[static_cast<std::size_t>(i)] * std::abs(axis(t.axis_angle_rad, i).dot(across));
-  if (width < config_.face_min_width_m) return 0.0;
+  return width >= config_.face_min_width_m;
+}
+
+double ObjectTracker::smear_reach_m(const Eigen::Vector2d& p) const {
   const double depth = std::max(p.y(), 0.5);
   return config_.merge_smear_sigmas * depth * depth * config_.disparity_sigma_px / (view_.baseline_m * view_.focal_px);
 }
@@ -535,16 +552,34 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     const Cluster& cluster = clusters[static_cast<std::size_t>(k)];
     int best = -1, best_inside = 0, best_smeared = -1, best_with_smear = 0;
     const auto [centre, radius] = bounding_circle(cluster);
+    double span_lo = kInf, span_hi = -kInf;  // the cluster's azimuths, as x / z
+    for (const CellPoint& c : cluster) {
+      const double tan = c.xz.x() / std::max(c.xz.y(), 1e-3);
+      span_lo = std::min(span_lo, tan), span_hi = std::max(span_hi, tan);
+    }
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
-      if (!tracks_[t].reported()) continue;
-      const double smear = smear_reach_m(tracks_[t], centre + Eigen::Vector2d(0.0, radius));  // its farthest cell's, at most
-      const double reach = 0.5 * std::hypot(tracks_[t].extent[0], tracks_[t].extent[1]) + config_.merge_margin_m;
-      if ((centre - tracks_[t].position()).norm() > reach + radius + smear) continue;  // no cell can be inside
+      const Track& track = tracks_[t];
+      if (!track.reported()) continue;
+      const double reach = 0.5 * std::hypot(track.extent[0], track.extent[1]) + config_.merge_margin_m;
+      const double gap = (centre - track.position()).norm();
+      // No cell can be inside: too far, or reachable by the smear alone (its farthest cell's at
+      // most), which moves cells away from the camera, while the box is not beyond the cluster.
+      bool smear = takes_smear(track);
+      if (gap > reach + radius) {
+        if (!smear || gap > reach + radius + smear_reach_m(centre + Eigen::Vector2d(0.0, radius)) ||
+            track.position().norm() + reach + radius < centre.norm())
+          continue;
+      }
+      // A cell's smear stays on its ray: none reaches a box whose azimuths the cluster's miss.
+      if (smear) {
+        const auto [box_lo, box_hi] = azimuth_span(track, config_.merge_margin_m);
+        smear = box_lo <= span_hi && span_lo <= box_hi;
+      }
       int inside = 0, with_smear = 0;
       for (const CellPoint& c : cluster) {
-        const bool in = inside_box(tracks_[t], c.xz, config_.merge_margin_m);
+        const bool in = inside_box(track, c.xz, config_.merge_margin_m);
         inside += in;
-        with_smear += in || inside_box_or_its_smear(tracks_[t], c.xz, config_.merge_margin_m, smear_reach_m(tracks_[t], c.xz));
+        with_smear += in || (smear && inside_box_or_its_smear(track, c.xz, config_.merge_margin_m, smear_reach_m(c.xz)));
       }
       if (inside > best_inside) best = static_cast<int>(t), best_inside = inside;
       if (with_smear > best_with_smear) best_smeared = static_cast<int>(t), best_with_smear = with_smear;
@@ -665,7 +700,8 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     if (highest_m(m.cells) < config_.min_top_m) continue;
     bool inside = false;  // its centroid (the bounding circle's centre) inside an established track, or its smear
     for (const Track& t : tracks_)
-      inside = inside || (t.reported() && inside_box_or_its_smear(t, m.centre, config_.merge_margin_m, smear_reach_m(t, m.centre)));
+      inside = inside || (t.reported() && inside_box_or_its_smear(t, m.centre, config_.merge_margin_m,
+                                                                  takes_smear(t) ? smear_reach_m(m.centre) : 0.0));
     if (inside) continue;
     Track t = start(m.cells, m.fit_angle, odometry.speed_mps);
     t.measurement = m.clusters.front();

@@ -100,10 +100,12 @@ class ObjectTracker {
   bool in_view(const Track& track) const;
   // The cells of a measurement an established track is measured with: those inside its predicted box.
   Cluster cells_of_track(const Track& track, const Cluster& cells) const;
-  // How far towards the camera the stereo noise smears a point at p of the track's box:
-  // objects.merge_smear_sigmas sigmas of its depth (z^2 disparity_sigma_px / (b f)), m; 0 for a
-  // box narrower across the ray than objects.face_min_width_m (a walker's, a post's).
-  double smear_reach_m(const Track& track, const Eigen::Vector2d& p) const;
+  // Whether the smear in front of the track's box counts as its own: a box at least
+  // objects.face_min_width_m wide across the ray (a vehicle's, not a walker's or a post's).
+  bool takes_smear(const Track& track) const;
+  // How far towards the camera the stereo noise smears a point at p: objects.merge_smear_sigmas
+  // sigmas of its depth (z^2 disparity_sigma_px / (b f)), m.
+  double smear_reach_m(const Eigen::Vector2d& p) const;
 
   ObjectConfig config_;
   SensorView view_;
