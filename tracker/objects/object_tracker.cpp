@@ -149,8 +149,8 @@ double Track::speed_sigma_mps() const {
   return std::sqrt(std::max(0.0, u.dot(p * u)));
 }
 
-std::array<Eigen::Vector2d, 4> Track::corners() const {
-  const Eigen::Vector2d a = axis(axis_angle_rad, 0) * (0.5 * extent[0]), b = axis(axis_angle_rad, 1) * (0.5 * extent[1]);
+std::array<Eigen::Vector2d, 4> Track::corners(double margin) const {
+  const Eigen::Vector2d a = axis(axis_angle_rad, 0) * (0.5 * extent[0] + margin), b = axis(axis_angle_rad, 1) * (0.5 * extent[1] + margin);
   const Eigen::Vector2d c = position();
   return {c + a + b, c - a + b, c - a - b, c + a - b};
 }
@@ -200,11 +200,8 @@ bool inside_box_or_its_smear(const Track& t, const Eigen::Vector2d& p, double ma
 // The azimuths (as x / z) of a track's box grown by `margin`; every azimuth where a corner is not
 // in front of the camera.
 static std::pair<double, double> azimuth_span(const Track& t, double margin) {
-  const Eigen::Vector2d a = axis(t.axis_angle_rad, 0) * (0.5 * t.extent[0] + margin), b = axis(t.axis_angle_rad, 1) * (0.5 * t.extent[1] + margin);
-  const Eigen::Vector2d p = t.position();
-  const std::array<Eigen::Vector2d, 4> corners{p + a + b, p - a + b, p - a - b, p + a - b};
   double lo = kInf, hi = -kInf;
-  for (const Eigen::Vector2d& c : corners) {
+  for (const Eigen::Vector2d& c : t.corners(margin)) {
     if (c.y() <= 1e-3) return {-kInf, kInf};
     lo = std::min(lo, c.x() / c.y()), hi = std::max(hi, c.x() / c.y());
   }

@@ -65,7 +65,7 @@ struct Track {
   bool moving(double moving_mps) const { return speed_mps() > moving_mps && speed_mps() > 2.0 * speed_sigma_mps(); }
   // atan2(vz, vx) in [0, 360) while it moves faster than moving_mps, else the box's first axis.
   double orientation_deg(double moving_mps) const;
-  std::array<Eigen::Vector2d, 4> corners() const;  // of its box, counter-clockwise
+  std::array<Eigen::Vector2d, 4> corners(double margin = 0) const;  // of its box grown by margin, counter-clockwise
   bool reported() const { return status != TrackStatus::kTentative; }  // confirmed or coasting
 };
 
