@@ -177,9 +177,9 @@ bool inside_box(const Track& t, const Eigen::Vector2d& p, double margin) {
 }
 
 bool inside_box_or_its_smear(const Track& t, const Eigen::Vector2d& p, double margin, double reach_m) {
-  if (inside_box(t, p, margin)) return true;
-  if (reach_m <= 0 || p.norm() < 1e-9) return false;
-  // The segment p + s u, s in [0, reach_m], clipped to each axis's slab of the grown box.
+  if (reach_m <= 0 || p.norm() < 1e-9) return inside_box(t, p, margin);
+  // The segment p + s u, s in [0, reach_m], clipped to each axis's slab of the grown box (s = 0 is
+  // p itself, so the segment's test is also the point's).
   const Eigen::Vector2d u = p.normalized(), d = p - t.position();
   double from = 0, to = reach_m;
   for (int i = 0; i < 2; ++i) {
