@@ -244,6 +244,7 @@ struct Simulation::State {
   std::set<std::string> speed_mode_set;
   bool have_previous_heading = false;
   double previous_heading = 0;
+  Eigen::Vector2d previous_front = Eigen::Vector2d::Zero();
   std::vector<WorldEvent> events;    // see Simulation::events()
   std::string end_reason;            // non-empty once the world has ended for the ego
   std::set<std::string> collided_with;  // collision partners already reported
@@ -405,9 +406,19 @@ struct Simulation::State {
     libsumo::Simulation::step();
   }
 
-  // Ego heading and yaw rate: from the fine lane shape (see path_geometry_at), falling back
-  // to differencing SUMO's angle only where the lane geometry does not describe the motion.
+  // Ego heading and yaw rate. The heading: the fine lane shape's tangent (see path_geometry_at)
+  // where it describes the motion, else the direction the front bumper moved over the last step.
+  // SUMO's own angle follows its polyline segments, and the internal lanes of a junction are
+  // coarse polylines (an S of a few vertices where a lane shifts), on which neither SUMO's angle nor
+  // a circle through three vertices is the direction of motion: on game/cross.sumocfg (seed 4) the
+  // heading was 6-16 deg off it for 0.3 s and the circle's yaw rate swung by +-2.3 rad/s, a camera
+  // sliding sideways by up to 0.24 m a step that no odometry reports (test). So the lane's
+  // tangent is kept only within kLaneTangentTrust of the step's direction (on a circle the step's
+  // chord lies half the step's turn from the tangent: 0.2 deg on circular_static). The yaw rate is
+  // the heading's change over the step: odometry reports the rotation the camera made.
   EgoState read_ego() {
+    constexpr double kLaneTangentTrust = 3.0 * M_PI / 180.0;
+    constexpr double kMovingMps = 0.2;  // slower, the step's direction is that of SUMO's rounding
     EgoState e;
     e.id = ego;
     const auto position = libsumo::Vehicle::getPosition(ego);
@@ -428,10 +439,17 @@ struct Simulation::State {
         }
       }
     }
-    if (!from_lane && have_previous_heading) {
+    if (have_previous_heading) {
+      const Eigen::Vector2d moved = front - previous_front;
+      if (moved.norm() > kMovingMps * config.dt_s) {
+        const double step_heading = std::atan2(moved.y(), moved.x());
+        if (!from_lane || std::abs(std::remainder(heading - step_heading, 2 * M_PI)) > kLaneTangentTrust)
+          heading = step_heading;
+      }
       yaw_rate = std::remainder(heading - previous_heading, 2 * M_PI) / config.dt_s;
     }
     previous_heading = heading;
+    previous_front = front;
     have_previous_heading = true;
     e.front = {front.x(), front.y(), heading};
     e.rig = rig_pose_from_front(e.front, config.baseline_m);

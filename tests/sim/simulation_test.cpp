@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "sim/geometry.h"
@@ -99,6 +101,44 @@ TEST(Simulation, CircleYawRateAndRigidMotion) {
   // In the tracking grid for about 3.5 s (plus the part outside the camera's field of view).
   EXPECT_GE(pole_frames, 65);
   EXPECT_LE(pole_frames, 95);
+}
+
+// Through a junction: SUMO's game/cross.sumocfg (sumo-tools), whose internal lanes shift by a lane
+// over a few polyline vertices. Over each step the camera must move as its odometry says: along the
+// arc that the speed and yaw rate describe, from its last pose. Sideways slip is motion no odometry
+// reports (it moved the whole scene past the tracker); before the ego's heading followed its motion
+// it was 6-16 deg off the direction of travel for 0.3 s here (seed 4), up to 0.24 m a step.
+TEST(Simulation, TheCameraMovesAsItsOdometrySaysThroughAJunction) {
+  const char* home = std::getenv("SUMO_HOME");
+  SimulationConfig c;
+  c.sumocfg = std::filesystem::path(home ? home : "/usr/share/sumo") / "tools" / "game" / "cross.sumocfg";
+  ASSERT_TRUE(std::filesystem::exists(c.sumocfg)) << c.sumocfg << " (Debian package sumo-tools)";
+  c.ego_id = "2_horizontal.0";
+  c.seed = 4;
+  Simulation sim(c);
+  std::optional<Frame> previous;
+  double slip_sum = 0, slip_max = 0, turned = 0;
+  int steps = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Frame f = sim.next();
+    if (previous) {
+      const double dt = f.time_s - previous->time_s;
+      const double w = f.odometry.yaw_rate_rps, dtheta = w * dt;
+      EXPECT_NEAR(std::remainder(f.ego.rig.heading_rad - previous->ego.rig.heading_rad - dtheta, 2 * M_PI), 0.0, 1e-9)
+          << "frame " << i;
+      // The arc's chord lies half the turn from the start heading; the slip is the step across it.
+      const Eigen::Vector2d moved(f.ego.rig.x - previous->ego.rig.x, f.ego.rig.y - previous->ego.rig.y);
+      const double along = previous->ego.rig.heading_rad + 0.5 * dtheta;
+      const double slip = std::abs(-std::sin(along) * moved.x() + std::cos(along) * moved.y());
+      slip_sum += slip, slip_max = std::max(slip_max, slip), turned += std::abs(dtheta), ++steps;
+    }
+    previous = f;
+  }
+  EXPECT_GT(turned, 0.5);  // it crossed the junction's shift (1.0 rad of turns in all)
+  // A kink of the lane's polyline turns the motion within one step: half that turn is the most the
+  // arc misses by (0.10 m); before, 0.24 m, and a mean of 8.2 mm a step against 2.0.
+  EXPECT_LT(slip_max, 0.15);
+  EXPECT_LT(slip_sum / steps, 0.004);
 }
 
 // Persons walk at their vType's maxSpeed; the reported speed matches their displacement.
