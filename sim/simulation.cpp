@@ -419,6 +419,7 @@ struct Simulation::State {
   EgoState read_ego() {
     constexpr double kLaneTangentTrust = 3.0 * M_PI / 180.0;
     constexpr double kMovingMps = 0.2;  // slower, the step's direction is that of SUMO's rounding
+    constexpr double kJumpSlack_m = 0.25;  // a step longer than 1.5 x speed x dt and this is a jump
     EgoState e;
     e.id = ego;
     const auto position = libsumo::Vehicle::getPosition(ego);
@@ -441,7 +442,17 @@ struct Simulation::State {
     }
     if (have_previous_heading) {
       const Eigen::Vector2d moved = front - previous_front;
-      if (moved.norm() > kMovingMps * config.dt_s) {
+      if (moved.norm() > 1.5 * speed * config.dt_s + kJumpSlack_m) {
+        // Further than its speed drives it: SUMO's lane changes are instantaneous unless
+        // --lanechange.duration is set, and the camera jumps a lane across, which is no motion of a
+        // car and no odometry reports (the heading stays the lane's or SUMO's).
+        const Eigen::Vector2d left(-std::sin(previous_heading), std::cos(previous_heading));
+        events.push_back({frame_index, "the ego '" + ego + "' jumped " + seconds_text(std::abs(moved.dot(left))) +
+                                           " m sideways in one step at t=" + seconds_text(libsumo::Simulation::getTime()) +
+                                           " s (frame " + std::to_string(frame_index) +
+                                           "; SUMO changes lanes in one step unless --lanechange.duration is set): no "
+                                           "odometry reports it, so every object seen jumps across the image there"});
+      } else if (moved.norm() > kMovingMps * config.dt_s) {
         const double step_heading = std::atan2(moved.y(), moved.x());
         if (!from_lane || std::abs(std::remainder(heading - step_heading, 2 * M_PI)) > kLaneTangentTrust)
           heading = step_heading;

@@ -141,6 +141,34 @@ TEST(Simulation, TheCameraMovesAsItsOdometrySaysThroughAJunction) {
   EXPECT_LT(slip_sum / steps, 0.004);
 }
 
+// SUMO changes lanes in one step (without --lanechange.duration): on game/bs3Dosm.sumocfg the ego
+// 4_left.0 moves 3.3 m across in its first step. That is no car's motion: the camera keeps its
+// heading (taken as the step's direction it spun 180 deg and back, +-27 rad/s), and the run says so.
+TEST(Simulation, AnInstantLaneChangeOfTheEgoIsReportedNotTurnedInto) {
+  const char* home = std::getenv("SUMO_HOME");
+  SimulationConfig c;
+  c.sumocfg = std::filesystem::path(home ? home : "/usr/share/sumo") / "tools" / "game" / "bs3Dosm.sumocfg";
+  ASSERT_TRUE(std::filesystem::exists(c.sumocfg)) << c.sumocfg << " (Debian package sumo-tools)";
+  c.ego_id = "4_left.0";
+  Simulation sim(c);
+  double largest_turn = 0;
+  std::optional<Frame> previous;
+  for (int i = 0; i < 20; ++i) {
+    const Frame f = sim.next();
+    if (previous)
+      largest_turn = std::max(largest_turn, std::abs(std::remainder(f.ego.rig.heading_rad - previous->ego.rig.heading_rad, 2 * M_PI)));
+    previous = f;
+  }
+  EXPECT_LT(largest_turn, 1.0 * M_PI / 180.0);
+  int jumps = 0;
+  for (const WorldEvent& e : sim.events())
+    if (e.text.find("jumped 3.3") != std::string::npos && e.text.find("--lanechange.duration") != std::string::npos) {
+      ++jumps;
+      EXPECT_EQ(e.frame, 1) << e.text;
+    }
+  EXPECT_EQ(jumps, 1);
+}
+
 // Persons walk at their vType's maxSpeed; the reported speed matches their displacement.
 TEST(Simulation, PedestriansWalkAtTheirTrueSpeed) {
   SimulationConfig c;
