@@ -103,17 +103,23 @@ TEST(Simulation, CircleYawRateAndRigidMotion) {
   EXPECT_LE(pole_frames, 95);
 }
 
+// One of SUMO's own configurations (tools/game, Debian package sumo-tools), with its ego.
+SimulationConfig sumo_game(const std::string& name, const std::string& ego) {
+  const char* home = std::getenv("SUMO_HOME");
+  SimulationConfig c;
+  c.sumocfg = std::filesystem::path(home ? home : "/usr/share/sumo") / "tools" / "game" / (name + ".sumocfg");
+  c.ego_id = ego;
+  return c;
+}
+
 // Through a junction: SUMO's game/cross.sumocfg (sumo-tools), whose internal lanes shift by a lane
 // over a few polyline vertices. Over each step the camera must move as its odometry says: along the
 // arc that the speed and yaw rate describe, from its last pose. Sideways slip is motion no odometry
 // reports (it moved the whole scene past the tracker); before the ego's heading followed its motion
 // it was 6-16 deg off the direction of travel for 0.3 s here (seed 4), up to 0.24 m a step.
 TEST(Simulation, TheCameraMovesAsItsOdometrySaysThroughAJunction) {
-  const char* home = std::getenv("SUMO_HOME");
-  SimulationConfig c;
-  c.sumocfg = std::filesystem::path(home ? home : "/usr/share/sumo") / "tools" / "game" / "cross.sumocfg";
+  SimulationConfig c = sumo_game("cross", "2_horizontal.0");
   ASSERT_TRUE(std::filesystem::exists(c.sumocfg)) << c.sumocfg << " (Debian package sumo-tools)";
-  c.ego_id = "2_horizontal.0";
   c.seed = 4;
   Simulation sim(c);
   std::optional<Frame> previous;
@@ -145,11 +151,8 @@ TEST(Simulation, TheCameraMovesAsItsOdometrySaysThroughAJunction) {
 // 4_left.0 moves 3.3 m across in its first step. That is no car's motion: the camera keeps its
 // heading (taken as the step's direction it spun 180 deg and back, +-27 rad/s), and the run says so.
 TEST(Simulation, AnInstantLaneChangeOfTheEgoIsReportedNotTurnedInto) {
-  const char* home = std::getenv("SUMO_HOME");
-  SimulationConfig c;
-  c.sumocfg = std::filesystem::path(home ? home : "/usr/share/sumo") / "tools" / "game" / "bs3Dosm.sumocfg";
+  SimulationConfig c = sumo_game("bs3Dosm", "4_left.0");
   ASSERT_TRUE(std::filesystem::exists(c.sumocfg)) << c.sumocfg << " (Debian package sumo-tools)";
-  c.ego_id = "4_left.0";
   Simulation sim(c);
   double largest_turn = 0;
   std::optional<Frame> previous;
