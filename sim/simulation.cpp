@@ -442,7 +442,8 @@ struct Simulation::State {
     }
     if (have_previous_heading) {
       const Eigen::Vector2d moved = front - previous_front;
-      if (moved.norm() > 1.5 * speed * config.dt_s + kJumpSlack_m) {
+      const double step_m = moved.norm();
+      if (step_m > 1.5 * speed * config.dt_s + kJumpSlack_m) {
         // Further than its speed drives it: SUMO's lane changes are instantaneous unless
         // --lanechange.duration is set, and the camera jumps a lane across, which is no motion of a
         // car and no odometry reports (the heading stays the lane's or SUMO's).
@@ -452,7 +453,7 @@ struct Simulation::State {
                                            " s (frame " + std::to_string(frame_index) +
                                            "; SUMO changes lanes in one step unless --lanechange.duration is set): no "
                                            "odometry reports it, so every object seen jumps across the image there"});
-      } else if (moved.norm() > kMovingMps * config.dt_s) {
+      } else if (step_m > kMovingMps * config.dt_s) {
         const double step_heading = std::atan2(moved.y(), moved.x());
         if (!from_lane || std::abs(std::remainder(heading - step_heading, 2 * M_PI)) > kLaneTangentTrust)
           heading = step_heading;

@@ -545,6 +545,13 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   // A box that holds the cluster itself comes first: the smear only decides where no box does (a
   // car in front of another on the same ray is within the farther one's smear at range).
   std::vector<int> owner(clusters.size(), -1);
+  // Per track, once a frame: whether its box takes the smear, and the azimuths its grown box covers.
+  std::vector<char> takes(tracks_.size(), 0);
+  std::vector<std::pair<double, double>> box_span(tracks_.size());
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    takes[t] = tracks_[t].reported() && takes_smear(tracks_[t]);
+    if (takes[t]) box_span[t] = azimuth_span(tracks_[t], config_.merge_margin_m);
+  }
   for (const int k : usable) {
     const Cluster& cluster = clusters[static_cast<std::size_t>(k)];
     int best = -1, best_inside = 0, best_smeared = -1, best_with_smear = 0;
@@ -561,17 +568,14 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       const double gap = (centre - track.position()).norm();
       // No cell can be inside: too far, or reachable by the smear alone (its farthest cell's at
       // most), which moves cells away from the camera, while the box is not beyond the cluster.
-      bool smear = takes_smear(track);
+      bool smear = takes[t];
       if (gap > reach + radius) {
         if (!smear || gap > reach + radius + smear_reach_m(centre + Eigen::Vector2d(0.0, radius)) ||
             track.position().norm() + reach + radius < centre.norm())
           continue;
       }
       // A cell's smear stays on its ray: none reaches a box whose azimuths the cluster's miss.
-      if (smear) {
-        const auto [box_lo, box_hi] = azimuth_span(track, config_.merge_margin_m);
-        smear = box_lo <= span_hi && span_lo <= box_hi;
-      }
+      if (smear) smear = box_span[t].first <= span_hi && span_lo <= box_span[t].second;
       int inside = 0, with_smear = 0;
       for (const CellPoint& c : cluster) {
         const bool in = inside_box(track, c.xz, config_.merge_margin_m);
