@@ -143,14 +143,18 @@ class ScratchDir {
 // scratch; throws SimulationError with what SUMO said. Every option of the configuration and of
 // config.extra_sumo_options that writes a file is overridden first (sim/sumo_outputs.h), and every
 // input file that names an output is read from a staged copy that writes nowhere (sim/sumo_staging.h).
+// Lane changes take config.lane_change_s unless the configuration says how they go.
 void load_sumo(const SimulationConfig& config, const ScratchDir& scratch) {
   const std::filesystem::path error_log = scratch.error_log();
-  std::vector<std::string> silenced;
+  std::vector<std::string> silenced;  // then the bench's own defaults for SUMO
   try {
     // Outputs named inside the input files first (staged copies in scratch), then the options.
     const std::vector<std::string> staged =
         staged_sumo_inputs(config.sumocfg, config.extra_sumo_options, scratch.path() / "inputs");
     silenced = silenced_sumo_options(config.sumocfg, staged, scratch.path());
+    if (config.lane_change_s > 0 &&
+        !sumo_option_set(config.sumocfg, config.extra_sumo_options, {"lanechange.duration", "lateral-resolution"}))
+      silenced.insert(silenced.end(), {"--lanechange.duration", std::to_string(config.lane_change_s)});
   } catch (const std::runtime_error& e) {
     throw SimulationError(e.what());
   }
@@ -202,6 +206,8 @@ std::optional<params::ParameterError> validate(const SimulationConfig& c) {
     return ParameterError{"SimulationConfig.baseline_m", "must be >= 0"};
   if (!(c.range_of_interest_m > 0)) return ParameterError{"SimulationConfig.range_of_interest_m", "must be > 0"};
   if (!(c.max_wait_for_ego_s >= 0)) return ParameterError{"SimulationConfig.max_wait_for_ego_s", "must be >= 0"};
+  if (!(c.lane_change_s >= 0) || !std::isfinite(c.lane_change_s))
+    return ParameterError{"SimulationConfig.lane_change_s", "must be >= 0"};
   if (auto error = validate(c.odometry)) return error;
   std::set<std::string> ids;
   for (const auto& o : c.static_obstacles) {
@@ -414,10 +420,13 @@ struct Simulation::State {
   // heading was 6-16 deg off it for 0.3 s and the circle's yaw rate swung by +-2.3 rad/s, a camera
   // sliding sideways by up to 0.24 m a step that no odometry reports (test). So the lane's
   // tangent is kept only within kLaneTangentTrust of the step's direction (on a circle the step's
-  // chord lies half the step's turn from the tangent: 0.2 deg on circular_static). The yaw rate is
-  // the heading's change over the step: odometry reports the rotation the camera made.
+  // chord lies half the step's turn from the tangent: 0.2 deg on circular_static). Within it, a step
+  // across the lane by more than kLaneDrift (a lane change over sim.lane_change_s) turns the heading
+  // by that much from the lane's: the camera moves where it points. The yaw rate is the heading's
+  // change over the step: odometry reports the rotation the camera made.
   EgoState read_ego() {
     constexpr double kLaneTangentTrust = 3.0 * M_PI / 180.0;
+    constexpr double kLaneDrift = 0.5 * M_PI / 180.0;  // less across the lane: the lane's shape, SUMO's rounding
     constexpr double kMovingMps = 0.2;  // slower, the step's direction is that of SUMO's rounding
     constexpr double kJumpSlack_m = 0.25;  // a step longer than 1.5 x speed x dt and this is a jump
     EgoState e;
@@ -429,6 +438,7 @@ struct Simulation::State {
     double heading = sumo_heading;
     double yaw_rate = 0;
     bool from_lane = false;
+    double lane_curvature = 0;
     const std::string lane = libsumo::Vehicle::getLaneID(ego);
     if (!lane.empty()) {
       if (auto geometry = path_geometry_at(lane_shape(lane), front)) {
@@ -436,6 +446,7 @@ struct Simulation::State {
         if (std::abs(deviation) < 10.0 * M_PI / 180.0) {  // else: lane change, moveToXY, ... not on the lane's path
           heading = geometry->heading_rad;
           yaw_rate = speed * geometry->curvature_per_m;
+          lane_curvature = geometry->curvature_per_m;
           from_lane = true;
         }
       }
@@ -444,19 +455,24 @@ struct Simulation::State {
       const Eigen::Vector2d moved = front - previous_front;
       const double step_m = moved.norm();
       if (step_m > 1.5 * speed * config.dt_s + kJumpSlack_m) {
-        // Further than its speed drives it: SUMO's lane changes are instantaneous unless
-        // --lanechange.duration is set, and the camera jumps a lane across, which is no motion of a
+        // Further than its speed drives it: SUMO's lane changes are instantaneous where
+        // --lanechange.duration is 0, and the camera jumps a lane across, which is no motion of a
         // car and no odometry reports (the heading stays the lane's or SUMO's).
         const Eigen::Vector2d left(-std::sin(previous_heading), std::cos(previous_heading));
         events.push_back({frame_index, "the ego '" + ego + "' jumped " + seconds_text(std::abs(moved.dot(left))) +
                                            " m sideways in one step at t=" + seconds_text(libsumo::Simulation::getTime()) +
                                            " s (frame " + std::to_string(frame_index) +
-                                           "; SUMO changes lanes in one step unless --lanechange.duration is set): no "
+                                           "; SUMO changes lanes in one step where --lanechange.duration is 0, sim.lane_change_s): no "
                                            "odometry reports it, so every object seen jumps across the image there"});
       } else if (step_m > kMovingMps * config.dt_s) {
         const double step_heading = std::atan2(moved.y(), moved.x());
-        if (!from_lane || std::abs(std::remainder(heading - step_heading, 2 * M_PI)) > kLaneTangentTrust)
-          heading = step_heading;
+        // Along the lane a step's chord lies half the lane's turn over the step behind its tangent;
+        // what remains is motion across the lane: a lane change, which SUMO drives at a constant
+        // sideways speed (0.64 m/s over 5 s), 1-3 deg off the lane at road speeds.
+        const double across =
+            from_lane ? std::remainder(step_heading + 0.5 * lane_curvature * step_m - heading, 2 * M_PI) : 0.0;
+        if (!from_lane || std::abs(across) > kLaneTangentTrust) heading = step_heading;
+        else if (std::abs(across) > kLaneDrift) heading += across;
       }
       yaw_rate = std::remainder(heading - previous_heading, 2 * M_PI) / config.dt_s;
     }

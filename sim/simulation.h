@@ -60,6 +60,10 @@ struct SimulationConfig {
   // Scripted exact speeds (setSpeedMode(0) + setSpeed) by vehicle id, applied from departure.
   std::map<std::string, SpeedProfile> speed_profiles;
   double max_wait_for_ego_s = 3600;  // simulated time to wait for the ego to depart
+  // SUMO's --lanechange.duration, s, unless the configuration or extra_sumo_options set it or
+  // --lateral-resolution (the sublane model moves sideways continuously itself); 0: SUMO's own
+  // default, a lane change within one step (a car jumps 3 m across between two frames).
+  double lane_change_s = 5;
   std::vector<std::string> extra_sumo_options;
 };
 

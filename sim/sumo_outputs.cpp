@@ -4,11 +4,13 @@
 
 #include <expat.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace pgt::sim {
 namespace {
@@ -36,51 +38,59 @@ const SumoWritingOption* writing_option(const std::string& name) {
 }
 
 // SUMO's configuration reader (OptionsLoader) sets an option from any element of that name, at any
-// depth, from its `value` or `v` attribute or from its text. Collects the writing ones that are set.
-std::vector<SetOption> writing_options_in(const fs::path& sumocfg) {
+// depth, from its non-empty `value` or `v` attribute or from its text. Every element that sets one,
+// by name (as written: a synonym stays a synonym) and line.
+std::vector<std::pair<std::string, long>> options_set_in(const fs::path& sumocfg) {
   std::ifstream in(sumocfg, std::ios::binary);
   if (!in) throw std::runtime_error(sumocfg.string() + ": cannot be read");
   struct Context {
     XML_Parser parser;
-    std::vector<SetOption> found;
-    const SumoWritingOption* open = nullptr;  // the writing option whose element is open
+    std::vector<std::pair<std::string, long>> found;
+    std::string open;  // the element open and not yet counted ("": none)
     long open_line = 0;
     std::string text;
   };
   std::unique_ptr<std::remove_pointer_t<XML_Parser>, decltype(&XML_ParserFree)> parser(XML_ParserCreate(nullptr),
                                                                                        &XML_ParserFree);
   if (!parser) throw std::runtime_error(sumocfg.string() + ": cannot start an XML parser");
-  Context context{parser.get(), {}, nullptr, 0, {}};
+  Context context{parser.get(), {}, {}, 0, {}};
   XML_SetUserData(parser.get(), &context);
   XML_SetElementHandler(
       parser.get(),
       [](void* data, const XML_Char* name, const XML_Char** atts) {
         auto* c = static_cast<Context*>(data);
-        c->open = writing_option(name);
+        c->open = name;
         c->text.clear();
-        if (!c->open) return;
         c->open_line = static_cast<long>(XML_GetCurrentLineNumber(c->parser));
         for (int i = 0; atts[i] && atts[i + 1]; i += 2) {
           const std::string key = atts[i];
           if ((key == "value" || key == "v") && *atts[i + 1]) {
-            c->found.push_back({c->open, c->open_line});
-            c->open = nullptr;  // counted once
+            c->found.emplace_back(c->open, c->open_line);
+            c->open.clear();  // counted once
             return;
           }
         }
       },
       [](void* data, const XML_Char*) {
         auto* c = static_cast<Context*>(data);
-        if (c->open && c->text.find_first_not_of(" \t\r\n") != std::string::npos)
-          c->found.push_back({c->open, c->open_line});
-        c->open = nullptr;
+        if (!c->open.empty() && c->text.find_first_not_of(" \t\r\n") != std::string::npos)
+          c->found.emplace_back(c->open, c->open_line);
+        c->open.clear();
       });
   XML_SetCharacterDataHandler(parser.get(), [](void* data, const XML_Char* s, int n) {
     auto* c = static_cast<Context*>(data);
-    if (c->open) c->text.append(s, static_cast<std::size_t>(n));
+    if (!c->open.empty()) c->text.append(s, static_cast<std::size_t>(n));
   });
   parse_xml_stream(parser.get(), in, sumocfg);
   return context.found;
+}
+
+// The writing options that `sumocfg` sets.
+std::vector<SetOption> writing_options_in(const fs::path& sumocfg) {
+  std::vector<SetOption> out;
+  for (const auto& [name, line] : options_set_in(sumocfg))
+    if (const SumoWritingOption* option = writing_option(name)) out.push_back({option, line});
+  return out;
 }
 
 // The option a command-line argument names ("--tripinfo-output", "--tripinfo=x", "-l"), or "".
@@ -184,6 +194,18 @@ std::vector<std::string> silenced_sumo_options(const fs::path& sumocfg, const st
     }
   }
   return out;
+}
+
+bool sumo_option_set(const fs::path& sumocfg, const std::vector<std::string>& extra,
+                     const std::vector<std::string>& names) {
+  const auto named = [&](const std::string& name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  for (const std::string& arg : extra) {
+    bool attached = false;
+    if (named(option_name(arg, attached))) return true;
+  }
+  for (const auto& [name, line] : options_set_in(sumocfg))
+    if (named(name)) return true;
+  return false;
 }
 
 void check_sumo_outputs(const fs::path& sumocfg) {

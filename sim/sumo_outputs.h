@@ -43,6 +43,13 @@ std::vector<std::string> silenced_sumo_options(const std::filesystem::path& sumo
                                                const std::vector<std::string>& extra,
                                                const std::filesystem::path& scratch);
 
+// Whether `sumocfg` (read as for silenced_sumo_options) or `extra` (`--name V`, `--name=V`) sets any
+// option of `names` (SUMO's names as written, no synonyms): the bench's own defaults for SUMO
+// (simulation.cpp: the lane-change duration) give way to the configuration's. Throws as
+// silenced_sumo_options does for a file it cannot read or parse.
+bool sumo_option_set(const std::filesystem::path& sumocfg, const std::vector<std::string>& extra,
+                     const std::vector<std::string>& names);
+
 // The configuration's part of silenced_sumo_options and the scan of its input files for outputs
 // (sim/sumo_staging.h: malformed XML, external entities, include cycles), to refuse a configuration
 // before anything starts: throws what they throw, returns nothing.

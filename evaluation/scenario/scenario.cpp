@@ -165,6 +165,9 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
              "scale error of the ego speed: it reads (1 + pct/100) times the truth (wheel radius, tyre wear)"),
       number("sim.range_of_interest_m", &S::range_of_interest_m, "(0, inf)", "m",
              "actors within this distance of the rig are simulated in detail and reported"),
+      number("sim.lane_change_s", &S::lane_change_s, "[0, 60]", "s",
+             "how long SUMO's lane changes take (--lanechange.duration) unless the .sumocfg sets it or "
+             "lateral-resolution; 0: SUMO's default, a change within one step"),
   });
   return table;
 }
@@ -610,6 +613,7 @@ sim::SimulationConfig simulation_config(const Scenario& s) {
   c.dt_s = s.dt;
   c.baseline_m = s.camera.baseline_m;
   c.range_of_interest_m = s.range_of_interest_m;
+  c.lane_change_s = s.lane_change_s;
   c.odometry.speed_noise_mps = s.odometry.speed_noise_mps;
   c.odometry.speed_bias_mps = s.odometry.speed_bias_mps;
   c.odometry.yaw_rate_noise_rps = s.odometry.yaw_rate_noise_dps * kDegToRad;

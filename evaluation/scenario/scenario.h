@@ -90,6 +90,7 @@ struct Scenario {
   // sumo.speed_profiles: vehicle id -> (time_s, speed_mps) knots, scripted exactly by the sim.
   std::map<std::string, std::vector<std::pair<double, double>>> speed_profiles;
   double range_of_interest_m = 80;     // sim.range_of_interest_m
+  double lane_change_s = 5;            // sim.lane_change_s
   // The stages' configurations, each setting parsed and checked into them once, when given
   // (apply_override); make_stage_configs adds what the run derives (the camera's baseline and
   // focal length, the seed) where no setting gave it, and the rules between fields.

@@ -356,6 +356,7 @@ SensorKeyInputs sensor_key_inputs(const Scenario& scenario, const StageConfigs& 
   num("sim.odometry.speed_scale_error", s.odometry.speed_scale_error);
   num("sim.baseline_m", s.baseline_m);
   num("sim.range_of_interest_m", s.range_of_interest_m);
+  num("sim.lane_change_s", s.lane_change_s);
   num("sim.max_wait_for_ego_s", s.max_wait_for_ego_s);
   for (std::size_t i = 0; i < s.static_obstacles.size(); ++i) {
     const sim::StaticObstacle& o = s.static_obstacles[i];

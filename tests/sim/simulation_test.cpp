@@ -147,12 +147,14 @@ TEST(Simulation, TheCameraMovesAsItsOdometrySaysThroughAJunction) {
   EXPECT_LT(slip_sum / steps, 0.004);
 }
 
-// SUMO changes lanes in one step (without --lanechange.duration): on game/bs3Dosm.sumocfg the ego
-// 4_left.0 moves 3.3 m across in its first step. That is no car's motion: the camera keeps its
-// heading (taken as the step's direction it spun 180 deg and back, +-27 rad/s), and the run says so.
+// SUMO's own lane change is one step (--lanechange.duration 0, lane_change_s = 0): on
+// game/bs3Dosm.sumocfg the ego 4_left.0 moves 3.3 m across in its first step. That is no car's
+// motion: the camera keeps its heading (taken as the step's direction it spun 180 deg and back,
+// +-27 rad/s), and the run says so.
 TEST(Simulation, AnInstantLaneChangeOfTheEgoIsReportedNotTurnedInto) {
   SimulationConfig c = sumo_game("bs3Dosm", "4_left.0");
   ASSERT_TRUE(std::filesystem::exists(c.sumocfg)) << c.sumocfg << " (Debian package sumo-tools)";
+  c.lane_change_s = 0;
   Simulation sim(c);
   double largest_turn = 0;
   std::optional<Frame> previous;
@@ -165,11 +167,72 @@ TEST(Simulation, AnInstantLaneChangeOfTheEgoIsReportedNotTurnedInto) {
   EXPECT_LT(largest_turn, 1.0 * M_PI / 180.0);
   int jumps = 0;
   for (const WorldEvent& e : sim.events())
-    if (e.text.find("jumped 3.3") != std::string::npos && e.text.find("--lanechange.duration") != std::string::npos) {
+    if (e.text.find("jumped 3.3") != std::string::npos && e.text.find("sim.lane_change_s") != std::string::npos) {
       ++jumps;
       EXPECT_EQ(e.frame, 1) << e.text;
     }
   EXPECT_EQ(jumps, 1);
+}
+
+// With the bench's lane-change duration (lane_change_s, 5 s) the same lane change is a motion: the
+// ego drifts across over 100 steps, its camera pointing where it moves (the odometry's arc), and
+// nothing is reported.
+TEST(Simulation, TheEgosLaneChangeTakesLaneChangeSeconds) {
+  SimulationConfig c = sumo_game("bs3Dosm", "4_left.0");
+  ASSERT_TRUE(std::filesystem::exists(c.sumocfg)) << c.sumocfg << " (Debian package sumo-tools)";
+  ASSERT_EQ(c.lane_change_s, 5.0);
+  Simulation sim(c);
+  double largest_slip = 0, slip_sum = 0;
+  std::optional<Frame> previous, first;
+  for (int i = 0; i < 120; ++i) {
+    const Frame f = sim.next();
+    if (!first) first = f;
+    if (previous) {
+      const double dtheta = f.odometry.yaw_rate_rps * (f.time_s - previous->time_s);
+      const double along = previous->ego.rig.heading_rad + 0.5 * dtheta;
+      const double slip = -std::sin(along) * (f.ego.rig.x - previous->ego.rig.x) + std::cos(along) * (f.ego.rig.y - previous->ego.rig.y);
+      largest_slip = std::max(largest_slip, std::abs(slip));
+      slip_sum += std::abs(slip);
+    }
+    previous = f;
+  }
+  const double h = first->ego.rig.heading_rad;
+  const double across = -std::sin(h) * (previous->ego.rig.x - first->ego.rig.x) + std::cos(h) * (previous->ego.rig.y - first->ego.rig.y);
+  EXPECT_GT(std::abs(across), 2.5);  // it did change lanes (3.3 m), ...
+  // ... each step along its odometry's arc: with the lane's tangent for heading it slid 0.03 m
+  // across in each of the change's 100 steps. The most is 0.05 m, at the step where SUMO moves the
+  // car onto its new lane (its position 0.1 m off the path there, its speed 13.5 and 14.3 m/s
+  // around the 14.0 before and after): the heading follows that step and turns back.
+  EXPECT_LT(largest_slip, 0.06);
+  EXPECT_LT(slip_sum / 119, 0.003);
+  for (const WorldEvent& e : sim.events()) EXPECT_EQ(e.text.find("jumped"), std::string::npos) << e.text;
+}
+
+// SUMO's one-step lane changes move other cars too: on the motorway of game/A10KW.sumocfg some car
+// steps 3 m across between two frames with lane_change_s = 0, none with the default.
+TEST(Simulation, NoCarJumpsALaneAcrossWithTheBenchsLaneChangeDuration) {
+  auto jumps = [](double lane_change_s) {
+    SimulationConfig c = sumo_game("A10KW", "");
+    c.lane_change_s = lane_change_s;
+    Simulation sim(c);
+    std::map<std::string, Eigen::Vector2d> last;
+    int count = 0;
+    for (int i = 0; i < 300; ++i) {
+      const Frame f = sim.next();
+      std::map<std::string, Eigen::Vector2d> now;
+      for (const Actor& a : f.actors) {
+        if (a.type == ActorType::kPedestrian) continue;
+        now[a.id] = a.centre_world;
+        const auto it = last.find(a.id);
+        if (it != last.end() && (a.centre_world - it->second).norm() > 1.5 * a.speed_mps * c.dt_s + 0.25) ++count;
+      }
+      last = std::move(now);
+    }
+    return count;
+  };
+  ASSERT_TRUE(std::filesystem::exists(sumo_game("A10KW", "").sumocfg)) << " (Debian package sumo-tools)";
+  EXPECT_GT(jumps(0.0), 0);
+  EXPECT_EQ(jumps(5.0), 0);
 }
 
 // Persons walk at their vType's maxSpeed; the reported speed matches their displacement.

@@ -119,6 +119,25 @@ TEST(SumoOutputs, OverridesWhatIsSetAndStripsExtraOptions) {
   EXPECT_EQ(args, expected);
 }
 
+// The bench's own SUMO defaults (the lane-change duration) give way to what the configuration or
+// the extra options set: by value, v or text, at any depth; an empty value or a comment sets nothing.
+TEST(SumoOutputs, AnOptionIsSetByTheConfigurationOrTheExtraOptions) {
+  const fs::path dir = fresh_dir("option_set");
+  const std::vector<std::string> names = {"lanechange.duration", "lateral-resolution"};
+  write(dir / "value.sumocfg", "<configuration><processing><lanechange.duration value=\"2\"/></processing></configuration>\n");
+  write(dir / "text.sumocfg", "<configuration>\n<a><b><lateral-resolution>0.8</lateral-resolution></b></a>\n</configuration>\n");
+  write(dir / "unset.sumocfg",
+        "<configuration>\n<lanechange.duration value=\"\"/>\n<!-- <lateral-resolution v=\"1\"/> -->\n"
+        "<lanechange.overtake-right value=\"true\"/>\n</configuration>\n");
+  EXPECT_TRUE(sumo_option_set(dir / "value.sumocfg", {}, names));
+  EXPECT_TRUE(sumo_option_set(dir / "text.sumocfg", {}, names));
+  EXPECT_FALSE(sumo_option_set(dir / "unset.sumocfg", {}, names));
+  EXPECT_FALSE(sumo_option_set(dir / "unset.sumocfg", {"--begin", "lanechange.duration"}, names));
+  EXPECT_TRUE(sumo_option_set(dir / "unset.sumocfg", {"--lanechange.duration", "0"}, names));
+  EXPECT_TRUE(sumo_option_set(dir / "unset.sumocfg", {"--lateral-resolution=0.64"}, names));
+  EXPECT_THROW(sumo_option_set(dir / "missing.sumocfg", {}, names), std::runtime_error);
+}
+
 TEST(SumoOutputs, AConfigurationThatSavesItselfIsRefusedNamingTheLine) {
   const fs::path dir = fresh_dir("refused");
   write(dir / "a.sumocfg", "<configuration>\n  <input/>\n  <save-config value=\"/tmp/x.cfg\"/>\n</configuration>\n");
