@@ -210,12 +210,14 @@ EndsSeen ends_seen(const Cluster& cluster, const Box& box, const SensorView& vie
 
 ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
                                            const SensorView& view, const ObjectConfig& config,
-                                           const HeadOnFaces& faces) {
+                                           const HeadOnFaces& faces, const std::array<bool, 2>& cut_along) {
   ReferenceMeasurement m;
   m.box = box_at(cluster, angle_rad, config.end_support_cells, config.cell_m);
   if (faces.ranked_ends)
     m.box = with_face_ends(cluster, m.box, config.face_end_rank_points, config.face_min_width_m, config.face_end_max_angle_deg);
   m.ends = ends_seen(cluster, m.box, view, config);
+  for (int e = 0; e < 2; ++e)
+    if (cut_along[static_cast<std::size_t>(e)]) m.ends.seen[0][static_cast<std::size_t>(e)] = false;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   const Eigen::Vector2d mid = m.box.centre();
   for (int i = 0; i < 2; ++i) {

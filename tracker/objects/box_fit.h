@@ -89,9 +89,11 @@ struct ReferenceMeasurement {
   std::array<int, 2> anchor{};               // per axis: -1 lo end, +1 hi end, 0 both or none
   std::array<std::array<double, 2>, 2> end_variance{};  // [axis][lo, hi]: stereo noise along the axis, m^2
 };
+// `cut_along`: ends of the first axis ([0] lo, [1] hi) beyond which the object goes on (cells the
+// track left out as beyond its box): not seen, whatever the view.
 ReferenceMeasurement reference_measurement(const Cluster& cluster, double angle_rad, const std::array<double, 2>& extent,
                                            const SensorView& view, const ObjectConfig& config,
-                                           const HeadOnFaces& faces = {});
+                                           const HeadOnFaces& faces = {}, const std::array<bool, 2>& cut_along = {});
 
 // Position noise (covariance, m^2) of a stereo point at p: along the ray z^2 sigma_d / (b f), across
 // it |p| sigma_px / f with the same pixel sigma, plus the floor in quadrature.

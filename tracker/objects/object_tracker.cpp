@@ -103,7 +103,7 @@ void turn_axes(Track& t, double angle, double extent_noise) {
   combine(t);
 }
 
-Cluster ObjectTracker::cells_of_track(const Track& t, const Cluster& cells) const {
+Cluster ObjectTracker::cells_of_track(const Track& t, const Cluster& cells, std::array<bool, 2>* cut_along) const {
   // An established track knows its extents: cells of the measurement beyond its predicted box by
   // more than the merge margin and three sigma of the box's end along each axis belong to something else
   // (the reconstruction joins a car with the walker beside it, or two cars). A view still growing
@@ -117,13 +117,33 @@ Cluster ObjectTracker::cells_of_track(const Track& t, const Cluster& cells) cons
     const double extent_var = 0.25 * t.covariance(static_cast<Eigen::Index>(n) - 2 + i, static_cast<Eigen::Index>(n) - 2 + i);
     reach[static_cast<std::size_t>(i)] = 0.5 * t.extent[static_cast<std::size_t>(i)] + config_.merge_margin_m + 3.0 * std::sqrt(position_var + extent_var);
   }
+  // Cells across which the box spans but beyond an end along its motion say the object goes on
+  // there (a truck's side coming into view), where they are at least min_cluster_cells, as high as
+  // a road user (objects.min_top_m: camera noise leaves low cells beyond a box) and beyond the box's
+  // smear along their rays, either way: that end is then not seen (reference_measurement), and the
+  // box grows towards them by the reach above each frame. (Kept to its clipped box, a truck first
+  // seen at its rear stayed 3.5 m long for 80 frames on SUMO's A10KW while its side started a track
+  // of its own: docs/tracks.md, "A box's end the view cuts off".)
   Cluster inside;
+  std::array<int, 2> beyond{};
   for (const CellPoint& c : cells) {
     const Eigen::Vector2d d = c.xz - t.position();
-    if (std::abs(d.dot(axis(t.axis_angle_rad, 0))) <= reach[0] && std::abs(d.dot(axis(t.axis_angle_rad, 1))) <= reach[1])
+    const double along = d.dot(axis(t.axis_angle_rad, 0));
+    if (std::abs(d.dot(axis(t.axis_angle_rad, 1))) > reach[1]) continue;
+    if (std::abs(along) <= reach[0]) {
       inside.push_back(c);
+      continue;
+    }
+    if (c.top_m < config_.min_top_m) continue;
+    const double smear = smear_reach_m(c.xz);
+    if (!inside_box_or_its_smear(t, c.xz, config_.merge_margin_m, smear, true) &&
+        !inside_box_or_its_smear(t, c.xz, config_.merge_margin_m, smear, false))
+      ++beyond[along > 0 ? 1 : 0];
   }
-  return static_cast<int>(inside.size()) >= config_.min_cluster_cells ? inside : cells;
+  if (static_cast<int>(inside.size()) < config_.min_cluster_cells) return cells;
+  if (cut_along)
+    for (std::size_t e = 0; e < 2; ++e) (*cut_along)[e] = beyond[e] >= config_.min_cluster_cells;
+  return inside;
 }
 
 const char* to_string(TrackStatus status) {
@@ -176,11 +196,11 @@ bool inside_box(const Track& t, const Eigen::Vector2d& p, double margin) {
          std::abs(d.dot(axis(t.axis_angle_rad, 1))) <= 0.5 * t.extent[1] + margin;
 }
 
-bool inside_box_or_its_smear(const Track& t, const Eigen::Vector2d& p, double margin, double reach_m) {
+bool inside_box_or_its_smear(const Track& t, const Eigen::Vector2d& p, double margin, double reach_m, bool away) {
   if (reach_m <= 0 || p.norm() < 1e-9) return inside_box(t, p, margin);
   // The segment p + s u, s in [0, reach_m], clipped to each axis's slab of the grown box (s = 0 is
   // p itself, so the segment's test is also the point's).
-  const Eigen::Vector2d u = p.normalized(), d = p - t.position();
+  const Eigen::Vector2d u = (away ? 1.0 : -1.0) * p.normalized(), d = p - t.position();
   double from = 0, to = reach_m;
   for (int i = 0; i < 2; ++i) {
     const Eigen::Vector2d a = axis(t.axis_angle_rad, i);
@@ -363,9 +383,9 @@ struct EndRows {
   ReferenceMeasurement reference;
 };
 EndRows end_rows(const Track& t, const Cluster& cells, const SensorView& view, const ObjectConfig& config,
-                 const HeadOnFaces& faces = {}) {
+                 const HeadOnFaces& faces = {}, const std::array<bool, 2>& cut_along = {}) {
   EndRows out;
-  out.reference = reference_measurement(cells, t.axis_angle_rad, t.extent, view, config, faces);
+  out.reference = reference_measurement(cells, t.axis_angle_rad, t.extent, view, config, faces, cut_along);
   const ReferenceMeasurement& m = out.reference;
   const int n = static_cast<int>(t.state.size());
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(4, n);
@@ -420,14 +440,14 @@ double gate_for(double gate_2dof, int dof) {
 
 }  // namespace
 
-void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle) const {
+void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle, const std::array<bool, 2>& cut_along) const {
   turn_axes(t, axis_angle_for(t, fit_angle), turn_extent_noise(t));
   // A face's end, and a still face's lower noise, only once the axes follow a known heading: along
   // an L-shape axis of a young track the ranked end moved the box off the car (docs/tracks.md, "A
   // face's end").
   HeadOnFaces faces;
   if (heading_known(t)) faces = {true, wide_face_sigma_px(t)};
-  const EndRows e = end_rows(t, cells, view_, config_, faces);
+  const EndRows e = end_rows(t, cells, view_, config_, faces, cut_along);
   const int n = static_cast<int>(t.state.size());
   // Each hypothesis's Kalman update, and its likelihood of the measurement (IMM's model probabilities).
   std::vector<double> log_likelihood;
@@ -614,7 +634,12 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   // predicted ones (gated), solved by the Hungarian method.
   std::vector<std::vector<double>> cost(tracks_.size(), std::vector<double>(measurements.size(), kInf));
   // The cells each pair is measured with (an established track's box takes only its own) and their angle.
-  std::vector<std::vector<std::pair<Cluster, double>>> pair_cells(tracks_.size(), std::vector<std::pair<Cluster, double>>(measurements.size()));
+  struct PairCells {
+    Cluster cells;
+    double fit_angle = 0;
+    std::array<bool, 2> cut_along{};  // ends of its length beyond which the track's cells go on
+  };
+  std::vector<std::vector<PairCells>> pair_cells(tracks_.size(), std::vector<PairCells>(measurements.size()));
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     const Track& track = tracks_[t];
     // The farthest its centre can be: the fastest traffic's travel in a frame (the ego's own motion
@@ -625,12 +650,12 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     for (std::size_t k = 0; k < measurements.size(); ++k) {
       const Measurement& m = measurements[k];
       if ((m.centre - track.position()).norm() > reach + m.radius) continue;  // no cell within reach
-      auto& [cells, fit_angle] = pair_cells[t][k];
-      cells = cells_of_track(track, m.cells);
+      auto& [cells, fit_angle, cut_along] = pair_cells[t][k];
+      cells = cells_of_track(track, m.cells, &cut_along);
       fit_angle = cells.size() == m.cells.size() ? m.fit_angle : fit_angle_of(cells, config_);
       Track aligned = track;
       turn_axes(aligned, axis_angle_for(track, fit_angle), turn_extent_noise(track));
-      const EndRows e = end_rows(aligned, cells, view_, config_);
+      const EndRows e = end_rows(aligned, cells, view_, config_, {}, cut_along);
       // Gated twice: the box's centre within gate_max_m, and the ends' Mahalanobis distance.
       if ((e.reference.centre - track.position()).norm() > gate_m) continue;
       const Eigen::VectorXd nu = e.z - e.h * aligned.state;
@@ -647,7 +672,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   for (const auto& [t, k] : pairs) {
     Track& track = tracks_[static_cast<std::size_t>(t)];
     const Measurement& m = measurements[static_cast<std::size_t>(k)];
-    const auto& [cells, fit_angle] = pair_cells[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
+    const auto& [cells, fit_angle, cut_along] = pair_cells[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
     if (cells.size() < m.cells.size()) {
       Measurement rest;
       std::size_t next = 0;  // the track's cells are a subsequence of the measurement's
@@ -662,7 +687,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
         leftovers.push_back(std::move(rest));
       }
     }
-    update(track, cells, fit_angle);
+    update(track, cells, fit_angle, cut_along);
     track.measurement = m.clusters.front();
     measured[static_cast<std::size_t>(k)] = 1;
     updated[static_cast<std::size_t>(t)] = 1;

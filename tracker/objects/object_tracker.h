@@ -85,7 +85,7 @@ class ObjectTracker {
 
  private:
   void predict(Track& track, const grid::Odometry& odometry) const;
-  void update(Track& track, const Cluster& cells, double fit_angle) const;
+  void update(Track& track, const Cluster& cells, double fit_angle, const std::array<bool, 2>& cut_along = {}) const;
   Track start(const Cluster& cells, double fit_angle, double ego_speed_mps);
   bool heading_known(const Track& track) const;
   // The disparity noise of its wide head-on faces (ObjectConfig::face_steady_sigma_px), px.
@@ -98,8 +98,10 @@ class ObjectTracker {
   // jitters by 10-20 deg from frame to frame, and the extents would be lost: docs/tracks.md).
   double turn_extent_noise(const Track& track) const;
   bool in_view(const Track& track) const;
-  // The cells of a measurement an established track is measured with: those inside its predicted box.
-  Cluster cells_of_track(const Track& track, const Cluster& cells) const;
+  // The cells of a measurement an established track is measured with: those inside its predicted
+  // box. `cut_along`, when given, says at which ends of its first axis (along its motion: [0] the
+  // rear, [1] the front) the object goes on beyond the box.
+  Cluster cells_of_track(const Track& track, const Cluster& cells, std::array<bool, 2>* cut_along = nullptr) const;
   // Whether the smear in front of the track's box counts as its own: a box at least
   // objects.face_min_width_m wide across the ray (a vehicle's, not a walker's or a post's).
   bool takes_smear(const Track& track) const;
@@ -123,7 +125,8 @@ void turn_axes(Track& track, double angle, double extent_noise);
 bool inside_box(const Track& track, const Eigen::Vector2d& p, double margin);
 // ... or contains a point of the segment from p away from the camera (the origin) along its ray,
 // `reach_m` long: p may be a point of the box's surface that the stereo noise moved towards the
-// camera by up to reach_m.
-bool inside_box_or_its_smear(const Track& track, const Eigen::Vector2d& p, double margin, double reach_m);
+// camera by up to reach_m. With `away` false the segment runs towards the camera (p moved away
+// from it).
+bool inside_box_or_its_smear(const Track& track, const Eigen::Vector2d& p, double margin, double reach_m, bool away = true);
 
 }  // namespace pgt::objects

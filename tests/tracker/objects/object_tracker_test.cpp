@@ -673,6 +673,42 @@ TEST(ObjectTracker, TheSmearInFrontOfAFaceStartsNoTrack) {
   EXPECT_GT(tracks_seen(0.0), 1u);
 }
 
+TEST(ObjectTracker, ATrucksBoxGrowsAsItsSideComesIntoView) {
+  // A 12 m truck in the next lane drives 1 m/s faster than the ego (9 against 8 m/s), its rear 10 m
+  // ahead. For 80 frames a car beside it hides all but the rear 3 m of its side; then the whole side
+  // is seen. The established track keeps only the cells near its box (the rest of a joined cluster
+  // is someone else's), but cells beyond its front end, more than its smear along their rays, say
+  // the truck goes on there: that end is no end seen, and the box grows towards them. Without that
+  // it grew by 0.02 m a frame (3.2 m 12 frames after the reveal); with it, 7.7 m within two frames.
+  // Then it stops: the side lies within 8 deg of the ray, and beyond 7.7 m it is within the 1-sigma
+  // smear of the box's front end (3 m at 24 m), which no view can tell from the truck.
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  std::set<int> ids;
+  for (int k = 0; k < 100; ++k) {
+    const test::BoxWorld truck{{-3.5, 16.0 + 1.0 * kDt * k}, kPi / 2, 12.0, 2.5};
+    const double rear = truck.centre.y() - 6.0;
+    std::vector<Eigen::Vector2d> points;
+    for (const Eigen::Vector2d& p : truck.visible_points(view, 0.03))
+      if (k >= 80 || p.y() < rear + 3.0) points.push_back(p);
+    const auto& tracks = tracker.step({bin_points(points, config.cell_m)}, grid::Odometry{8.0, 0.0, kDt});
+    if (k < 10) continue;
+    int reported = 0;
+    for (const Track& t : tracks) {
+      if (!t.reported()) continue;
+      ++reported;
+      ids.insert(t.id);
+      EXPECT_NEAR(t.velocity().y(), 9.0, 0.5) << "frame " << k;
+      if (k < 80) EXPECT_LT(t.extent[0], 3.5) << "frame " << k;
+      if (k >= 83) EXPECT_GT(t.extent[0], 7.0) << "frame " << k;
+      EXPECT_NEAR(t.position().y() - 0.5 * t.extent[0], rear, 0.5) << "frame " << k;  // its rear stays
+    }
+    EXPECT_EQ(reported, 1) << "frame " << k;
+  }
+  EXPECT_EQ(ids.size(), 1u);
+}
+
 TEST(ObjectTracker, ACarInFrontOfAnotherOnTheSameRayKeepsItsOwnTrack) {
   // A 2.5 m wide truck drives away at 10 m/s, its rear face 13 m ahead, tracked from frame 0; from
   // frame 5 a 2 m long car drives 1 m in front of it at the same speed, on the same ray, hiding
