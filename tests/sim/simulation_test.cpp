@@ -112,6 +112,14 @@ SimulationConfig sumo_game(const std::string& name, const std::string& ego) {
   return c;
 }
 
+// How far the camera stepped off the arc its odometry describes from `before` to `after`, m (the
+// arc's chord lies half the turn from the start heading; the slip is the step across it).
+double slip_off_odometry_arc(const Frame& before, const Frame& after) {
+  const double dtheta = after.odometry.yaw_rate_rps * (after.time_s - before.time_s);
+  const double along = before.ego.rig.heading_rad + 0.5 * dtheta;
+  return std::abs(-std::sin(along) * (after.ego.rig.x - before.ego.rig.x) + std::cos(along) * (after.ego.rig.y - before.ego.rig.y));
+}
+
 // Through a junction: SUMO's game/cross.sumocfg (sumo-tools), whose internal lanes shift by a lane
 // over a few polyline vertices. Over each step the camera must move as its odometry says: along the
 // arc that the speed and yaw rate describe, from its last pose. Sideways slip is motion no odometry
@@ -132,10 +140,7 @@ TEST(Simulation, TheCameraMovesAsItsOdometrySaysThroughAJunction) {
       const double w = f.odometry.yaw_rate_rps, dtheta = w * dt;
       EXPECT_NEAR(std::remainder(f.ego.rig.heading_rad - previous->ego.rig.heading_rad - dtheta, 2 * M_PI), 0.0, 1e-9)
           << "frame " << i;
-      // The arc's chord lies half the turn from the start heading; the slip is the step across it.
-      const Eigen::Vector2d moved(f.ego.rig.x - previous->ego.rig.x, f.ego.rig.y - previous->ego.rig.y);
-      const double along = previous->ego.rig.heading_rad + 0.5 * dtheta;
-      const double slip = std::abs(-std::sin(along) * moved.x() + std::cos(along) * moved.y());
+      const double slip = slip_off_odometry_arc(*previous, f);
       slip_sum += slip, slip_max = std::max(slip_max, slip), turned += std::abs(dtheta), ++steps;
     }
     previous = f;
@@ -188,11 +193,9 @@ TEST(Simulation, TheEgosLaneChangeTakesLaneChangeSeconds) {
     const Frame f = sim.next();
     if (!first) first = f;
     if (previous) {
-      const double dtheta = f.odometry.yaw_rate_rps * (f.time_s - previous->time_s);
-      const double along = previous->ego.rig.heading_rad + 0.5 * dtheta;
-      const double slip = -std::sin(along) * (f.ego.rig.x - previous->ego.rig.x) + std::cos(along) * (f.ego.rig.y - previous->ego.rig.y);
-      largest_slip = std::max(largest_slip, std::abs(slip));
-      slip_sum += std::abs(slip);
+      const double slip = slip_off_odometry_arc(*previous, f);
+      largest_slip = std::max(largest_slip, slip);
+      slip_sum += slip;
     }
     previous = f;
   }

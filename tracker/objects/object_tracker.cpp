@@ -134,11 +134,12 @@ Cluster ObjectTracker::cells_of_track(const Track& t, const Cluster& cells, std:
       inside.push_back(c);
       continue;
     }
-    if (c.top_m < config_.min_top_m) continue;
+    int& side = beyond[along > 0 ? 1 : 0];
+    if (side >= config_.min_cluster_cells || c.top_m < config_.min_top_m) continue;  // enough already, or low
     const double smear = smear_reach_m(c.xz);
     if (!inside_box_or_its_smear(t, c.xz, config_.merge_margin_m, smear, true) &&
         !inside_box_or_its_smear(t, c.xz, config_.merge_margin_m, smear, false))
-      ++beyond[along > 0 ? 1 : 0];
+      ++side;
   }
   if (static_cast<int>(inside.size()) < config_.min_cluster_cells) return cells;
   if (cut_along)
