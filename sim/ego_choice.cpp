@@ -23,19 +23,23 @@ bool in_view(const TrackSample& camera, const TrackSample& other, const ViewCone
   return std::abs(left) <= forward * std::tan(view.half_fov_rad);
 }
 
-EgoChoice choose_ego(const std::vector<TrackStep>& steps, const ViewCone& view) {
+EgoChoice choose_ego(const std::vector<TrackStep>& steps, const ViewCone& view, const EgoSearch& search) {
   EgoChoice choice;
+  choice.search = search;
   if (steps.empty()) return choice;
   // Each step stands for the interval before it: n steps of dt cover n * dt.
   const double dt = steps.size() > 1 ? steps[1].time_s - steps[0].time_s : 0;
   choice.span_s = steps.back().time_s - steps.front().time_s + dt;
   std::map<std::string, EgoCandidate> by_id;
   std::map<std::string, bool> gone;  // left once: later steps do not count (the real run stops there)
+  double first_actor_s = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const auto& actors = steps[k].actors;
+    if (!actors.empty() && std::isnan(first_actor_s)) first_actor_s = steps[k].time_s;
     for (std::size_t i = 0; i < actors.size(); ++i) {
       const TrackSample& camera = actors[i];
       if (!camera.vehicle) continue;
+      if (!by_id.count(camera.id) && steps[k].time_s - first_actor_s > search.departure_within_s + 1e-9) continue;
       auto [it, fresh] = by_id.try_emplace(camera.id);
       EgoCandidate& c = it->second;
       if (fresh) c.id = camera.id, c.first_step = k, c.first_index = i, c.first_time_s = steps[k].time_s;
@@ -46,6 +50,7 @@ EgoChoice choose_ego(const std::vector<TrackStep>& steps, const ViewCone& view) 
       }
       ++c.steps_present;
       c.last_time_s = steps[k].time_s;
+      if (c.steps_present > search.window_steps) continue;  // beyond the run's frames
       for (const TrackSample& other : actors) {
         if (&other != &camera && other.id != camera.id && other.speed_mps > view.min_speed_mps &&
             in_view(camera, other, view))
@@ -67,12 +72,15 @@ std::string describe(const EgoChoice& choice) {
   std::ostringstream s;
   s.precision(4);
   const EgoCandidate& b = choice.best();
-  s << b.id << " (" << b.actor_frames << " moving actor-frames in view over " << choice.span_s << " s; ";
-  if (choice.ranking.size() > 1) {
-    s << "next best " << choice.ranking[1].id << " with " << choice.ranking[1].actor_frames << ")";
-  } else {
-    s << "the only vehicle)";
-  }
+  const bool windowed = choice.search.window_steps != SIZE_MAX;
+  s << b.id << " (" << b.actor_frames << " moving actor-frames in view ";
+  if (windowed) s << "in its first " << choice.search.window_steps << " frames from t=" << b.first_time_s << " s; ";
+  else s << "over " << choice.span_s << " s; ";
+  if (choice.ranking.size() > 1) s << "next best " << choice.ranking[1].id << " with " << choice.ranking[1].actor_frames;
+  else s << "the only vehicle";
+  if (windowed && std::isfinite(choice.search.departure_within_s))
+    s << "; of the vehicles departing within " << choice.search.departure_within_s << " s";
+  s << ")";
   return s.str();
 }
 

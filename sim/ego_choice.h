@@ -9,6 +9,8 @@
 // range and inside the horizontal field of view, summed over the steps. Occlusion, actor size and
 // the camera's offset from the bumper are ignored.
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,14 +44,25 @@ struct EgoCandidate {
   std::size_t first_index = 0; // its place in that step's list (SUMO's order: departure order)
   double first_time_s = 0, last_time_s = 0;
   std::size_t steps_present = 0;  // contiguous steps from its first one (a real run's frames)
-  long actor_frames = 0;       // sum over its steps of the other actors in view
+  long actor_frames = 0;       // sum over its first EgoSearch::window_steps steps of the other actors in view
+};
+
+// Which vehicles are candidates, and over how many of their steps each is ranked.
+struct EgoSearch {
+  // A run's frames start at its ego's departure: each candidate counts its own first window_steps
+  // steps (the run's frames), wherever they fall in the recording.
+  std::size_t window_steps = SIZE_MAX;
+  // Only vehicles that first appear at most this long after the recording's first actor are
+  // candidates (the recording must hold their whole window to rank them fairly).
+  double departure_within_s = std::numeric_limits<double>::infinity();
 };
 
 struct EgoChoice {
-  // Every vehicle, best first: most actor_frames, ties to the earliest departure (first step,
+  // Every candidate vehicle, best first: most actor_frames, ties to the earliest departure (first step,
   // then the place in that step's list, which is SUMO's departure order).
   std::vector<EgoCandidate> ranking;
   double span_s = 0;           // time covered by the tracks (steps x step length)
+  EgoSearch search;            // as given to choose_ego
   bool empty() const { return ranking.empty(); }
   const EgoCandidate& best() const { return ranking.front(); }
 };
@@ -57,9 +70,11 @@ struct EgoChoice {
 // `other` inside `view` of a camera (any speed) at `front` looking along `heading_rad`.
 bool in_view(const TrackSample& camera, const TrackSample& other, const ViewCone& view);
 
-EgoChoice choose_ego(const std::vector<TrackStep>& steps, const ViewCone& view);
+EgoChoice choose_ego(const std::vector<TrackStep>& steps, const ViewCone& view, const EgoSearch& search = {});
 
-// "<id> (<N> actor-frames in view over <T> s; next best <id2> with <M>)"; "" when empty.
+// "<id> (<N> moving actor-frames in view over <T> s; next best <id2> with <M>)", or with a window
+// "<id> (<N> moving actor-frames in view in its first <W> frames from t=<T0> s; next best ...; of the
+// vehicles departing within <S> s)"; "" when empty.
 std::string describe(const EgoChoice& choice);
 
 }  // namespace pgt::sim

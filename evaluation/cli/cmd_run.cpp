@@ -24,8 +24,10 @@ const char* const kRunUsage =
     "<parent of DIR>/.pgt-cache) and replayed when the key matches; --no-cache runs it live, writing\n"
     "no cache. --seed moves the world and the tracker; --set tracker.seed=T the tracker alone.\n"
     "--sumocfg without --ego: --ego auto, the vehicle with the most moving actors ahead in its camera's\n"
-    "view over a SUMO pre-pass without rendering; without --frames: up to the configuration's end time\n"
-    "(or until the ego leaves). An ego that sees no actor gets a warning (stderr, metrics.json warnings).\n";
+    "view over a SUMO pre-pass without rendering; with --frames N, of the vehicles departing within\n"
+    "sumo.ego_search_s (300 s), each over its own first N frames; without --frames: up to the\n"
+    "configuration's end time (or until the ego leaves). An ego that sees no actor gets a warning\n"
+    "(stderr, metrics.json warnings).\n";
 
 int run_command(const std::vector<std::string>& args) {
   const CommandLine line = parse_command_line(args, {}, false);

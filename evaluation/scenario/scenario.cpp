@@ -154,6 +154,9 @@ const params::ParameterTable<Scenario>& scenario_parameters() {
       params::custom<S>("sumo.ego", "text", "", "-",
                         "the ego vehicle's SUMO id; empty: the first vehicle to depart; auto: the most moving actors in view",
                         ego.first, ego.second),
+      number("sumo.ego_search_s", &S::ego_search_s, "[0, 3600]", "s",
+             "sumo.ego auto with frames given: the vehicles departing within this time of the first one are "
+             "candidates, each ranked over its own first frames"),
       number("sumo.seed", &S::sumo_seed, "[0, inf)", "-", "the run's seed (SUMO, odometry, stereo, tracker) unless --seed"),
       number("odometry.speed_noise_mps", &S::odometry, &O::speed_noise_mps, "[0, inf)", "m/s", "Gaussian std of the ego speed"),
       number("odometry.yaw_rate_noise_dps", &S::odometry, &O::yaw_rate_noise_dps, "[0, inf)", "deg/s",

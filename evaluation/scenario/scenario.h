@@ -77,6 +77,7 @@ struct Scenario {
   std::string generator;
   std::string ego;                     // empty: the first vehicle to depart; "auto": sumocfg_defaults.h chooses
   bool ego_auto = false;               // the ego was chosen by `auto`
+  double ego_search_s = 300;           // sumo.ego_search_s: `auto` ranks vehicles departing within it
   bool bare_sumocfg = false;           // from --sumocfg (scenario_from_sumocfg): frames default to its end time
   std::uint64_t sumo_seed = 1;         // the run's seed unless --seed; SUMO gets it folded to 31 bits
   int frames = 400;

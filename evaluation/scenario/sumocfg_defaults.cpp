@@ -26,11 +26,21 @@ void resolve_sumocfg_defaults(Scenario& s, std::uint64_t seed, const std::functi
   // Bounded: the run's frames when given, else the configuration's end, at most the frame limit
   // (without an end, the default frames); one frame to render needs a window around it.
   double horizon = s.frames_set ? (s.frames - 1) * s.dt : (WorkLimits::kMaxFrames - 1) * s.dt;
+  // A run of given frames starts at its ego's departure: the automatic ego is looked for among the
+  // vehicles departing within sumo.ego_search_s, each over its own frames (a configuration's
+  // traffic often builds up: its first vehicles drive on empty roads).
+  sim::EgoSearch search;
+  if (choose && s.frames_set && !frame_needed) {
+    search.window_steps = static_cast<std::size_t>(s.frames);
+    search.departure_within_s = s.ego_search_s;
+    horizon += s.ego_search_s;
+  }
   if (frame_needed) horizon = std::min(horizon, (*frame_needed + kRenderWindowFrames) * s.dt);
   sim::TrackRecording tracks;
   try {
     // Without an end, the default frames bound a run; a frame to render, its window.
-    tracks = sim::record_tracks(config, horizon, frame_needed ? horizon : std::min(horizon, (s.frames - 1) * s.dt),
+    tracks = sim::record_tracks(config, horizon,
+                                frame_needed || s.frames_set ? horizon : (s.frames - 1) * s.dt,
                                 static_cast<std::size_t>(WorkLimits::kMaxPrePassSamples));
   } catch (const sim::SimulationError& e) {
     throw ScenarioError(e.what());
@@ -39,7 +49,7 @@ void resolve_sumocfg_defaults(Scenario& s, std::uint64_t seed, const std::functi
   sim::ViewCone cone;
   cone.half_fov_rad = std::atan(0.5 * s.camera.width / s.camera.focal_px);
   cone.range_m = s.camera.max_range_m;
-  const sim::EgoChoice choice = sim::choose_ego(tracks.steps, cone);
+  const sim::EgoChoice choice = sim::choose_ego(tracks.steps, cone, search);
   if (choose) {
     if (choice.empty()) throw ScenarioError(s.sumocfg.string() + ": --ego auto: no vehicle departs");
     const sim::EgoCandidate* best = &choice.best();

@@ -91,6 +91,42 @@ TEST(EgoChoice, AVehicleThatLeavesStopsCountingThere) {
   EXPECT_EQ(c.best().steps_present, 1u);
 }
 
+TEST(EgoChoice, EachCandidateCountsItsOwnFirstFramesAndLateDeparturesAreNoCandidates) {
+  // Ten steps of 1 s. "early" appears at step 0 and sees "lead" in its first 2 steps only (2);
+  // "later" appears at step 3 and sees lead in each of its steps (7 in all, 4 in its first 4);
+  // "last" appears at step 6, 6 s after the first actor, and sees lead in each of its 4 steps.
+  std::vector<TrackStep> steps(10);
+  for (int k = 0; k < 10; ++k) {
+    steps[k].time_s = k;
+    steps[k].actors.push_back(vehicle("lead", 20.0 * k + 15, 0, kEast, 4));
+    steps[k].actors.push_back(vehicle("early", k < 2 ? 20.0 * k : -500, 0, kEast, 4));
+    if (k >= 3) steps[k].actors.push_back(vehicle("later", 20.0 * k, 0, kEast, 4));
+    if (k >= 6) steps[k].actors.push_back(vehicle("last", 20.0 * k + 5, 3, kEast, 4));  // beside, out of later's view
+  }
+  const EgoChoice whole = choose_ego(steps, cone());
+  EXPECT_EQ(whole.best().id, "later");
+  EXPECT_EQ(whole.best().actor_frames, 7) << "no window: all its steps";
+
+  EgoSearch search;
+  search.window_steps = 4;
+  const EgoChoice windowed = choose_ego(steps, cone(), search);
+  ASSERT_EQ(windowed.ranking.size(), 4u);
+  EXPECT_EQ(windowed.best().id, "later") << "4 in its first 4 steps; last ties with 4 but departs later";
+  EXPECT_EQ(windowed.best().actor_frames, 4);
+  EXPECT_EQ(windowed.best().steps_present, 7u) << "its steps are still all counted (frames to its end)";
+  EXPECT_EQ(windowed.ranking[1].id, "last");
+  EXPECT_EQ(windowed.ranking[2].id, "early");
+  EXPECT_EQ(windowed.ranking[2].actor_frames, 2);
+
+  search.departure_within_s = 5;
+  const EgoChoice within = choose_ego(steps, cone(), search);
+  ASSERT_EQ(within.ranking.size(), 3u) << "last appears 6 s after the first actor";
+  for (const auto& c : within.ranking) EXPECT_NE(c.id, "last");
+  EXPECT_EQ(describe(within),
+            "later (4 moving actor-frames in view in its first 4 frames from t=3 s; next best early with 2; of the "
+            "vehicles departing within 5 s)");
+}
+
 TEST(EgoChoice, NoVehicleNoChoice) {
   EXPECT_TRUE(choose_ego({}, cone()).empty());
   std::vector<TrackStep> steps(1);

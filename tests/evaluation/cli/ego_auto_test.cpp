@@ -76,5 +76,55 @@ TEST(EgoAuto, AnEgoThatSeesNobodyIsWarnedAbout) {
   EXPECT_EQ(m.at("warnings").at(0).get<std::string>(), warning);
 }
 
+// Traffic that builds up: "alone" departs first onto the empty road; "follower" and "leader"
+// depart 3 s later, leader 22 m ahead. A run of 20 frames (1 s) of alone would see nobody.
+fs::path write_late_pair(const fs::path& dir) {
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(PGT_SOURCE_DIR) / "scenarios" / "follow_leader" / "follow_leader.net.xml", dir / "road.net.xml");
+  std::ofstream(dir / "late.rou.xml") <<
+      "<routes>\n"
+      "  <vType id=\"car\" length=\"4.5\" width=\"1.8\" height=\"1.5\" maxSpeed=\"8\" sigma=\"0\" speedDev=\"0\"/>\n"
+      "  <route id=\"r\" edges=\"road\"/>\n"
+      "  <vehicle id=\"alone\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"300\" departSpeed=\"8\"/>\n"
+      "  <vehicle id=\"follower\" type=\"car\" route=\"r\" depart=\"3\" departPos=\"20\" departSpeed=\"8\"/>\n"
+      "  <vehicle id=\"leader\" type=\"car\" route=\"r\" depart=\"3\" departPos=\"46.5\" departSpeed=\"8\"/>\n"
+      "</routes>\n";
+  const fs::path cfg = dir / "late.sumocfg";
+  std::ofstream(cfg) << "<configuration>\n"
+                        "  <input><net-file value=\"road.net.xml\"/><route-files value=\"late.rou.xml\"/></input>\n"
+                        "  <time><begin value=\"0\"/><end value=\"30\"/></time>\n"
+                        "</configuration>\n";
+  return cfg;
+}
+
+TEST(EgoAuto, WithFramesGivenAVehicleDepartingLaterIsRankedOverItsOwnFrames) {
+  const fs::path cfg = write_late_pair(testing::scratch_dir("ego_auto", "config_late"));
+  const fs::path out = testing::scratch_dir("ego_auto", "late");
+  ::testing::internal::CaptureStderr();
+  int rc = pgt_main({"run", "--sumocfg", cfg.string(), "--frames", "20", "--set", "sensor=ideal", "--no-report",
+                     "--no-cache", "--out", out.string()});
+  std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_NE(rc, 2) << err;
+  EXPECT_NE(err.find("pgt run: ego auto: follower (20 moving actor-frames in view in its first 20 frames from t=3.05 s; "
+                     "next best alone with 0; of the vehicles departing within 300 s)"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(err.find("warning"), std::string::npos) << err;
+  auto m = metrics(out);
+  EXPECT_EQ(m.at("frames").get<int>(), 20);
+  ASSERT_TRUE(m.at("objects").contains("leader")) << m.dump(2);
+  EXPECT_EQ(m.at("objects").at("leader").at("frames_visible").get<int>(), 20);
+
+  // Searching only the first second leaves alone, the only vehicle there, which sees nobody.
+  const fs::path early = testing::scratch_dir("ego_auto", "late_no_search");
+  ::testing::internal::CaptureStderr();
+  rc = pgt_main({"run", "--sumocfg", cfg.string(), "--frames", "20", "--set", "sensor=ideal", "--set",
+                 "sumo.ego_search_s=1", "--no-report", "--no-cache", "--out", early.string()});
+  err = ::testing::internal::GetCapturedStderr();
+  ASSERT_NE(rc, 2) << err;
+  EXPECT_NE(err.find("pgt run: ego auto: alone (0 moving actor-frames"), std::string::npos) << err;
+  EXPECT_NE(err.find("the ego 'alone' saw no actor in 20 frames"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace pgt::eval
