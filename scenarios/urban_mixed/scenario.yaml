@@ -28,6 +28,5 @@ checks:
   - { metric: objects.in_2.track.speed_mae_kmh, max: 3.0 }
   - { metric: objects.in_1.track.id_switches, max: 0,
       expect_fail: "the incoming cars are seen at their front faces from 30-40 m (1 px of disparity is 5-9 m of depth there) and pass parked cars: their tracks are lost and restarted, 3 (2-5) over seeds 1-5" }
-  - { metric: objects.in_2.track.id_switches, max: 0,
-      expect_fail: "as in_1: 1 (0-2) over seeds 1-5" }
+  - { metric: objects.in_2.track.id_switches, max: 0 }
 panel_frames: [40, 100, 160]

@@ -88,6 +88,10 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
       number("objects.merge_smear_sigmas", &C::merge_smear_sigmas, "[0, 10]", "sigma",
              "... a cell also inside if moving it away from the camera along its ray by this many sigmas of its "
              "depth noise takes it into the box (SGBM's smear in front of a face); 0: off"),
+      number("objects.face_step_m", &C::face_step_m, "[0, 10]", "m",
+             "... and a cluster behind the box of a vehicle seen end-on, on its rays, if moving it towards the "
+             "camera by up to this takes it into the box (a bonnet's or a boot's step: the vehicle's farther "
+             "face); new tracks of one frame join likewise; 0: off"),
       number("objects.grid_feedback", &C::grid_feedback, "[0, 1]", "-",
              "share of the particles in a confirmed moving track's box whose velocity is redrawn around the "
              "track's each frame (0: off, the grid stays the paper's)"),

@@ -133,6 +133,17 @@ struct ObjectConfig {
   // urban_mixed's MOTA 0.39 -> 0.54, the 120 crossing cases' id switches 9 -> 5; 47 of the 54
   // object-layer checks as before.
   double merge_smear_sigmas = 1.0;
+  // A vehicle's faces step back: its bumper stands in front of its windscreen by the bonnet, its
+  // rear in front of its rear window by the boot (the bench's cars: 1.4 and 0.65 m on a 4.5 m car),
+  // and the reconstruction cuts the two faces apart. A cluster behind the box of a vehicle seen
+  // end-on (its motion within 20 deg of the ray, its face across the ray face_min_width_m to 3.6 m
+  // wide), on the box's rays, counts as inside it if moving it towards the camera along its ray by
+  // up to this takes it into the box grown by merge_margin_m; the box must be established (as for
+  // cells_of_track) or new: the new tracks of one frame join likewise, nearest first. Measured on
+  // SUMO's configurations over seeds 1-5 against 0 (docs/tracks.md, "A vehicle's stepped faces"):
+  // MOTA 0.755 -> 0.840 on grid6, 0.870 -> 0.933 on corridor, 0.663 -> 0.735 on A10KW; urban_mixed's
+  // in_2 keeps one track (48 of the 54 object-layer checks). 0: off.
+  double face_step_m = 1.5;
 
   // --- Feedback to the grid (beyond the paper's grid; off by default, so the grid's estimates stay
   // the paper's): this share of the particles inside a confirmed, measured, moving track's box has

@@ -30,6 +30,8 @@ int motion_size(MotionModel model) {
   return model == MotionModel::kConstantAcceleration || model == MotionModel::kInteractingVelocityAcceleration ? 6 : 4;
 }
 constexpr double kMinExtent_m = 0.05;
+constexpr double kWidestVehicle_m = 2.6;  // the widest road vehicle allowed (US; 2.55 m in the EU)
+constexpr double kEndOnMaxAngle_rad = 20.0 * kPi / 180.0;  // a vehicle seen end-on: its axis this close to the ray
 
 // The track's state and covariance: its hypotheses combined by their probabilities (IMM's
 // combination; one hypothesis is itself). The extents are copied out, kept above kMinExtent_m.
@@ -229,15 +231,48 @@ static std::pair<double, double> azimuth_span(const Track& t, double margin) {
   return {lo, hi};
 }
 
-bool ObjectTracker::takes_smear(const Track& t) const {
-  // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
-  // ends): the smear in front of a walker would reach the walker it passes behind or before.
+double ObjectTracker::width_across_ray(const Track& t) const {
   const double range = t.position().norm();
-  if (config_.merge_smear_sigmas <= 0 || range < 1e-9) return false;
+  if (range < 1e-9) return 0;
   const Eigen::Vector2d across(-t.position().y() / range, t.position().x() / range);
   double width = 0;
   for (int i = 0; i < 2; ++i) width += t.extent[static_cast<std::size_t>(i)] * std::abs(axis(t.axis_angle_rad, i).dot(across));
-  return width >= config_.face_min_width_m;
+  return width;
+}
+
+
+bool ObjectTracker::vehicle_wide(const Track& t) const { return width_across_ray(t) >= config_.face_min_width_m; }
+
+bool ObjectTracker::takes_smear(const Track& t) const {
+  // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
+  // ends): the smear in front of a walker would reach the walker it passes behind or before.
+  return config_.merge_smear_sigmas > 0 && vehicle_wide(t);
+}
+
+bool ObjectTracker::takes_step(const Track& t) const {
+  // A vehicle seen head-on or from behind: its motion (a new track's: the axis nearer the ray)
+  // within kEndOnMaxAngle of the ray (a car seen from its side shows no step along the ray), its
+  // face across it as wide as a vehicle's and no wider than the widest road vehicle's (2.55 m in
+  // the EU, 2.6 m in the US) and the margin: a wider box is several objects the reconstruction
+  // joined (a walker beside a car), and its "farther face" would be the next road user. A track
+  // still measuring its box (a confirmed one before it is established) takes no step: the cells
+  // behind a partial view are as likely clutter.
+  const double range = t.position().norm();
+  if (config_.face_step_m <= 0 || range < 1e-9) return false;
+  const bool born = t.hits <= 1;
+  if (!born && (t.hits < config_.confirm_window || !heading_known(t))) return false;
+  const Eigen::Vector2d ray = t.position() / range;
+  const Eigen::Vector2d length_way = born ? ray : Eigen::Vector2d(t.velocity() / t.speed_mps());
+  const int along = std::abs(axis(t.axis_angle_rad, 0).dot(length_way)) >= std::abs(axis(t.axis_angle_rad, 1).dot(length_way)) ? 0 : 1;
+  if (std::abs((born ? axis(t.axis_angle_rad, along) : length_way).dot(ray)) < std::cos(kEndOnMaxAngle_rad)) return false;
+  const double face = t.extent[static_cast<std::size_t>(1 - along)];
+  return face >= config_.face_min_width_m && face <= kWidestVehicle_m + 2 * config_.merge_margin_m;
+}
+
+bool ObjectTracker::mostly_behind_face(const Track& t, const Cluster& cells) const {
+  int behind = 0;
+  for (const CellPoint& c : cells) behind += inside_box_or_its_smear(t, c.xz, config_.merge_margin_m, config_.face_step_m, false);
+  return behind >= config_.merge_fraction * static_cast<double>(cells.size());
 }
 
 double ObjectTracker::smear_reach_m(const Eigen::Vector2d& p) const {
@@ -480,9 +515,8 @@ void ObjectTracker::update(Track& t, const Cluster& cells, double fit_angle, con
     t.status = TrackStatus::kConfirmed;
 }
 
-Track ObjectTracker::start(const Cluster& cells, double fit_angle, double ego_speed_mps) {
+Track ObjectTracker::start(const Cluster& cells, double fit_angle, double ego_speed_mps) const {
   Track t;
-  t.id = next_id_++;
   t.axis_angle_rad = fit_angle;
   const Box box = box_at(cells, fit_angle, config_.end_support_cells, config_.cell_m);
   const int motion = motion_size(config_.motion), n = motion + 2;
@@ -567,15 +601,17 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
   // car in front of another on the same ray is within the farther one's smear at range).
   std::vector<int> owner(clusters.size(), -1);
   // Per track, once a frame: whether its box takes the smear, and the azimuths its grown box covers.
-  std::vector<char> takes(tracks_.size(), 0);
+  // And whether it takes the cells behind its face (objects.face_step_m).
+  std::vector<char> takes(tracks_.size(), 0), steps(tracks_.size(), 0);
   std::vector<std::pair<double, double>> box_span(tracks_.size());
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     takes[t] = tracks_[t].reported() && takes_smear(tracks_[t]);
-    if (takes[t]) box_span[t] = azimuth_span(tracks_[t], config_.merge_margin_m);
+    steps[t] = tracks_[t].reported() && takes_step(tracks_[t]);
+    if (takes[t] || steps[t]) box_span[t] = azimuth_span(tracks_[t], config_.merge_margin_m);
   }
   for (const int k : usable) {
     const Cluster& cluster = clusters[static_cast<std::size_t>(k)];
-    int best = -1, best_inside = 0, best_smeared = -1, best_with_smear = 0;
+    int best = -1, best_inside = 0, best_smeared = -1, best_with_smear = 0, best_stepped = -1, best_with_step = 0;
     const auto [centre, radius] = bounding_circle(cluster);
     double span_lo = kInf, span_hi = -kInf;  // the cluster's azimuths, as x / z
     for (const CellPoint& c : cluster) {
@@ -588,27 +624,37 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
       const double reach = 0.5 * std::hypot(track.extent[0], track.extent[1]) + config_.merge_margin_m;
       const double gap = (centre - track.position()).norm();
       // No cell can be inside: too far, or reachable by the smear alone (its farthest cell's at
-      // most), which moves cells away from the camera, while the box is not beyond the cluster.
-      bool smear = takes[t];
+      // most), which moves cells away from the camera, while the box is not beyond the cluster; or
+      // by the face's step, which moves them towards it, while the box is not nearer.
+      bool smear = takes[t], step = steps[t];
       if (gap > reach + radius) {
-        if (!smear || gap > reach + radius + smear_reach_m(centre + Eigen::Vector2d(0.0, radius)) ||
-            track.position().norm() + reach + radius < centre.norm())
-          continue;
+        const double box_range = track.position().norm(), range = centre.norm();
+        smear = smear && gap <= reach + radius + smear_reach_m(centre + Eigen::Vector2d(0.0, radius)) &&
+                box_range + reach + radius >= range;
+        step = step && gap <= reach + radius + config_.face_step_m && range + radius >= box_range - reach;
+        if (!smear && !step) continue;
       }
-      // A cell's smear stays on its ray: none reaches a box whose azimuths the cluster's miss.
-      if (smear) smear = box_span[t].first <= span_hi && span_lo <= box_span[t].second;
-      int inside = 0, with_smear = 0;
+      // A cell's smear stays on its ray, as does the step: none reaches a box whose azimuths the cluster's miss.
+      if (smear || step) {
+        const bool on_rays = box_span[t].first <= span_hi && span_lo <= box_span[t].second;
+        smear = smear && on_rays, step = step && on_rays;
+      }
+      int inside = 0, with_smear = 0, with_step = 0;
       for (const CellPoint& c : cluster) {
         const bool in = inside_box(track, c.xz, config_.merge_margin_m);
+        const bool smeared = in || (smear && inside_box_or_its_smear(track, c.xz, config_.merge_margin_m, smear_reach_m(c.xz)));
         inside += in;
-        with_smear += in || (smear && inside_box_or_its_smear(track, c.xz, config_.merge_margin_m, smear_reach_m(c.xz)));
+        with_smear += smeared;
+        with_step += smeared || (step && inside_box_or_its_smear(track, c.xz, config_.merge_margin_m, config_.face_step_m, false));
       }
       if (inside > best_inside) best = static_cast<int>(t), best_inside = inside;
       if (with_smear > best_with_smear) best_smeared = static_cast<int>(t), best_with_smear = with_smear;
+      if (with_step > best_with_step) best_stepped = static_cast<int>(t), best_with_step = with_step;
     }
     const double needed = config_.merge_fraction * static_cast<double>(cluster.size());
     if (best >= 0 && best_inside >= needed) owner[static_cast<std::size_t>(k)] = best;
     else if (best_smeared >= 0 && best_with_smear >= needed) owner[static_cast<std::size_t>(k)] = best_smeared;
+    else if (best_stepped >= 0 && best_with_step >= needed) owner[static_cast<std::size_t>(k)] = best_stepped;
   }
   std::vector<Measurement> measurements;
   std::vector<int> group_of_track(tracks_.size(), -1);
@@ -721,6 +767,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
 
   // New tracks from the measurements no track took, unless they lie inside an established track
   // or are too low to be a road user (objects.min_top_m).
+  std::vector<std::size_t> candidates;
   for (std::size_t k = 0; k < measurements.size(); ++k) {
     if (measured[k]) continue;
     const Measurement& m = measurements[k];
@@ -729,10 +776,40 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     for (const Track& t : tracks_)
       inside = inside || (t.reported() && inside_box_or_its_smear(t, m.centre, config_.merge_margin_m,
                                                                   takes_smear(t) ? smear_reach_m(m.centre) : 0.0));
-    if (inside) continue;
-    Track t = start(m.cells, m.fit_angle, odometry.speed_mps);
-    t.measurement = m.clusters.front();
-    tracks_.push_back(std::move(t));
+    if (!inside) candidates.push_back(k);
+  }
+  // Nearest first, a measurement mostly behind a new vehicle-wide box's face (objects.face_step_m)
+  // is that vehicle's farther face and joins its birth; the births keep the measurements' order.
+  struct Birth {
+    std::size_t first = 0;  // its first measurement's index: births in that order
+    Measurement m;
+    Track track;
+  };
+  std::vector<std::size_t> nearest_first = candidates;
+  std::stable_sort(nearest_first.begin(), nearest_first.end(), [&](std::size_t a, std::size_t b) {
+    return measurements[a].centre.norm() < measurements[b].centre.norm();
+  });
+  std::vector<Birth> births;
+  for (const std::size_t k : nearest_first) {
+    const Measurement& m = measurements[k];
+    Birth* joined = nullptr;
+    for (Birth& b : births)
+      if (!joined && takes_step(b.track) && mostly_behind_face(b.track, m.cells)) joined = &b;
+    if (!joined) {
+      births.push_back({k, m, start(m.cells, m.fit_angle, odometry.speed_mps)});
+      continue;
+    }
+    joined->first = std::min(joined->first, k);
+    joined->m.cells.insert(joined->m.cells.end(), m.cells.begin(), m.cells.end());
+    joined->m.clusters.insert(joined->m.clusters.end(), m.clusters.begin(), m.clusters.end());
+    joined->m.fit_angle = fit_angle_of(joined->m.cells, config_);
+    joined->track = start(joined->m.cells, joined->m.fit_angle, odometry.speed_mps);
+  }
+  std::stable_sort(births.begin(), births.end(), [](const Birth& a, const Birth& b) { return a.first < b.first; });
+  for (Birth& b : births) {
+    b.track.id = next_id_++;
+    b.track.measurement = b.m.clusters.front();
+    tracks_.push_back(std::move(b.track));
   }
   return tracks_;
 }

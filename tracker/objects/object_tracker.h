@@ -86,7 +86,7 @@ class ObjectTracker {
  private:
   void predict(Track& track, const grid::Odometry& odometry) const;
   void update(Track& track, const Cluster& cells, double fit_angle, const std::array<bool, 2>& cut_along = {}) const;
-  Track start(const Cluster& cells, double fit_angle, double ego_speed_mps);
+  Track start(const Cluster& cells, double fit_angle, double ego_speed_mps) const;  // no id yet
   bool heading_known(const Track& track) const;
   // The disparity noise of its wide head-on faces (ObjectConfig::face_steady_sigma_px), px.
   double wide_face_sigma_px(const Track& track) const;
@@ -105,6 +105,14 @@ class ObjectTracker {
   // Whether the smear in front of the track's box counts as its own: a box at least
   // objects.face_min_width_m wide across the ray (a vehicle's, not a walker's or a post's).
   bool takes_smear(const Track& track) const;
+  // Whether the cells behind its face count as its own (objects.face_step_m): a vehicle-wide box.
+  bool takes_step(const Track& track) const;
+  // At least objects.face_min_width_m wide across the ray (a vehicle's, not a walker's or a post's).
+  bool vehicle_wide(const Track& track) const;
+  double width_across_ray(const Track& track) const;  // m
+  // Whether merge_fraction of the cells lie inside the box grown by merge_margin_m, or reach it
+  // moved towards the camera along their rays by up to face_step_m.
+  bool mostly_behind_face(const Track& track, const Cluster& cells) const;
   // How far towards the camera the stereo noise smears a point at p: objects.merge_smear_sigmas
   // sigmas of its depth (z^2 disparity_sigma_px / (b f)), m.
   double smear_reach_m(const Eigen::Vector2d& p) const;

@@ -771,5 +771,85 @@ TEST(ObjectTracker, AWalkerInFrontOfAnotherIsNotTheOthersSmear) {
   EXPECT_EQ(tracks_seen(0.0), 1u);
 }
 
+// A line of points across the ray at depth z, from x0 to x1, every 3 cm: a face seen head-on.
+std::vector<Eigen::Vector2d> face_points(double z, double x0, double x1) {
+  std::vector<Eigen::Vector2d> points;
+  for (double x = x0; x <= x1 + 1e-9; x += 0.03) points.emplace_back(x, z);
+  return points;
+}
+
+// How many tracks a car seen from behind gets, its rear face and the cabin's rear face 0.65 m
+// behind it (the bench's car: the boot's step) in two clusters from the first frame on. The car
+// drives away at 2 m/s from 5 m ahead; the cabin is 4 % narrower than the body.
+std::size_t tracks_of_a_car_from_behind(double face_step_m) {
+  ObjectConfig config;
+  config.face_step_m = face_step_m;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  std::set<int> ids;
+  for (int k = 0; k < 40; ++k) {
+    const double rear = 5.0 + 2.0 * kDt * k;
+    const std::vector<Cluster> clusters{bin_points(face_points(rear, -0.86, 0.86), config.cell_m),
+                                        bin_points(face_points(rear + 0.65, -0.77, 0.77), config.cell_m)};
+    for (const Track& t : tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt}))
+      if (t.reported()) ids.insert(t.id);
+  }
+  return ids.size();
+}
+
+TEST(ObjectTracker, ACarsRearAndItsCabinBehindItAreOneTrackFromTheFirstFrame) {
+  // Both faces are new in frame 0: the nearer starts a track and the farther, 0.65 m behind it on
+  // its rays (within objects.face_step_m), joins its birth; later frames take it as a fragment.
+  // Without the step each face has its track for the whole run.
+  EXPECT_EQ(tracks_of_a_car_from_behind(ObjectConfig{}.face_step_m), 1u);
+  EXPECT_EQ(tracks_of_a_car_from_behind(0.0), 2u);
+}
+
+// An oncoming car, 1.5 m left of the camera's axis, approaching at 8 m/s from 30 m: its bumper face
+// is tracked alone for 20 frames; then its windscreen face, 1.4 m behind the bumper (the bonnet's
+// step), is seen as a cluster of its own. Returns how many tracks were reported.
+std::size_t tracks_of_an_oncoming_car(double face_step_m) {
+  ObjectConfig config;
+  config.face_step_m = face_step_m;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  std::set<int> ids;
+  for (int k = 0; k < 40; ++k) {
+    const double bumper = 30.0 - 8.0 * kDt * k;
+    std::vector<Cluster> clusters{bin_points(face_points(bumper, -2.4, -0.6), config.cell_m)};
+    if (k >= 20) clusters.push_back(bin_points(face_points(bumper + 1.4, -2.3, -0.7), config.cell_m));
+    for (const Track& t : tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt}))
+      if (t.reported()) ids.insert(t.id);
+  }
+  return ids.size();
+}
+
+TEST(ObjectTracker, AnOncomingCarsWindscreenBehindItsBumperStartsNoTrack) {
+  EXPECT_EQ(tracks_of_an_oncoming_car(ObjectConfig{}.face_step_m), 1u);
+  EXPECT_EQ(tracks_of_an_oncoming_car(0.0), 2u);
+}
+
+TEST(ObjectTracker, AWalkerBehindACarSeenFromItsSideKeepsATrackOfItsOwn) {
+  // A small car (3 x 1.8 m, no wider across the ray than a vehicle's face) crosses from left to
+  // right at 4 m/s, its far side 13.8 m ahead; from frame 20, the car's track established, a
+  // walker stands on its rays 1.2 m behind that side, beyond the box's margin but within
+  // objects.face_step_m of it. The walker has a track of its own while the car passes in front of
+  // it: a car seen from its side shows no step along the ray, and an established box keeps only
+  // the cells near it (the rest of a measurement starts tracks).
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  for (int k = 0; k < 30; ++k) {
+    const test::BoxWorld car{{-3.0 + 4.0 * kDt * k, 12.9}, 0.0, 3.0, 1.8};
+    std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
+    if (k >= 20) clusters.push_back(bin_points(face_points(15.0, -0.25, 0.25), config.cell_m));
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    if (k >= 21 && k <= 23) {
+      EXPECT_TRUE(track_near(tracks, {0.0, 15.0}, 0.6)) << "frame " << k;
+      EXPECT_TRUE(track_near(tracks, car.centre, 1.5)) << "frame " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pgt::objects
