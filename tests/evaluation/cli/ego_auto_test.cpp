@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -16,26 +17,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// "watcher" drives 22 m behind "ahead" at the same speed (ahead in its view all the way);
-// "runner" starts 280 m further on and drives away at twice the speed, seeing nobody.
-fs::path write_configuration(const fs::path& dir) {
+// A configuration on the follow_leader net (a straight 600 m road east) with the given vehicles
+// (routes XML lines on route "r", vTypes "car" at 8 m/s and "fast" at 16 m/s) and end time.
+fs::path write_road_configuration(const fs::path& dir, const std::string& name, const std::string& vehicles,
+                                  const std::string& end_s) {
   fs::create_directories(dir);
   fs::copy_file(fs::path(PGT_SOURCE_DIR) / "scenarios" / "follow_leader" / "follow_leader.net.xml", dir / "road.net.xml");
-  std::ofstream(dir / "three.rou.xml") <<
+  std::ofstream(dir / (name + ".rou.xml")) <<
       "<routes>\n"
       "  <vType id=\"car\" length=\"4.5\" width=\"1.8\" height=\"1.5\" maxSpeed=\"8\" sigma=\"0\" speedDev=\"0\"/>\n"
       "  <vType id=\"fast\" length=\"4.5\" width=\"1.8\" height=\"1.5\" maxSpeed=\"16\" sigma=\"0\" speedDev=\"0\"/>\n"
-      "  <route id=\"r\" edges=\"road\"/>\n"
-      "  <vehicle id=\"runner\" type=\"fast\" route=\"r\" depart=\"0\" departPos=\"350\" departSpeed=\"16\"/>\n"
-      "  <vehicle id=\"watcher\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"20\" departSpeed=\"8\"/>\n"
-      "  <vehicle id=\"ahead\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"46.5\" departSpeed=\"8\"/>\n"
-      "</routes>\n";
-  const fs::path cfg = dir / "three.sumocfg";
+      "  <route id=\"r\" edges=\"road\"/>\n" << vehicles << "</routes>\n";
+  const fs::path cfg = dir / (name + ".sumocfg");
   std::ofstream(cfg) << "<configuration>\n"
-                        "  <input><net-file value=\"road.net.xml\"/><route-files value=\"three.rou.xml\"/></input>\n"
-                        "  <time><begin value=\"0\"/><end value=\"2\"/></time>\n"
+                        "  <input><net-file value=\"road.net.xml\"/><route-files value=\"" << name << ".rou.xml\"/></input>\n"
+                        "  <time><begin value=\"0\"/><end value=\"" << end_s << "\"/></time>\n"
                         "</configuration>\n";
   return cfg;
+}
+
+// "watcher" drives 22 m behind "ahead" at the same speed (ahead in its view all the way);
+// "runner" starts 280 m further on and drives away at twice the speed, seeing nobody.
+fs::path write_configuration(const fs::path& dir) {
+  return write_road_configuration(
+      dir, "three",
+      "  <vehicle id=\"runner\" type=\"fast\" route=\"r\" depart=\"0\" departPos=\"350\" departSpeed=\"16\"/>\n"
+      "  <vehicle id=\"watcher\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"20\" departSpeed=\"8\"/>\n"
+      "  <vehicle id=\"ahead\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"46.5\" departSpeed=\"8\"/>\n",
+      "2");
 }
 
 nlohmann::json metrics(const fs::path& out) { return nlohmann::json::parse(testing::read_text(out / "metrics.json")); }
@@ -79,22 +88,12 @@ TEST(EgoAuto, AnEgoThatSeesNobodyIsWarnedAbout) {
 // Traffic that builds up: "alone" departs first onto the empty road; "follower" and "leader"
 // depart 3 s later, leader 22 m ahead. A run of 20 frames (1 s) of alone would see nobody.
 fs::path write_late_pair(const fs::path& dir) {
-  fs::create_directories(dir);
-  fs::copy_file(fs::path(PGT_SOURCE_DIR) / "scenarios" / "follow_leader" / "follow_leader.net.xml", dir / "road.net.xml");
-  std::ofstream(dir / "late.rou.xml") <<
-      "<routes>\n"
-      "  <vType id=\"car\" length=\"4.5\" width=\"1.8\" height=\"1.5\" maxSpeed=\"8\" sigma=\"0\" speedDev=\"0\"/>\n"
-      "  <route id=\"r\" edges=\"road\"/>\n"
+  return write_road_configuration(
+      dir, "late",
       "  <vehicle id=\"alone\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"300\" departSpeed=\"8\"/>\n"
       "  <vehicle id=\"follower\" type=\"car\" route=\"r\" depart=\"3\" departPos=\"20\" departSpeed=\"8\"/>\n"
-      "  <vehicle id=\"leader\" type=\"car\" route=\"r\" depart=\"3\" departPos=\"46.5\" departSpeed=\"8\"/>\n"
-      "</routes>\n";
-  const fs::path cfg = dir / "late.sumocfg";
-  std::ofstream(cfg) << "<configuration>\n"
-                        "  <input><net-file value=\"road.net.xml\"/><route-files value=\"late.rou.xml\"/></input>\n"
-                        "  <time><begin value=\"0\"/><end value=\"30\"/></time>\n"
-                        "</configuration>\n";
-  return cfg;
+      "  <vehicle id=\"leader\" type=\"car\" route=\"r\" depart=\"3\" departPos=\"46.5\" departSpeed=\"8\"/>\n",
+      "30");
 }
 
 TEST(EgoAuto, WithFramesGivenAVehicleDepartingLaterIsRankedOverItsOwnFrames) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -778,23 +779,31 @@ std::vector<Eigen::Vector2d> face_points(double z, double x0, double x1) {
   return points;
 }
 
-// How many tracks a car seen from behind gets, its rear face and the cabin's rear face 0.65 m
-// behind it (the bench's car: the boot's step) in two clusters from the first frame on. The car
-// drives away at 2 m/s from 5 m ahead; the cabin is 4 % narrower than the body.
-std::size_t tracks_of_a_car_from_behind(double face_step_m) {
+// The tracks reported over 40 frames of a standing ego whose frame k shows the given faces (each a
+// cluster), with objects.face_step_m as given.
+std::size_t tracks_of_faces(double face_step_m, const std::function<std::vector<std::vector<Eigen::Vector2d>>(int)>& faces) {
   ObjectConfig config;
   config.face_step_m = face_step_m;
   const SensorView view;
   ObjectTracker tracker(config, view);
   std::set<int> ids;
   for (int k = 0; k < 40; ++k) {
-    const double rear = 5.0 + 2.0 * kDt * k;
-    const std::vector<Cluster> clusters{bin_points(face_points(rear, -0.86, 0.86), config.cell_m),
-                                        bin_points(face_points(rear + 0.65, -0.77, 0.77), config.cell_m)};
+    std::vector<Cluster> clusters;
+    for (const auto& face : faces(k)) clusters.push_back(bin_points(face, config.cell_m));
     for (const Track& t : tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt}))
       if (t.reported()) ids.insert(t.id);
   }
   return ids.size();
+}
+
+// How many tracks a car seen from behind gets, its rear face and the cabin's rear face 0.65 m
+// behind it (the bench's car: the boot's step) in two clusters from the first frame on. The car
+// drives away at 2 m/s from 5 m ahead; the cabin is 4 % narrower than the body.
+std::size_t tracks_of_a_car_from_behind(double face_step_m) {
+  return tracks_of_faces(face_step_m, [](int k) {
+    const double rear = 5.0 + 2.0 * kDt * k;
+    return std::vector<std::vector<Eigen::Vector2d>>{face_points(rear, -0.86, 0.86), face_points(rear + 0.65, -0.77, 0.77)};
+  });
 }
 
 TEST(ObjectTracker, ACarsRearAndItsCabinBehindItAreOneTrackFromTheFirstFrame) {
@@ -809,19 +818,12 @@ TEST(ObjectTracker, ACarsRearAndItsCabinBehindItAreOneTrackFromTheFirstFrame) {
 // is tracked alone for 20 frames; then its windscreen face, 1.4 m behind the bumper (the bonnet's
 // step), is seen as a cluster of its own. Returns how many tracks were reported.
 std::size_t tracks_of_an_oncoming_car(double face_step_m) {
-  ObjectConfig config;
-  config.face_step_m = face_step_m;
-  const SensorView view;
-  ObjectTracker tracker(config, view);
-  std::set<int> ids;
-  for (int k = 0; k < 40; ++k) {
+  return tracks_of_faces(face_step_m, [](int k) {
     const double bumper = 30.0 - 8.0 * kDt * k;
-    std::vector<Cluster> clusters{bin_points(face_points(bumper, -2.4, -0.6), config.cell_m)};
-    if (k >= 20) clusters.push_back(bin_points(face_points(bumper + 1.4, -2.3, -0.7), config.cell_m));
-    for (const Track& t : tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt}))
-      if (t.reported()) ids.insert(t.id);
-  }
-  return ids.size();
+    std::vector<std::vector<Eigen::Vector2d>> faces{face_points(bumper, -2.4, -0.6)};
+    if (k >= 20) faces.push_back(face_points(bumper + 1.4, -2.3, -0.7));
+    return faces;
+  });
 }
 
 TEST(ObjectTracker, AnOncomingCarsWindscreenBehindItsBumperStartsNoTrack) {
