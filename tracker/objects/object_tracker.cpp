@@ -240,7 +240,6 @@ double ObjectTracker::width_across_ray(const Track& t) const {
   return width;
 }
 
-
 bool ObjectTracker::vehicle_wide(const Track& t) const { return width_across_ray(t) >= config_.face_min_width_m; }
 
 bool ObjectTracker::takes_smear(const Track& t) const {
@@ -778,8 +777,9 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
                                                                   takes_smear(t) ? smear_reach_m(m.centre) : 0.0));
     if (!inside) candidates.push_back(k);
   }
-  // Nearest first, a measurement mostly behind a new vehicle-wide box's face (objects.face_step_m)
-  // is that vehicle's farther face and joins its birth; the births keep the measurements' order.
+  // Nearest first, a measurement mostly behind the face of a new vehicle seen end-on
+  // (objects.face_step_m) is that vehicle's farther face and joins its birth; the births keep the
+  // measurements' order (and so their ids, where none joins).
   struct Birth {
     std::size_t first = 0;  // its first measurement's index: births in that order
     Measurement m;

@@ -105,7 +105,8 @@ class ObjectTracker {
   // Whether the smear in front of the track's box counts as its own: a box at least
   // objects.face_min_width_m wide across the ray (a vehicle's, not a walker's or a post's).
   bool takes_smear(const Track& track) const;
-  // Whether the cells behind its face count as its own (objects.face_step_m): a vehicle-wide box.
+  // Whether the cells behind its face count as its own (objects.face_step_m): a vehicle seen
+  // end-on, new or established.
   bool takes_step(const Track& track) const;
   // At least objects.face_min_width_m wide across the ray (a vehicle's, not a walker's or a post's).
   bool vehicle_wide(const Track& track) const;
