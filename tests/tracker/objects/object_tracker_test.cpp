@@ -303,7 +303,9 @@ TEST(ObjectTracker, ALowClusterStillMeasuresAnEstablishedTrack) {
     if (k < 5) continue;
     ASSERT_NE(t, nullptr) << "frame " << k;
     ids.insert(t->id);
-    if (low) EXPECT_EQ(t->status, TrackStatus::kConfirmed) << "frame " << k;
+    if (low) {
+      EXPECT_EQ(t->status, TrackStatus::kConfirmed) << "frame " << k;
+    }
   }
   EXPECT_EQ(ids.size(), 1u);
 }
@@ -701,8 +703,12 @@ TEST(ObjectTracker, ATrucksBoxGrowsAsItsSideComesIntoView) {
       ++reported;
       ids.insert(t.id);
       EXPECT_NEAR(t.velocity().y(), 9.0, 0.5) << "frame " << k;
-      if (k < 80) EXPECT_LT(t.extent[0], 3.5) << "frame " << k;
-      if (k >= 83) EXPECT_GT(t.extent[0], 7.0) << "frame " << k;
+      if (k < 80) {
+        EXPECT_LT(t.extent[0], 3.5) << "frame " << k;
+      }
+      if (k >= 83) {
+        EXPECT_GT(t.extent[0], 7.0) << "frame " << k;
+      }
       EXPECT_NEAR(t.position().y() - 0.5 * t.extent[0], rear, 0.5) << "frame " << k;  // its rear stays
     }
     EXPECT_EQ(reported, 1) << "frame " << k;
