@@ -7,6 +7,13 @@
 namespace pgt::eval {
 namespace {
 
+// A check of `metric` within [min, max], read from line `line`, judged by its median.
+CheckSpec spec(const char* metric, std::optional<double> min, std::optional<double> max, int line) {
+  CheckSpec c;
+  c.metric = metric, c.min = min, c.max = max, c.line = line;
+  return c;
+}
+
 TEST(ConvexOverlap, KnownAreas) {
   const std::vector<Eigen::Vector2d> unit = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const std::vector<Eigen::Vector2d> shifted = {{0.5, 0}, {1.5, 0}, {1.5, 1}, {0.5, 1}};
@@ -50,20 +57,15 @@ TEST(TruthCells, FaceReprojectsToItsCells) {
 }
 
 TEST(Checks, UnknownMetricsAreRejected) {
-  EXPECT_NO_THROW(require_known_metrics({{"objects.leader.speed_mae_kmh", std::nullopt, 1.0, 3, CheckOver::kMedian, std::nullopt},
-                                         {"grid.dynamic_tpr", 0.9, std::nullopt, 4, CheckOver::kMedian, std::nullopt},
-                                         {"measurement.precision_0_10m", 0.9, std::nullopt, 5, CheckOver::kMedian, std::nullopt}}));
-  auto check = [](const char* metric) {
-    CheckSpec c;
-    c.metric = metric;
-    c.min = 0.9;
-    return c;
-  };
+  EXPECT_NO_THROW(require_known_metrics({spec("objects.leader.speed_mae_kmh", std::nullopt, 1.0, 3),
+                                         spec("grid.dynamic_tpr", 0.9, std::nullopt, 4),
+                                         spec("measurement.precision_0_10m", 0.9, std::nullopt, 5)}));
+  auto check = [](const char* metric) { return spec(metric, 0.9, std::nullopt, 0); };
   EXPECT_FALSE(validate(check("grid.dynamic_tpr")).has_value());
   EXPECT_EQ(validate(check("grid.dynamic_tp"))->text(), "checks: unknown metric 'grid.dynamic_tp'");
-  EXPECT_THROW(require_known_metrics({{"objects.leader.speed_mea_kmh", std::nullopt, 1.0, 3, CheckOver::kMedian, std::nullopt}}), ScenarioError);
-  EXPECT_THROW(require_known_metrics({{"grid.dynamic_tp", 0.9, std::nullopt, 3, CheckOver::kMedian, std::nullopt}}), ScenarioError);
-  EXPECT_THROW(require_known_metrics({{"speed", 0.9, std::nullopt, 3, CheckOver::kMedian, std::nullopt}}), ScenarioError);
+  EXPECT_THROW(require_known_metrics({spec("objects.leader.speed_mea_kmh", std::nullopt, 1.0, 3)}), ScenarioError);
+  EXPECT_THROW(require_known_metrics({spec("grid.dynamic_tp", 0.9, std::nullopt, 3)}), ScenarioError);
+  EXPECT_THROW(require_known_metrics({spec("speed", 0.9, std::nullopt, 3)}), ScenarioError);
   try {
     CheckSpec speed = check("speed");
     speed.line = 7;
@@ -131,8 +133,8 @@ TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
     }
     feed.add(metrics, frame, e);
   }
-  const RunRecord r = metrics.finish({{"objects.leader.speed_mae_kmh", std::nullopt, 1.0, 1, CheckOver::kMedian, std::nullopt},
-                                      {"objects.leader.speed_lag_frames", std::nullopt, 4.0, 2, CheckOver::kMedian, std::nullopt}});
+  const RunRecord r = metrics.finish({spec("objects.leader.speed_mae_kmh", std::nullopt, 1.0, 1),
+                                      spec("objects.leader.speed_lag_frames", std::nullopt, 4.0, 2)});
   EXPECT_EQ(r.metrics.at("objects.leader.frames_visible"), 30);
   EXPECT_EQ(r.metrics.at("objects.leader.speed_lag_frames"), 5);
   EXPECT_NEAR(r.metrics.at("objects.leader.speed_mae_kmh"), 0.5, 1e-4);
@@ -142,7 +144,7 @@ TEST(MetricsAccumulator, LagAndMaeOnAKnownSeries) {
   ASSERT_EQ(r.checks.size(), 2u);
   EXPECT_TRUE(r.checks[0].pass);
   EXPECT_FALSE(r.checks[1].pass);  // lag 5 > 4
-  EXPECT_THROW(metrics.finish({{"objects.nobody.speed_mae_kmh", std::nullopt, 1.0, 1, CheckOver::kMedian, std::nullopt}}), ScenarioError);
+  EXPECT_THROW(metrics.finish({spec("objects.nobody.speed_mae_kmh", std::nullopt, 1.0, 1)}), ScenarioError);
 }
 
 // evaluation.object_speed on a closed form: the car of face_frame drives away at 10 m/s; four of its
