@@ -231,21 +231,15 @@ static std::pair<double, double> azimuth_span(const Track& t, double margin) {
   return {lo, hi};
 }
 
-double ObjectTracker::width_across_ray(const Track& t) const {
-  const double range = t.position().norm();
-  if (range < 1e-9) return 0;
-  const Eigen::Vector2d across(-t.position().y() / range, t.position().x() / range);
-  double width = 0;
-  for (int i = 0; i < 2; ++i) width += t.extent[static_cast<std::size_t>(i)] * std::abs(axis(t.axis_angle_rad, i).dot(across));
-  return width;
-}
-
-bool ObjectTracker::vehicle_wide(const Track& t) const { return width_across_ray(t) >= config_.face_min_width_m; }
-
 bool ObjectTracker::takes_smear(const Track& t) const {
   // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
   // ends): the smear in front of a walker would reach the walker it passes behind or before.
-  return config_.merge_smear_sigmas > 0 && vehicle_wide(t);
+  const double range = t.position().norm();
+  if (config_.merge_smear_sigmas <= 0 || range < 1e-9) return false;
+  const Eigen::Vector2d across(-t.position().y() / range, t.position().x() / range);
+  double width = 0;
+  for (int i = 0; i < 2; ++i) width += t.extent[static_cast<std::size_t>(i)] * std::abs(axis(t.axis_angle_rad, i).dot(across));
+  return width >= config_.face_min_width_m;
 }
 
 bool ObjectTracker::takes_step(const Track& t) const {
@@ -785,12 +779,11 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     Measurement m;
     Track track;
   };
-  std::vector<std::size_t> nearest_first = candidates;
-  std::stable_sort(nearest_first.begin(), nearest_first.end(), [&](std::size_t a, std::size_t b) {
+  std::stable_sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
     return measurements[a].centre.norm() < measurements[b].centre.norm();
   });
   std::vector<Birth> births;
-  for (const std::size_t k : nearest_first) {
+  for (const std::size_t k : candidates) {
     const Measurement& m = measurements[k];
     Birth* joined = nullptr;
     for (Birth& b : births)

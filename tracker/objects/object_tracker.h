@@ -108,9 +108,6 @@ class ObjectTracker {
   // Whether the cells behind its face count as its own (objects.face_step_m): a vehicle seen
   // end-on, new or established.
   bool takes_step(const Track& track) const;
-  // At least objects.face_min_width_m wide across the ray (a vehicle's, not a walker's or a post's).
-  bool vehicle_wide(const Track& track) const;
-  double width_across_ray(const Track& track) const;  // m
   // Whether merge_fraction of the cells lie inside the box grown by merge_margin_m, or reach it
   // moved towards the camera along their rays by up to face_step_m.
   bool mostly_behind_face(const Track& track, const Cluster& cells) const;
