@@ -231,15 +231,19 @@ static std::pair<double, double> azimuth_span(const Track& t, double margin) {
   return {lo, hi};
 }
 
-bool ObjectTracker::takes_smear(const Track& t) const {
-  // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
-  // ends): the smear in front of a walker would reach the walker it passes behind or before.
+double ObjectTracker::width_across_ray(const Track& t) const {
   const double range = t.position().norm();
-  if (config_.merge_smear_sigmas <= 0 || range < 1e-9) return false;
+  if (range < 1e-9) return 0.0;
   const Eigen::Vector2d across(-t.position().y() / range, t.position().x() / range);
   double width = 0;
   for (int i = 0; i < 2; ++i) width += t.extent[static_cast<std::size_t>(i)] * std::abs(axis(t.axis_angle_rad, i).dot(across));
-  return width >= config_.face_min_width_m;
+  return width;
+}
+
+bool ObjectTracker::takes_smear(const Track& t) const {
+  // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
+  // ends): the smear in front of a walker would reach the walker it passes behind or before.
+  return config_.merge_smear_sigmas > 0 && width_across_ray(t) >= config_.face_min_width_m;
 }
 
 bool ObjectTracker::takes_step(const Track& t) const {
@@ -577,6 +581,43 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle, double ego_sp
   return t;
 }
 
+bool ObjectTracker::on_the_same_vehicle(const Track& young, const Track& kept) const {
+  // Measured this frame, both: a coasting track may have lost its object, and the other be the one
+  // that sees it. Young: an established track is not dropped (two walkers passing each other read
+  // as one vehicle-wide box for a frame, pedestrians_passing with camera noise).
+  if (!young.reported() || !kept.reported() || young.misses > 0 || kept.misses > 0) return false;
+  // The smaller box goes (as small, the later born): it holds less of the vehicle. Keeping the one
+  // measured more often instead was measured: on SUMO's cross (seed 1) a fragment's box two hits
+  // older dropped the car's own, and the car's fragments started tracks for 60 frames (docs/tracks.md).
+  const double young_area = young.extent[0] * young.extent[1], kept_area = kept.extent[0] * kept.extent[1];
+  if (young.hits >= config_.confirm_window || young_area > kept_area || (young_area == kept_area && young.id < kept.id))
+    return false;
+  const double widest = kWidestVehicle_m + 2 * config_.merge_margin_m;
+  for (const Track* t : {&young, &kept}) {
+    const double width = width_across_ray(*t);
+    if (width < config_.face_min_width_m || width > widest) return false;
+  }
+  const double margin = config_.merge_margin_m, step = config_.face_step_m;
+  if (!inside_box_or_its_smear(kept, young.position(), margin, step, true) &&
+      !inside_box_or_its_smear(kept, young.position(), margin, step, false))
+    return false;
+  const Eigen::Vector2d dv = young.velocity() - kept.velocity();
+  const Eigen::Matrix2d s = young.covariance.block<2, 2>(2, 2) + kept.covariance.block<2, 2>(2, 2);
+  return dv.dot(s.ldlt().solve(dv)) <= config_.gate_chi2;
+}
+
+void ObjectTracker::drop_face_duplicates() {
+  if (!config_.merge_face_tracks || config_.face_step_m <= 0) return;
+  std::vector<char> dropped(tracks_.size(), 0);
+  for (std::size_t a = 0; a < tracks_.size(); ++a)
+    for (std::size_t b = 0; b < tracks_.size() && !dropped[a]; ++b)
+      if (b != a && !dropped[b] && on_the_same_vehicle(tracks_[a], tracks_[b])) dropped[a] = 1;
+  std::vector<Track> kept;
+  for (std::size_t t = 0; t < tracks_.size(); ++t)
+    if (!dropped[t]) kept.push_back(std::move(tracks_[t]));
+  tracks_ = std::move(kept);
+}
+
 const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& clusters, const grid::Odometry& odometry) {
   const double dt_s = odometry.dt_s;
   for (Track& t : tracks_) {
@@ -757,6 +798,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     alive.push_back(std::move(track));
   }
   tracks_ = std::move(alive);
+  drop_face_duplicates();
 
   // New tracks from the measurements no track took, unless they lie inside an established track
   // or are too low to be a road user (objects.min_top_m).

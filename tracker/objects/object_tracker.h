@@ -98,6 +98,15 @@ class ObjectTracker {
   // jitters by 10-20 deg from frame to frame, and the extents would be lost: docs/tracks.md).
   double turn_extent_noise(const Track& track) const;
   bool in_view(const Track& track) const;
+  // The track's box across its ray (from the camera to its centre), m: the face a view shows.
+  double width_across_ray(const Track& track) const;
+  // Whether `young` is a second track on the faces of `kept`'s vehicle (objects.merge_face_tracks):
+  // both measured this frame, `young` in fewer frames than confirm_window and its box smaller than
+  // `kept`'s (as small: born later), both vehicle-wide across the ray, its centre on `kept`'s rays
+  // within face_step_m of its box grown by merge_margin_m, either way, and their velocities within
+  // gate_chi2 of each other.
+  bool on_the_same_vehicle(const Track& young, const Track& kept) const;
+  void drop_face_duplicates();  // drops every track on_the_same_vehicle as another
   // The cells of a measurement an established track is measured with: those inside its predicted
   // box. `cut_along`, when given, says at which ends of its first axis (along its motion: [0] the
   // rear, [1] the front) the object goes on beyond the box.

@@ -837,6 +837,54 @@ TEST(ObjectTracker, AnOncomingCarsWindscreenBehindItsBumperStartsNoTrack) {
   EXPECT_EQ(tracks_of_an_oncoming_car(0.0), 2u);
 }
 
+// The reported tracks in the last of 40 frames of a car driving away at 2 m/s from 5 m ahead of a
+// standing ego, its cabin's rear face seen alone in frame 0 and its rear face, 0.65 m nearer (the
+// boot's step), from frame 1 on, with objects.merge_face_tracks as given.
+std::size_t tracks_of_a_car_whose_rear_shows_late(bool merge_face_tracks) {
+  ObjectConfig config;
+  config.merge_face_tracks = merge_face_tracks;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  std::size_t reported = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double rear = 5.0 + 2.0 * kDt * k;
+    std::vector<Cluster> clusters{bin_points(face_points(rear + 0.65, -0.77, 0.77), config.cell_m)};
+    if (k >= 1) clusters.push_back(bin_points(face_points(rear, -0.86, 0.86), config.cell_m));
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    reported = static_cast<std::size_t>(std::count_if(tracks.begin(), tracks.end(), [](const Track& t) { return t.reported(); }));
+    if (merge_face_tracks && k >= 2) {
+      EXPECT_EQ(reported, 1u) << "frame " << k;
+      EXPECT_EQ(tracks.front().id, 2) << "frame " << k;  // the rear's, the wider face
+    }
+  }
+  return reported;
+}
+
+TEST(ObjectTracker, ACarsRearSeenAFrameAfterItsCabinStartsNoSecondTrack) {
+  // The rear face lies in front of the cabin's track, not behind it (the step takes only the cells
+  // behind a face), so it starts a track; once both are measured, the smaller box is dropped.
+  EXPECT_EQ(tracks_of_a_car_whose_rear_shows_late(true), 1u);
+  EXPECT_EQ(tracks_of_a_car_whose_rear_shows_late(false), 2u);
+}
+
+TEST(ObjectTracker, TwoCarsSideBySideKeepTheirTracks) {
+  // Two cars 3.5 m apart across the ray (next lanes), driving away together at 2 m/s from 8 m: on
+  // no ray of each other's box, both tracks stay.
+  ObjectConfig config;
+  const SensorView view;
+  ObjectTracker tracker(config, view);
+  for (int k = 0; k < 30; ++k) {
+    const double rear = 8.0 + 2.0 * kDt * k;
+    std::vector<Cluster> clusters{bin_points(face_points(rear, -2.65, -0.85), config.cell_m),
+                                  bin_points(face_points(rear + 0.6, 0.85, 2.65), config.cell_m)};
+    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+    if (k >= 2) {
+      EXPECT_TRUE(track_near(tracks, {-1.75, rear}, 0.8)) << "frame " << k;
+      EXPECT_TRUE(track_near(tracks, {1.75, rear + 0.6}, 0.8)) << "frame " << k;
+    }
+  }
+}
+
 TEST(ObjectTracker, AWalkerBehindACarSeenFromItsSideKeepsATrackOfItsOwn) {
   // A small car (3 x 1.8 m, no wider across the ray than a vehicle's face) crosses from left to
   // right at 4 m/s, its far side 13.8 m ahead; from frame 20, the car's track established, a
