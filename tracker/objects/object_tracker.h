@@ -5,7 +5,8 @@
 // associate tracks with measurements globally (Mahalanobis-gated Hungarian), update each matched
 // track with the ends of the object that are seen (box_fit.h: an end is the centre plus or minus
 // half the extent, and the extents are in the state, so a view that grows as the object comes into
-// sight moves the extent, not the track), then confirm, coast, delete and start tracks.
+// sight moves the extent, not the track), then confirm, coast and delete tracks, drop a second track
+// on one vehicle's faces, and start tracks.
 //
 // Eigen only; plain data in (bird's-eye clusters, odometry), plain data out (tracks).
 #include <array>
