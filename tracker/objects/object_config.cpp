@@ -92,9 +92,10 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
              "... and a cluster behind the box of a vehicle seen end-on, on its rays, if moving it towards the "
              "camera by up to this takes it into the box (a bonnet's or a boot's step: the vehicle's farther "
              "face); new tracks of one frame join likewise; 0: off"),
-      flag("objects.merge_face_tracks", &C::merge_face_tracks,
-           "a young track whose box is smaller than a vehicle's and lies on its rays within face_step_m of it, "
-           "either way, both measured this frame and moving alike (gate_chi2), is dropped: the vehicle's other face"),
+      flag("objects.merge_vehicle_tracks", &C::merge_vehicle_tracks,
+           "two tracks of one vehicle, both measured this frame and moving alike (gate_chi2), are merged: the "
+           "smaller box goes where its centre is inside a vehicle-sized box, or, young, on a vehicle's face step "
+           "(face_step_m); the box kept takes the identity measured longer"),
       number("objects.grid_feedback", &C::grid_feedback, "[0, 1]", "-",
              "share of the particles in a confirmed moving track's box whose velocity is redrawn around the "
              "track's each frame (0: off, the grid stays the paper's)"),

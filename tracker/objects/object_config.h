@@ -144,16 +144,18 @@ struct ObjectConfig {
   // MOTA 0.755 -> 0.840 on grid6, 0.870 -> 0.933 on corridor, 0.663 -> 0.735 on A10KW; urban_mixed's
   // in_2 keeps one track (48 of the 54 object-layer checks). 0: off.
   double face_step_m = 1.5;
-  // Two tracks on the faces of one vehicle: a young track (measured in fewer than confirm_window
-  // frames) whose box is smaller than another's and whose centre lies on that box's rays within
-  // face_step_m of it, either way, both across the ray as wide as a vehicle's face and no wider than
-  // the widest road vehicle's, both measured this frame, their velocities within gate_chi2 of each
-  // other, is dropped. It catches the faces the births above did not join: a face first seen a frame
-  // after the other (an ego departing behind a car sees its rear window, then its bumper in front of
-  // it). Measured on SUMO's configurations over seeds 1-5 against off (docs/tracks.md, "Two tracks
-  // on one vehicle's faces"): MOTA 0.865 -> 0.873 and false tracks 0.096 -> 0.083 a frame by mean
-  // over the 25 runs, corridor's median MOTA 0.933 -> 0.940; the suite's 48 object-layer checks.
-  bool merge_face_tracks = true;
+  // Two tracks of one vehicle are merged: a track whose box is smaller than another's, both measured
+  // this frame, their velocities within gate_chi2 of each other, is dropped where its centre lies
+  // inside the other box grown by merge_margin_m, that box at least face_min_width_m and at most the
+  // widest road vehicle across, or, a young track (measured in fewer than confirm_window frames),
+  // on the other box's rays within face_step_m of it, either way, both faces vehicle-wide across
+  // the ray. The box kept takes the dropped track's id where that was measured more often. It
+  // catches the faces the births above did not join (an ego departing behind a car sees its rear
+  // window, then its bumper in front of it) and a vehicle's fragment tracked beside its whole box.
+  // Measured on SUMO's configurations over seeds 1-5 against off (docs/tracks.md, "Two tracks of one
+  // vehicle"): by mean over the 25 runs MOTA 0.865 -> 0.878, false tracks 0.096 -> 0.071 a frame, id
+  // switches 91 -> 82; grid6's median MOTA 0.840 -> 0.908; the suite's 48 object-layer checks.
+  bool merge_vehicle_tracks = true;
 
   // --- Feedback to the grid (beyond the paper's grid; off by default, so the grid's estimates stay
   // the paper's): this share of the particles inside a confirmed, measured, moving track's box has

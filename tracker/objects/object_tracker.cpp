@@ -581,41 +581,57 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle, double ego_sp
   return t;
 }
 
-bool ObjectTracker::on_the_same_vehicle(const Track& young, const Track& kept) const {
+bool ObjectTracker::on_the_same_vehicle(const Track& t, const Track& kept) const {
   // Measured this frame, both: a coasting track may have lost its object, and the other be the one
-  // that sees it. Young: an established track is not dropped (two walkers passing each other read
-  // as one vehicle-wide box for a frame, pedestrians_passing with camera noise).
-  if (!young.reported() || !kept.reported() || young.misses > 0 || kept.misses > 0) return false;
+  // that sees it.
+  if (!t.reported() || !kept.reported() || t.misses > 0 || kept.misses > 0) return false;
   // The smaller box goes (as small, the later born): it holds less of the vehicle. Keeping the one
   // measured more often instead was measured: on SUMO's cross (seed 1) a fragment's box two hits
   // older dropped the car's own, and the car's fragments started tracks for 60 frames (docs/tracks.md).
-  const double young_area = young.extent[0] * young.extent[1], kept_area = kept.extent[0] * kept.extent[1];
-  if (young.hits >= config_.confirm_window || young_area > kept_area || (young_area == kept_area && young.id < kept.id))
-    return false;
-  const double widest = kWidestVehicle_m + 2 * config_.merge_margin_m;
-  for (const Track* t : {&young, &kept}) {
-    const double width = width_across_ray(*t);
+  const double area = t.extent[0] * t.extent[1], kept_area = kept.extent[0] * kept.extent[1];
+  if (area > kept_area || (area == kept_area && t.id < kept.id)) return false;
+  const auto moving_alike = [&] {
+    const Eigen::Vector2d dv = t.velocity() - kept.velocity();
+    const Eigen::Matrix2d s = t.covariance.block<2, 2>(2, 2) + kept.covariance.block<2, 2>(2, 2);
+    return dv.dot(s.ldlt().solve(dv)) <= config_.gate_chi2;
+  };
+  const double margin = config_.merge_margin_m, widest = kWidestVehicle_m + 2 * margin;
+  // Inside a vehicle's box: at least face_min_width_m along both axes (a walker's, or a face seen
+  // alone, is narrower along one) and no wider than the widest road vehicle (a wider box is two
+  // vehicles the reconstruction joined, side by side: on A10KW that dropped a car's own track,
+  // IDF1 0.84 -> 0.78 by median).
+  const double narrow = std::min(kept.extent[0], kept.extent[1]);
+  if (narrow >= config_.face_min_width_m && narrow <= widest && inside_box(kept, t.position(), margin)) return moving_alike();
+  // On its face's step: a young track only (two walkers passing each other read as one
+  // vehicle-wide face for a frame: pedestrians_passing with camera noise), both faces vehicle-wide.
+  if (t.hits >= config_.confirm_window) return false;
+  for (const Track* k : {&t, &kept}) {
+    const double width = width_across_ray(*k);
     if (width < config_.face_min_width_m || width > widest) return false;
   }
-  const double margin = config_.merge_margin_m, step = config_.face_step_m;
-  if (!inside_box_or_its_smear(kept, young.position(), margin, step, true) &&
-      !inside_box_or_its_smear(kept, young.position(), margin, step, false))
+  const double step = config_.face_step_m;
+  if (step <= 0 || (!inside_box_or_its_smear(kept, t.position(), margin, step, true) &&
+                    !inside_box_or_its_smear(kept, t.position(), margin, step, false)))
     return false;
-  const Eigen::Vector2d dv = young.velocity() - kept.velocity();
-  const Eigen::Matrix2d s = young.covariance.block<2, 2>(2, 2) + kept.covariance.block<2, 2>(2, 2);
-  return dv.dot(s.ldlt().solve(dv)) <= config_.gate_chi2;
+  return moving_alike();
 }
 
-void ObjectTracker::drop_face_duplicates() {
-  if (!config_.merge_face_tracks || config_.face_step_m <= 0) return;
+void ObjectTracker::merge_vehicle_tracks() {
+  if (!config_.merge_vehicle_tracks) return;
   std::vector<char> dropped(tracks_.size(), 0);
   for (std::size_t a = 0; a < tracks_.size(); ++a)
-    for (std::size_t b = 0; b < tracks_.size() && !dropped[a]; ++b)
-      if (b != a && !dropped[b] && on_the_same_vehicle(tracks_[a], tracks_[b])) dropped[a] = 1;
-  std::vector<Track> kept;
+    for (std::size_t b = 0; b < tracks_.size() && !dropped[a]; ++b) {
+      if (b == a || dropped[b] || !on_the_same_vehicle(tracks_[a], tracks_[b])) continue;
+      dropped[a] = 1;
+      // The kept box goes on under the identity measured longer: the object's track, not a new one.
+      Track& kept = tracks_[b];
+      const Track& gone = tracks_[a];
+      if (gone.hits > kept.hits) kept.id = gone.id, kept.hits = gone.hits, kept.age = std::max(kept.age, gone.age);
+    }
+  std::vector<Track> alive;
   for (std::size_t t = 0; t < tracks_.size(); ++t)
-    if (!dropped[t]) kept.push_back(std::move(tracks_[t]));
-  tracks_ = std::move(kept);
+    if (!dropped[t]) alive.push_back(std::move(tracks_[t]));
+  tracks_ = std::move(alive);
 }
 
 const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& clusters, const grid::Odometry& odometry) {
@@ -798,7 +814,7 @@ const std::vector<Track>& ObjectTracker::step(const std::vector<Cluster>& cluste
     alive.push_back(std::move(track));
   }
   tracks_ = std::move(alive);
-  drop_face_duplicates();
+  merge_vehicle_tracks();
 
   // New tracks from the measurements no track took, unless they lie inside an established track
   // or are too low to be a road user (objects.min_top_m).

@@ -5,8 +5,8 @@
 // associate tracks with measurements globally (Mahalanobis-gated Hungarian), update each matched
 // track with the ends of the object that are seen (box_fit.h: an end is the centre plus or minus
 // half the extent, and the extents are in the state, so a view that grows as the object comes into
-// sight moves the extent, not the track), then confirm, coast and delete tracks, drop a second track
-// on one vehicle's faces, and start tracks.
+// sight moves the extent, not the track), then confirm, coast and delete tracks, merge two tracks
+// of one vehicle, and start tracks.
 //
 // Eigen only; plain data in (bird's-eye clusters, odometry), plain data out (tracks).
 #include <array>
@@ -101,13 +101,16 @@ class ObjectTracker {
   bool in_view(const Track& track) const;
   // The track's box across its ray (from the camera to its centre), m: the face a view shows.
   double width_across_ray(const Track& track) const;
-  // Whether `young` is a second track on the faces of `kept`'s vehicle (objects.merge_face_tracks):
-  // both measured this frame, `young` in fewer frames than confirm_window and its box smaller than
-  // `kept`'s (as small: born later), both vehicle-wide across the ray, its centre on `kept`'s rays
-  // within face_step_m of its box grown by merge_margin_m, either way, and their velocities within
-  // gate_chi2 of each other.
-  bool on_the_same_vehicle(const Track& young, const Track& kept) const;
-  void drop_face_duplicates();  // drops every track on_the_same_vehicle as another
+  // Whether `track` is a second track on `kept`'s vehicle (objects.merge_vehicle_tracks): both
+  // measured this frame, its box smaller than `kept`'s (as small: born later), their velocities
+  // within gate_chi2 of each other, and its centre either inside `kept`'s box grown by
+  // merge_margin_m, that box a vehicle's (face_min_width_m to the widest road vehicle across), or,
+  // `track` measured in fewer than confirm_window frames and both vehicle-wide across the ray, on
+  // `kept`'s rays within face_step_m of that box, either way.
+  bool on_the_same_vehicle(const Track& track, const Track& kept) const;
+  // Drops every track on_the_same_vehicle as another; the kept one takes the dropped one's id,
+  // hits and age where it was measured more often.
+  void merge_vehicle_tracks();
   // The cells of a measurement an established track is measured with: those inside its predicted
   // box. `cut_along`, when given, says at which ends of its first axis (along its motion: [0] the
   // rear, [1] the front) the object goes on beyond the box.
