@@ -837,29 +837,42 @@ TEST(ObjectTracker, AnOncomingCarsWindscreenBehindItsBumperStartsNoTrack) {
   EXPECT_EQ(tracks_of_an_oncoming_car(0.0), 2u);
 }
 
-// The reported tracks in the last of 40 frames of a car driving away at 2 m/s from 5 m ahead of a
-// standing ego, its cabin's rear face seen alone in frame 0 and its rear face, 0.65 m nearer (the
-// boot's step), from frame 1 on, with objects.merge_vehicle_tracks as given.
-std::size_t tracks_of_a_car_whose_rear_shows_late(bool merge_vehicle_tracks) {
+// The tracks reported in the last of `frames` frames of a standing ego whose frame k shows the
+// clusters `clusters_at(k)`, with objects.merge_vehicle_tracks as given; `each(k, tracks)` sees every
+// frame's tracks.
+std::size_t reported_in_last_frame(bool merge_vehicle_tracks, int frames, const std::function<std::vector<Cluster>(int)>& clusters_at,
+                                   const std::function<void(int, const std::vector<Track>&)>& each = {}) {
   ObjectConfig config;
   config.merge_vehicle_tracks = merge_vehicle_tracks;
-  const SensorView view;
-  ObjectTracker tracker(config, view);
+  ObjectTracker tracker(config, SensorView{});
   std::size_t reported = 0;
-  for (int k = 0; k < 40; ++k) {
-    const double rear = 5.0 + 2.0 * kDt * k;
-    std::vector<Cluster> clusters{bin_points(face_points(rear + 0.65, -0.77, 0.77), config.cell_m)};
-    if (k >= 1) clusters.push_back(bin_points(face_points(rear, -0.86, 0.86), config.cell_m));
-    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
+  for (int k = 0; k < frames; ++k) {
+    const auto& tracks = tracker.step(clusters_at(k), grid::Odometry{0.0, 0.0, kDt});
     reported = static_cast<std::size_t>(std::count_if(tracks.begin(), tracks.end(), [](const Track& t) { return t.reported(); }));
-    if (merge_vehicle_tracks && k >= 2) {
-      EXPECT_EQ(reported, 1u) << "frame " << k;
-      // The rear's box, the wider face, under the cabin's id, the one measured longer.
-      EXPECT_EQ(tracks.front().id, 1) << "frame " << k;
-      EXPECT_NEAR(tracks.front().position().y(), rear, 0.4) << "frame " << k;
-    }
+    if (each) each(k, tracks);
   }
   return reported;
+}
+
+// A car driving away at 2 m/s from 5 m ahead, over 40 frames: its cabin's rear face seen alone in
+// frame 0 and its rear face, 0.65 m nearer (the boot's step), from frame 1 on.
+std::size_t tracks_of_a_car_whose_rear_shows_late(bool merge_vehicle_tracks) {
+  const double cell_m = ObjectConfig{}.cell_m;
+  const auto rear = [](int k) { return 5.0 + 2.0 * kDt * k; };
+  return reported_in_last_frame(
+      merge_vehicle_tracks, 40,
+      [&](int k) {
+        std::vector<Cluster> clusters{bin_points(face_points(rear(k) + 0.65, -0.77, 0.77), cell_m)};
+        if (k >= 1) clusters.push_back(bin_points(face_points(rear(k), -0.86, 0.86), cell_m));
+        return clusters;
+      },
+      [&](int k, const std::vector<Track>& tracks) {
+        if (!merge_vehicle_tracks || k < 2) return;
+        EXPECT_EQ(std::count_if(tracks.begin(), tracks.end(), [](const Track& t) { return t.reported(); }), 1) << "frame " << k;
+        // The rear's box, the wider face, under the cabin's id, the one measured longer.
+        EXPECT_EQ(tracks.front().id, 1) << "frame " << k;
+        EXPECT_NEAR(tracks.front().position().y(), rear(k), 0.4) << "frame " << k;
+      });
 }
 
 TEST(ObjectTracker, ACarsRearSeenAFrameAfterItsCabinStartsNoSecondTrack) {
@@ -870,27 +883,21 @@ TEST(ObjectTracker, ACarsRearSeenAFrameAfterItsCabinStartsNoSecondTrack) {
   EXPECT_EQ(tracks_of_a_car_whose_rear_shows_late(false), 2u);
 }
 
-// The reported tracks in frame 3 of a car (4.5 x 1.8 m) seen obliquely, heading 45 deg to the
-// right at 3 m/s from 14 m ahead, and a fragment of it, a 0.8 x 0.4 m patch at its centre, seen as
-// a cluster of its own from frame 0: both start tracks in frame 0 (a car seen obliquely shows no
-// face step), both are confirmed in frame 1, and from frame 2 the patch lies in the car's
-// confirmed box, a fragment of its measurement.
+// A car (4.5 x 1.8 m) seen obliquely, heading 45 deg to the right at 3 m/s from 14 m ahead, and a
+// fragment of it, a 0.8 x 0.4 m patch at its centre, seen as a cluster of its own from frame 0, over
+// 4 frames: both start tracks in frame 0 (a car seen obliquely shows no face step), both are
+// confirmed in frame 1, and from frame 2 the patch lies in the car's confirmed box, a fragment of its
+// measurement.
 std::size_t tracks_of_a_car_and_its_fragment(bool merge_vehicle_tracks) {
-  ObjectConfig config;
-  config.merge_vehicle_tracks = merge_vehicle_tracks;
+  const double cell_m = ObjectConfig{}.cell_m;
   const SensorView view;
-  ObjectTracker tracker(config, view);
-  std::size_t reported = 0;
   const Eigen::Vector2d heading(std::cos(0.25 * kPi), std::sin(0.25 * kPi));
-  for (int k = 0; k <= 3; ++k) {
+  return reported_in_last_frame(merge_vehicle_tracks, 4, [&](int k) {
     const test::BoxWorld car{Eigen::Vector2d(-2.5, 14.0) + 3.0 * kDt * k * heading, 0.25 * kPi, 4.5, 1.8};
     std::vector<Eigen::Vector2d> fragment = face_points(car.centre.y() - 0.2, car.centre.x() - 0.4, car.centre.x() + 0.4);
     for (const Eigen::Vector2d& p : face_points(car.centre.y() + 0.2, car.centre.x() - 0.4, car.centre.x() + 0.4)) fragment.push_back(p);
-    std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m), bin_points(fragment, config.cell_m)};
-    const auto& tracks = tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt});
-    reported = static_cast<std::size_t>(std::count_if(tracks.begin(), tracks.end(), [](const Track& t) { return t.reported(); }));
-  }
-  return reported;
+    return std::vector<Cluster>{bin_points(car.visible_points(view, 0.03), cell_m), bin_points(fragment, cell_m)};
+  });
 }
 
 TEST(ObjectTracker, AFragmentInsideACarsBoxIsMergedIntoItsTrack) {
