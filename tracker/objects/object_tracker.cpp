@@ -240,6 +240,10 @@ double ObjectTracker::width_across_ray(const Track& t) const {
   return width;
 }
 
+bool ObjectTracker::vehicle_wide(double width_m) const {
+  return width_m >= config_.face_min_width_m && width_m <= kWidestVehicle_m + 2 * config_.merge_margin_m;
+}
+
 bool ObjectTracker::takes_smear(const Track& t) const {
   // A face as wide across the ray as a vehicle's (objects.face_min_width_m, as for the ranked
   // ends): the smear in front of a walker would reach the walker it passes behind or before.
@@ -262,8 +266,7 @@ bool ObjectTracker::takes_step(const Track& t) const {
   const Eigen::Vector2d length_way = born ? ray : Eigen::Vector2d(t.velocity() / t.speed_mps());
   const int along = std::abs(axis(t.axis_angle_rad, 0).dot(length_way)) >= std::abs(axis(t.axis_angle_rad, 1).dot(length_way)) ? 0 : 1;
   if (std::abs((born ? axis(t.axis_angle_rad, along) : length_way).dot(ray)) < std::cos(kEndOnMaxAngle_rad)) return false;
-  const double face = t.extent[static_cast<std::size_t>(1 - along)];
-  return face >= config_.face_min_width_m && face <= kWidestVehicle_m + 2 * config_.merge_margin_m;
+  return vehicle_wide(t.extent[static_cast<std::size_t>(1 - along)]);
 }
 
 bool ObjectTracker::mostly_behind_face(const Track& t, const Cluster& cells) const {
@@ -595,20 +598,16 @@ bool ObjectTracker::on_the_same_vehicle(const Track& t, const Track& kept) const
     const Eigen::Matrix2d s = t.covariance.block<2, 2>(2, 2) + kept.covariance.block<2, 2>(2, 2);
     return dv.dot(s.ldlt().solve(dv)) <= config_.gate_chi2;
   };
-  const double margin = config_.merge_margin_m, widest = kWidestVehicle_m + 2 * margin;
+  const double margin = config_.merge_margin_m;
   // Inside a vehicle's box: at least face_min_width_m along both axes (a walker's, or a face seen
   // alone, is narrower along one) and no wider than the widest road vehicle (a wider box is two
   // vehicles the reconstruction joined, side by side: on A10KW that dropped a car's own track,
   // IDF1 0.84 -> 0.78 by median).
-  const double narrow = std::min(kept.extent[0], kept.extent[1]);
-  if (narrow >= config_.face_min_width_m && narrow <= widest && inside_box(kept, t.position(), margin)) return moving_alike();
+  if (vehicle_wide(std::min(kept.extent[0], kept.extent[1])) && inside_box(kept, t.position(), margin)) return moving_alike();
   // On its face's step: a young track only (two walkers passing each other read as one
   // vehicle-wide face for a frame: pedestrians_passing with camera noise), both faces vehicle-wide.
-  if (t.hits >= config_.confirm_window) return false;
-  for (const Track* k : {&t, &kept}) {
-    const double width = width_across_ray(*k);
-    if (width < config_.face_min_width_m || width > widest) return false;
-  }
+  if (t.hits >= config_.confirm_window || !vehicle_wide(width_across_ray(t)) || !vehicle_wide(width_across_ray(kept)))
+    return false;
   const double step = config_.face_step_m;
   if (step <= 0 || (!inside_box_or_its_smear(kept, t.position(), margin, step, true) &&
                     !inside_box_or_its_smear(kept, t.position(), margin, step, false)))

@@ -101,6 +101,9 @@ class ObjectTracker {
   bool in_view(const Track& track) const;
   // The track's box across its ray (from the camera to its centre), m: the face a view shows.
   double width_across_ray(const Track& track) const;
+  // A width a road vehicle's face can have: objects.face_min_width_m up to the widest road vehicle
+  // (2.6 m) and merge_margin_m each side.
+  bool vehicle_wide(double width_m) const;
   // Whether `track` is a second track on `kept`'s vehicle (objects.merge_vehicle_tracks): both
   // measured this frame, its box smaller than `kept`'s (as small: born later), their velocities
   // within gate_chi2 of each other, and its centre either inside `kept`'s box grown by

@@ -645,6 +645,26 @@ TEST(InsideBoxOrItsSmear, APointInFrontOfTheBoxIsInsideWithinTheReachAlongItsRay
   EXPECT_TRUE(inside_box_or_its_smear(t, {-0.5, 6.0}, 0.0, 1.8));
 }
 
+// A standing ego's tracker with `config` over `frames` frames, frame k showing the clusters
+// `clusters_at(k)`; `each(k, tracks)` sees every frame's tracks.
+struct StandingEgoRun {
+  std::set<int> reported_ids;     // every track reported in some frame
+  std::size_t reported_last = 0;  // the tracks reported in the last frame
+};
+StandingEgoRun run_standing_ego(const ObjectConfig& config, int frames, const std::function<std::vector<Cluster>(int)>& clusters_at,
+                                const std::function<void(int, const std::vector<Track>&)>& each = {}) {
+  ObjectTracker tracker(config, SensorView{});
+  StandingEgoRun run;
+  for (int k = 0; k < frames; ++k) {
+    const auto& tracks = tracker.step(clusters_at(k), grid::Odometry{0.0, 0.0, kDt});
+    run.reported_last = 0;
+    for (const Track& t : tracks)
+      if (t.reported()) run.reported_ids.insert(t.id), ++run.reported_last;
+    if (each) each(k, tracks);
+  }
+  return run;
+}
+
 TEST(ObjectTracker, TheSmearInFrontOfAFaceStartsNoTrack) {
   // A car drives away at 8 m/s, 2 m right of the camera, seen at its rear face; from frame 15 on
   // the reconstruction cuts the points SGBM smeared 1.2-1.4 m in front of that face (a 1 m strip)
@@ -655,22 +675,18 @@ TEST(ObjectTracker, TheSmearInFrontOfAFaceStartsNoTrack) {
     ObjectConfig config;
     config.merge_smear_sigmas = smear_sigmas;
     const SensorView view;
-    ObjectTracker tracker(config, view);
-    std::set<int> ids;
-    for (int k = 0; k < 30; ++k) {
-      const test::BoxWorld car{{2.0, 14.0 + 8.0 * kDt * k}, kPi / 2};
-      std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
-      if (k >= 15) {
-        const double face = car.centre.y() - 2.25;
-        std::vector<Eigen::Vector2d> strip;
-        for (double x = 1.5; x <= 2.5; x += 0.03)
-          for (double gap = 1.2; gap <= 1.4; gap += 0.05) strip.emplace_back(x, face - gap);
-        clusters.push_back(bin_points(strip, config.cell_m));
-      }
-      for (const Track& t : tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt}))
-        if (t.reported()) ids.insert(t.id);
-    }
-    return ids.size();
+    return run_standing_ego(config, 30, [&](int k) {
+             const test::BoxWorld car{{2.0, 14.0 + 8.0 * kDt * k}, kPi / 2};
+             std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
+             if (k >= 15) {
+               const double face = car.centre.y() - 2.25;
+               std::vector<Eigen::Vector2d> strip;
+               for (double x = 1.5; x <= 2.5; x += 0.03)
+                 for (double gap = 1.2; gap <= 1.4; gap += 0.05) strip.emplace_back(x, face - gap);
+               clusters.push_back(bin_points(strip, config.cell_m));
+             }
+             return clusters;
+           }).reported_ids.size();
   };
   EXPECT_EQ(tracks_seen(ObjectConfig{}.merge_smear_sigmas), 1u);
   EXPECT_GT(tracks_seen(0.0), 1u);
@@ -790,16 +806,11 @@ std::vector<Eigen::Vector2d> face_points(double z, double x0, double x1) {
 std::size_t tracks_of_faces(double face_step_m, const std::function<std::vector<std::vector<Eigen::Vector2d>>(int)>& faces) {
   ObjectConfig config;
   config.face_step_m = face_step_m;
-  const SensorView view;
-  ObjectTracker tracker(config, view);
-  std::set<int> ids;
-  for (int k = 0; k < 40; ++k) {
-    std::vector<Cluster> clusters;
-    for (const auto& face : faces(k)) clusters.push_back(bin_points(face, config.cell_m));
-    for (const Track& t : tracker.step(clusters, grid::Odometry{0.0, 0.0, kDt}))
-      if (t.reported()) ids.insert(t.id);
-  }
-  return ids.size();
+  return run_standing_ego(config, 40, [&](int k) {
+           std::vector<Cluster> clusters;
+           for (const auto& face : faces(k)) clusters.push_back(bin_points(face, config.cell_m));
+           return clusters;
+         }).reported_ids.size();
 }
 
 // How many tracks a car seen from behind gets, its rear face and the cabin's rear face 0.65 m
@@ -837,33 +848,17 @@ TEST(ObjectTracker, AnOncomingCarsWindscreenBehindItsBumperStartsNoTrack) {
   EXPECT_EQ(tracks_of_an_oncoming_car(0.0), 2u);
 }
 
-// The tracks reported in the last of `frames` frames of a standing ego whose frame k shows the
-// clusters `clusters_at(k)`, with objects.merge_vehicle_tracks as given; `each(k, tracks)` sees every
-// frame's tracks.
-std::size_t reported_in_last_frame(bool merge_vehicle_tracks, int frames, const std::function<std::vector<Cluster>(int)>& clusters_at,
-                                   const std::function<void(int, const std::vector<Track>&)>& each = {}) {
-  ObjectConfig config;
-  config.merge_vehicle_tracks = merge_vehicle_tracks;
-  ObjectTracker tracker(config, SensorView{});
-  std::size_t reported = 0;
-  for (int k = 0; k < frames; ++k) {
-    const auto& tracks = tracker.step(clusters_at(k), grid::Odometry{0.0, 0.0, kDt});
-    reported = static_cast<std::size_t>(std::count_if(tracks.begin(), tracks.end(), [](const Track& t) { return t.reported(); }));
-    if (each) each(k, tracks);
-  }
-  return reported;
-}
-
 // A car driving away at 2 m/s from 5 m ahead, over 40 frames: its cabin's rear face seen alone in
 // frame 0 and its rear face, 0.65 m nearer (the boot's step), from frame 1 on.
 std::size_t tracks_of_a_car_whose_rear_shows_late(bool merge_vehicle_tracks) {
-  const double cell_m = ObjectConfig{}.cell_m;
+  ObjectConfig config;
+  config.merge_vehicle_tracks = merge_vehicle_tracks;
   const auto rear = [](int k) { return 5.0 + 2.0 * kDt * k; };
-  return reported_in_last_frame(
-      merge_vehicle_tracks, 40,
+  return run_standing_ego(
+      config, 40,
       [&](int k) {
-        std::vector<Cluster> clusters{bin_points(face_points(rear(k) + 0.65, -0.77, 0.77), cell_m)};
-        if (k >= 1) clusters.push_back(bin_points(face_points(rear(k), -0.86, 0.86), cell_m));
+        std::vector<Cluster> clusters{bin_points(face_points(rear(k) + 0.65, -0.77, 0.77), config.cell_m)};
+        if (k >= 1) clusters.push_back(bin_points(face_points(rear(k), -0.86, 0.86), config.cell_m));
         return clusters;
       },
       [&](int k, const std::vector<Track>& tracks) {
@@ -872,7 +867,7 @@ std::size_t tracks_of_a_car_whose_rear_shows_late(bool merge_vehicle_tracks) {
         // The rear's box, the wider face, under the cabin's id, the one measured longer.
         EXPECT_EQ(tracks.front().id, 1) << "frame " << k;
         EXPECT_NEAR(tracks.front().position().y(), rear(k), 0.4) << "frame " << k;
-      });
+      }).reported_last;
 }
 
 TEST(ObjectTracker, ACarsRearSeenAFrameAfterItsCabinStartsNoSecondTrack) {
@@ -889,15 +884,16 @@ TEST(ObjectTracker, ACarsRearSeenAFrameAfterItsCabinStartsNoSecondTrack) {
 // confirmed in frame 1, and from frame 2 the patch lies in the car's confirmed box, a fragment of its
 // measurement.
 std::size_t tracks_of_a_car_and_its_fragment(bool merge_vehicle_tracks) {
-  const double cell_m = ObjectConfig{}.cell_m;
+  ObjectConfig config;
+  config.merge_vehicle_tracks = merge_vehicle_tracks;
   const SensorView view;
   const Eigen::Vector2d heading(std::cos(0.25 * kPi), std::sin(0.25 * kPi));
-  return reported_in_last_frame(merge_vehicle_tracks, 4, [&](int k) {
-    const test::BoxWorld car{Eigen::Vector2d(-2.5, 14.0) + 3.0 * kDt * k * heading, 0.25 * kPi, 4.5, 1.8};
-    std::vector<Eigen::Vector2d> fragment = face_points(car.centre.y() - 0.2, car.centre.x() - 0.4, car.centre.x() + 0.4);
-    for (const Eigen::Vector2d& p : face_points(car.centre.y() + 0.2, car.centre.x() - 0.4, car.centre.x() + 0.4)) fragment.push_back(p);
-    return std::vector<Cluster>{bin_points(car.visible_points(view, 0.03), cell_m), bin_points(fragment, cell_m)};
-  });
+  return run_standing_ego(config, 4, [&](int k) {
+           const test::BoxWorld car{Eigen::Vector2d(-2.5, 14.0) + 3.0 * kDt * k * heading, 0.25 * kPi, 4.5, 1.8};
+           std::vector<Eigen::Vector2d> fragment = face_points(car.centre.y() - 0.2, car.centre.x() - 0.4, car.centre.x() + 0.4);
+           for (const Eigen::Vector2d& p : face_points(car.centre.y() + 0.2, car.centre.x() - 0.4, car.centre.x() + 0.4)) fragment.push_back(p);
+           return std::vector<Cluster>{bin_points(car.visible_points(view, 0.03), config.cell_m), bin_points(fragment, config.cell_m)};
+         }).reported_last;
 }
 
 TEST(ObjectTracker, AFragmentInsideACarsBoxIsMergedIntoItsTrack) {
