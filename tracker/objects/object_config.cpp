@@ -60,7 +60,10 @@ const params::ParameterTable<ObjectConfig>& object_parameters() {
              "imm: probability of changing model between two frames"),
       number("objects.jerk_sigma_mps3", &C::jerk_sigma_mps3, "(0, 1000]", "m/s^3", "ca: white jerk noise, per axis"),
       number("objects.init_speed_sigma_mps", &C::init_speed_sigma_mps, "(0, 200]", "m/s",
-             "a new track's velocity: 0 with this sigma per axis"),
+             "a new track's velocity: 0 with this sigma per axis ..."),
+      number("objects.init_speed_ego_factor", &C::init_speed_ego_factor, "[0, 10]", "-",
+             "... and along the ego's axis sqrt(init_speed_sigma_mps^2 + (this x the ego's speed)^2): traffic on the "
+             "ego's road drives at up to about its speed, either way; 0: init_speed_sigma_mps alone"),
       number("objects.init_accel_sigma_mps2", &C::init_accel_sigma_mps2, "(0, 100]", "m/s^2",
              "ca: a new track's acceleration sigma per axis"),
       flag("objects.birth_modes", &C::birth_modes,

@@ -85,6 +85,14 @@ struct ObjectConfig {
   // 30 was measured with face_end_rank_points (docs/tracks.md, "A new track"): oncoming 7.7 -> 5.5
   // and the highway ahead's lag 14 -> 9, but urban_mixed's standing walker lost and retaken 4 times.
   double init_speed_sigma_mps = 20.0;
+  // ... and along the ego's axis, sqrt(init_speed_sigma_mps^2 + (this x the ego's speed)^2): the
+  // traffic on the ego's road drives along it at up to about the ego's speed, either way, and a car
+  // keeping pace with a fast ego stands still in the ego frame, its ground speed known only through
+  // the ego's motion, against the depth noise. Measured over seeds 1-5 (docs/tracks.md, "The
+  // velocity's spread along the ego's road"): at 2, SUMO's highway and ramp 0.70 -> 0.87 MOTA by
+  // mean, the five urban configurations 0.878 -> 0.886; 1, 1.5 and 3 also measured. A standing ego
+  // is unchanged.
+  double init_speed_ego_factor = 2.0;
   double init_accel_sigma_mps2 = 3.0;  // ... and its acceleration (constant acceleration)
   // With birth_modes (cv and ca only), a new track's velocity is a Gaussian sum instead, while the
   // ego moves faster than init_mode_sigma_mps: the broad prior at rest (init_speed_sigma_mps),

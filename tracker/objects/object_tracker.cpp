@@ -537,6 +537,9 @@ Track ObjectTracker::start(const Cluster& cells, double fit_angle, double ego_sp
   t.covariance.bottomRightCorner<2, 2>() = config_.init_extent_sigma_m * config_.init_extent_sigma_m * Eigen::Matrix2d::Identity();
   correct(t.state, t.covariance, end_rows(t, cells, view_, config_));
   t.covariance.block<2, 2>(2, 2) = config_.init_speed_sigma_mps * config_.init_speed_sigma_mps * Eigen::Matrix2d::Identity();
+  // Broader along the ego's axis (+z) with the ego's speed: the traffic on its road.
+  const double along = config_.init_speed_ego_factor * ego_speed_mps;
+  t.covariance(3, 3) += along * along;
   if (motion == 6)
     t.covariance.block<2, 2>(4, 4) = config_.init_accel_sigma_mps2 * config_.init_accel_sigma_mps2 * Eigen::Matrix2d::Identity();
   // The hypotheses: one per motion model, from the same start.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -346,35 +347,60 @@ TEST(ObjectTracker, ACarPassingAPostJoinedToItInOneClusterKeepsItsBox) {
   EXPECT_GT(merged, 8);
 }
 
-// A car 20 m ahead driving with the ego at 25 m/s (motorway traffic), seen at the default 1 px
-// depth noise (2.2 m there): it stands still in the ego frame, and only the compensation of the
-// ego's own motion tells its ground speed. With birth_modes the track is within 1 m/s of it from
-// its fourth view on (the modes weighed by three views); the broad prior alone (0 with sigma
-// 20 m/s) is still more than 1 m/s slow at its eighth. With a standing ego the modes are not
-// used: the tracks are the broad prior's, bit for bit.
-TEST(ObjectTracker, BirthModesGiveTrafficDrivingWithTheEgoItsSpeedWithinFourViews) {
+// A car ahead on the ego's road, seen at the default 1 px depth noise: it stands (nearly) still in
+// the ego frame, and only the compensation of the ego's own motion tells its ground speed. The
+// forward speeds of the track near it from its second view on (its first has no velocity; NaN where
+// none is near), with the velocity's prior spread along the ego's axis by `ego_factor`
+// (objects.init_speed_ego_factor).
+std::vector<double> forward_speeds_ahead(bool modes, double ego_factor, double ego_mps, double car_mps, double z0_m, int views) {
   const SensorView view;
-  auto forward_speeds = [&](bool modes, double ego_mps, double car_mps) {
-    ObjectConfig config;
-    config.birth_modes = modes;
-    ObjectTracker tracker(config, view);
-    std::vector<double> speeds;
-    for (int k = 0; k < 8; ++k) {
-      test::BoxWorld car{{0.0, 20.0 + (car_mps - ego_mps) * kDt * k}, kPi / 2};
-      std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
-      const auto& tracks = tracker.step(clusters, grid::Odometry{ego_mps, 0.0, kDt});
-      const Track* t = track_near(tracks, car.centre, 3.0);
-      speeds.push_back(t ? t->velocity().y() : 0.0);
-    }
-    return speeds;
-  };
-  const auto with = forward_speeds(true, 25.0, 25.0), without = forward_speeds(false, 25.0, 25.0);
-  for (std::size_t k = 3; k < with.size(); ++k) {
-    EXPECT_NEAR(with[k], 25.0, 1.0) << k;
-    EXPECT_LT(without[k], 24.0) << k;
+  ObjectConfig config;
+  config.birth_modes = modes;
+  config.init_speed_ego_factor = ego_factor;
+  ObjectTracker tracker(config, view);
+  std::vector<double> speeds;
+  for (int k = 0; k < views; ++k) {
+    test::BoxWorld car{{0.0, z0_m + (car_mps - ego_mps) * kDt * k}, kPi / 2};
+    std::vector<Cluster> clusters{bin_points(car.visible_points(view, 0.03), config.cell_m)};
+    const auto& tracks = tracker.step(clusters, grid::Odometry{ego_mps, 0.0, kDt});
+    if (k == 0) continue;
+    // Near the car: its centre starts at the rear face seen, half a car short of the car's centre.
+    const Track* t = track_near(tracks, car.centre, 5.0);
+    speeds.push_back(t ? t->velocity().y() : std::numeric_limits<double>::quiet_NaN());
+  }
+  return speeds;
+}
+
+// A car 20 m ahead driving with the ego at 25 m/s (motorway traffic; 1 px is 2.2 m of depth there).
+// With birth_modes the track is within 1 m/s of it from its fourth view on (the modes weighed by
+// three views); the broad prior alone (0 with sigma 20 m/s on both axes) is still more than 1 m/s
+// slow at its eighth. With a standing ego the modes are not used: the tracks are the broad prior's,
+// bit for bit.
+TEST(ObjectTracker, BirthModesGiveTrafficDrivingWithTheEgoItsSpeedWithinFourViews) {
+  const auto with = forward_speeds_ahead(true, 0.0, 25.0, 25.0, 20.0, 8);
+  const auto without = forward_speeds_ahead(false, 0.0, 25.0, 25.0, 20.0, 8);
+  for (std::size_t k = 2; k < with.size(); ++k) {  // views 4 to 8
+    EXPECT_NEAR(with[k], 25.0, 1.0) << "view " << k + 2;
+    EXPECT_LT(without[k], 24.0) << "view " << k + 2;
   }
   // Standing ego: the same tracks with and without.
-  EXPECT_EQ(forward_speeds(true, 0.0, 10.0), forward_speeds(false, 0.0, 10.0));
+  EXPECT_EQ(forward_speeds_ahead(true, 0.0, 0.0, 10.0, 20.0, 8), forward_speeds_ahead(false, 0.0, 0.0, 10.0, 20.0, 8));
+}
+
+// A fast ego (40 m/s) closes on a car 36 m ahead at 34 m/s (1 px is 7 m of depth there). With the
+// prior spread along the ego's axis (the default, twice the ego's speed) the track is within 1 m/s
+// of the car's speed from its eighth view on; at rest with sigma 20 m/s alone it is still more than
+// 5 m/s slow at its twelfth (its box lagging 4 m behind the car's face: on SUMO's game/highway such
+// tracks lost their car and were started again, 11 in 55 frames). A standing ego's tracks do not
+// see the spread.
+TEST(ObjectTracker, AVelocityPriorSpreadAlongTheEgosAxisFollowsMotorwayTraffic) {
+  const double factor = ObjectConfig{}.init_speed_ego_factor;
+  ASSERT_EQ(factor, 2.0);
+  const auto spread = forward_speeds_ahead(false, factor, 40.0, 34.0, 36.0, 12);
+  const auto at_rest = forward_speeds_ahead(false, 0.0, 40.0, 34.0, 36.0, 12);
+  for (std::size_t k = 6; k < spread.size(); ++k) EXPECT_NEAR(spread[k], 34.0, 1.0) << "view " << k + 2;
+  EXPECT_LT(at_rest.back(), 29.0);
+  EXPECT_EQ(forward_speeds_ahead(false, factor, 0.0, 10.0, 20.0, 8), forward_speeds_ahead(false, 0.0, 0.0, 10.0, 20.0, 8));
 }
 
 TEST(ObjectTracker, VelocityHintsAreTheBoxAndVelocityOfMeasuredMovingTracks) {
