@@ -19,6 +19,14 @@ namespace pgt::eval {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A user's own cache settings must not steer these tests (nor receive their recordings): each test
+// sets what it tests. Cleared once, before any test of this binary runs.
+[[maybe_unused]] const bool kCacheEnvironmentCleared = [] {
+  ::unsetenv("PGT_CACHE_DIR");
+  ::unsetenv("PGT_CACHE_MAX_SIZE");
+  return true;
+}();
 const fs::path kScenarios = fs::path(PGT_SOURCE_DIR) / "scenarios";
 
 std::string read(const fs::path& p) { return testing::read_text(p); }
